@@ -1,0 +1,582 @@
+//! Constant expressions that glsl-run itself must know the value of: array sizes (for layout and
+//! locations), `const` globals they refer to, and uniform initializers (which OpenGL applies at
+//! link time and glsl-run reports as defaults in the reflection).
+//!
+//! Covers literals, constructors (vectors, matrices, structs, arrays), `const` names, unary and
+//! arithmetic operators, comparisons, swizzles and constant indexing: what initializers in
+//! course shaders use. Anything else is an error naming the token, never a guess.
+
+use crate::pp::Tok;
+use crate::lex::Kind;
+use crate::source::Span;
+use crate::types::{GlType, Scalar, Structs};
+use std::collections::HashMap;
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Num {
+    F(f64),
+    I(i64),
+    U(u64),
+    B(bool),
+}
+
+impl Num {
+    fn as_f64(self) -> f64 {
+        match self {
+            Num::F(v) => v,
+            Num::I(v) => v as f64,
+            Num::U(v) => v as f64,
+            Num::B(b) => f64::from(u8::from(b)),
+        }
+    }
+    fn convert(self, to: Scalar) -> Num {
+        match to {
+            Scalar::Float | Scalar::Double => Num::F(self.as_f64()),
+            Scalar::Int => Num::I(match self {
+                Num::F(v) => v as i64,
+                Num::I(v) => v,
+                Num::U(v) => v as i32 as i64,
+                Num::B(b) => i64::from(b),
+            }),
+            Scalar::Uint => Num::U(match self {
+                Num::F(v) => v as u64,
+                Num::I(v) => v as u32 as u64,
+                Num::U(v) => v,
+                Num::B(b) => u64::from(b),
+            }),
+            Scalar::Bool => Num::B(match self {
+                Num::F(v) => v != 0.0,
+                Num::I(v) => v != 0,
+                Num::U(v) => v != 0,
+                Num::B(b) => b,
+            }),
+        }
+    }
+    pub fn to_json(self) -> serde_json::Value {
+        match self {
+            Num::F(v) => serde_json::Number::from_f64(v).map_or(serde_json::Value::Null, serde_json::Value::Number),
+            Num::I(v) => v.into(),
+            Num::U(v) => v.into(),
+            Num::B(b) => b.into(),
+        }
+    }
+}
+
+/// A constant: its GL type and its components flattened (matrices column by column, arrays
+/// element by element, structs member by member).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Value {
+    pub ty: GlType,
+    pub data: Vec<Num>,
+}
+
+pub(crate) type Env = HashMap<String, Value>;
+pub(crate) type EvalResult<T> = Result<T, (Span, String)>;
+
+/// Evaluates `toks` as one constant expression.
+pub(crate) fn eval(toks: &[Tok<'_>], env: &Env, structs: &Structs) -> EvalResult<Value> {
+    let mut p = Eval { toks, pos: 0, env, structs, depth: 0 };
+    let v = p.expr(0)?;
+    if let Some(t) = toks.get(p.pos) {
+        return Err((t.span, format!("unexpected `{}` in a constant expression", t.text)));
+    }
+    Ok(v)
+}
+
+/// Evaluates an array size: a positive integer constant.
+pub(crate) fn eval_size(toks: &[Tok<'_>], env: &Env, structs: &Structs, span: Span) -> EvalResult<u32> {
+    if toks.is_empty() {
+        return Err((span, "array size is missing".into()));
+    }
+    let v = eval(toks, env, structs)?;
+    let n = match (&v.ty, v.data.first()) {
+        (GlType::Scalar(Scalar::Int), Some(Num::I(n))) => *n,
+        (GlType::Scalar(Scalar::Uint), Some(Num::U(n))) => *n as i64,
+        _ => return Err((span, format!("array size must be an integer constant, found {}", v.ty))),
+    };
+    if n <= 0 {
+        return Err((span, format!("array size must be greater than zero, found {n}")));
+    }
+    if n > 1 << 20 {
+        return Err((span, format!("array size {n} is too large (glsl-run allows up to 1048576 elements)")));
+    }
+    Ok(n as u32)
+}
+
+/// Converts `v` to type `to` as GLSL's implicit conversions allow (int/uint to float, int to
+/// uint); `None` if the shapes differ or the conversion is not implicit.
+pub(crate) fn convert_implicit(v: &Value, to: &GlType, structs: &Structs) -> Option<Value> {
+    if &v.ty == to {
+        return Some(v.clone());
+    }
+    let same_shape = match (&v.ty, to) {
+        (GlType::Scalar(_), GlType::Scalar(_)) => true,
+        (GlType::Vector(_, a), GlType::Vector(_, b)) => a == b,
+        (GlType::Matrix { cols: c1, rows: r1, .. }, GlType::Matrix { cols: c2, rows: r2, .. }) => c1 == c2 && r1 == r2,
+        (GlType::Array(_, a), GlType::Array(_, b)) => a == b && v.ty.component_count(structs) == to.component_count(structs),
+        _ => false,
+    };
+    let (from_s, to_s) = (v.ty.scalar()?, to.scalar()?);
+    let ok = matches!(
+        (from_s, to_s),
+        (Scalar::Int | Scalar::Uint, Scalar::Float | Scalar::Double) | (Scalar::Int, Scalar::Uint) | (Scalar::Float, Scalar::Double)
+    );
+    (same_shape && ok).then(|| Value { ty: to.clone(), data: v.data.iter().map(|n| n.convert(to_s)).collect() })
+}
+
+struct Eval<'t, 'a, 'e> {
+    toks: &'t [Tok<'a>],
+    pos: usize,
+    env: &'e Env,
+    structs: &'e Structs,
+    depth: usize,
+}
+
+fn prec(op: &str) -> Option<u8> {
+    Some(match op {
+        "||" => 1,
+        "^^" => 2,
+        "&&" => 3,
+        "==" | "!=" => 4,
+        "<" | ">" | "<=" | ">=" => 5,
+        "+" | "-" => 6,
+        "*" | "/" | "%" => 7,
+        _ => return None,
+    })
+}
+
+impl Eval<'_, '_, '_> {
+    fn here(&self) -> Span {
+        self.toks.get(self.pos).or(self.toks.last()).map_or(Span::default(), |t| t.span)
+    }
+    fn peek(&self) -> Option<&str> {
+        self.toks.get(self.pos).map(|t| t.text.as_ref())
+    }
+    fn expect(&mut self, s: &str) -> EvalResult<()> {
+        if self.peek() == Some(s) {
+            self.pos += 1;
+            Ok(())
+        } else {
+            let found = self.peek().map_or("the end".to_string(), |t| format!("`{t}`"));
+            Err((self.here(), format!("expected `{s}` in a constant expression, found {found}")))
+        }
+    }
+
+    fn expr(&mut self, min: u8) -> EvalResult<Value> {
+        self.depth += 1;
+        if self.depth > 256 {
+            return Err((self.here(), "constant expression nested too deeply".into()));
+        }
+        let mut lhs = self.unary()?;
+        while let Some(op) = self.peek().map(str::to_string) {
+            let Some(p) = prec(&op) else { break };
+            if p < min {
+                break;
+            }
+            let span = self.here();
+            self.pos += 1;
+            let rhs = self.expr(p + 1)?;
+            lhs = binary(&op, &lhs, &rhs).ok_or_else(|| (span, format!("cannot apply `{op}` to {} and {}", lhs.ty, rhs.ty)))?;
+        }
+        self.depth -= 1;
+        Ok(lhs)
+    }
+
+    fn unary(&mut self) -> EvalResult<Value> {
+        let span = self.here();
+        match self.peek() {
+            Some("-") => {
+                self.pos += 1;
+                let v = self.unary()?;
+                let data = v
+                    .data
+                    .iter()
+                    .map(|n| match *n {
+                        Num::F(x) => Ok(Num::F(-x)),
+                        Num::I(x) => Ok(Num::I(x.wrapping_neg())),
+                        Num::U(x) => Ok(Num::U((x as u32).wrapping_neg() as u64)),
+                        Num::B(_) => Err((span, "cannot negate a bool".to_string())),
+                    })
+                    .collect::<EvalResult<Vec<_>>>()?;
+                Ok(Value { ty: v.ty, data })
+            }
+            Some("+") => {
+                self.pos += 1;
+                self.unary()
+            }
+            Some("!") => {
+                self.pos += 1;
+                let v = self.unary()?;
+                match (&v.ty, v.data.as_slice()) {
+                    (GlType::Scalar(Scalar::Bool), [Num::B(b)]) => Ok(Value { ty: v.ty.clone(), data: vec![Num::B(!b)] }),
+                    _ => Err((span, format!("`!` needs a bool, found {}", v.ty))),
+                }
+            }
+            _ => self.postfix(),
+        }
+    }
+
+    fn postfix(&mut self) -> EvalResult<Value> {
+        let mut v = self.primary()?;
+        loop {
+            match self.peek() {
+                Some(".") => {
+                    self.pos += 1;
+                    let t = self.toks.get(self.pos).ok_or((self.here(), "expected a swizzle".to_string()))?;
+                    let span = t.span;
+                    let sw = t.text.to_string();
+                    self.pos += 1;
+                    v = swizzle(&v, &sw).ok_or((span, format!("`.{sw}` is not a valid swizzle of {}", v.ty)))?;
+                }
+                Some("[") => {
+                    let span = self.here();
+                    self.pos += 1;
+                    let i = self.expr(0)?;
+                    self.expect("]")?;
+                    let idx = match i.data.as_slice() {
+                        [Num::I(n)] => *n,
+                        [Num::U(n)] => *n as i64,
+                        _ => return Err((span, "index must be an integer".into())),
+                    };
+                    v = index(&v, idx, self.structs).ok_or((span, format!("index {idx} is out of range for {}", v.ty)))?;
+                }
+                _ => return Ok(v),
+            }
+        }
+    }
+
+    fn primary(&mut self) -> EvalResult<Value> {
+        let Some(t) = self.toks.get(self.pos) else {
+            return Err((self.here(), "expected a constant value".into()));
+        };
+        let span = t.span;
+        let text = t.text.to_string();
+        self.pos += 1;
+        match t.kind {
+            Kind::Int => parse_int(&text).ok_or((span, format!("invalid integer `{text}`"))),
+            Kind::Float => {
+                let s = text.trim_end_matches(['f', 'F']).trim_end_matches(['l', 'L']);
+                s.parse::<f64>()
+                    .map(|f| Value { ty: GlType::FLOAT, data: vec![Num::F(f)] })
+                    .map_err(|_| (span, format!("invalid number `{text}`")))
+            }
+            Kind::Punct if text == "(" => {
+                let v = self.expr(0)?;
+                self.expect(")")?;
+                Ok(v)
+            }
+            Kind::Ident if text == "true" || text == "false" => {
+                Ok(Value { ty: GlType::Scalar(Scalar::Bool), data: vec![Num::B(text == "true")] })
+            }
+            Kind::Ident => {
+                let ty = GlType::from_keyword(&text).or_else(|| self.structs.contains_key(&text).then(|| GlType::Struct(text.clone())));
+                if let Some(mut ty) = ty {
+                    // Array constructor: T[N](...) or T[](...)
+                    let mut sized: Option<Option<u32>> = None;
+                    if self.peek() == Some("[") {
+                        self.pos += 1;
+                        if self.peek() == Some("]") {
+                            sized = Some(None);
+                        } else {
+                            let n = self.expr(0)?;
+                            match n.data.as_slice() {
+                                [Num::I(k)] if *k > 0 => sized = Some(Some(*k as u32)),
+                                [Num::U(k)] if *k > 0 => sized = Some(Some(*k as u32)),
+                                _ => return Err((span, "array size must be a positive integer".into())),
+                            }
+                        }
+                        self.expect("]")?;
+                    }
+                    self.expect("(")?;
+                    let mut args = Vec::new();
+                    if self.peek() != Some(")") {
+                        loop {
+                            args.push(self.expr(0)?);
+                            if self.peek() == Some(",") {
+                                self.pos += 1;
+                                continue;
+                            }
+                            break;
+                        }
+                    }
+                    self.expect(")")?;
+                    if let Some(n) = sized {
+                        let n = n.unwrap_or(args.len() as u32);
+                        if args.len() as u32 != n {
+                            return Err((span, format!("array constructor needs {n} elements, found {}", args.len())));
+                        }
+                        let mut data = Vec::new();
+                        for a in &args {
+                            let a = convert_implicit(a, &ty, self.structs)
+                                .ok_or((span, format!("array element of type {} where {ty} is expected", a.ty)))?;
+                            data.extend(a.data);
+                        }
+                        ty = GlType::Array(Box::new(ty), n);
+                        return Ok(Value { ty, data });
+                    }
+                    return construct(&ty, &args, self.structs).map_err(|m| (span, m));
+                }
+                match self.env.get(&text) {
+                    Some(v) => Ok(v.clone()),
+                    None => Err((span, format!("`{text}` is not a constant glsl-run can evaluate here"))),
+                }
+            }
+            _ => Err((span, format!("unexpected `{text}` in a constant expression"))),
+        }
+    }
+}
+
+fn parse_int(text: &str) -> Option<Value> {
+    let unsigned = text.ends_with(['u', 'U']);
+    let s = text.trim_end_matches(['u', 'U']);
+    let v = if let Some(h) = s.strip_prefix("0x").or_else(|| s.strip_prefix("0X")) {
+        u64::from_str_radix(h, 16).ok()?
+    } else if s.len() > 1 && s.starts_with('0') {
+        u64::from_str_radix(&s[1..], 8).ok()?
+    } else {
+        s.parse::<u64>().ok()?
+    };
+    if v > u64::from(u32::MAX) {
+        return None;
+    }
+    Some(if unsigned {
+        Value { ty: GlType::Scalar(Scalar::Uint), data: vec![Num::U(v)] }
+    } else {
+        Value { ty: GlType::INT, data: vec![Num::I(v as u32 as i32 as i64)] }
+    })
+}
+
+fn swizzle(v: &Value, sw: &str) -> Option<Value> {
+    let (s, n) = match v.ty {
+        GlType::Vector(s, n) => (s, n),
+        GlType::Scalar(s) => (s, 1),
+        _ => return None,
+    };
+    let idx: Option<Vec<usize>> = sw
+        .chars()
+        .map(|c| {
+            let i = "xyzw".find(c).or_else(|| "rgba".find(c)).or_else(|| "stpq".find(c))?;
+            (i < usize::from(n)).then_some(i)
+        })
+        .collect();
+    let idx = idx?;
+    if idx.is_empty() || idx.len() > 4 {
+        return None;
+    }
+    let data = idx.iter().map(|&i| v.data[i]).collect();
+    let ty = if idx.len() == 1 { GlType::Scalar(s) } else { GlType::Vector(s, idx.len() as u8) };
+    Some(Value { ty, data })
+}
+
+fn index(v: &Value, i: i64, structs: &Structs) -> Option<Value> {
+    let (elem, n) = match &v.ty {
+        GlType::Array(e, n) => ((**e).clone(), *n as i64),
+        GlType::Vector(s, n) => (GlType::Scalar(*s), i64::from(*n)),
+        GlType::Matrix { cols, rows, double } => {
+            let s = if *double { Scalar::Double } else { Scalar::Float };
+            (GlType::Vector(s, *rows), i64::from(*cols))
+        }
+        _ => return None,
+    };
+    if i < 0 || i >= n {
+        return None;
+    }
+    let k = elem.component_count(structs);
+    let start = i as usize * k;
+    Some(Value { ty: elem, data: v.data.get(start..start + k)?.to_vec() })
+}
+
+fn binary(op: &str, a: &Value, b: &Value) -> Option<Value> {
+    use GlType as T;
+    if matches!(op, "&&" | "||" | "^^") {
+        let (Num::B(x), Num::B(y)) = (a.data.first()?, b.data.first()?) else { return None };
+        let r = match op {
+            "&&" => *x && *y,
+            "||" => *x || *y,
+            _ => x != y,
+        };
+        return Some(Value { ty: T::Scalar(Scalar::Bool), data: vec![Num::B(r)] });
+    }
+    // Implicit conversion of the operands to a common scalar kind.
+    let (sa, sb) = (a.ty.scalar()?, b.ty.scalar()?);
+    let common = if sa == sb {
+        sa
+    } else if matches!(sa, Scalar::Float | Scalar::Double) || matches!(sb, Scalar::Float | Scalar::Double) {
+        Scalar::Float
+    } else if sa == Scalar::Uint || sb == Scalar::Uint {
+        Scalar::Uint
+    } else {
+        return None;
+    };
+    let conv = |v: &Value| -> Vec<Num> { v.data.iter().map(|n| n.convert(common)).collect() };
+    let (da, db) = (conv(a), conv(b));
+    if matches!(op, "==" | "!=") {
+        if a.data.len() != b.data.len() {
+            return None;
+        }
+        let eq = da.iter().zip(&db).all(|(x, y)| x == y);
+        return Some(Value { ty: T::Scalar(Scalar::Bool), data: vec![Num::B(eq == (op == "=="))] });
+    }
+    if matches!(op, "<" | ">" | "<=" | ">=") {
+        if da.len() != 1 || db.len() != 1 {
+            return None;
+        }
+        let (x, y) = (da[0].as_f64(), db[0].as_f64());
+        let r = match op {
+            "<" => x < y,
+            ">" => x > y,
+            "<=" => x <= y,
+            _ => x >= y,
+        };
+        return Some(Value { ty: T::Scalar(Scalar::Bool), data: vec![Num::B(r)] });
+    }
+    if matches!(a.ty, T::Matrix { .. }) && matches!(b.ty, T::Matrix { .. } | T::Vector(..)) && op == "*" {
+        return None; // linear algebra is not needed by initializers
+    }
+    // Component-wise with scalar broadcast.
+    let ty_of = |v: &Value| match &v.ty {
+        T::Scalar(_) => T::Scalar(common),
+        T::Vector(_, n) => T::Vector(common, *n),
+        other => other.clone(),
+    };
+    let (ty, n) = if da.len() == 1 {
+        (ty_of(b), db.len())
+    } else if db.len() == 1 || da.len() == db.len() {
+        (ty_of(a), da.len())
+    } else {
+        return None;
+    };
+    let get = |d: &[Num], i: usize| if d.len() == 1 { d[0] } else { d[i] };
+    let mut data = Vec::with_capacity(n);
+    for i in 0..n {
+        let (x, y) = (get(&da, i), get(&db, i));
+        let r = match (x, y) {
+            (Num::F(x), Num::F(y)) => Num::F(match op {
+                "+" => x + y,
+                "-" => x - y,
+                "*" => x * y,
+                "/" => x / y,
+                _ => return None,
+            }),
+            (Num::I(x), Num::I(y)) => {
+                let (x, y) = (x as i32, y as i32);
+                Num::I(i64::from(match op {
+                    "+" => x.wrapping_add(y),
+                    "-" => x.wrapping_sub(y),
+                    "*" => x.wrapping_mul(y),
+                    "/" if y != 0 => x.wrapping_div(y),
+                    "%" if y != 0 => x.wrapping_rem(y),
+                    _ => return None,
+                }))
+            }
+            (Num::U(x), Num::U(y)) => {
+                let (x, y) = (x as u32, y as u32);
+                Num::U(u64::from(match op {
+                    "+" => x.wrapping_add(y),
+                    "-" => x.wrapping_sub(y),
+                    "*" => x.wrapping_mul(y),
+                    "/" if y != 0 => x / y,
+                    "%" if y != 0 => x % y,
+                    _ => return None,
+                }))
+            }
+            _ => return None,
+        };
+        data.push(r);
+    }
+    Some(Value { ty, data })
+}
+
+/// A constructor call `T(args...)` with GLSL's rules.
+fn construct(ty: &GlType, args: &[Value], structs: &Structs) -> Result<Value, String> {
+    match ty {
+        GlType::Scalar(s) => {
+            let a = args.first().ok_or_else(|| format!("{ty}() needs an argument"))?;
+            let n = *a.data.first().ok_or_else(|| format!("{ty}() needs a value"))?;
+            Ok(Value { ty: ty.clone(), data: vec![n.convert(*s)] })
+        }
+        GlType::Vector(s, n) => {
+            let n = usize::from(*n);
+            if let [a] = args
+                && a.data.len() == 1
+            {
+                return Ok(Value { ty: ty.clone(), data: vec![a.data[0].convert(*s); n] });
+            }
+            let flat: Vec<Num> = args.iter().flat_map(|a| a.data.iter().map(|x| x.convert(*s))).collect();
+            if flat.len() < n {
+                return Err(format!("{ty} constructor needs {n} components, found {}", flat.len()));
+            }
+            Ok(Value { ty: ty.clone(), data: flat[..n].to_vec() })
+        }
+        GlType::Matrix { cols, rows, .. } => {
+            let (c, r) = (usize::from(*cols), usize::from(*rows));
+            let s = Scalar::Float;
+            if let [a] = args {
+                if a.data.len() == 1 {
+                    let d = a.data[0].convert(s);
+                    let data = (0..c * r).map(|i| if i / r == i % r { d } else { Num::F(0.0) }).collect();
+                    return Ok(Value { ty: ty.clone(), data });
+                }
+                if let GlType::Matrix { cols: c2, rows: r2, .. } = a.ty {
+                    let (c2, r2) = (usize::from(c2), usize::from(r2));
+                    let data = (0..c * r)
+                        .map(|i| {
+                            let (ci, ri) = (i / r, i % r);
+                            if ci < c2 && ri < r2 {
+                                a.data[ci * r2 + ri]
+                            } else {
+                                Num::F(if ci == ri { 1.0 } else { 0.0 })
+                            }
+                        })
+                        .collect();
+                    return Ok(Value { ty: ty.clone(), data });
+                }
+            }
+            let flat: Vec<Num> = args.iter().flat_map(|a| a.data.iter().map(|x| x.convert(s))).collect();
+            if flat.len() != c * r {
+                return Err(format!("{ty} constructor needs {} components, found {}", c * r, flat.len()));
+            }
+            Ok(Value { ty: ty.clone(), data: flat })
+        }
+        GlType::Struct(name) => {
+            let def = structs.get(name).ok_or_else(|| format!("unknown struct `{name}`"))?;
+            if def.members.len() != args.len() {
+                return Err(format!("{name} constructor needs {} arguments, found {}", def.members.len(), args.len()));
+            }
+            let mut data = Vec::new();
+            for (m, a) in def.members.iter().zip(args) {
+                let v = convert_implicit(a, &m.ty, structs)
+                    .ok_or_else(|| format!("member `{}` of {name} is {}, found {}", m.name, m.ty, a.ty))?;
+                data.extend(v.data);
+            }
+            Ok(Value { ty: ty.clone(), data })
+        }
+        _ => Err(format!("{ty} cannot be constructed in a constant expression")),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::source::SourceFile;
+
+    fn ev(src: &str) -> EvalResult<Value> {
+        let f = SourceFile::new("t", src);
+        let mut d = Vec::new();
+        let p = crate::pp::preprocess(&f, 0, &mut d);
+        let mut env = Env::new();
+        env.insert("MaxLights".into(), Value { ty: GlType::INT, data: vec![Num::I(10)] });
+        eval(&p.toks, &env, &Structs::new())
+    }
+
+    #[test]
+    fn values() {
+        assert_eq!(ev("MaxLights * 2").map(|v| v.data), Ok(vec![Num::I(20)]));
+        assert_eq!(ev("vec3(1, 0.5, -2.0)").map(|v| v.data), Ok(vec![Num::F(1.0), Num::F(0.5), Num::F(-2.0)]));
+        assert_eq!(ev("vec4(0.25).xy").map(|v| v.ty.to_string()), Ok("vec2".into()));
+        assert_eq!(ev("mat2(2.0)").map(|v| v.data), Ok(vec![Num::F(2.0), Num::F(0.0), Num::F(0.0), Num::F(2.0)]));
+        assert_eq!(ev("float[2](1.0, 2.0)").map(|v| v.ty.to_string()), Ok("float[2]".into()));
+        assert!(ev("sin(1.0)").is_err());
+        assert!(ev("unknownName").is_err());
+    }
+}

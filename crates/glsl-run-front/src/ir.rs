@@ -1,0 +1,678 @@
+//! The one change made to naga's IR: uniform blocks get host-shareable std140 types.
+//!
+//! naga parses `bool` members, `mat2`, `float w[5]` and nested structs in a uniform block, but
+//! WGSL cannot hold them as OpenGL lays them out (bools are not host-shareable, a `mat2` column
+//! or a `float` array element is 16 bytes apart in std140, a struct member after a nested
+//! struct starts on the next 16 bytes). For each block this pass builds a *mirror* type: bools
+//! as `u32`, 2-row matrices as `array<vec4<f32>, C>`, scalar and `vec2` array elements widened
+//! to `vec4`, explicit `u32` padding wherever std140 leaves a gap; then points the block's
+//! global at it and converts where the shader reads: a load of a mirrored value becomes the
+//! mirror load plus a conversion back to the type the shader expects (`bool(x)`, `.x`,
+//! `mat2x2(c0.xy, c1.xy)`). Conversions are made lazily, at the use: `Lights[i].isEnabled`
+//! loads and converts one `u32`, not the whole struct.
+//!
+//! The layout comes from `types::std140_place`, the one std140 implementation; this pass checks
+//! that WGSL's natural layout of every mirror type equals it, so the WGSL written from the
+//! module reads exactly the bytes the reflection describes.
+
+use crate::types::{GlType, Layout, Scalar, Structs, std140_place};
+use naga::{
+    Arena, Block, Expression, Function, Handle, Module, Range, ScalarKind, Span, Statement, StructMember, SwizzleComponent, Type,
+    TypeInner, VectorSize,
+};
+use std::collections::HashMap;
+use std::num::NonZeroU32;
+
+/// How a value read from the mirror type turns into the shader's type.
+#[derive(Clone, Debug)]
+enum Mir {
+    /// Stored as the shader expects.
+    Same,
+    /// `u32` (or `vecN<u32>`) standing for `bool`/`bvecN`.
+    Bool,
+    /// A scalar or vec2 array element widened to a vec4 (`size` None: scalar), then `inner`.
+    Padded { size: Option<VectorSize>, inner: Box<Mir> },
+    /// `array<vec4<f32>, cols>` standing for `matCx2`.
+    Mat2 { orig: Handle<Type>, cols: u32 },
+    /// A struct with padding: shader member `i` is mirror member `members[i].0`.
+    Struct { orig: Handle<Type>, members: Vec<(u32, Mir)> },
+    Array { orig: Handle<Type>, len: u32, elem: Box<Mir> },
+}
+
+/// One uniform block to fix: its binding in group 0 and its members as GL declares them.
+pub(crate) struct BlockFix<'p> {
+    pub binding: u32,
+    pub members: Vec<(&'p str, &'p GlType)>,
+    pub structs: &'p Structs,
+    /// Name of the WGSL struct and of the global.
+    pub type_name: String,
+    pub global_name: String,
+}
+
+/// Layouts of one block's members, in order (from std140).
+pub(crate) type BlockLayout = (Vec<Layout>, u32);
+
+fn round_up(x: u32, a: u32) -> u32 {
+    x.div_ceil(a) * a
+}
+
+struct Ctx<'m> {
+    module: &'m mut Module,
+    structs: &'m Structs,
+}
+
+impl Ctx<'_> {
+    fn ty(&mut self, inner: TypeInner) -> Handle<Type> {
+        self.module.types.insert(Type { name: None, inner }, Span::UNDEFINED)
+    }
+
+    /// WGSL natural alignment and size.
+    fn natural(&self, h: Handle<Type>) -> (u32, u32) {
+        match &self.module.types[h].inner {
+            TypeInner::Scalar(_) => (4, 4),
+            TypeInner::Vector { size, .. } => match size {
+                VectorSize::Bi => (8, 8),
+                VectorSize::Tri => (16, 12),
+                VectorSize::Quad => (16, 16),
+            },
+            TypeInner::Matrix { columns, rows, .. } => {
+                let r = if *rows == VectorSize::Bi { 8 } else { 16 };
+                (r, r * (*columns as u32))
+            }
+            TypeInner::Array { base, size, stride } => {
+                let n = match size {
+                    naga::ArraySize::Constant(n) => n.get(),
+                    _ => 0,
+                };
+                (self.natural(*base).0, stride * n)
+            }
+            TypeInner::Struct { members, span } => {
+                let a = members.iter().map(|m| self.natural(m.ty).0).max().unwrap_or(4);
+                (a, *span)
+            }
+            _ => (4, 0),
+        }
+    }
+
+    fn scalar_kind(s: Scalar) -> naga::Scalar {
+        match s {
+            Scalar::Bool | Scalar::Uint => naga::Scalar::U32,
+            Scalar::Int => naga::Scalar::I32,
+            _ => naga::Scalar::F32,
+        }
+    }
+
+    /// Builds the mirror of GL type `gl` whose naga type (as parsed) is `orig`.
+    fn mirror(&mut self, gl: &GlType, orig: Handle<Type>, layout: &Layout) -> Result<(Handle<Type>, Mir), String> {
+        Ok(match gl {
+            GlType::Scalar(Scalar::Bool) => (self.ty(TypeInner::Scalar(naga::Scalar::U32)), Mir::Bool),
+            GlType::Vector(Scalar::Bool, n) => {
+                (self.ty(TypeInner::Vector { size: vsize(*n)?, scalar: naga::Scalar::U32 }), Mir::Bool)
+            }
+            GlType::Scalar(_) | GlType::Vector(..) => (orig, Mir::Same),
+            GlType::Matrix { cols, rows: 2, .. } => {
+                let v4 = self.ty(TypeInner::Vector { size: VectorSize::Quad, scalar: naga::Scalar::F32 });
+                let n = NonZeroU32::new(u32::from(*cols)).ok_or("empty matrix")?;
+                let arr = self.ty(TypeInner::Array { base: v4, size: naga::ArraySize::Constant(n), stride: 16 });
+                (arr, Mir::Mat2 { orig, cols: u32::from(*cols) })
+            }
+            GlType::Matrix { .. } => (orig, Mir::Same),
+            GlType::Array(e, n) => {
+                let Layout::Array { stride, elem, .. } = layout else { return Err("array without array layout".into()) };
+                let TypeInner::Array { base: orig_e, .. } = self.module.types[orig].inner else {
+                    return Err(format!("expected an array type for {gl}"));
+                };
+                let (mut me, mut mir_e) = self.mirror(e, orig_e, elem)?;
+                let (_, size) = self.natural(me);
+                if size < 16 && !matches!(**e, GlType::Struct(_) | GlType::Array(..)) {
+                    let (vsz, scalar) = match self.module.types[me].inner {
+                        TypeInner::Scalar(s) => (None, s),
+                        TypeInner::Vector { size, scalar } => (Some(size), scalar),
+                        _ => return Err("unexpected narrow array element".into()),
+                    };
+                    me = self.ty(TypeInner::Vector { size: VectorSize::Quad, scalar });
+                    mir_e = Mir::Padded { size: vsz, inner: Box::new(mir_e) };
+                }
+                let len = NonZeroU32::new(*n).ok_or("empty array")?;
+                let arr = self.ty(TypeInner::Array { base: me, size: naga::ArraySize::Constant(len), stride: *stride });
+                if arr == orig { (arr, Mir::Same) } else { (arr, Mir::Array { orig, len: *n, elem: Box::new(mir_e) }) }
+            }
+            GlType::Struct(name) => {
+                let def = self.structs.get(name).ok_or_else(|| format!("struct {name} is not known"))?;
+                let Layout::Struct { size, members: lays, .. } = layout else { return Err("struct without struct layout".into()) };
+                let TypeInner::Struct { members: orig_members, .. } = self.module.types[orig].inner.clone() else {
+                    return Err(format!("expected a struct type for {name}"));
+                };
+                let data: Vec<_> = def.members.iter().filter(|m| m.ty.component_count(self.structs) > 0).collect();
+                if data.len() != orig_members.len() || data.len() != lays.len() {
+                    return Err(format!("struct {name}: {} members, naga has {}", data.len(), orig_members.len()));
+                }
+                let mut parts = Vec::new();
+                for ((m, om), lay) in data.iter().zip(&orig_members).zip(lays) {
+                    let (mt, mir) = self.mirror(&m.ty, om.ty, lay)?;
+                    parts.push((m.name.clone(), mt, lay.offset(), mir));
+                }
+                let (members, map) = self.padded_members(parts, *size)?;
+                let first = Type { name: Some(name.clone()), inner: TypeInner::Struct { members: members.clone(), span: *size } };
+                if self.module.types.get(&first) == Some(orig) {
+                    (orig, Mir::Same)
+                } else {
+                    let t = Type { name: Some(format!("{name}_std140")), inner: TypeInner::Struct { members, span: *size } };
+                    let h = self.module.types.insert(t, Span::UNDEFINED);
+                    (h, Mir::Struct { orig, members: map })
+                }
+            }
+            GlType::Void | GlType::Sampler(_) => return Err(format!("{gl} cannot be in a uniform block")),
+        })
+    }
+
+    /// Lays members at their std140 offsets, inserting `u32` padding so that WGSL's natural
+    /// layout puts each one exactly there, and checks the result.
+    #[allow(clippy::type_complexity)]
+    fn padded_members(&mut self, parts: Vec<(String, Handle<Type>, u32, Mir)>, size: u32) -> Result<(Vec<StructMember>, Vec<(u32, Mir)>), String> {
+        let u32_ty = self.ty(TypeInner::Scalar(naga::Scalar::U32));
+        let mut members = Vec::new();
+        let mut map = Vec::new();
+        let mut cursor = 0u32;
+        let mut pads = 0;
+        let mut max_align = 4;
+        for (name, ty, offset, mir) in parts {
+            let (align, sz) = self.natural(ty);
+            max_align = max_align.max(align);
+            while round_up(cursor, align) < offset {
+                members.push(StructMember { name: Some(format!("_pad{pads}")), ty: u32_ty, binding: None, offset: cursor });
+                pads += 1;
+                cursor += 4;
+            }
+            let at = round_up(cursor, align);
+            if at != offset {
+                return Err(format!("member {name}: natural offset {at}, std140 offset {offset}"));
+            }
+            map.push((members.len() as u32, mir));
+            members.push(StructMember { name: Some(name), ty, binding: None, offset });
+            cursor = offset + sz;
+        }
+        while round_up(cursor, max_align) < size {
+            members.push(StructMember { name: Some(format!("_pad{pads}")), ty: u32_ty, binding: None, offset: cursor });
+            pads += 1;
+            cursor += 4;
+        }
+        if round_up(cursor, max_align) != size {
+            return Err(format!("struct ends at {}, std140 size {size}", round_up(cursor, max_align)));
+        }
+        Ok((members, map))
+    }
+}
+
+fn vsize(n: u8) -> Result<VectorSize, String> {
+    Ok(match n {
+        2 => VectorSize::Bi,
+        3 => VectorSize::Tri,
+        4 => VectorSize::Quad,
+        _ => return Err(format!("vector of {n}")),
+    })
+}
+
+/// Gives each block its std140 mirror type and rewrites the functions that read it.
+/// Returns the layout of each block (same order as `fixes`).
+pub(crate) fn fix_uniform_blocks(module: &mut Module, fixes: &[BlockFix<'_>]) -> Result<Vec<BlockLayout>, String> {
+    let mut mirs: HashMap<Handle<naga::GlobalVariable>, Mir> = HashMap::new();
+    let mut layouts = Vec::new();
+    for fix in fixes {
+        let found = module.global_variables.iter().find(|(_, g)| {
+            g.space == naga::AddressSpace::Uniform && g.binding.as_ref().is_some_and(|b| b.group == 0 && b.binding == fix.binding)
+        });
+        let Some((gh, g)) = found else {
+            // The block was not declared in this stage's text (nothing active): nothing to do.
+            layouts.push((Vec::new(), 0));
+            continue;
+        };
+        let old_ty = g.ty;
+        let TypeInner::Struct { members: orig_members, .. } = module.types[old_ty].inner.clone() else {
+            return Err("uniform block is not a struct".into());
+        };
+        if orig_members.len() != fix.members.len() {
+            return Err(format!("block has {} members, expected {}", orig_members.len(), fix.members.len()));
+        }
+        let mut cursor = 0;
+        let lays: Vec<Layout> = fix.members.iter().map(|(_, t)| std140_place(t, fix.structs, &mut cursor)).collect();
+        let size = round_up(cursor.max(16), 16);
+        let mut ctx = Ctx { module, structs: fix.structs };
+        let mut parts = Vec::new();
+        for (((name, gl), om), lay) in fix.members.iter().zip(&orig_members).zip(&lays) {
+            let (mt, mir) = ctx.mirror(gl, om.ty, lay)?;
+            parts.push((name.to_string(), mt, lay.offset(), mir));
+        }
+        let (members, map) = ctx.padded_members(parts, size)?;
+        let all_same = members.len() == orig_members.len() && map.iter().all(|m| matches!(m.1, Mir::Same));
+        let new_inner = TypeInner::Struct { members, span: size };
+        let new_ty = Type { name: Some(fix.type_name.clone()), inner: new_inner };
+        if let Some(existing) = module.types.get(&new_ty) {
+            module.global_variables[gh].ty = existing;
+        } else {
+            // The parsed block type is used only by this global: retire it as an invisible
+            // named scalar (WGSL output writes struct types only), then add the mirror.
+            let dummy = Type { name: Some(format!("GlslRunRetired{}", fix.binding)), inner: TypeInner::Scalar(naga::Scalar::U32) };
+            if module.types.get(&dummy).is_none() {
+                module.types.replace(old_ty, dummy);
+            }
+            let h = module.types.insert(new_ty, Span::UNDEFINED);
+            module.global_variables[gh].ty = h;
+        }
+        module.global_variables[gh].name = Some(fix.global_name.clone());
+        if !all_same {
+            mirs.insert(gh, Mir::Struct { orig: old_ty, members: map });
+        }
+        layouts.push((lays, size));
+    }
+    if mirs.is_empty() {
+        return Ok(layouts);
+    }
+    for (_, f) in module.functions.iter_mut() {
+        rewrite_function(f, &mirs)?;
+    }
+    for ep in module.entry_points.iter_mut() {
+        rewrite_function(&mut ep.function, &mirs)?;
+    }
+    Ok(layouts)
+}
+
+/// The value of an old expression in the rebuilt arena.
+#[derive(Clone)]
+enum Val {
+    Plain(Handle<Expression>),
+    /// A mirror-typed value that still needs `mir` to become the shader's type.
+    Deferred(Handle<Expression>, Mir),
+}
+
+struct Rebuild<'a> {
+    old: Arena<Expression>,
+    new: Arena<Expression>,
+    vals: Vec<Val>,
+    /// Index range of the new expressions made for each old expression.
+    spans: Vec<(u32, u32)>,
+    /// Pointer expressions into a mirrored block, with what they point at.
+    ptr: Vec<Option<Mir>>,
+    mirs: &'a HashMap<Handle<naga::GlobalVariable>, Mir>,
+}
+
+fn uses_mirrored(f: &Function, mirs: &HashMap<Handle<naga::GlobalVariable>, Mir>) -> bool {
+    f.expressions.iter().any(|(_, e)| matches!(e, Expression::GlobalVariable(g) if mirs.contains_key(g)))
+}
+
+fn rewrite_function(f: &mut Function, mirs: &HashMap<Handle<naga::GlobalVariable>, Mir>) -> Result<(), String> {
+    if !uses_mirrored(f, mirs) {
+        return Ok(());
+    }
+    let old = std::mem::take(&mut f.expressions);
+    let n = old.len();
+    let mut rb = Rebuild { old, new: Arena::new(), vals: Vec::with_capacity(n), spans: Vec::with_capacity(n), ptr: Vec::with_capacity(n), mirs };
+    let handles: Vec<Handle<Expression>> = rb.old.iter().map(|(h, _)| h).collect();
+    for h in handles {
+        rb.expr(h)?;
+    }
+    let body = std::mem::take(&mut f.body);
+    f.body = rb.block(body)?;
+    let named = std::mem::take(&mut f.named_expressions);
+    for (h, name) in named {
+        let nh = match &rb.vals[h.index()] {
+            Val::Plain(x) | Val::Deferred(x, _) => *x,
+        };
+        f.named_expressions.insert(nh, name);
+    }
+    f.expressions = rb.new;
+    Ok(())
+}
+
+fn swz(size: VectorSize) -> [SwizzleComponent; 4] {
+    let _ = size;
+    [SwizzleComponent::X, SwizzleComponent::Y, SwizzleComponent::Z, SwizzleComponent::W]
+}
+
+impl Rebuild<'_> {
+    fn push(&mut self, e: Expression, span: Span) -> Handle<Expression> {
+        self.new.append(e, span)
+    }
+
+    /// Converts a mirror value to the shader's type, appending expressions.
+    fn convert(&mut self, v: Handle<Expression>, mir: &Mir, span: Span) -> Result<Handle<Expression>, String> {
+        Ok(match mir {
+            Mir::Same => v,
+            Mir::Bool => self.push(Expression::As { expr: v, kind: ScalarKind::Bool, convert: Some(naga::BOOL_WIDTH) }, span),
+            Mir::Padded { size, inner } => {
+                let x = match size {
+                    None => self.push(Expression::AccessIndex { base: v, index: 0 }, span),
+                    Some(s) => self.push(Expression::Swizzle { size: *s, vector: v, pattern: swz(*s) }, span),
+                };
+                self.convert(x, inner, span)?
+            }
+            Mir::Mat2 { orig, cols } => {
+                let mut comps = Vec::new();
+                for c in 0..*cols {
+                    let col = self.push(Expression::AccessIndex { base: v, index: c }, span);
+                    comps.push(self.push(Expression::Swizzle { size: VectorSize::Bi, vector: col, pattern: swz(VectorSize::Bi) }, span));
+                }
+                self.push(Expression::Compose { ty: *orig, components: comps }, span)
+            }
+            Mir::Struct { orig, members } => {
+                let mut comps = Vec::new();
+                for (j, m) in members {
+                    let a = self.push(Expression::AccessIndex { base: v, index: *j }, span);
+                    comps.push(self.convert(a, m, span)?);
+                }
+                self.push(Expression::Compose { ty: *orig, components: comps }, span)
+            }
+            Mir::Array { orig, len, elem } => {
+                if *len > 4096 {
+                    return Err(format!("reading a whole uniform array of {len} elements at once is not supported; index it"));
+                }
+                let mut comps = Vec::new();
+                for k in 0..*len {
+                    let a = self.push(Expression::AccessIndex { base: v, index: k }, span);
+                    comps.push(self.convert(a, elem, span)?);
+                }
+                self.push(Expression::Compose { ty: *orig, components: comps }, span)
+            }
+        })
+    }
+
+    /// The new handle standing for old `h` as a plain value (converting a deferred one here).
+    fn val(&mut self, h: Handle<Expression>, span: Span) -> Result<Handle<Expression>, String> {
+        match self.vals[h.index()].clone() {
+            Val::Plain(x) => Ok(x),
+            Val::Deferred(x, mir) => self.convert(x, &mir, span),
+        }
+    }
+
+    fn expr(&mut self, h: Handle<Expression>) -> Result<(), String> {
+        let span = self.old.get_span(h);
+        let e = self.old[h].clone();
+        let first = self.new.len() as u32;
+        let mut ptr = None;
+        let result: Val = match e {
+            Expression::GlobalVariable(g) => {
+                ptr = self.mirs.get(&g).cloned();
+                Val::Plain(self.push(Expression::GlobalVariable(g), span))
+            }
+            Expression::AccessIndex { base, index } => {
+                if let Some(pm) = self.ptr[base.index()].clone() {
+                    let b = self.val(base, span)?;
+                    let (idx, sub) = sub_index(&pm, index)?;
+                    ptr = Some(sub);
+                    Val::Plain(self.push(Expression::AccessIndex { base: b, index: idx }, span))
+                } else if let Val::Deferred(b, m) = self.vals[base.index()].clone() {
+                    let (idx, sub) = sub_index(&m, index)?;
+                    let x = self.push(Expression::AccessIndex { base: b, index: idx }, span);
+                    deferred(x, sub)
+                } else {
+                    let b = self.val(base, span)?;
+                    Val::Plain(self.push(Expression::AccessIndex { base: b, index }, span))
+                }
+            }
+            Expression::Access { base, index } => {
+                let i = self.val(index, span)?;
+                if let Some(pm) = self.ptr[base.index()].clone() {
+                    let b = self.val(base, span)?;
+                    ptr = Some(sub_dynamic(&pm)?);
+                    Val::Plain(self.push(Expression::Access { base: b, index: i }, span))
+                } else if let Val::Deferred(b, m) = self.vals[base.index()].clone() {
+                    let sub = sub_dynamic(&m)?;
+                    let x = self.push(Expression::Access { base: b, index: i }, span);
+                    deferred(x, sub)
+                } else {
+                    let b = self.val(base, span)?;
+                    Val::Plain(self.push(Expression::Access { base: b, index: i }, span))
+                }
+            }
+            Expression::Load { pointer } => {
+                let p = self.val(pointer, span)?;
+                let x = self.push(Expression::Load { pointer: p }, span);
+                match self.ptr[pointer.index()].clone() {
+                    Some(m) => deferred(x, m),
+                    None => Val::Plain(x),
+                }
+            }
+            other => {
+                let mut e = other;
+                let mut err = None;
+                map_expr(&mut e, &mut |x| match self.val(x, span) {
+                    Ok(v) => v,
+                    Err(m) => {
+                        err = Some(m);
+                        x
+                    }
+                })?;
+                if let Some(m) = err {
+                    return Err(m);
+                }
+                Val::Plain(self.push(e, span))
+            }
+        };
+        self.spans.push((first, self.new.len() as u32));
+        self.vals.push(result);
+        self.ptr.push(ptr);
+        Ok(())
+    }
+
+    fn block(&mut self, b: Block) -> Result<Block, String> {
+        let mut out = Block::with_capacity(b.len());
+        for (s, span) in b.span_into_iter() {
+            let start = self.new.len() as u32;
+            let mut pre_end = None;
+            let s = self.stmt(s, span, start, &mut pre_end)?;
+            // Conversions made for this statement's own operands need an Emit before it.
+            let end = pre_end.unwrap_or(self.new.len() as u32);
+            if end > start {
+                out.push(Statement::Emit(Range::from_index_range(start..end, &self.new)), span);
+            }
+            out.push(s, span);
+        }
+        Ok(out)
+    }
+
+    /// Rebuilds one statement. Before descending into nested blocks it sets `pre_end` to the end
+    /// of the expressions made for its own operands (those the caller must emit before it).
+    fn stmt(&mut self, s: Statement, span: Span, start: u32, pre_end: &mut Option<u32>) -> Result<Statement, String> {
+        let h = |rb: &mut Self, x: Handle<Expression>| rb.val(x, span);
+        let mark = |rb: &Self, pre_end: &mut Option<u32>| *pre_end = Some(rb.new.len() as u32);
+        let _ = start;
+        Ok(match s {
+            Statement::Emit(r) => {
+                let ir = r.index_range();
+                if ir.is_empty() {
+                    Statement::Emit(r)
+                } else {
+                    let a = self.spans[ir.start as usize].0;
+                    let b = self.spans[ir.end as usize - 1].1;
+                    Statement::Emit(Range::from_index_range(a..b, &self.new))
+                }
+            }
+            Statement::Block(b) => {
+                mark(self, pre_end);
+                Statement::Block(self.block(b)?)
+            }
+            Statement::If { condition, accept, reject } => {
+                let c = h(self, condition)?;
+                mark(self, pre_end);
+                Statement::If { condition: c, accept: self.block(accept)?, reject: self.block(reject)? }
+            }
+            Statement::Switch { selector, cases } => {
+                let sel = h(self, selector)?;
+                mark(self, pre_end);
+                let mut nc = Vec::with_capacity(cases.len());
+                for c in cases {
+                    nc.push(naga::SwitchCase { value: c.value, body: self.block(c.body)?, fall_through: c.fall_through });
+                }
+                Statement::Switch { selector: sel, cases: nc }
+            }
+            Statement::Loop { body, continuing, break_if } => {
+                mark(self, pre_end);
+                let body = self.block(body)?;
+                let continuing = self.block(continuing)?;
+                let break_if = match break_if {
+                    Some(x) => {
+                        let n = self.new.len();
+                        let v = h(self, x)?;
+                        if self.new.len() != n {
+                            return Err("a loop condition reads a converted uniform directly".into());
+                        }
+                        Some(v)
+                    }
+                    None => None,
+                };
+                Statement::Loop { body, continuing, break_if }
+            }
+            Statement::Return { value } => Statement::Return {
+                value: match value {
+                    Some(v) => Some(h(self, v)?),
+                    None => None,
+                },
+            },
+            Statement::Store { pointer, value } => {
+                let p = h(self, pointer)?;
+                Statement::Store { pointer: p, value: h(self, value)? }
+            }
+            Statement::ImageStore { image, coordinate, array_index, value } => Statement::ImageStore {
+                image: h(self, image)?,
+                coordinate: h(self, coordinate)?,
+                array_index: match array_index {
+                    Some(a) => Some(h(self, a)?),
+                    None => None,
+                },
+                value: h(self, value)?,
+            },
+            Statement::Call { function, arguments, result } => {
+                let mut args = Vec::with_capacity(arguments.len());
+                for a in arguments {
+                    args.push(h(self, a)?);
+                }
+                let result = match result {
+                    Some(r) => Some(h(self, r)?),
+                    None => None,
+                };
+                Statement::Call { function, arguments: args, result }
+            }
+            s @ (Statement::Break | Statement::Continue | Statement::Kill | Statement::ControlBarrier(_) | Statement::MemoryBarrier(_)) => s,
+            other => return Err(format!("statement {other:?} is not supported next to a rewritten uniform block")),
+        })
+    }
+}
+
+fn deferred(x: Handle<Expression>, m: Mir) -> Val {
+    if matches!(m, Mir::Same) { Val::Plain(x) } else { Val::Deferred(x, m) }
+}
+
+/// Member/element `index` of something mirrored as `m`: the mirror's index and what it holds.
+fn sub_index(m: &Mir, index: u32) -> Result<(u32, Mir), String> {
+    Ok(match m {
+        Mir::Same => (index, Mir::Same),
+        Mir::Struct { members, .. } => {
+            let (j, sub) = members.get(index as usize).ok_or("struct member out of range")?;
+            (*j, sub.clone())
+        }
+        _ => (index, sub_dynamic(m)?),
+    })
+}
+
+/// What an element (by any index) of something mirrored as `m` holds.
+fn sub_dynamic(m: &Mir) -> Result<Mir, String> {
+    Ok(match m {
+        Mir::Same => Mir::Same,
+        Mir::Bool => Mir::Bool,
+        Mir::Array { elem, .. } => (**elem).clone(),
+        Mir::Mat2 { .. } => Mir::Padded { size: Some(VectorSize::Bi), inner: Box::new(Mir::Same) },
+        Mir::Padded { inner, .. } => (**inner).clone(),
+        Mir::Struct { .. } => return Err("dynamic index into a struct".into()),
+    })
+}
+
+/// Applies `f` to every expression handle an expression refers to.
+fn map_expr(e: &mut Expression, f: &mut dyn FnMut(Handle<Expression>) -> Handle<Expression>) -> Result<(), String> {
+    use Expression as E;
+    let o = |x: &mut Option<Handle<Expression>>, f: &mut dyn FnMut(Handle<Expression>) -> Handle<Expression>| {
+        if let Some(h) = x {
+            *h = f(*h);
+        }
+    };
+    match e {
+        E::Literal(_)
+        | E::Constant(_)
+        | E::Override(_)
+        | E::ZeroValue(_)
+        | E::FunctionArgument(_)
+        | E::GlobalVariable(_)
+        | E::LocalVariable(_)
+        | E::CallResult(_)
+        | E::AtomicResult { .. }
+        | E::WorkGroupUniformLoadResult { .. }
+        | E::SubgroupBallotResult
+        | E::SubgroupOperationResult { .. }
+        | E::RayQueryProceedResult => {}
+        E::Compose { components, .. } => {
+            for c in components {
+                *c = f(*c);
+            }
+        }
+        E::Access { base, index } => {
+            *base = f(*base);
+            *index = f(*index);
+        }
+        E::AccessIndex { base, .. } => *base = f(*base),
+        E::Splat { value, .. } => *value = f(*value),
+        E::Swizzle { vector, .. } => *vector = f(*vector),
+        E::Load { pointer } => *pointer = f(*pointer),
+        E::ImageSample { image, sampler, coordinate, array_index, offset, level, depth_ref, .. } => {
+            *image = f(*image);
+            *sampler = f(*sampler);
+            *coordinate = f(*coordinate);
+            o(array_index, f);
+            o(offset, f);
+            o(depth_ref, f);
+            match level {
+                naga::SampleLevel::Exact(x) | naga::SampleLevel::Bias(x) => *x = f(*x),
+                naga::SampleLevel::Gradient { x, y } => {
+                    *x = f(*x);
+                    *y = f(*y);
+                }
+                naga::SampleLevel::Auto | naga::SampleLevel::Zero => {}
+            }
+        }
+        E::ImageLoad { image, coordinate, array_index, sample, level } => {
+            *image = f(*image);
+            *coordinate = f(*coordinate);
+            o(array_index, f);
+            o(sample, f);
+            o(level, f);
+        }
+        E::ImageQuery { image, query } => {
+            *image = f(*image);
+            if let naga::ImageQuery::Size { level } = query {
+                o(level, f);
+            }
+        }
+        E::Unary { expr, .. } => *expr = f(*expr),
+        E::Binary { left, right, .. } => {
+            *left = f(*left);
+            *right = f(*right);
+        }
+        E::Select { condition, accept, reject } => {
+            *condition = f(*condition);
+            *accept = f(*accept);
+            *reject = f(*reject);
+        }
+        E::Derivative { expr, .. } => *expr = f(*expr),
+        E::Relational { argument, .. } => *argument = f(*argument),
+        E::Math { arg, arg1, arg2, arg3, .. } => {
+            *arg = f(*arg);
+            o(arg1, f);
+            o(arg2, f);
+            o(arg3, f);
+        }
+        E::As { expr, .. } => *expr = f(*expr),
+        E::ArrayLength(x) => *x = f(*x),
+        E::RayQueryVertexPositions { .. } | E::RayQueryGetIntersection { .. } | E::CooperativeLoad { .. } | E::CooperativeMultiplyAdd { .. } => {
+            return Err("ray-query and cooperative-matrix expressions are not supported".into());
+        }
+    }
+    Ok(())
+}

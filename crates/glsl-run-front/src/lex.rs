@@ -1,0 +1,225 @@
+//! The GLSL lexer: source text to tokens with byte spans, comments and whitespace dropped.
+//!
+//! It knows only what the preprocessor needs: identifiers, numbers, punctuators and where each
+//! line starts (a `#` first on its line starts a directive). A backslash before a newline joins
+//! the lines. Characters GLSL does not have are reported at their position and skipped, so one
+//! stray byte gives one error, not a cascade.
+
+use crate::diag::{Diagnostic, FileId};
+use crate::source::Span;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Kind {
+    Ident,
+    Int,
+    Float,
+    Punct,
+}
+
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct RawTok {
+    pub kind: Kind,
+    pub span: Span,
+    /// First token on its (logical) line: a `#` here starts a directive.
+    pub line_start: bool,
+}
+
+const PUNCTS3: [&str; 2] = ["<<=", ">>="];
+const PUNCTS2: [&str; 20] = [
+    "++", "--", "<<", ">>", "<=", ">=", "==", "!=", "&&", "||", "^^", "+=", "-=", "*=", "/=", "%=", "&=", "|=", "^=", "##",
+];
+const PUNCTS1: &[u8] = b"()[]{}.,;:?+-*/%&|^!~=<>#";
+
+/// Lexes a whole file. Errors are pushed to `diags`; lexing always reaches the end.
+pub(crate) fn lex(text: &str, file: FileId, diags: &mut Vec<Diagnostic>) -> Vec<RawTok> {
+    let b = text.as_bytes();
+    let mut toks = Vec::with_capacity(b.len() / 4);
+    let mut i = 0usize;
+    let mut line_start = true;
+    while i < b.len() {
+        let c = b[i];
+        match c {
+            b'\n' => {
+                line_start = true;
+                i += 1;
+            }
+            b' ' | b'\t' | b'\r' | 0x0b | 0x0c => i += 1,
+            b'\\' if matches!(b.get(i + 1), Some(b'\n')) => i += 2,
+            b'\\' if b.get(i + 1) == Some(&b'\r') && b.get(i + 2) == Some(&b'\n') => i += 3,
+            b'/' if b.get(i + 1) == Some(&b'/') => {
+                while i < b.len() && b[i] != b'\n' {
+                    i += 1;
+                }
+            }
+            b'/' if b.get(i + 1) == Some(&b'*') => {
+                let start = i;
+                i += 2;
+                loop {
+                    if i + 1 >= b.len() {
+                        diags.push(
+                            Diagnostic::error("unterminated block comment")
+                                .at(file, Span::new(start as u32, start as u32 + 2), "comment starts here"),
+                        );
+                        i = b.len();
+                        break;
+                    }
+                    if b[i] == b'*' && b[i + 1] == b'/' {
+                        i += 2;
+                        break;
+                    }
+                    if b[i] == b'\n' {
+                        line_start = true;
+                    }
+                    i += 1;
+                }
+            }
+            b'a'..=b'z' | b'A'..=b'Z' | b'_' => {
+                let start = i;
+                while i < b.len() && (b[i].is_ascii_alphanumeric() || b[i] == b'_') {
+                    i += 1;
+                }
+                toks.push(RawTok { kind: Kind::Ident, span: Span::new(start as u32, i as u32), line_start });
+                line_start = false;
+            }
+            b'0'..=b'9' => {
+                let start = i;
+                let kind = lex_number(b, &mut i);
+                toks.push(RawTok { kind, span: Span::new(start as u32, i as u32), line_start });
+                line_start = false;
+            }
+            b'.' if b.get(i + 1).is_some_and(u8::is_ascii_digit) => {
+                let start = i;
+                let kind = lex_number(b, &mut i);
+                toks.push(RawTok { kind, span: Span::new(start as u32, i as u32), line_start });
+                line_start = false;
+            }
+            _ => {
+                let rest = &b[i..];
+                let len = if PUNCTS3.iter().any(|p| rest.starts_with(p.as_bytes())) {
+                    3
+                } else if PUNCTS2.iter().any(|p| rest.starts_with(p.as_bytes())) {
+                    2
+                } else if PUNCTS1.contains(&c) {
+                    1
+                } else {
+                    0
+                };
+                if len > 0 {
+                    toks.push(RawTok { kind: Kind::Punct, span: Span::new(i as u32, (i + len) as u32), line_start });
+                    line_start = false;
+                    i += len;
+                } else {
+                    let ch = text[i..].chars().next().unwrap_or('\u{fffd}');
+                    let w = ch.len_utf8();
+                    let shown = if ch.is_control() { format!("U+{:04X}", ch as u32) } else { format!("'{ch}'") };
+                    diags.push(
+                        Diagnostic::error(format!("unexpected character {shown}"))
+                            .at(file, Span::new(i as u32, (i + w) as u32), "GLSL has no such character here"),
+                    );
+                    i += w;
+                }
+            }
+        }
+    }
+    toks
+}
+
+/// Consumes a number starting at `*i`: decimal, octal or hex integers with an optional `u`, and
+/// floats with a fraction and/or exponent and an optional `f`/`lf` suffix.
+fn lex_number(b: &[u8], i: &mut usize) -> Kind {
+    let start = *i;
+    if b[*i] == b'0' && matches!(b.get(*i + 1), Some(b'x' | b'X')) {
+        *i += 2;
+        while *i < b.len() && b[*i].is_ascii_hexdigit() {
+            *i += 1;
+        }
+        if matches!(b.get(*i), Some(b'u' | b'U')) {
+            *i += 1;
+        }
+        return Kind::Int;
+    }
+    let mut float = false;
+    while *i < b.len() && b[*i].is_ascii_digit() {
+        *i += 1;
+    }
+    if b.get(*i) == Some(&b'.') {
+        float = true;
+        *i += 1;
+        while *i < b.len() && b[*i].is_ascii_digit() {
+            *i += 1;
+        }
+    }
+    if matches!(b.get(*i), Some(b'e' | b'E')) {
+        let save = *i;
+        *i += 1;
+        if matches!(b.get(*i), Some(b'+' | b'-')) {
+            *i += 1;
+        }
+        if b.get(*i).is_some_and(u8::is_ascii_digit) {
+            float = true;
+            while *i < b.len() && b[*i].is_ascii_digit() {
+                *i += 1;
+            }
+        } else {
+            *i = save;
+        }
+    }
+    if float || *i > start {
+        match b.get(*i) {
+            Some(b'f' | b'F') => {
+                float = true;
+                *i += 1;
+            }
+            Some(b'l' | b'L') if matches!(b.get(*i + 1), Some(b'f' | b'F')) => {
+                float = true;
+                *i += 2;
+            }
+            Some(b'u' | b'U') if !float => *i += 1,
+            _ => {}
+        }
+    }
+    // Glued garbage such as `1abc` stays part of the token so the error names all of it.
+    while *i < b.len() && (b[*i].is_ascii_alphanumeric() || b[*i] == b'_') {
+        *i += 1;
+    }
+    if float { Kind::Float } else { Kind::Int }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn kinds(s: &str) -> Vec<(Kind, String)> {
+        let mut d = Vec::new();
+        lex(s, 0, &mut d).iter().map(|t| (t.kind, s[t.span.range()].to_string())).collect()
+    }
+
+    #[test]
+    fn numbers_and_puncts() {
+        let k = kinds("a+=1.5e-3f; b<<=0x1Fu .5 1e5 3u x##y");
+        let texts: Vec<&str> = k.iter().map(|x| x.1.as_str()).collect();
+        assert_eq!(texts, ["a", "+=", "1.5e-3f", ";", "b", "<<=", "0x1Fu", ".5", "1e5", "3u", "x", "##", "y"]);
+        assert_eq!(k[2].0, Kind::Float);
+        assert_eq!(k[8].0, Kind::Float);
+        assert_eq!(k[9].0, Kind::Int);
+    }
+
+    #[test]
+    fn comments_and_lines() {
+        let mut d = Vec::new();
+        let t = lex("a /* x\n y */ b // c\n#d", 0, &mut d);
+        assert!(d.is_empty());
+        assert_eq!(t.len(), 4);
+        assert!(t[1].line_start, "a newline inside a block comment starts a line");
+        assert!(t[2].line_start);
+    }
+
+    #[test]
+    fn bad_character_reported_once() {
+        let mut d = Vec::new();
+        let t = lex("a @ b é", 0, &mut d);
+        assert_eq!(t.len(), 2);
+        assert_eq!(d.len(), 2);
+        assert!(d[0].message.contains("'@'"));
+    }
+}

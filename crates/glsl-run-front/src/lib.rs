@@ -1,0 +1,493 @@
+//! glsl-run's front end: OpenGL GLSL (1.10 to 4.10, as course shaders are written) to naga
+//! modules and WGSL, with OpenGL's meaning, a reflection by GL names, and diagnostics at the
+//! user's own lines.
+//!
+//! [`translate`] runs the whole path for a program (one or two stages):
+//! preprocess and parse each stage (`pp.rs`, `parse.rs`), link them (`link.rs`), write each stage
+//! as GLSL 4.50 for naga (`rewrite.rs`, with an offset map in `emit.rs`), parse with naga, give
+//! uniform blocks std140 host-shareable types (`ir.rs`), validate, write WGSL, and describe the
+//! program (`reflect.rs`). It is the only crate that depends on naga's GLSL frontend.
+
+mod consteval;
+mod diag;
+mod emit;
+mod ir;
+mod legacy;
+mod lex;
+mod link;
+mod parse;
+mod pp;
+mod reflect;
+mod rewrite;
+mod source;
+mod types;
+
+pub use consteval::{Num, Value};
+pub use diag::{Diagnostic, FileId, Label, Severity, render_json, render_text};
+pub use parse::Interp;
+pub use pp::{Profile, SUPPORTED_VERSIONS};
+pub use reflect::{
+    Attribute, Conventions, FragmentOutput, Reflection, Texture, Uniform, UniformBuffer, UniformLocation, Varying,
+};
+pub use source::{MAX_SOURCE_BYTES, SourceFile, Span, Stage};
+pub use types::{Dim, GlType, SampleKind, SamplerType, Scalar};
+
+use std::time::{Duration, Instant};
+
+/// One translated stage.
+#[derive(Debug)]
+pub struct StageOutput {
+    pub stage: Stage,
+    pub file: FileId,
+    /// The WGSL module (valid under naga's validator with WebGPU's capabilities).
+    pub wgsl: String,
+    pub module: naga::Module,
+    pub info: naga::valid::ModuleInfo,
+    /// The GLSL 4.50 text glsl-run gave naga (for `--emit-glsl` and debugging).
+    pub naga_glsl: String,
+}
+
+/// Where the time of a translation went.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Timings {
+    /// Preprocess, parse, link and write the naga GLSL (glsl-run's own work).
+    pub rewrite: Duration,
+    /// naga's GLSL parse.
+    pub naga_parse: Duration,
+    /// The std140 pass and the reflection (glsl-run's own work).
+    pub fixup: Duration,
+    /// naga's validation.
+    pub naga_validate: Duration,
+    /// naga's WGSL writer.
+    pub naga_write: Duration,
+}
+
+impl Timings {
+    pub fn ours(&self) -> Duration {
+        self.rewrite + self.fixup
+    }
+    pub fn nagas(&self) -> Duration {
+        self.naga_parse + self.naga_validate + self.naga_write
+    }
+}
+
+/// A linked, translated program.
+#[derive(Debug)]
+pub struct Translation {
+    pub stages: Vec<StageOutput>,
+    pub reflection: Reflection,
+    /// Warnings (inactive uniforms and attributes, ignored extensions).
+    pub warnings: Vec<Diagnostic>,
+    pub timings: Timings,
+}
+
+impl Translation {
+    pub fn stage(&self, stage: Stage) -> Option<&StageOutput> {
+        self.stages.iter().find(|s| s.stage == stage)
+    }
+}
+
+/// Translation failed; `diagnostics` holds every error (and the warnings found on the way).
+#[derive(Debug)]
+pub struct Failed {
+    pub diagnostics: Vec<Diagnostic>,
+}
+
+/// Translates a program: `stages` names each stage's file in `files` (at most one per stage).
+pub fn translate(files: &[SourceFile], stages: &[(Stage, FileId)]) -> Result<Translation, Failed> {
+    let t0 = Instant::now();
+    let mut diags = Vec::new();
+    let mut timings = Timings::default();
+    for (k, (st, f)) in stages.iter().enumerate() {
+        if *f >= files.len() {
+            return Err(Failed { diagnostics: vec![Diagnostic::error(format!("internal error: no file {f} for the {st} stage"))] });
+        }
+        if let Some((_, g)) = stages[..k].iter().find(|(s2, _)| s2 == st) {
+            let d = Diagnostic::error(format!("two {st} shaders given: {} and {}", files[*g].name, files[*f].name))
+                .note("a program has at most one vertex and one fragment shader");
+            return Err(Failed { diagnostics: vec![d] });
+        }
+        if files[*f].text.len() > MAX_SOURCE_BYTES {
+            let d = Diagnostic::error(format!("{} is larger than {} MiB", files[*f].name, MAX_SOURCE_BYTES >> 20));
+            return Err(Failed { diagnostics: vec![d] });
+        }
+    }
+    let mut order: Vec<(Stage, FileId)> = stages.to_vec();
+    order.sort_by_key(|s| s.0);
+    let srcs: Vec<rewrite::StageSrc<'_>> = order.iter().map(|(st, f)| rewrite::analyze(&files[*f], *f, *st, &mut diags)).collect();
+    for s in &srcs {
+        if !s.has_main() && !diags.iter().any(|d| d.is_error() && d.labels.iter().any(|l| l.file == s.file)) {
+            let end = files[s.file].text.len() as u32;
+            diags.push(Diagnostic::error(format!("the {} has no `main` function", stage_word(s.stage))).at(s.file, Span::new(end, end), "expected `void main() { ... }`"));
+        }
+    }
+    if diags.iter().any(Diagnostic::is_error) {
+        return Err(Failed { diagnostics: diags });
+    }
+    let plan = link::link(&srcs, &mut diags);
+    if diags.iter().any(Diagnostic::is_error) {
+        return Err(Failed { diagnostics: diags });
+    }
+    let outs: Vec<emit::Out> = srcs.iter().map(|s| rewrite::emit(s, &plan, &mut diags)).collect();
+    if diags.iter().any(Diagnostic::is_error) {
+        return Err(Failed { diagnostics: diags });
+    }
+    timings.rewrite = t0.elapsed();
+
+    let mut stage_outs = Vec::new();
+    let mut layouts = Vec::new();
+    let mut failed = false;
+    for (s, out) in srcs.iter().zip(&outs) {
+        let t = Instant::now();
+        let mut frontend = naga::front::glsl::Frontend::default();
+        let parsed = frontend.parse(&naga::front::glsl::Options::from(s.stage.naga()), &out.text);
+        timings.naga_parse += t.elapsed();
+        let mut module = match parsed {
+            Ok(m) => m,
+            Err(errs) => {
+                for e in errs.errors {
+                    diags.push(map_error(e.kind.to_string(), e.meta, &[], s.file, out));
+                }
+                failed = true;
+                continue;
+            }
+        };
+        let t = Instant::now();
+        let fixes = block_fixes(s, &plan);
+        let lay = match ir::fix_uniform_blocks(&mut module, &fixes) {
+            Ok(l) => l,
+            Err(msg) => {
+                let span = plan.stage_uniforms(s.stage).next().and_then(|u| u.decl(s.stage)).map_or(Span::default(), |d| d.span);
+                let d = Diagnostic::error(format!("internal error in glsl-run's uniform layout: {msg}"))
+                    .at(s.file, span, "while laying out this stage's uniforms")
+                    .note("please report this with the shader");
+                diags.push(d);
+                failed = true;
+                continue;
+            }
+        };
+        timings.fixup += t.elapsed();
+        let t = Instant::now();
+        let caps = naga::valid::Capabilities::MULTISAMPLED_SHADING;
+        let mut validator = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), caps);
+        let info = match validator.validate(&module) {
+            Ok(i) => i,
+            Err(e) => {
+                timings.naga_validate += t.elapsed();
+                let labels: Vec<(naga::Span, String)> = e.spans().map(|(sp, l)| (*sp, l.clone())).collect();
+                let mut d = map_error(e.as_inner().to_string(), labels.first().map_or(naga::Span::default(), |l| l.0), &labels, s.file, out);
+                let mut src: Option<&dyn std::error::Error> = std::error::Error::source(e.as_inner());
+                while let Some(cause) = src {
+                    d.notes.push(cause.to_string());
+                    src = cause.source();
+                }
+                diags.push(d);
+                failed = true;
+                continue;
+            }
+        };
+        timings.naga_validate += t.elapsed();
+        let t = Instant::now();
+        let wgsl = match naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty()) {
+            Ok(w) => w,
+            Err(e) => {
+                diags.push(Diagnostic::error(format!("naga could not write WGSL for the {}: {e}", stage_word(s.stage))).at(s.file, Span::default(), "in this shader"));
+                failed = true;
+                continue;
+            }
+        };
+        timings.naga_write += t.elapsed();
+        layouts.push((s.stage, lay));
+        stage_outs.push(StageOutput { stage: s.stage, file: s.file, wgsl, module, info, naga_glsl: out.text.clone() });
+    }
+    if failed {
+        return Err(Failed { diagnostics: diags });
+    }
+    let t = Instant::now();
+    let version = srcs.iter().map(|s| s.version.number).max().unwrap_or(110);
+    let reflection = build_reflection(&srcs, &plan, &layouts, version);
+    timings.fixup += t.elapsed();
+    Ok(Translation { stages: stage_outs, reflection, warnings: diags, timings })
+}
+
+fn stage_word(s: Stage) -> &'static str {
+    match s {
+        Stage::Vertex => "vertex shader",
+        Stage::Fragment => "fragment shader",
+    }
+}
+
+/// A naga error (message, span in the rewritten text, extra labels) at the user's position.
+fn map_error(message: String, span: naga::Span, labels: &[(naga::Span, String)], file: FileId, out: &emit::Out) -> Diagnostic {
+    let mut d = Diagnostic::error(message);
+    let map = |sp: naga::Span| sp.to_range().and_then(|r| out.original(r.start as u32, r.end as u32));
+    if labels.is_empty() {
+        if let Some(o) = map(span) {
+            d = d.at(file, o, "");
+        }
+    } else {
+        for (k, (sp, l)) in labels.iter().enumerate() {
+            if let Some(o) = map(*sp) {
+                // naga labels name its IR objects (`naga::ir::Expression [12]`): meaningless here.
+                let l = if l.starts_with("naga::") { String::new() } else { l.clone() };
+                d = if k == 0 { d.at(file, o, l) } else { d.also(file, o, l) };
+            }
+        }
+    }
+    d
+}
+
+fn block_fixes<'p>(s: &'p rewrite::StageSrc<'_>, plan: &'p link::Plan) -> Vec<ir::BlockFix<'p>> {
+    let mut fixes = Vec::new();
+    let members: Vec<(&str, &GlType)> = plan.stage_uniforms(s.stage).map(|u| (u.name.as_str(), &u.ty)).collect();
+    let (tn, gn) = match s.stage {
+        Stage::Vertex => ("VertexUniforms", "vertex_uniforms"),
+        Stage::Fragment => ("FragmentUniforms", "fragment_uniforms"),
+    };
+    fixes.push(ir::BlockFix {
+        binding: link::DEFAULT_BLOCK_BINDING[s.stage as usize],
+        members,
+        structs: &s.parsed.structs,
+        type_name: tn.into(),
+        global_name: gn.into(),
+    });
+    for b in plan.blocks.iter().filter(|b| b.stages.contains(&s.stage)) {
+        fixes.push(ir::BlockFix {
+            binding: b.binding,
+            members: b.members.iter().map(|m| (m.name.as_str(), &m.ty)).collect(),
+            structs: &s.parsed.structs,
+            type_name: b.name.clone(),
+            global_name: b.instance.clone().unwrap_or_else(|| format!("{}_block", b.name.to_lowercase())),
+        });
+    }
+    fixes
+}
+
+struct Leaf {
+    name: String,
+    ty: GlType,
+    array_size: u32,
+    array_stride: u32,
+    matrix_stride: u32,
+    size: u32,
+    offset: u32,
+    /// Range of the uniform's flattened default components this leaf covers.
+    comps: std::ops::Range<usize>,
+}
+
+fn leaves(name: &str, ty: &GlType, lay: &types::Layout, base: u32, structs: &types::Structs, comp: &mut usize, out: &mut Vec<Leaf>) {
+    use types::Layout;
+    let basic = |t: &GlType| matches!(t, GlType::Scalar(_) | GlType::Vector(..) | GlType::Matrix { .. });
+    match (ty, lay) {
+        (GlType::Array(e, n), Layout::Array { offset, stride, elem, .. }) if basic(e) => {
+            let (size, ms) = match **elem {
+                Layout::Leaf { size, matrix_stride, .. } => (size, matrix_stride),
+                _ => (0, 0),
+            };
+            let k = e.component_count(structs) * *n as usize;
+            out.push(Leaf {
+                name: format!("{name}[0]"),
+                ty: (**e).clone(),
+                array_size: *n,
+                array_stride: *stride,
+                matrix_stride: ms,
+                size: match **e {
+                    GlType::Scalar(_) => 4,
+                    GlType::Vector(_, c) => 4 * u32::from(c),
+                    _ => size,
+                },
+                offset: base + offset,
+                comps: *comp..*comp + k,
+            });
+            *comp += k;
+        }
+        (GlType::Array(e, n), Layout::Array { offset, stride, elem, .. }) => {
+            for k in 0..*n {
+                leaves(&format!("{name}[{k}]"), e, elem, base + offset + k * stride, structs, comp, out);
+            }
+        }
+        (GlType::Struct(sn), Layout::Struct { offset, members, .. }) => {
+            if let Some(def) = structs.get(sn) {
+                let data = def.members.iter().filter(|m| m.ty.component_count(structs) > 0);
+                for (m, ml) in data.zip(members) {
+                    leaves(&format!("{name}.{}", m.name), &m.ty, ml, base + offset, structs, comp, out);
+                }
+            }
+        }
+        (t, Layout::Leaf { offset, matrix_stride, .. }) => {
+            let k = t.component_count(structs);
+            let size = match t {
+                GlType::Scalar(_) => 4,
+                GlType::Vector(_, c) => 4 * u32::from(*c),
+                GlType::Matrix { cols, .. } => 16 * u32::from(*cols),
+                _ => 0,
+            };
+            out.push(Leaf {
+                name: name.to_string(),
+                ty: t.clone(),
+                array_size: 1,
+                array_stride: 0,
+                matrix_stride: *matrix_stride,
+                size,
+                offset: base + offset,
+                comps: *comp..*comp + k,
+            });
+            *comp += k;
+        }
+        _ => {}
+    }
+}
+
+fn storage_of(t: &GlType) -> &'static str {
+    match t.scalar() {
+        Some(Scalar::Int) => "i32",
+        Some(Scalar::Uint | Scalar::Bool) => "u32",
+        _ => "f32",
+    }
+}
+
+fn default_json(t: &GlType, array_size: u32, data: &[Num]) -> serde_json::Value {
+    use serde_json::Value as J;
+    let one = |d: &[Num]| -> J {
+        match t {
+            GlType::Scalar(_) => d.first().map_or(J::Null, |n| n.to_json()),
+            GlType::Vector(..) => J::Array(d.iter().map(|n| n.to_json()).collect()),
+            GlType::Matrix { rows, .. } => J::Array(d.chunks(usize::from(*rows)).map(|c| J::Array(c.iter().map(|n| n.to_json()).collect())).collect()),
+            _ => J::Null,
+        }
+    };
+    if array_size > 1 {
+        let k = data.len() / array_size as usize;
+        J::Array(data.chunks(k.max(1)).map(one).collect())
+    } else {
+        one(data)
+    }
+}
+
+fn build_reflection(srcs: &[rewrite::StageSrc<'_>], plan: &link::Plan, layouts: &[(Stage, Vec<ir::BlockLayout>)], version: u32) -> Reflection {
+    let mut uniforms: Vec<Uniform> = Vec::new();
+    let mut buffers = Vec::new();
+    let stage_structs = |st: Stage| srcs.iter().find(|s| s.stage == st).map(|s| &s.parsed.structs);
+    for (stage, lay) in layouts {
+        let Some(structs) = stage_structs(*stage) else { continue };
+        // Default block (first fix) then declared blocks, as in `block_fixes`.
+        let mut fix_lists: Vec<(Option<&link::PBlock>, Vec<(&str, &GlType, Option<&Value>, bool)>, u32)> = Vec::new();
+        let members: Vec<_> = plan.stage_uniforms(*stage).map(|u| (u.name.as_str(), &u.ty, u.default.as_ref(), u.builtin)).collect();
+        fix_lists.push((None, members, link::DEFAULT_BLOCK_BINDING[*stage as usize]));
+        for b in plan.blocks.iter().filter(|b| b.stages.contains(stage)) {
+            fix_lists.push((Some(b), b.members.iter().map(|m| (m.name.as_str(), &m.ty, None, false)).collect(), b.binding));
+        }
+        for ((block, members, binding), (blays, bsize)) in fix_lists.iter().zip(lay) {
+            if members.is_empty() {
+                continue;
+            }
+            let bname = match block {
+                Some(b) => b.name.clone(),
+                None => format!("{} default block", stage.name()),
+            };
+            match buffers.iter_mut().find(|b: &&mut UniformBuffer| b.name == bname) {
+                Some(b) => b.stages.push(*stage),
+                None => buffers.push(UniformBuffer { name: bname, group: 0, binding: *binding, size: *bsize, stages: vec![*stage] }),
+            }
+            for ((name, ty, default, builtin), l) in members.iter().zip(blays) {
+                let mut ls = Vec::new();
+                let mut comp = 0;
+                let gl_name = match block.and_then(|b| b.instance.as_ref().map(|_| &b.name)) {
+                    Some(bn) => format!("{bn}.{name}"),
+                    None => name.to_string(),
+                };
+                leaves(&gl_name, ty, l, 0, structs, &mut comp, &mut ls);
+                for leaf in ls {
+                    let loc = UniformLocation { stage: *stage, group: 0, binding: *binding, offset: leaf.offset };
+                    if let Some(u) = uniforms.iter_mut().find(|u| u.name == leaf.name && u.block == block.map(|b| b.name.clone())) {
+                        u.stages.push(*stage);
+                        u.locations.push(loc);
+                        continue;
+                    }
+                    let def = default.and_then(|v| v.data.get(leaf.comps.clone())).map(|d| default_json(&leaf.ty, leaf.array_size, d));
+                    uniforms.push(Uniform {
+                        name: leaf.name,
+                        gl_type: leaf.ty.to_string(),
+                        storage: storage_of(&leaf.ty).into(),
+                        array_size: leaf.array_size,
+                        array_stride: leaf.array_stride,
+                        matrix_stride: leaf.matrix_stride,
+                        size: leaf.size,
+                        block: block.map(|b| b.name.clone()),
+                        builtin: *builtin,
+                        stages: vec![*stage],
+                        locations: vec![loc],
+                        default: def,
+                    });
+                }
+            }
+        }
+    }
+    let stages: Vec<Stage> = srcs.iter().map(|s| s.stage).collect();
+    let attributes = plan
+        .attributes
+        .iter()
+        .map(|a| Attribute { name: a.name.clone(), gl_type: a.ty.to_string(), location: a.location, builtin: a.builtin })
+        .collect();
+    let mut varyings: Vec<Varying> = plan
+        .varyings
+        .iter()
+        .map(|v| Varying {
+            name: v.name.clone(),
+            gl_type: v.ty.to_string(),
+            location: v.location,
+            slots: v.slots,
+            interpolation: match v.interp {
+                Interp::Smooth => "smooth",
+                Interp::Flat => "flat",
+                Interp::NoPerspective => "noperspective",
+            }
+            .into(),
+            sampling: v.sampling.clone(),
+        })
+        .collect();
+    varyings.sort_by_key(|v| v.location);
+    let fragment_outputs = plan
+        .outputs
+        .iter()
+        .map(|o| FragmentOutput { name: o.name.clone(), gl_type: o.ty.to_string(), location: o.location })
+        .collect();
+    let textures = plan
+        .samplers
+        .iter()
+        .map(|s| Texture {
+            name: s.gl_name.clone(),
+            gl_type: s.ty.keyword(),
+            dimension: s.ty.dimension_name().into(),
+            sample_type: match s.ty.kind {
+                SampleKind::Float => "float",
+                SampleKind::Int => "int",
+                SampleKind::Uint => "uint",
+                SampleKind::Depth => "depth",
+            }
+            .into(),
+            multisampled: s.ty.multisampled,
+            group: 0,
+            texture_binding: s.texture_binding,
+            sampler_binding: s.sampler_binding,
+            unit: 0,
+            stages: s.stages.clone(),
+        })
+        .collect();
+    Reflection {
+        glsl_version: version,
+        stages: stages.clone(),
+        uniforms,
+        inactive_uniforms: plan.inactive.clone(),
+        uniform_buffers: buffers,
+        attributes,
+        varyings,
+        fragment_outputs,
+        textures,
+        conventions: Conventions {
+            depth_remapped: stages.contains(&Stage::Vertex),
+            y_flipped: stages.contains(&Stage::Vertex),
+            pipeline_front_face: "cw".into(),
+        },
+    }
+}

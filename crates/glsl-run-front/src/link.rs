@@ -1,0 +1,793 @@
+//! Linking, as `glLinkProgram` does it: the program-wide decisions both stages' rewrites follow.
+//!
+//! A uniform declared in both stages is one uniform (its types must agree); varyings are matched
+//! by name and get one location for both stages; attributes and fragment outputs get locations
+//! (explicit `layout(location)` first, then declaration order); samplers and uniform blocks get
+//! bindings. The result is a [`Plan`]; errors name both declarations involved.
+
+use crate::consteval::{self, Value};
+use crate::diag::{Diagnostic, FileId};
+use crate::legacy;
+use crate::parse::{Interp, Item, Storage};
+use crate::rewrite::StageSrc;
+use crate::source::{Span, Stage};
+use crate::types::{GlType, Member, SamplerType, Scalar, Structs};
+use std::ops::Range;
+
+/// Bindings (group 0) of the per-stage default uniform blocks, indexed by `Stage as usize`.
+pub(crate) const DEFAULT_BLOCK_BINDING: [u32; 2] = [0, 1];
+pub(crate) const FIRST_BLOCK_BINDING: u32 = 2;
+/// WebGPU's guaranteed minimum of sampled textures per stage.
+const MAX_SAMPLERS: usize = 16;
+
+pub(crate) fn sampler_binding_names(flat: &str) -> (String, String) {
+    (format!("{flat}_texture"), format!("{flat}_sampler"))
+}
+
+#[derive(Clone, Debug)]
+pub(crate) struct UDecl {
+    pub stage: Stage,
+    pub file: FileId,
+    pub span: Span,
+    pub ty_range: Range<usize>,
+    pub arr: Range<usize>,
+    pub active: bool,
+}
+
+/// A uniform of a default block (data part only; samplers are in [`PSampler`]).
+#[derive(Clone, Debug)]
+pub(crate) struct PUniform {
+    pub name: String,
+    pub ty: GlType,
+    pub builtin: bool,
+    pub decls: Vec<UDecl>,
+    pub default: Option<Value>,
+    pub structs: Structs,
+}
+
+impl PUniform {
+    pub fn decl(&self, stage: Stage) -> Option<&UDecl> {
+        self.decls.iter().find(|d| d.stage == stage)
+    }
+    pub fn active_in(&self, stage: Stage) -> bool {
+        self.decl(stage).is_some_and(|d| d.active)
+    }
+}
+
+#[derive(Clone, Debug)]
+pub(crate) struct PSampler {
+    /// GL name: `img`, `material.diffuse`, `maps[1]`.
+    pub gl_name: String,
+    /// Identifier stem in the generated code: `img`, `material_diffuse`, `maps_1`.
+    pub flat: String,
+    pub ty: SamplerType,
+    pub texture_binding: u32,
+    pub sampler_binding: u32,
+    pub stages: Vec<Stage>,
+    pub decls: Vec<(Stage, FileId, Span)>,
+}
+
+impl PSampler {
+    pub fn decl(&self, stage: Stage) -> Option<Span> {
+        self.decls.iter().find(|d| d.0 == stage).map(|d| d.2)
+    }
+}
+
+/// A declared `uniform Block { ... }`.
+#[derive(Clone, Debug)]
+pub(crate) struct PBlock {
+    pub name: String,
+    pub instance: Option<String>,
+    pub members: Vec<Member>,
+    pub binding: u32,
+    pub stages: Vec<Stage>,
+    pub structs: Structs,
+}
+
+#[derive(Clone, Debug)]
+pub(crate) struct PAttr {
+    pub name: String,
+    pub ty: GlType,
+    pub location: u32,
+    pub builtin: bool,
+}
+
+#[derive(Clone, Debug)]
+pub(crate) struct Side {
+    pub name: String,
+    pub file: FileId,
+    pub span: Span,
+    pub interp: Option<Interp>,
+    pub location: Option<u32>,
+    pub centroid: bool,
+    pub sample: bool,
+}
+
+#[derive(Clone, Debug)]
+pub(crate) struct PVarying {
+    /// Vertex-stage name (the key varyings are matched by).
+    pub name: String,
+    /// Fragment-stage name (differs only for built-ins: `gl_FrontColor` is read as `gl_Color`).
+    pub fs_name: String,
+    pub ty: GlType,
+    pub location: u32,
+    pub slots: u32,
+    pub interp: Interp,
+    pub sampling: String,
+    pub builtin: bool,
+    pub is_block: bool,
+    pub vs: Option<Side>,
+    pub fs: Option<Side>,
+}
+
+#[derive(Clone, Debug)]
+pub(crate) struct POutput {
+    pub name: String,
+    pub ty: GlType,
+    pub location: u32,
+    pub builtin: bool,
+}
+
+#[derive(Default, Debug)]
+pub(crate) struct Plan {
+    pub uniforms: Vec<PUniform>,
+    pub samplers: Vec<PSampler>,
+    pub blocks: Vec<PBlock>,
+    pub attributes: Vec<PAttr>,
+    pub varyings: Vec<PVarying>,
+    pub outputs: Vec<POutput>,
+    pub inactive: Vec<String>,
+}
+
+impl Plan {
+    /// The varying a stage declares under `name` (a variable or an interface block).
+    pub fn varying(&self, stage: Stage, name: &str) -> Option<&PVarying> {
+        self.varyings.iter().find(|v| {
+            !v.builtin
+                && match stage {
+                    Stage::Vertex => v.vs.as_ref().is_some_and(|s| s.name == name),
+                    Stage::Fragment => v.fs.as_ref().is_some_and(|s| s.name == name),
+                }
+        })
+    }
+
+    /// Members of a stage's default uniform block, in order.
+    pub fn stage_uniforms(&self, stage: Stage) -> impl Iterator<Item = &PUniform> {
+        self.uniforms.iter().filter(move |u| u.active_in(stage))
+    }
+}
+
+/// Whether two types (each with its stage's structs) are the same GL type.
+pub(crate) fn same_type(a: &GlType, sa: &Structs, b: &GlType, sb: &Structs) -> bool {
+    match (a, b) {
+        (GlType::Struct(x), GlType::Struct(y)) => {
+            x == y
+                && match (sa.get(x), sb.get(y)) {
+                    (Some(dx), Some(dy)) => {
+                        dx.members.len() == dy.members.len()
+                            && dx.members.iter().zip(&dy.members).all(|(m, n)| m.name == n.name && same_type(&m.ty, sa, &n.ty, sb))
+                    }
+                    _ => false,
+                }
+        }
+        (GlType::Array(x, n), GlType::Array(y, m)) => n == m && same_type(x, sa, y, sb),
+        _ => a == b,
+    }
+}
+
+fn contains_double(t: &GlType, structs: &Structs) -> bool {
+    match t {
+        GlType::Array(e, _) => contains_double(e, structs),
+        GlType::Struct(n) => structs.get(n).is_some_and(|d| d.members.iter().any(|m| contains_double(&m.ty, structs))),
+        _ => t.scalar() == Some(Scalar::Double),
+    }
+}
+
+/// Enumerates the samplers inside a uniform of type `ty`: (GL name, flat name, type).
+fn sampler_leaves(gl: &str, flat: &str, ty: &GlType, structs: &Structs, out: &mut Vec<(String, String, SamplerType)>) {
+    match ty {
+        GlType::Sampler(s) => out.push((gl.to_string(), flat.to_string(), *s)),
+        GlType::Array(e, n) if e.contains_sampler(structs) => {
+            for k in 0..*n {
+                sampler_leaves(&format!("{gl}[{k}]"), &format!("{flat}_{k}"), e, structs, out);
+                if out.len() > 4 * MAX_SAMPLERS {
+                    return;
+                }
+            }
+        }
+        GlType::Struct(n) => {
+            if let Some(d) = structs.get(n) {
+                for m in &d.members {
+                    if m.ty.contains_sampler(structs) {
+                        sampler_leaves(&format!("{gl}.{}", m.name), &format!("{flat}_{}", m.name), &m.ty, structs, out);
+                    }
+                }
+            }
+        }
+        _ => {}
+    }
+}
+
+pub(crate) fn link(stages: &[StageSrc<'_>], diags: &mut Vec<Diagnostic>) -> Plan {
+    let mut plan = Plan::default();
+    uniforms(stages, &mut plan, diags);
+    bindings(&mut plan, stages, diags);
+    if let Some(vs) = stages.iter().find(|s| s.stage == Stage::Vertex) {
+        attributes(vs, &mut plan, diags);
+    }
+    varyings(stages, &mut plan, diags);
+    if let Some(fs) = stages.iter().find(|s| s.stage == Stage::Fragment) {
+        outputs(fs, &mut plan, diags);
+    }
+    plan
+}
+
+fn stage_word(s: Stage) -> &'static str {
+    match s {
+        Stage::Vertex => "vertex shader",
+        Stage::Fragment => "fragment shader",
+    }
+}
+
+fn uniforms(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
+    for s in stages {
+        let structs = &s.parsed.structs;
+        for item in &s.parsed.items {
+            match item {
+                Item::Var { quals, ty_range, decls, .. } if quals.storage() == Some(Storage::Uniform) => {
+                    for d in decls {
+                        if contains_double(&d.ty, structs) {
+                            let e = Diagnostic::error(format!("uniform `{}` has double precision, which is not supported", d.name))
+                                .at(s.file, d.span, format!("type {}", d.ty))
+                                .note("WebGPU has no 64-bit floats; use float");
+                            diags.push(e);
+                            continue;
+                        }
+                        let active = s.used.contains(&d.name);
+                        // The sampler part.
+                        let mut leaves = Vec::new();
+                        sampler_leaves(&d.name, &d.name, &d.ty, structs, &mut leaves);
+                        for (gl, flat, st) in leaves {
+                            match plan.samplers.iter_mut().find(|x| x.gl_name == gl) {
+                                Some(x) => {
+                                    if x.ty != st {
+                                        let prev = x.decls[0];
+                                        let e = Diagnostic::error(format!("sampler `{gl}` has different types in the two shaders"))
+                                            .at(s.file, d.span, format!("{} here", st.keyword()))
+                                            .also(prev.1, prev.2, format!("{} in the {}", x.ty.keyword(), stage_word(prev.0)));
+                                        diags.push(e);
+                                    }
+                                    x.decls.push((s.stage, s.file, d.span));
+                                    if active {
+                                        x.stages.push(s.stage);
+                                    }
+                                }
+                                None => plan.samplers.push(PSampler {
+                                    gl_name: gl,
+                                    flat,
+                                    ty: st,
+                                    texture_binding: 0,
+                                    sampler_binding: 0,
+                                    stages: if active { vec![s.stage] } else { Vec::new() },
+                                    decls: vec![(s.stage, s.file, d.span)],
+                                }),
+                            }
+                        }
+                        if d.init.is_some() && d.ty.contains_sampler(structs) {
+                            let e = Diagnostic::error(format!("sampler uniform `{}` cannot have an initializer", d.name))
+                                .at(s.file, d.span, "set its texture unit from the application");
+                            diags.push(e);
+                        }
+                        // The data part.
+                        if d.ty.component_count(structs) == 0 {
+                            continue;
+                        }
+                        let default = match &d.init {
+                            Some(r) => match consteval::eval(&s.toks[r.clone()], &s.parsed.consts, structs) {
+                                Ok(v) => match consteval::convert_implicit(&v, &d.ty, structs) {
+                                    Some(v) => Some(v),
+                                    None => {
+                                        let span = s.toks[r.start].span.to(s.toks[r.end - 1].span);
+                                        let e = Diagnostic::error(format!(
+                                            "initializer of uniform `{}` has type {}, but the uniform is {}",
+                                            d.name, v.ty, d.ty
+                                        ))
+                                        .at(s.file, span, "wrong type")
+                                        .also(s.file, d.span, "uniform declared here");
+                                        diags.push(e);
+                                        None
+                                    }
+                                },
+                                Err((span, msg)) => {
+                                    let e = Diagnostic::error(format!("uniform initializer must be a constant expression: {msg}"))
+                                        .at(s.file, span, "not constant");
+                                    diags.push(e);
+                                    None
+                                }
+                            },
+                            None => None,
+                        };
+                        let decl = UDecl { stage: s.stage, file: s.file, span: d.span, ty_range: ty_range.clone(), arr: d.arr.clone(), active };
+                        match plan.uniforms.iter_mut().find(|u| u.name == d.name) {
+                            Some(u) => {
+                                let prev = u.decls[0].clone();
+                                if !same_type(&u.ty, &u.structs, &d.ty, structs) {
+                                    let e = Diagnostic::error(format!("uniform `{}` is declared with different types", d.name))
+                                        .at(s.file, d.span, format!("{} in the {}", d.ty, stage_word(s.stage)))
+                                        .also(prev.file, prev.span, format!("{} in the {}", u.ty, stage_word(prev.stage)))
+                                        .note("a uniform declared in both stages is one uniform: its declarations must match");
+                                    diags.push(e);
+                                    continue;
+                                }
+                                match (&u.default, &default) {
+                                    (Some(a), Some(b)) if a != b => {
+                                        let e = Diagnostic::error(format!("uniform `{}` has different initializers", d.name))
+                                            .at(s.file, d.span, format!("in the {}", stage_word(s.stage)))
+                                            .also(prev.file, prev.span, format!("in the {}", stage_word(prev.stage)));
+                                        diags.push(e);
+                                    }
+                                    (None, Some(_)) => u.default = default,
+                                    _ => {}
+                                }
+                                u.decls.push(decl);
+                            }
+                            None => plan.uniforms.push(PUniform {
+                                name: d.name.clone(),
+                                ty: d.ty.clone(),
+                                builtin: false,
+                                decls: vec![decl],
+                                default,
+                                structs: structs.clone(),
+                            }),
+                        }
+                    }
+                }
+                Item::Block { quals, name, name_span, members, instance, .. } if quals.storage() == Some(Storage::Uniform) => {
+                    if instance.as_ref().is_some_and(|i| matches!(i.ty, GlType::Array(..))) {
+                        let e = Diagnostic::error(format!("arrays of uniform blocks (`{name}`) are not supported"))
+                            .at(s.file, *name_span, "block array");
+                        diags.push(e);
+                        continue;
+                    }
+                    let mems: Vec<Member> = members.iter().map(|m| Member { name: m.name.clone(), ty: m.ty.clone() }).collect();
+                    if let Some(m) = members.iter().find(|m| m.ty.contains_sampler(structs) || contains_double(&m.ty, structs)) {
+                        let e = Diagnostic::error(format!("member `{}` of uniform block `{name}` cannot be used in a block", m.name))
+                            .at(s.file, m.span, "samplers and doubles cannot be in uniform blocks here");
+                        diags.push(e);
+                        continue;
+                    }
+                    let active = match instance {
+                        Some(i) => s.used.contains(&i.name),
+                        None => members.iter().any(|m| s.used.contains(&m.name)),
+                    };
+                    match plan.blocks.iter_mut().find(|b| &b.name == name) {
+                        Some(b) => {
+                            let same = b.members.len() == mems.len()
+                                && b.members.iter().zip(&mems).all(|(x, y)| x.name == y.name && same_type(&x.ty, &b.structs, &y.ty, structs));
+                            if !same {
+                                let e = Diagnostic::error(format!("uniform block `{name}` is declared differently in the two shaders"))
+                                    .at(s.file, *name_span, "this declaration differs");
+                                diags.push(e);
+                            }
+                            if active {
+                                b.stages.push(s.stage);
+                            }
+                        }
+                        None => plan.blocks.push(PBlock {
+                            name: name.clone(),
+                            instance: instance.as_ref().map(|i| i.name.clone()),
+                            members: mems,
+                            binding: 0,
+                            stages: if active { vec![s.stage] } else { Vec::new() },
+                            structs: structs.clone(),
+                        }),
+                    }
+                }
+                _ => {}
+            }
+        }
+        // Fixed-function matrices the stage uses.
+        for name in s.builtins_used.keys() {
+            let Some(ty) = legacy::matrix_type(name) else { continue };
+            if !s.compat() {
+                continue;
+            }
+            let decl = UDecl {
+                stage: s.stage,
+                file: s.file,
+                span: s.builtins_used[name],
+                ty_range: 0..0,
+                arr: 0..0,
+                active: true,
+            };
+            match plan.uniforms.iter_mut().find(|u| &u.name == name) {
+                Some(u) => u.decls.push(decl),
+                None => plan.uniforms.push(PUniform {
+                    name: name.clone(),
+                    ty,
+                    builtin: true,
+                    decls: vec![decl],
+                    default: None,
+                    structs: Structs::new(),
+                }),
+            }
+        }
+    }
+    // Inactive uniforms: a warning, as GL drivers print.
+    for u in &plan.uniforms {
+        if !u.decls.iter().any(|d| d.active) {
+            let d0 = &u.decls[0];
+            let w = Diagnostic::warning(format!("uniform `{}` is declared but never used", u.name))
+                .at(d0.file, d0.span, "inactive: OpenGL drops it and reports no location for it");
+            diags.push(w);
+            plan.inactive.push(u.name.clone());
+        }
+    }
+    for sm in &plan.samplers {
+        if sm.stages.is_empty() {
+            let d0 = sm.decls[0];
+            let w = Diagnostic::warning(format!("sampler `{}` is declared but never used", sm.gl_name))
+                .at(d0.1, d0.2, "inactive: it gets no texture binding");
+            diags.push(w);
+            plan.inactive.push(sm.gl_name.clone());
+        }
+    }
+    plan.samplers.retain(|s| !s.stages.is_empty());
+}
+
+fn bindings(plan: &mut Plan, stages: &[StageSrc<'_>], diags: &mut Vec<Diagnostic>) {
+    let mut next = FIRST_BLOCK_BINDING;
+    for b in plan.blocks.iter_mut() {
+        b.binding = next;
+        next += 1;
+    }
+    for s in plan.samplers.iter_mut() {
+        s.texture_binding = next;
+        s.sampler_binding = next + 1;
+        next += 2;
+    }
+    for st in stages {
+        let n = plan.samplers.iter().filter(|s| s.stages.contains(&st.stage)).count();
+        if n > MAX_SAMPLERS {
+            let span = plan.samplers.iter().filter(|s| s.stages.contains(&st.stage)).nth(MAX_SAMPLERS).and_then(|s| s.decl(st.stage));
+            let e = Diagnostic::error(format!("the {} uses {n} samplers; WebGPU guarantees {MAX_SAMPLERS}", stage_word(st.stage)))
+                .at(st.file, span.unwrap_or_default(), "one too many");
+            diags.push(e);
+        }
+    }
+}
+
+/// First free run of `slots` locations, marking them used.
+fn allocate(used: &mut Vec<bool>, slots: u32) -> u32 {
+    let slots = slots.max(1) as usize;
+    let mut start = 0;
+    loop {
+        if start + slots > used.len() {
+            used.resize(start + slots, false);
+        }
+        if used[start..start + slots].iter().all(|u| !u) {
+            for u in &mut used[start..start + slots] {
+                *u = true;
+            }
+            return start as u32;
+        }
+        start += 1;
+    }
+}
+
+fn reserve(used: &mut Vec<bool>, at: u32, slots: u32) -> bool {
+    let (a, n) = (at as usize, slots.max(1) as usize);
+    if used.len() < a + n {
+        used.resize(a + n, false);
+    }
+    let free = used[a..a + n].iter().all(|u| !u);
+    for u in &mut used[a..a + n] {
+        *u = true;
+    }
+    free
+}
+
+fn attributes(vs: &StageSrc<'_>, plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
+    let structs = &vs.parsed.structs;
+    let mut pending: Vec<(String, GlType, Option<(u32, Span)>, Span)> = Vec::new();
+    for item in &vs.parsed.items {
+        let Item::Var { quals, decls, .. } = item else { continue };
+        if !matches!(quals.storage(), Some(Storage::In | Storage::Attribute)) {
+            continue;
+        }
+        for d in decls {
+            let bad = match &d.ty {
+                GlType::Matrix { .. } => Some("matrix attributes are not supported; pass the columns as vec4 attributes"),
+                GlType::Array(..) => Some("array attributes are not supported"),
+                GlType::Struct(_) => Some("vertex inputs cannot be structs"),
+                GlType::Scalar(Scalar::Bool) | GlType::Vector(Scalar::Bool, _) => Some("vertex inputs cannot be bool"),
+                t if t.scalar() == Some(Scalar::Double) => Some("double-precision attributes are not supported"),
+                _ => None,
+            };
+            if let Some(why) = bad {
+                diags.push(Diagnostic::error(format!("attribute `{}` has an unsupported type {}", d.name, d.ty)).at(vs.file, d.span, why));
+                continue;
+            }
+            if !vs.used.contains(&d.name) {
+                let w = Diagnostic::warning(format!("attribute `{}` is declared but never used", d.name))
+                    .at(vs.file, d.span, "inactive: OpenGL gives it no location");
+                diags.push(w);
+                continue;
+            }
+            let explicit = quals.layout("location").and_then(|l| l.value.map(|v| (v.max(0) as u32, l.span)));
+            pending.push((d.name.clone(), d.ty.clone(), explicit, d.span));
+        }
+    }
+    let _ = structs;
+    let mut used = Vec::new();
+    for (name, _, ex, span) in &pending {
+        if let Some((loc, lspan)) = ex
+            && !reserve(&mut used, *loc, 1)
+        {
+            let e = Diagnostic::error(format!("attribute `{name}` shares location {loc} with another attribute"))
+                .at(vs.file, *lspan, "location used twice")
+                .also(vs.file, *span, "this attribute");
+            diags.push(e);
+        }
+    }
+    for (name, ty, ex, _) in pending {
+        let location = match ex {
+            Some((l, _)) => l,
+            None => allocate(&mut used, 1),
+        };
+        plan.attributes.push(PAttr { name, ty, location, builtin: false });
+    }
+    if vs.compat() {
+        let mut names: Vec<&str> = legacy::ATTRIBUTES.iter().map(|a| a.0).collect();
+        names.push("gl_FogCoord");
+        for n in names {
+            if vs.builtins_used.contains_key(n)
+                && let Some(ty) = legacy::attribute_type(n)
+            {
+                let location = allocate(&mut used, 1);
+                plan.attributes.push(PAttr { name: n.to_string(), ty, location, builtin: true });
+            }
+        }
+    }
+    plan.attributes.sort_by_key(|a| a.location);
+}
+
+fn side_of(s: &StageSrc<'_>, name: &str, span: Span, quals: &crate::parse::Quals) -> Side {
+    Side {
+        name: name.to_string(),
+        file: s.file,
+        span,
+        interp: quals.interp.map(|i| i.0),
+        location: quals.layout("location").and_then(|l| l.value).map(|v| v.max(0) as u32),
+        centroid: quals.centroid,
+        sample: quals.sample,
+    }
+}
+
+fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
+    let vs = stages.iter().find(|s| s.stage == Stage::Vertex);
+    let fs = stages.iter().find(|s| s.stage == Stage::Fragment);
+    let mut list: Vec<PVarying> = Vec::new();
+    let new = |name: &str, ty: GlType, slots: u32, is_block: bool| PVarying {
+        name: name.to_string(),
+        fs_name: name.to_string(),
+        ty,
+        location: 0,
+        slots,
+        interp: Interp::Smooth,
+        sampling: "center".into(),
+        builtin: false,
+        is_block,
+        vs: None,
+        fs: None,
+    };
+    // (stage, declared name, type, slots, is_block, side)
+    let mut decls: Vec<(Stage, String, GlType, u32, bool, Side, Option<Vec<Member>>)> = Vec::new();
+    for s in stages {
+        let dir_ok = |st: Option<Storage>| match s.stage {
+            Stage::Vertex => matches!(st, Some(Storage::Out | Storage::Varying)),
+            Stage::Fragment => matches!(st, Some(Storage::In | Storage::Varying)),
+        };
+        for item in &s.parsed.items {
+            match item {
+                Item::Var { quals, decls: ds, .. } if dir_ok(quals.storage()) => {
+                    for d in ds {
+                        if let GlType::Struct(_) = d.ty.base() {
+                            let e = Diagnostic::error(format!("varying `{}` is a struct, which is not supported", d.name))
+                                .at(s.file, d.span, "use an interface block or separate varyings");
+                            diags.push(e);
+                            continue;
+                        }
+                        if d.ty.base() == &GlType::Scalar(Scalar::Bool) || matches!(d.ty.base(), GlType::Vector(Scalar::Bool, _)) {
+                            diags.push(Diagnostic::error(format!("varying `{}` cannot be bool", d.name)).at(s.file, d.span, "GLSL forbids bool varyings"));
+                            continue;
+                        }
+                        let slots = d.ty.location_slots(&s.parsed.structs);
+                        decls.push((s.stage, d.name.clone(), d.ty.clone(), slots, false, side_of(s, &d.name, d.span, quals), None));
+                    }
+                }
+                Item::Block { quals, name, name_span, members, .. } if dir_ok(quals.storage()) && name != "gl_PerVertex" => {
+                    let slots = members.iter().map(|m| m.ty.location_slots(&s.parsed.structs)).sum();
+                    let mems: Vec<Member> = members.iter().map(|m| Member { name: m.name.clone(), ty: m.ty.clone() }).collect();
+                    let needs_flat = members.iter().any(|m| m.ty.needs_flat());
+                    let mut side = side_of(s, name, *name_span, quals);
+                    if needs_flat && side.interp.is_none() {
+                        side.interp = Some(Interp::Flat);
+                    }
+                    decls.push((s.stage, name.clone(), GlType::Struct(name.clone()), slots, true, side, Some(mems)));
+                }
+                _ => {}
+            }
+        }
+    }
+    let mut block_members: Vec<(String, Vec<Member>)> = Vec::new();
+    for (stage, name, ty, slots, is_block, side, mems) in decls {
+        match stage {
+            Stage::Vertex => {
+                let mut v = new(&name, ty, slots, is_block);
+                v.vs = Some(side);
+                if let Some(m) = mems {
+                    block_members.push((name.clone(), m));
+                }
+                list.push(v);
+            }
+            Stage::Fragment => match list.iter_mut().find(|v| v.vs.is_some() && v.name == name && v.is_block == is_block) {
+                Some(v) => {
+                    let vsd = v.vs.as_ref().map_or((0, Span::default()), |s| (s.file, s.span));
+                    let types_match = if is_block {
+                        let vm = block_members.iter().find(|b| b.0 == name).map(|b| &b.1);
+                        vm.is_some_and(|vm| {
+                            let fm = mems.as_deref().unwrap_or(&[]);
+                            vm.len() == fm.len() && vm.iter().zip(fm).all(|(a, b)| a.name == b.name && a.ty == b.ty)
+                        })
+                    } else {
+                        v.ty == ty
+                    };
+                    if !types_match {
+                        let e = Diagnostic::error(format!("varying `{name}` has different types in the two shaders"))
+                            .at(side.file, side.span, format!("{ty} in the fragment shader"))
+                            .also(vsd.0, vsd.1, format!("{} in the vertex shader", v.ty));
+                        diags.push(e);
+                    }
+                    v.fs = Some(side);
+                }
+                None => {
+                    if vs.is_some() {
+                        let e = Diagnostic::error(format!("fragment shader input `{name}` is not written by the vertex shader"))
+                            .at(side.file, side.span, "no vertex shader output has this name")
+                            .note("OpenGL links varyings by name: declare `out` with the same name and type in the vertex shader");
+                        diags.push(e);
+                        continue;
+                    }
+                    let mut v = new(&name, ty, slots, is_block);
+                    v.fs = Some(side);
+                    list.push(v);
+                }
+            },
+        }
+    }
+    // Built-in varyings of the compatibility profile.
+    for (vs_name, fs_name, _) in legacy::VARYINGS {
+        let in_vs = vs.is_some_and(|s| s.compat() && s.builtins_used.contains_key(vs_name));
+        let in_fs = fs.is_some_and(|s| s.compat() && s.builtins_used.contains_key(fs_name));
+        if !in_vs && !in_fs {
+            continue;
+        }
+        let n = stages.iter().map(|s| s.tex_coord_len).max().unwrap_or(1);
+        let Some(ty) = legacy::varying_type(vs_name, n) else { continue };
+        let slots = ty.location_slots(&Structs::new());
+        let mut v = new(vs_name, ty, slots, false);
+        v.fs_name = fs_name.to_string();
+        v.builtin = true;
+        list.push(v);
+    }
+    // Interpolation, as GL 3.30/4.10 requires: the same qualifier in both stages, and `flat`
+    // for integer fragment inputs.
+    for v in &mut list {
+        let (vi, fi) = (v.vs.as_ref().and_then(|s| s.interp), v.fs.as_ref().and_then(|s| s.interp));
+        if let (Some(a), Some(b)) = (vi, fi)
+            && a != b
+            && let (Some(vsd), Some(fsd)) = (&v.vs, &v.fs)
+        {
+            let e = Diagnostic::error(format!("varying `{}` has different interpolation qualifiers in the two shaders", v.name))
+                .at(fsd.file, fsd.span, format!("`{}` in the fragment shader", interp_name(b)))
+                .also(vsd.file, vsd.span, format!("`{}` in the vertex shader", interp_name(a)));
+            diags.push(e);
+        }
+        v.interp = fi.or(vi).unwrap_or(Interp::Smooth);
+        if v.ty.needs_flat() && v.interp != Interp::Flat {
+            if let Some(fsd) = &v.fs {
+                let e = Diagnostic::error(format!("integer fragment shader input `{}` must be declared `flat`", v.name))
+                    .at(fsd.file, fsd.span, "integers cannot be interpolated");
+                diags.push(e);
+            }
+            v.interp = Interp::Flat;
+        }
+        let sides = [&v.vs, &v.fs];
+        if sides.iter().any(|s| s.as_ref().is_some_and(|s| s.sample)) {
+            v.sampling = "sample".into();
+        } else if sides.iter().any(|s| s.as_ref().is_some_and(|s| s.centroid)) {
+            v.sampling = "centroid".into();
+        }
+    }
+    // Locations: explicit ones first, then in declaration order.
+    let mut used = Vec::new();
+    for v in &mut list {
+        let (a, b) = (v.vs.as_ref().and_then(|s| s.location), v.fs.as_ref().and_then(|s| s.location));
+        if let (Some(x), Some(y)) = (a, b)
+            && x != y
+            && let Some(fsd) = &v.fs
+        {
+            let e = Diagnostic::error(format!("varying `{}` has location {x} in the vertex shader and {y} in the fragment shader", v.name))
+                .at(fsd.file, fsd.span, "locations differ");
+            diags.push(e);
+        }
+        if let Some(l) = a.or(b) {
+            v.location = l;
+            if !reserve(&mut used, l, v.slots)
+                && let Some(side) = v.fs.as_ref().or(v.vs.as_ref())
+            {
+                let e = Diagnostic::error(format!("varying `{}` overlaps another varying's location", v.name))
+                    .at(side.file, side.span, format!("location {l}"));
+                diags.push(e);
+            }
+        }
+    }
+    for v in &mut list {
+        if v.vs.as_ref().and_then(|s| s.location).or(v.fs.as_ref().and_then(|s| s.location)).is_none() {
+            v.location = allocate(&mut used, v.slots);
+        }
+    }
+    plan.varyings = list;
+}
+
+fn interp_name(i: Interp) -> &'static str {
+    match i {
+        Interp::Smooth => "smooth",
+        Interp::Flat => "flat",
+        Interp::NoPerspective => "noperspective",
+    }
+}
+
+fn outputs(fs: &StageSrc<'_>, plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
+    let mut pending = Vec::new();
+    for item in &fs.parsed.items {
+        let Item::Var { quals, decls, .. } = item else { continue };
+        if quals.storage() != Some(Storage::Out) {
+            continue;
+        }
+        for d in decls {
+            let explicit = quals.layout("location").and_then(|l| l.value).map(|v| v.max(0) as u32);
+            pending.push((d.name.clone(), d.ty.clone(), explicit, d.span));
+        }
+    }
+    let legacy_color = fs.builtins_used.get("gl_FragColor").copied();
+    let legacy_data = fs.builtins_used.get("gl_FragData").copied();
+    if let (Some((name, _, _, span)), Some(lspan)) = (pending.first(), legacy_color.or(legacy_data)) {
+        let e = Diagnostic::error(format!("the shader writes both `out {name}` and a gl_FragColor/gl_FragData built-in"))
+            .at(fs.file, lspan, "built-in output")
+            .also(fs.file, *span, "declared output");
+        diags.push(e);
+    }
+    let mut used = Vec::new();
+    for (name, ty, ex, span) in &pending {
+        if let Some(l) = ex
+            && !reserve(&mut used, *l, ty.location_slots(&fs.parsed.structs))
+        {
+            diags.push(Diagnostic::error(format!("fragment output `{name}` overlaps another output at location {l}")).at(fs.file, *span, "location used twice"));
+        }
+    }
+    for (name, ty, ex, _) in pending {
+        let location = match ex {
+            Some(l) => l,
+            None => allocate(&mut used, ty.location_slots(&fs.parsed.structs)),
+        };
+        plan.outputs.push(POutput { name, ty, location, builtin: false });
+    }
+    if legacy_color.is_some() {
+        plan.outputs.push(POutput { name: "gl_FragColor".into(), ty: legacy::vec(4), location: 0, builtin: true });
+    } else if legacy_data.is_some() {
+        let n = fs.frag_data_len.max(1);
+        plan.outputs.push(POutput { name: "gl_FragData".into(), ty: GlType::Array(Box::new(legacy::vec(4)), n), location: 0, builtin: true });
+    }
+}

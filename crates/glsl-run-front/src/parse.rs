@@ -1,0 +1,661 @@
+//! The global scope of a preprocessed shader, parsed just far enough to rewrite it: qualifiers,
+//! types and names of every global declaration, struct and interface-block members, function
+//! headers and the token ranges of function bodies.
+//!
+//! Statements inside function bodies are not parsed here; naga parses them. What this parser
+//! cannot make sense of is reported at the token, and the stage is not handed to naga.
+
+use crate::consteval::{self, Env, Value};
+use crate::diag::{Diagnostic, FileId};
+use crate::lex::Kind;
+use crate::pp::Tok;
+use crate::source::Span;
+use crate::types::{GlType, Member, StructDef, Structs};
+use std::collections::HashMap;
+use std::ops::Range;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Storage {
+    Uniform,
+    In,
+    Out,
+    Attribute,
+    Varying,
+    Const,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Interp {
+    Smooth,
+    Flat,
+    #[serde(rename = "noperspective")]
+    NoPerspective,
+}
+
+#[derive(Clone, Debug)]
+pub(crate) struct LayoutQ {
+    pub name: String,
+    pub value: Option<i64>,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Quals {
+    pub storage: Option<(Storage, Span)>,
+    pub interp: Option<(Interp, Span)>,
+    pub centroid: bool,
+    pub sample: bool,
+    pub invariant: bool,
+    pub layout: Vec<LayoutQ>,
+    pub span: Option<Span>,
+}
+
+impl Quals {
+    pub fn storage(&self) -> Option<Storage> {
+        self.storage.map(|s| s.0)
+    }
+    pub fn layout(&self, name: &str) -> Option<&LayoutQ> {
+        self.layout.iter().find(|l| l.name == name)
+    }
+}
+
+#[derive(Clone, Debug)]
+pub(crate) struct Declarator {
+    pub name: String,
+    pub span: Span,
+    /// The declared type, array dimensions included.
+    pub ty: GlType,
+    /// Tokens of the array dimensions written after the name.
+    pub arr: Range<usize>,
+    /// Tokens of the initializer (after `=`).
+    pub init: Option<Range<usize>>,
+}
+
+#[derive(Clone, Debug)]
+pub(crate) struct MemberDecl {
+    pub name: String,
+    pub span: Span,
+    pub ty: GlType,
+    /// Type tokens, precision qualifiers left out.
+    pub ty_range: Range<usize>,
+    pub arr: Range<usize>,
+}
+
+#[derive(Clone, Debug)]
+pub(crate) struct Param {
+    pub ty: GlType,
+    pub ty_range: Range<usize>,
+    /// Parameter qualifier tokens (`in`, `out`, `inout`, `const`, precision).
+    pub quals: Range<usize>,
+    pub name: Option<(String, Span)>,
+    pub arr: Range<usize>,
+}
+
+#[derive(Clone, Debug)]
+pub(crate) enum Item {
+    /// Emitted as written (precision statements, plain globals, consts).
+    Raw(Range<usize>),
+    Struct { name: String, span: Span, members: Vec<MemberDecl> },
+    Var { quals: Quals, ty: GlType, ty_range: Range<usize>, decls: Vec<Declarator>, span: Span, range: Range<usize> },
+    Block { quals: Quals, name: String, name_span: Span, members: Vec<MemberDecl>, instance: Option<Declarator>, span: Span },
+    Function { ret: Range<usize>, name: String, name_span: Span, params: Vec<Param>, body: Option<Range<usize>>, span: Span },
+    /// `layout(...) in;`, `invariant gl_Position;` and other declarations with no effect here.
+    Ignored,
+}
+
+pub(crate) struct Parsed {
+    pub items: Vec<Item>,
+    pub structs: Structs,
+    pub struct_spans: HashMap<String, Span>,
+    pub consts: Env,
+}
+
+/// Deepest bracket nesting accepted; naga's recursive parser must never see more.
+pub(crate) const MAX_NESTING: usize = 200;
+
+const STORAGE: [(&str, Storage); 6] = [
+    ("uniform", Storage::Uniform),
+    ("in", Storage::In),
+    ("out", Storage::Out),
+    ("attribute", Storage::Attribute),
+    ("varying", Storage::Varying),
+    ("const", Storage::Const),
+];
+
+fn is_precision(s: &str) -> bool {
+    matches!(s, "highp" | "mediump" | "lowp")
+}
+
+pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, diags: &mut Vec<Diagnostic>) -> Parsed {
+    let mut p = Parser { toks, pos: 0, file, diags, structs: Structs::new(), struct_spans: HashMap::new(), consts: Env::new() };
+    let mut items = Vec::new();
+    if !p.check_nesting() {
+        return Parsed { items, structs: p.structs, struct_spans: p.struct_spans, consts: p.consts };
+    }
+    while p.pos < toks.len() {
+        let start = p.pos;
+        match p.item() {
+            Ok(mut its) => items.append(&mut its),
+            Err((span, msg, label)) => {
+                let d = Diagnostic::error(msg).at(file, span, label);
+                p.diags.push(d);
+                // Resynchronise after the next `;` or `}` at depth 0.
+                p.pos = start.max(p.pos);
+                p.skip_to_item_end();
+            }
+        }
+        if p.pos == start {
+            p.pos += 1;
+        }
+    }
+    Parsed { items, structs: p.structs, struct_spans: p.struct_spans, consts: p.consts }
+}
+
+type PResult<T> = Result<T, (Span, String, String)>;
+
+struct Parser<'t, 'a, 'd> {
+    toks: &'t [Tok<'a>],
+    pos: usize,
+    file: FileId,
+    diags: &'d mut Vec<Diagnostic>,
+    structs: Structs,
+    struct_spans: HashMap<String, Span>,
+    consts: Env,
+}
+
+impl<'a> Parser<'_, 'a, '_> {
+    fn check_nesting(&mut self) -> bool {
+        let mut depth = 0usize;
+        for t in self.toks {
+            if t.kind != Kind::Punct {
+                continue;
+            }
+            match t.text.as_ref() {
+                "(" | "[" | "{" => {
+                    depth += 1;
+                    if depth > MAX_NESTING {
+                        let d = Diagnostic::error("brackets nested too deeply")
+                            .at(self.file, t.span, format!("more than {MAX_NESTING} levels of (, [ or {{"));
+                        self.diags.push(d);
+                        return false;
+                    }
+                }
+                ")" | "]" | "}" => depth = depth.saturating_sub(1),
+                _ => {}
+            }
+        }
+        true
+    }
+
+    fn peek(&self) -> Option<&str> {
+        self.toks.get(self.pos).map(|t| t.text.as_ref())
+    }
+    fn peek_at(&self, k: usize) -> Option<&str> {
+        self.toks.get(self.pos + k).map(|t| t.text.as_ref())
+    }
+    fn here(&self) -> Span {
+        self.toks.get(self.pos).or(self.toks.last()).map_or(Span::default(), |t| t.span)
+    }
+    fn span_from(&self, start: usize) -> Span {
+        let s = self.toks.get(start).map_or(Span::default(), |t| t.span);
+        let e = self.toks.get(self.pos.saturating_sub(1).max(start)).map_or(s, |t| t.span);
+        s.to(e)
+    }
+    fn fail<T>(&self, msg: impl Into<String>, label: impl Into<String>) -> PResult<T> {
+        Err((self.here(), msg.into(), label.into()))
+    }
+    fn expect(&mut self, s: &str, what: &str) -> PResult<Span> {
+        if self.peek() == Some(s) {
+            let sp = self.here();
+            self.pos += 1;
+            Ok(sp)
+        } else {
+            let found = self.peek().map_or("end of file".to_string(), |t| format!("`{t}`"));
+            self.fail(format!("expected `{s}` {what}, found {found}"), format!("expected `{s}`"))
+        }
+    }
+    fn ident(&mut self, what: &str) -> PResult<(String, Span)> {
+        match self.toks.get(self.pos) {
+            Some(t) if t.is_ident() => {
+                self.pos += 1;
+                Ok((t.text.to_string(), t.span))
+            }
+            _ => {
+                let found = self.peek().map_or("end of file".to_string(), |t| format!("`{t}`"));
+                self.fail(format!("expected {what}, found {found}"), format!("expected {what}"))
+            }
+        }
+    }
+
+    fn skip_to_item_end(&mut self) {
+        let mut depth = 0i32;
+        while let Some(t) = self.peek().map(str::to_string) {
+            self.pos += 1;
+            match t.as_str() {
+                "{" | "(" | "[" => depth += 1,
+                "}" | ")" | "]" => {
+                    depth -= 1;
+                    if depth <= 0 && t == "}" {
+                        if self.peek() == Some(";") {
+                            self.pos += 1;
+                        }
+                        return;
+                    }
+                }
+                ";" if depth <= 0 => return,
+                _ => {}
+            }
+        }
+    }
+
+    /// Index of the token matching the bracket at `open`.
+    fn matching(&self, open: usize) -> Option<usize> {
+        let (o, c) = match self.toks.get(open)?.text.as_ref() {
+            "(" => ("(", ")"),
+            "[" => ("[", "]"),
+            "{" => ("{", "}"),
+            _ => return None,
+        };
+        let mut depth = 0usize;
+        for (i, t) in self.toks.iter().enumerate().skip(open) {
+            if t.is(o) {
+                depth += 1;
+            } else if t.is(c) {
+                depth -= 1;
+                if depth == 0 {
+                    return Some(i);
+                }
+            }
+        }
+        None
+    }
+
+    fn quals(&mut self) -> PResult<Quals> {
+        let start = self.pos;
+        let mut q = Quals::default();
+        loop {
+            let Some(t) = self.toks.get(self.pos) else { break };
+            let text = t.text.as_ref();
+            let span = t.span;
+            if let Some((_, s)) = STORAGE.iter().find(|(k, _)| *k == text) {
+                if q.storage.is_some() {
+                    // `const in` parameters do not occur at global scope; two storage
+                    // qualifiers are an error in GLSL.
+                    return self.fail(format!("more than one storage qualifier (`{text}`)"), "second storage qualifier");
+                }
+                q.storage = Some((*s, span));
+                self.pos += 1;
+            } else if let Some(i) = match text {
+                "smooth" => Some(Interp::Smooth),
+                "flat" => Some(Interp::Flat),
+                "noperspective" => Some(Interp::NoPerspective),
+                _ => None,
+            } {
+                q.interp = Some((i, span));
+                self.pos += 1;
+            } else if text == "centroid" {
+                q.centroid = true;
+                self.pos += 1;
+            } else if text == "sample" {
+                q.sample = true;
+                self.pos += 1;
+            } else if text == "invariant" || text == "precise" {
+                q.invariant = true;
+                self.pos += 1;
+            } else if is_precision(text) {
+                self.pos += 1;
+            } else if text == "layout" {
+                self.pos += 1;
+                self.expect("(", "after `layout`")?;
+                loop {
+                    let (name, nspan) = self.ident("a layout qualifier")?;
+                    let mut value = None;
+                    let mut lspan = nspan;
+                    if self.peek() == Some("=") {
+                        self.pos += 1;
+                        let vs = self.pos;
+                        while !matches!(self.peek(), Some(",") | Some(")") | None) {
+                            self.pos += 1;
+                        }
+                        lspan = lspan.to(self.span_from(vs));
+                        let v = consteval::eval(&self.toks[vs..self.pos], &self.consts, &self.structs)
+                            .map_err(|(s, m)| (s, m, "in this layout qualifier".to_string()))?;
+                        value = match v.data.first() {
+                            Some(consteval::Num::I(n)) => Some(*n),
+                            Some(consteval::Num::U(n)) => Some(*n as i64),
+                            _ => return Err((lspan, format!("layout `{name}` needs an integer"), "here".into())),
+                        };
+                    }
+                    q.layout.push(LayoutQ { name, value, span: lspan });
+                    if self.peek() == Some(",") {
+                        self.pos += 1;
+                        continue;
+                    }
+                    self.expect(")", "to close `layout(`")?;
+                    break;
+                }
+            } else if matches!(text, "subroutine" | "patch" | "buffer" | "shared" | "coherent" | "volatile" | "restrict" | "readonly" | "writeonly") {
+                let why = match text {
+                    "subroutine" => "subroutines have no WebGPU equivalent",
+                    "patch" => "tessellation shaders are not supported",
+                    _ => "storage buffers and images need GLSL 4.20+, which glsl-run does not run",
+                };
+                return self.fail(format!("`{text}` is not supported"), why);
+            } else {
+                break;
+            }
+        }
+        if self.pos > start {
+            q.span = Some(self.span_from(start));
+        }
+        Ok(q)
+    }
+
+    /// Parses a type specifier (no qualifiers): a keyword, a struct name, maybe `[N]`.
+    fn type_spec(&mut self) -> PResult<(GlType, Range<usize>)> {
+        let start = self.pos;
+        let Some(t) = self.toks.get(self.pos) else { return self.fail("expected a type", "expected a type") };
+        let text = t.text.to_string();
+        let mut ty = if let Some(ty) = GlType::from_keyword(&text) {
+            ty
+        } else if let Some(s) = GlType::sampler_from_keyword(&text) {
+            match s {
+                Ok(s) => GlType::Sampler(s),
+                Err(why) => return Err((t.span, format!("`{text}` is not supported"), why.to_string())),
+            }
+        } else if self.structs.contains_key(&text) {
+            GlType::Struct(text.clone())
+        } else if t.is_ident() {
+            return Err((t.span, format!("unknown type `{text}`"), "not a GLSL type or a struct declared before".into()));
+        } else {
+            return Err((t.span, format!("expected a type, found `{text}`"), "expected a type".into()));
+        };
+        self.pos += 1;
+        // `float[3] x`
+        let arr_start = self.pos;
+        let dims = self.array_dims()?;
+        for d in dims.into_iter().rev() {
+            match d {
+                Some(n) => ty = GlType::Array(Box::new(ty), n),
+                None => return Err((self.span_from(arr_start), "unsized array type".into(), "give the size".into())),
+            }
+        }
+        Ok((ty, start..self.pos))
+    }
+
+    /// `[N][M]...`; `None` for `[]`.
+    fn array_dims(&mut self) -> PResult<Vec<Option<u32>>> {
+        let mut dims = Vec::new();
+        while self.peek() == Some("[") {
+            let open = self.pos;
+            let Some(close) = self.matching(open) else { return self.fail("unclosed `[`", "no matching `]`") };
+            let span = self.toks[open].span.to(self.toks[close].span);
+            if close == open + 1 {
+                dims.push(None);
+            } else {
+                let n = consteval::eval_size(&self.toks[open + 1..close], &self.consts, &self.structs, span)
+                    .map_err(|(s, m)| (s, m, "array size".to_string()))?;
+                dims.push(Some(n));
+            }
+            self.pos = close + 1;
+        }
+        Ok(dims)
+    }
+
+    fn apply_dims(ty: &GlType, dims: &[Option<u32>], init_len: Option<u32>) -> Option<GlType> {
+        let mut t = ty.clone();
+        for d in dims.iter().rev() {
+            let n = d.or(init_len)?;
+            t = GlType::Array(Box::new(t), n);
+        }
+        Some(t)
+    }
+
+    /// Members of a struct or interface block, after `{`, up to and including `}`.
+    fn members(&mut self, what: &str) -> PResult<Vec<MemberDecl>> {
+        let mut members = Vec::new();
+        loop {
+            match self.peek() {
+                Some("}") => {
+                    self.pos += 1;
+                    break;
+                }
+                None => return self.fail(format!("unterminated {what}"), "expected `}`"),
+                _ => {}
+            }
+            let q = self.quals()?;
+            let _ = q; // members' qualifiers (precision, interpolation in blocks) are dropped
+            let (ty, ty_range) = self.type_spec()?;
+            loop {
+                let (name, span) = self.ident("a member name")?;
+                let arr_start = self.pos;
+                let dims = self.array_dims()?;
+                let mty = Self::apply_dims(&ty, &dims, None)
+                    .ok_or((span, format!("member `{name}` needs an array size"), "unsized array".to_string()))?;
+                members.push(MemberDecl { name, span, ty: mty, ty_range: ty_range.clone(), arr: arr_start..self.pos });
+                if self.peek() == Some(",") {
+                    self.pos += 1;
+                    continue;
+                }
+                self.expect(";", &format!("after a {what} member"))?;
+                break;
+            }
+        }
+        Ok(members)
+    }
+
+    fn item(&mut self) -> PResult<Vec<Item>> {
+        let start = self.pos;
+        match self.peek() {
+            Some(";") => {
+                self.pos += 1;
+                return Ok(vec![Item::Ignored]);
+            }
+            Some("precision") => {
+                while !matches!(self.peek(), Some(";") | None) {
+                    self.pos += 1;
+                }
+                self.expect(";", "after a precision statement")?;
+                return Ok(vec![Item::Raw(start..self.pos)]);
+            }
+            _ => {}
+        }
+        let quals = self.quals()?;
+        // Default declarations: `layout(std140) uniform;`, `layout(early_fragment_tests) in;`.
+        if matches!(quals.storage(), Some(Storage::Uniform | Storage::In | Storage::Out)) && self.peek() == Some(";") {
+            self.pos += 1;
+            return Ok(vec![Item::Ignored]);
+        }
+        // `invariant gl_Position;`
+        if quals.invariant && quals.storage.is_none() && self.toks.get(self.pos).is_some_and(Tok::is_ident) {
+            if self.peek_at(1) == Some(";") || self.peek_at(1) == Some(",") {
+                while !matches!(self.peek(), Some(";") | None) {
+                    self.pos += 1;
+                }
+                self.expect(";", "")?;
+                return Ok(vec![Item::Ignored]);
+            }
+        }
+        // Interface blocks: `uniform Name { ... } inst;`
+        if matches!(quals.storage(), Some(Storage::Uniform | Storage::In | Storage::Out))
+            && self.toks.get(self.pos).is_some_and(Tok::is_ident)
+            && self.peek_at(1) == Some("{")
+            && GlType::from_keyword(self.peek().unwrap_or("")).is_none()
+        {
+            let (name, name_span) = self.ident("a block name")?;
+            self.pos += 1; // {
+            let members = self.members("block")?;
+            let mut instance = None;
+            if let Some(t) = self.toks.get(self.pos).filter(|t| t.is_ident()) {
+                let (iname, ispan) = (t.text.to_string(), t.span);
+                self.pos += 1;
+                let arr_start = self.pos;
+                let dims = self.array_dims()?;
+                let ty = Self::apply_dims(&GlType::Struct(name.clone()), &dims, None)
+                    .ok_or((ispan, "block instance arrays need a size".to_string(), "unsized".to_string()))?;
+                instance = Some(Declarator { name: iname, span: ispan, ty, arr: arr_start..self.pos, init: None });
+            }
+            self.expect(";", "after an interface block")?;
+            let span = self.span_from(start);
+            return Ok(vec![Item::Block { quals, name, name_span, members, instance, span }]);
+        }
+        // Struct declarations.
+        let mut out = Vec::new();
+        let (ty, ty_range) = if self.peek() == Some("struct") {
+            let struct_tok = self.pos;
+            self.pos += 1;
+            let (name, span) = match self.toks.get(self.pos) {
+                Some(t) if t.is_ident() => {
+                    self.pos += 1;
+                    (t.text.to_string(), t.span)
+                }
+                _ => return self.fail("anonymous structs are not supported", "give the struct a name"),
+            };
+            if let Some(prev) = self.struct_spans.get(&name) {
+                let d = Diagnostic::error(format!("struct `{name}` is declared twice"))
+                    .at(self.file, span, "declared again here")
+                    .also(self.file, *prev, "first declared here");
+                self.diags.push(d);
+            }
+            self.expect("{", "after the struct name")?;
+            let members = self.members("struct")?;
+            if members.is_empty() {
+                return Err((span, format!("struct `{name}` has no members"), "GLSL structs need a member".into()));
+            }
+            let def = StructDef {
+                name: name.clone(),
+                members: members.iter().map(|m| Member { name: m.name.clone(), ty: m.ty.clone() }).collect(),
+            };
+            self.structs.insert(name.clone(), def);
+            self.struct_spans.insert(name.clone(), span);
+            out.push(Item::Struct { name: name.clone(), span, members });
+            if self.peek() == Some(";") && quals.storage.is_none() {
+                self.pos += 1;
+                return Ok(out);
+            }
+            // `struct S {...} s;` / `uniform struct S {...} s;`: the name token stands for the type.
+            let _ = struct_tok;
+            let name_idx = self.toks[..self.pos].iter().rposition(|t| t.span == span && t.text == name).unwrap_or(struct_tok + 1);
+            (GlType::Struct(name), name_idx..name_idx + 1)
+        } else {
+            self.type_spec()?
+        };
+        // Function prototype or definition.
+        if self.toks.get(self.pos).is_some_and(Tok::is_ident) && self.peek_at(1) == Some("(") {
+            if let Some((_, sspan)) = quals.storage {
+                return Err((sspan, "a function cannot have a storage qualifier".into(), "remove this".into()));
+            }
+            let (name, name_span) = self.ident("a function name")?;
+            let open = self.pos;
+            let Some(close) = self.matching(open) else { return self.fail("unclosed `(`", "no matching `)`") };
+            let params = self.params(open + 1, close)?;
+            self.pos = close + 1;
+            let body = match self.peek() {
+                Some(";") => {
+                    self.pos += 1;
+                    None
+                }
+                Some("{") => {
+                    let Some(end) = self.matching(self.pos) else {
+                        return self.fail(format!("the body of `{name}` is not closed"), "no matching `}`");
+                    };
+                    let b = self.pos..end + 1;
+                    self.pos = end + 1;
+                    Some(b)
+                }
+                _ => return self.fail(format!("expected `{{` or `;` after the parameters of `{name}`"), "expected a body"),
+            };
+            let span = self.span_from(start);
+            out.push(Item::Function { ret: ty_range, name, name_span, params, body, span });
+            return Ok(out);
+        }
+        // Variable declarations.
+        let mut decls = Vec::new();
+        loop {
+            let (name, span) = self.ident("a variable name")?;
+            let arr_start = self.pos;
+            let dims = self.array_dims()?;
+            let arr = arr_start..self.pos;
+            let mut init = None;
+            if self.peek() == Some("=") {
+                self.pos += 1;
+                let is = self.pos;
+                let mut depth = 0i32;
+                while let Some(t) = self.peek() {
+                    match t {
+                        "(" | "[" | "{" => depth += 1,
+                        ")" | "]" | "}" => depth -= 1,
+                        "," | ";" if depth <= 0 => break,
+                        _ => {}
+                    }
+                    self.pos += 1;
+                }
+                if self.pos == is {
+                    return self.fail("expected an initializer after `=`", "expected a value");
+                }
+                init = Some(is..self.pos);
+            }
+            // Unsized arrays take their size from the initializer.
+            let init_val: Option<Value> = init.as_ref().and_then(|r| consteval::eval(&self.toks[r.clone()], &self.consts, &self.structs).ok());
+            let init_len = init_val.as_ref().and_then(|v| match &v.ty {
+                GlType::Array(_, n) => Some(*n),
+                _ => None,
+            });
+            let dty = Self::apply_dims(&ty, &dims, init_len)
+                .ok_or((span, format!("`{name}` needs an array size"), "unsized array without initializer".to_string()))?;
+            if quals.storage() == Some(Storage::Const)
+                && let Some(v) = init_val
+                && let Some(v) = consteval::convert_implicit(&v, &dty, &self.structs)
+            {
+                self.consts.insert(name.clone(), v);
+            }
+            decls.push(Declarator { name, span, ty: dty, arr, init });
+            if self.peek() == Some(",") {
+                self.pos += 1;
+                continue;
+            }
+            self.expect(";", "after a declaration")?;
+            break;
+        }
+        let span = self.span_from(start);
+        // After an inline struct the declaration proper starts at the struct's name.
+        let range_start = if out.is_empty() { start } else { ty_range.start };
+        out.push(Item::Var { quals, ty, ty_range, decls, span, range: range_start..self.pos });
+        Ok(out)
+    }
+
+    fn params(&mut self, from: usize, to: usize) -> PResult<Vec<Param>> {
+        let mut params = Vec::new();
+        self.pos = from;
+        if to == from || (to == from + 1 && self.toks[from].is("void")) {
+            return Ok(params);
+        }
+        while self.pos < to {
+            let qs = self.pos;
+            while self.peek().is_some_and(|t| matches!(t, "in" | "out" | "inout" | "const") || is_precision(t)) {
+                self.pos += 1;
+            }
+            let quals = qs..self.pos;
+            let (ty, ty_range) = self.type_spec()?;
+            let mut name = None;
+            let arr_start;
+            let mut pty = ty;
+            if self.pos < to && self.toks[self.pos].is_ident() {
+                name = Some((self.toks[self.pos].text.to_string(), self.toks[self.pos].span));
+                self.pos += 1;
+                arr_start = self.pos;
+                let dims = self.array_dims()?;
+                pty = Self::apply_dims(&pty, &dims, None).ok_or((self.here(), "unsized array parameter".into(), "give the size".into()))?;
+            } else {
+                arr_start = self.pos;
+            }
+            let arr = arr_start..self.pos;
+            params.push(Param { ty: pty, ty_range, quals, name, arr });
+            if self.pos < to {
+                self.expect(",", "between parameters")?;
+            }
+        }
+        Ok(params)
+    }
+}

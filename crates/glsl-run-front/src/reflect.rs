@@ -1,0 +1,140 @@
+//! The reflection of a linked program: what a runtime needs to feed it, by OpenGL names.
+//!
+//! Written to `<name>.reflect.json` by `glsl-run translate -o`, and read by the runtime to lay
+//! out vertex buffers (attributes by name and location), to write uniforms at their std140
+//! offsets by GL name (`Lights[2].color`), and to bind textures per texture unit.
+
+use crate::source::Stage;
+use serde::{Deserialize, Serialize};
+
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Reflection {
+    /// `#version` of the sources (110 when absent).
+    pub glsl_version: u32,
+    pub stages: Vec<Stage>,
+    /// Every active uniform (samplers excluded; they are in `textures`), by GL name.
+    pub uniforms: Vec<Uniform>,
+    /// Uniforms that are declared but never used (OpenGL calls them inactive).
+    pub inactive_uniforms: Vec<String>,
+    pub uniform_buffers: Vec<UniformBuffer>,
+    pub attributes: Vec<Attribute>,
+    pub varyings: Vec<Varying>,
+    pub fragment_outputs: Vec<FragmentOutput>,
+    pub textures: Vec<Texture>,
+    pub conventions: Conventions,
+}
+
+/// Where one uniform lives in one stage's buffer.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, Eq)]
+pub struct UniformLocation {
+    pub stage: Stage,
+    pub group: u32,
+    pub binding: u32,
+    /// Byte offset of element 0 in the buffer.
+    pub offset: u32,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Uniform {
+    /// The GL name, as `glGetActiveUniform` reports it: `Shininess`, `Lights[2].color`, `w[0]`
+    /// (an array of a basic type is one entry of `array_size` elements).
+    pub name: String,
+    /// GL type of one element: `float`, `vec3`, `bool`, `mat2`...
+    #[serde(rename = "type")]
+    pub gl_type: String,
+    /// How each component is stored: `f32`, `i32` or `u32` (bools are `u32`, 0 or 1).
+    pub storage: String,
+    pub array_size: u32,
+    /// Bytes between array elements (0 when not an array).
+    pub array_stride: u32,
+    /// Bytes between matrix columns (0 when not a matrix).
+    pub matrix_stride: u32,
+    /// Bytes one element occupies (a `mat3` is 48: three columns of 16).
+    pub size: u32,
+    /// The uniform block, for members of a declared `uniform Block { ... }`.
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub block: Option<String>,
+    /// A legacy built-in such as `gl_ModelViewMatrix`, for the runtime to fill.
+    #[serde(skip_serializing_if = "std::ops::Not::not", default)]
+    pub builtin: bool,
+    pub stages: Vec<Stage>,
+    pub locations: Vec<UniformLocation>,
+    /// The declared initializer, components flattened (matrices column-major).
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub default: Option<serde_json::Value>,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, Eq)]
+pub struct UniformBuffer {
+    /// `vertex default block`, `fragment default block`, or the declared block name.
+    pub name: String,
+    pub group: u32,
+    pub binding: u32,
+    pub size: u32,
+    pub stages: Vec<Stage>,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, Eq)]
+pub struct Attribute {
+    pub name: String,
+    #[serde(rename = "type")]
+    pub gl_type: String,
+    pub location: u32,
+    #[serde(skip_serializing_if = "std::ops::Not::not", default)]
+    pub builtin: bool,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, Eq)]
+pub struct Varying {
+    /// The name both stages use (for a built-in, the vertex stage's: `gl_FrontColor`).
+    pub name: String,
+    #[serde(rename = "type")]
+    pub gl_type: String,
+    pub location: u32,
+    /// Locations taken (arrays and blocks take several).
+    pub slots: u32,
+    /// `smooth`, `flat` or `noperspective`.
+    pub interpolation: String,
+    /// `center`, `centroid` or `sample`.
+    pub sampling: String,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, Eq)]
+pub struct FragmentOutput {
+    pub name: String,
+    #[serde(rename = "type")]
+    pub gl_type: String,
+    pub location: u32,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, Eq)]
+pub struct Texture {
+    /// GL name of the sampler uniform: `img`, `material.diffuse`, `shadowMaps[1]`.
+    pub name: String,
+    #[serde(rename = "type")]
+    pub gl_type: String,
+    /// `1d`, `2d`, `2d-array`, `3d`, `cube`.
+    pub dimension: String,
+    /// `float`, `int`, `uint` or `depth` (a shadow sampler: compare sampling).
+    pub sample_type: String,
+    pub multisampled: bool,
+    pub group: u32,
+    pub texture_binding: u32,
+    pub sampler_binding: u32,
+    /// The texture unit the sampler reads until the program sets it (GL's default: 0).
+    pub unit: u32,
+    pub stages: Vec<Stage>,
+}
+
+/// How the generated WGSL keeps OpenGL's conventions; a runtime must do its part.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, Eq)]
+pub struct Conventions {
+    /// The vertex stage maps GL clip depth [-w, w] to WebGPU's [0, w]: `z' = (z + w) / 2`.
+    pub depth_remapped: bool,
+    /// The vertex stage negates clip y, so framebuffer row 0 is GL's bottom row, `gl_FragCoord`
+    /// and derivatives are GL's, and read-back images are bottom-up as from `glReadPixels`.
+    pub y_flipped: bool,
+    /// The front-face winding the pipeline must use so `gl_FrontFacing` and culling match GL's
+    /// counter-clockwise default after the y flip: `cw`.
+    pub pipeline_front_face: String,
+}

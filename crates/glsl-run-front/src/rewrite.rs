@@ -1,0 +1,775 @@
+//! One stage, from the user's GLSL to the GLSL 4.50 naga accepts, with OpenGL's meaning kept.
+//!
+//! [`analyze`] preprocesses and parses a stage and records what its function bodies use.
+//! [`emit`] writes the stage again for naga, following the program's [`Plan`] (made by
+//! `link.rs`): `#version 450 core`; `in`/`out` with the locations the plan gives; loose uniforms
+//! gathered into one block; samplers split into texture + sampler bindings; legacy built-ins
+//! declared; function bodies with their sampler uses and legacy calls rewritten; and, in the
+//! vertex stage, a `main` that calls the user's and then applies GL's clip conventions.
+//! Every written token maps back to a user token (see `emit.rs`).
+
+use crate::consteval;
+use crate::diag::{Diagnostic, FileId};
+use crate::emit::Out;
+use crate::legacy;
+use crate::lex::Kind;
+use crate::link::{Plan, sampler_binding_names, DEFAULT_BLOCK_BINDING};
+use crate::parse::{self, Interp, Item, Parsed, Storage};
+use crate::pp::{self, Profile, Tok, Version};
+use crate::source::{SourceFile, Span, Stage};
+use crate::types::{GlType, SamplerType};
+use std::collections::{BTreeMap, HashMap, HashSet};
+use std::ops::Range;
+
+/// One stage after preprocessing and parsing.
+pub(crate) struct StageSrc<'a> {
+    pub stage: Stage,
+    pub file: FileId,
+    pub version: Version,
+    pub toks: Vec<Tok<'a>>,
+    pub parsed: Parsed,
+    /// Identifiers that occur in function bodies: what GL would call active, to a first
+    /// approximation.
+    pub used: HashSet<String>,
+    /// `gl_*` names used in function bodies, with their first use.
+    pub builtins_used: BTreeMap<String, Span>,
+    /// Elements of `gl_TexCoord` / `gl_FragData` the stage indexes (8 for a dynamic index).
+    pub tex_coord_len: u32,
+    pub frag_data_len: u32,
+    /// For each user function, which parameters are samplers.
+    pub fn_samplers: HashMap<String, Vec<bool>>,
+    /// Uniforms (by name) whose type holds samplers, with that type.
+    pub sampler_roots: HashMap<String, GlType>,
+}
+
+impl StageSrc<'_> {
+    pub fn compat(&self) -> bool {
+        self.version.number <= 130 || self.version.profile == Profile::Compatibility && self.version.number >= 150
+    }
+
+    pub fn has_main(&self) -> bool {
+        self.parsed.items.iter().any(|i| matches!(i, Item::Function { name, body: Some(_), .. } if name == "main"))
+    }
+}
+
+/// Preprocesses, parses and scans one stage.
+pub(crate) fn analyze<'a>(src: &'a SourceFile, file: FileId, stage: Stage, diags: &mut Vec<Diagnostic>) -> StageSrc<'a> {
+    let pre = pp::preprocess(src, file, diags);
+    let parsed = parse::parse(&pre.toks, file, diags);
+    let mut s = StageSrc {
+        stage,
+        file,
+        version: pre.version,
+        toks: pre.toks,
+        parsed,
+        used: HashSet::new(),
+        builtins_used: BTreeMap::new(),
+        tex_coord_len: 0,
+        frag_data_len: 0,
+        fn_samplers: HashMap::new(),
+        sampler_roots: HashMap::new(),
+    };
+    scan(&mut s, diags);
+    s
+}
+
+fn scan(s: &mut StageSrc<'_>, diags: &mut Vec<Diagnostic>) {
+    let file = s.file;
+    // Structs naga cannot lay out.
+    for item in &s.parsed.items {
+        if let Item::Struct { name, members, .. } = item {
+            for m in members {
+                if let GlType::Matrix { rows: 2, .. } = m.ty.base() {
+                    let d = Diagnostic::error(format!("`{}` member `{}` of struct `{name}` is not supported", m.ty.base(), m.name))
+                        .at(file, m.span, "2-row matrix in a struct")
+                        .note("naga lays out every struct as std140 and cannot place matCx2 there (gfx-rs/wgpu#4376); store the columns as vec2 members, or use the matrix outside a struct");
+                    diags.push(d);
+                }
+            }
+        }
+    }
+    let mut bodies: Vec<Range<usize>> = Vec::new();
+    for item in &s.parsed.items {
+        match item {
+            Item::Function { name, params, body, .. } => {
+                s.fn_samplers.insert(name.clone(), params.iter().map(|p| p.ty.is_sampler()).collect());
+                for p in params {
+                    if let GlType::Array(e, _) = &p.ty
+                        && e.contains_sampler(&s.parsed.structs)
+                    {
+                        let span = p.name.as_ref().map_or(Span::default(), |n| n.1);
+                        diags.push(Diagnostic::error("arrays of samplers cannot be function parameters").at(file, span, "pass one sampler"));
+                    } else if matches!(p.ty, GlType::Struct(_)) && p.ty.contains_sampler(&s.parsed.structs) {
+                        let span = p.name.as_ref().map_or(Span::default(), |n| n.1);
+                        let d = Diagnostic::error("a struct holding samplers cannot be a function parameter")
+                            .at(file, span, "pass the sampler member itself");
+                        diags.push(d);
+                    }
+                }
+                if let Some(b) = body {
+                    bodies.push(b.clone());
+                }
+            }
+            Item::Var { quals, decls, .. } if quals.storage() == Some(Storage::Uniform) => {
+                for d in decls {
+                    if d.ty.contains_sampler(&s.parsed.structs) {
+                        s.sampler_roots.insert(d.name.clone(), d.ty.clone());
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+    for b in bodies {
+        let toks = &s.toks[b.clone()];
+        for (k, t) in toks.iter().enumerate() {
+            if t.kind != Kind::Ident {
+                continue;
+            }
+            let name = t.text.as_ref();
+            if !s.used.contains(name) {
+                s.used.insert(name.to_string());
+            }
+            if name.starts_with("gl_") {
+                s.builtins_used.entry(name.to_string()).or_insert(t.span);
+                if name == "gl_TexCoord" || name == "gl_FragData" {
+                    let n = match (toks.get(k + 1), toks.get(k + 2), toks.get(k + 3)) {
+                        (Some(o), Some(i), Some(c)) if o.is("[") && i.kind == Kind::Int && c.is("]") => {
+                            i.text.trim_end_matches(['u', 'U']).parse::<u32>().map_or(8, |v| v + 1)
+                        }
+                        _ => 8,
+                    };
+                    let slot = if name == "gl_TexCoord" { &mut s.tex_coord_len } else { &mut s.frag_data_len };
+                    *slot = (*slot).max(n.min(8));
+                }
+            } else if name == "ftransform" {
+                s.used.insert("gl_Vertex".into());
+                s.builtins_used.entry("gl_Vertex".into()).or_insert(t.span);
+                s.builtins_used.entry("gl_ModelViewProjectionMatrix".into()).or_insert(t.span);
+            }
+        }
+    }
+    // Built-ins that need the compatibility profile, or that glsl-run does not model.
+    let compat = s.compat();
+    for (name, span) in &s.builtins_used {
+        if let Some(why) = legacy::unsupported(name) {
+            diags.push(Diagnostic::error(format!("`{name}` is not supported")).at(file, *span, why));
+            continue;
+        }
+        let is_legacy = legacy::matrix_type(name).is_some()
+            || (s.stage == Stage::Vertex && legacy::attribute_type(name).is_some())
+            || legacy::VARYINGS.iter().any(|v| (s.stage == Stage::Vertex && v.0 == name) || (s.stage == Stage::Fragment && v.1 == name))
+            || legacy::IGNORED_VS_OUTPUTS.contains(&name.as_str());
+        if is_legacy && !compat {
+            let v = s.version.number;
+            let d = Diagnostic::error(format!("`{name}` is not available in GLSL {v} core"))
+                .at(file, *span, "compatibility-profile built-in")
+                .note(format!("use `#version {v} compatibility` (or 1.30 and older), or declare your own variable"));
+            diags.push(d);
+        }
+        if s.stage == Stage::Fragment && name == "gl_FragData" && name == "gl_FragColor" {
+            continue;
+        }
+    }
+    if s.builtins_used.contains_key("gl_FragColor") && s.builtins_used.contains_key("gl_FragData") {
+        let span = s.builtins_used["gl_FragData"];
+        diags.push(Diagnostic::error("a shader cannot write both `gl_FragColor` and `gl_FragData`").at(file, span, "second kind of output"));
+    }
+}
+
+/// Writes the stage for naga.
+pub(crate) fn emit(src: &StageSrc<'_>, plan: &Plan, diags: &mut Vec<Diagnostic>) -> Out {
+    let mut e = Emitter { src, plan, out: Out::with_capacity(src.toks.len() * 8 + 512), diags };
+    e.stage();
+    e.out
+}
+
+struct Emitter<'s, 'a, 'p, 'd> {
+    src: &'s StageSrc<'a>,
+    plan: &'p Plan,
+    out: Out,
+    diags: &'d mut Vec<Diagnostic>,
+}
+
+/// An open parenthesis in a function body.
+struct Frame {
+    /// The user function this `(` calls, if any.
+    callee: Option<String>,
+    /// Index of the argument being written.
+    arg: usize,
+    /// Written after the matching `)`.
+    suffix: &'static str,
+}
+
+fn interp_word(i: Interp) -> &'static str {
+    match i {
+        Interp::Smooth => "smooth",
+        Interp::Flat => "flat",
+        Interp::NoPerspective => "noperspective",
+    }
+}
+
+impl Emitter<'_, '_, '_, '_> {
+    fn stage(&mut self) {
+        let src = self.src;
+        let stage = src.stage;
+        let vspan = src.version.span;
+        self.out.ts("#version 450 core", vspan);
+        self.out.nl();
+        // Declarations in order; functions after all of them (every global a function can use is
+        // then declared before it, wherever the user put it).
+        for item in &src.parsed.items {
+            match item {
+                Item::Raw(r) => {
+                    self.range(r.clone(), None);
+                    self.out.nl();
+                }
+                Item::Struct { name, span, members } => {
+                    let structs = &src.parsed.structs;
+                    let kept: Vec<_> = members.iter().filter(|m| m.ty.component_count(structs) > 0).collect();
+                    if kept.is_empty() {
+                        continue;
+                    }
+                    self.out.t("struct", *span);
+                    self.out.t(name, *span);
+                    self.out.t("{", *span);
+                    for m in kept {
+                        self.range(m.ty_range.clone(), None);
+                        self.ident(&m.name, m.span);
+                        self.range(m.arr.clone(), None);
+                        self.out.t(";", m.span);
+                    }
+                    self.out.t("}", *span);
+                    self.out.t(";", *span);
+                    self.out.nl();
+                }
+                Item::Var { quals, ty_range, decls, range, .. } => match (quals.storage(), stage) {
+                    (Some(Storage::Uniform), _) => {}
+                    (Some(Storage::In | Storage::Attribute), Stage::Vertex) => {
+                        for d in decls {
+                            if let Some(a) = self.plan.attributes.iter().find(|a| a.name == d.name && !a.builtin) {
+                                self.layout_location(a.location, d.span);
+                                self.out.t("in", d.span);
+                                self.range(ty_range.clone(), None);
+                                self.ident(&d.name, d.span);
+                                self.range(d.arr.clone(), None);
+                                self.out.t(";", d.span);
+                                self.out.nl();
+                            }
+                        }
+                    }
+                    (Some(Storage::Out), Stage::Fragment) => {
+                        for d in decls {
+                            if let Some(o) = self.plan.outputs.iter().find(|o| o.name == d.name) {
+                                self.layout_location(o.location, d.span);
+                                self.out.t("out", d.span);
+                                self.range(ty_range.clone(), None);
+                                self.ident(&d.name, d.span);
+                                self.range(d.arr.clone(), None);
+                                self.out.t(";", d.span);
+                                self.out.nl();
+                            }
+                        }
+                    }
+                    (Some(s @ (Storage::In | Storage::Out | Storage::Varying)), _) => {
+                        let dir = if stage == Stage::Vertex { "out" } else { "in" };
+                        if (s == Storage::In && stage == Stage::Vertex) || (s == Storage::Out && stage == Stage::Fragment) {
+                            continue;
+                        }
+                        for d in decls {
+                            let Some(v) = self.plan.varying(stage, &d.name) else { continue };
+                            self.layout_location(v.location, d.span);
+                            self.varying_quals(v, d.span);
+                            self.out.t(dir, d.span);
+                            self.range(ty_range.clone(), None);
+                            self.ident(&d.name, d.span);
+                            self.range(d.arr.clone(), None);
+                            self.out.t(";", d.span);
+                            self.out.nl();
+                        }
+                    }
+                    (Some(Storage::Attribute), Stage::Fragment) => {}
+                    (Some(Storage::Const) | None, _) => {
+                        self.range(range.clone(), None);
+                        self.out.nl();
+                    }
+                },
+                Item::Block { quals, name, name_span, members, instance, span } => {
+                    if name == "gl_PerVertex" {
+                        continue;
+                    }
+                    let span = *span;
+                    match quals.storage() {
+                        Some(Storage::Uniform) => {
+                            let Some(b) = self.plan.blocks.iter().find(|b| &b.name == name) else { continue };
+                            if !b.stages.contains(&stage) {
+                                continue;
+                            }
+                            self.out.ts("layout ( std430 , binding =", span);
+                            self.out.t(&b.binding.to_string(), span);
+                            self.out.t(")", span);
+                            self.out.t("uniform", span);
+                        }
+                        _ => {
+                            let Some(v) = self.plan.varying(stage, name) else { continue };
+                            self.layout_location(v.location, span);
+                            self.varying_quals(v, span);
+                            self.out.t(if stage == Stage::Vertex { "out" } else { "in" }, span);
+                        }
+                    }
+                    self.out.t(name, *name_span);
+                    self.out.t("{", span);
+                    for m in members {
+                        self.range(m.ty_range.clone(), None);
+                        self.ident(&m.name, m.span);
+                        self.range(m.arr.clone(), None);
+                        self.out.t(";", m.span);
+                    }
+                    self.out.t("}", span);
+                    if let Some(inst) = instance {
+                        self.ident(&inst.name, inst.span);
+                        self.range(inst.arr.clone(), None);
+                    }
+                    self.out.t(";", span);
+                    self.out.nl();
+                }
+                Item::Function { .. } | Item::Ignored => {}
+            }
+        }
+        self.default_block();
+        self.samplers();
+        self.legacy_decls();
+        for item in &src.parsed.items {
+            if let Item::Function { ret, name, name_span, params, body, span } = item {
+                self.function(ret.clone(), name, *name_span, params, body.clone(), *span);
+            }
+        }
+        if stage == Stage::Vertex {
+            self.vertex_wrapper();
+        }
+    }
+
+    fn layout_location(&mut self, loc: u32, span: Span) {
+        self.out.ts("layout ( location =", span);
+        self.out.t(&loc.to_string(), span);
+        self.out.t(")", span);
+    }
+
+    fn varying_quals(&mut self, v: &crate::link::PVarying, span: Span) {
+        if v.interp != Interp::Smooth {
+            self.out.t(interp_word(v.interp), span);
+        }
+        match v.sampling.as_str() {
+            "centroid" => self.out.t("centroid", span),
+            "sample" => self.out.t("sample", span),
+            _ => {}
+        }
+    }
+
+    /// Writes a user identifier, renamed if naga reserves it.
+    fn ident(&mut self, name: &str, span: Span) {
+        if legacy::needs_rename(name, self.src.version.number) {
+            self.out.t(&format!("{name}_"), span);
+        } else {
+            self.out.t(name, span);
+        }
+    }
+
+    fn default_block(&mut self) {
+        let stage = self.src.stage;
+        let members: Vec<_> = self.plan.stage_uniforms(stage).collect();
+        if members.is_empty() {
+            return;
+        }
+        let span = members[0].decl(stage).map_or(Span::default(), |d| d.span);
+        self.out.ts("layout ( std430 , binding =", span);
+        self.out.t(&DEFAULT_BLOCK_BINDING[stage as usize].to_string(), span);
+        self.out.ts(") uniform", span);
+        self.out.t(&format!("GlslRunUnusedBlock_{}", stage.short()), span);
+        self.out.t("{", span);
+        self.out.nl();
+        for u in members {
+            if u.builtin {
+                let span = self.src.builtins_used.get(&u.name).copied().unwrap_or_default();
+                self.out.t(&u.ty.to_string(), span);
+                self.out.t(&u.name, span);
+                self.out.t(";", span);
+            } else if let Some(d) = u.decl(stage) {
+                self.range(d.ty_range.clone(), None);
+                self.ident(&u.name, d.span);
+                self.range(d.arr.clone(), None);
+                self.out.t(";", d.span);
+            }
+            self.out.nl();
+        }
+        self.out.t("}", span);
+        self.out.t(";", span);
+        self.out.nl();
+    }
+
+    fn samplers(&mut self) {
+        let stage = self.src.stage;
+        for s in &self.plan.samplers {
+            if !s.stages.contains(&stage) {
+                continue;
+            }
+            let span = s.decl(stage).unwrap_or_default();
+            let (tex, smp) = sampler_binding_names(&s.flat);
+            self.out.ts("layout ( binding =", span);
+            self.out.t(&s.texture_binding.to_string(), span);
+            self.out.ts(") uniform", span);
+            self.out.t(&s.ty.texture_keyword(), span);
+            self.out.t(&tex, span);
+            self.out.t(";", span);
+            if !s.ty.multisampled {
+                self.out.ts("layout ( binding =", span);
+                self.out.t(&s.sampler_binding.to_string(), span);
+                self.out.ts(") uniform", span);
+                self.out.t(s.ty.sampler_keyword(), span);
+                self.out.t(&smp, span);
+                self.out.t(";", span);
+            }
+            self.out.nl();
+        }
+    }
+
+    fn legacy_decls(&mut self) {
+        let src = self.src;
+        let stage = src.stage;
+        let use_span = |n: &str| src.builtins_used.get(n).copied().unwrap_or_default();
+        if stage == Stage::Vertex {
+            for a in self.plan.attributes.iter().filter(|a| a.builtin) {
+                let span = use_span(&a.name);
+                self.layout_location(a.location, span);
+                self.out.t("in", span);
+                self.out.t(&a.ty.to_string(), span);
+                self.out.t(&a.name, span);
+                self.out.t(";", span);
+                self.out.nl();
+            }
+            for name in legacy::IGNORED_VS_OUTPUTS {
+                if src.builtins_used.contains_key(name) {
+                    let span = use_span(name);
+                    self.out.t("vec4", span);
+                    self.out.t(name, span);
+                    self.out.t(";", span);
+                    self.out.nl();
+                }
+            }
+        }
+        for v in self.plan.varyings.iter().filter(|v| v.builtin) {
+            let name = if stage == Stage::Vertex { v.name.clone() } else { v.fs_name.clone() };
+            let span = use_span(&name);
+            self.layout_location(v.location, span);
+            self.varying_quals(v, span);
+            self.out.t(if stage == Stage::Vertex { "out" } else { "in" }, span);
+            if let GlType::Array(e, n) = &v.ty {
+                self.out.t(&e.to_string(), span);
+                self.out.t(&name, span);
+                self.out.ts(&format!("[ {n} ]"), span);
+            } else {
+                self.out.t(&v.ty.to_string(), span);
+                self.out.t(&name, span);
+            }
+            self.out.t(";", span);
+            self.out.nl();
+        }
+        if stage == Stage::Fragment {
+            for o in self.plan.outputs.iter().filter(|o| o.builtin) {
+                let span = use_span(&o.name);
+                self.layout_location(o.location, span);
+                self.out.t("out", span);
+                if let GlType::Array(e, n) = &o.ty {
+                    self.out.t(&e.to_string(), span);
+                    self.out.t(&o.name, span);
+                    self.out.ts(&format!("[ {n} ]"), span);
+                } else {
+                    self.out.t(&o.ty.to_string(), span);
+                    self.out.t(&o.name, span);
+                }
+                self.out.t(";", span);
+                self.out.nl();
+            }
+        }
+        if src.builtins_used.contains_key("gl_PointSize") {
+            // GL ignores gl_PointSize unless GL_PROGRAM_POINT_SIZE is enabled; WebGPU points are
+            // always one pixel. Writes go to a private variable.
+            let span = use_span("gl_PointSize");
+            self.out.ts("float glsl_run_PointSize ;", span);
+            self.out.nl();
+        }
+    }
+
+    fn function(
+        &mut self,
+        ret: Range<usize>,
+        name: &str,
+        name_span: Span,
+        params: &[parse::Param],
+        body: Option<Range<usize>>,
+        span: Span,
+    ) {
+        let src = self.src;
+        let _ = span;
+        self.range(ret, None);
+        if name == "main" && src.stage == Stage::Vertex {
+            self.out.t("glsl_run_main", name_span);
+        } else {
+            self.ident(name, name_span);
+        }
+        self.out.t("(", name_span);
+        let mut sampler_params: HashMap<String, SamplerType> = HashMap::new();
+        for (k, p) in params.iter().enumerate() {
+            if k > 0 {
+                self.out.t(",", name_span);
+            }
+            if let GlType::Sampler(st) = &p.ty {
+                let (pname, pspan) = p.name.clone().unwrap_or_else(|| (format!("glsl_run_unnamed{k}"), name_span));
+                let (tex, smp) = sampler_binding_names(&pname);
+                self.out.t(&st.texture_keyword(), pspan);
+                self.out.t(&tex, pspan);
+                self.out.t(",", pspan);
+                self.out.t(st.sampler_keyword(), pspan);
+                self.out.t(&smp, pspan);
+                sampler_params.insert(pname, *st);
+            } else {
+                self.range(p.quals.clone(), None);
+                self.range(p.ty_range.clone(), None);
+                if let Some((n, s)) = &p.name {
+                    self.ident(n, *s);
+                }
+                self.range(p.arr.clone(), None);
+            }
+        }
+        self.out.t(")", name_span);
+        match body {
+            Some(b) => {
+                self.range(b, Some(&sampler_params));
+            }
+            None => self.out.t(";", name_span),
+        }
+        self.out.nl();
+    }
+
+    fn vertex_wrapper(&mut self) {
+        let src = self.src;
+        let span = src.parsed.items.iter().find_map(|i| match i {
+            Item::Function { name, name_span, body: Some(_), .. } if name == "main" => Some(*name_span),
+            _ => None,
+        });
+        let Some(span) = span else { return };
+        // GL clip space to WebGPU's: y negated (framebuffer row 0 is GL's bottom row; the
+        // pipeline's front face is Cw to compensate) and z from [-w, w] to [0, w].
+        self.out.ts(
+            "void main ( ) { glsl_run_main ( ) ; gl_Position . y = - gl_Position . y ; \
+             gl_Position . z = ( gl_Position . z + gl_Position . w ) * 0.5 ; }",
+            span,
+        );
+        self.out.nl();
+    }
+
+    /// Writes user tokens `r`, rewriting what naga needs rewritten.
+    fn range(&mut self, r: Range<usize>, sampler_params: Option<&HashMap<String, SamplerType>>) {
+        let src = self.src;
+        let toks = &src.toks;
+        let mut frames: Vec<Frame> = Vec::new();
+        let mut pending_suffix: Option<&'static str> = None;
+        let mut i = r.start;
+        while i < r.end {
+            let t = &toks[i];
+            match t.kind {
+                Kind::Punct => {
+                    match t.text.as_ref() {
+                        "(" => {
+                            let callee = (i > r.start && toks[i - 1].is_ident() && src.fn_samplers.contains_key(toks[i - 1].text.as_ref()))
+                                .then(|| toks[i - 1].text.to_string());
+                            frames.push(Frame { callee, arg: 0, suffix: pending_suffix.take().unwrap_or("") });
+                            self.out.t("(", t.span);
+                        }
+                        ")" => {
+                            self.out.t(")", t.span);
+                            if let Some(f) = frames.pop() {
+                                self.out.ts(f.suffix, t.span);
+                            }
+                        }
+                        "," => {
+                            if let Some(f) = frames.last_mut() {
+                                f.arg += 1;
+                            }
+                            self.out.t(",", t.span);
+                        }
+                        other => self.out.t(other, t.span),
+                    }
+                    i += 1;
+                }
+                Kind::Float => {
+                    let s = t.text.as_ref();
+                    let s = if s.ends_with(['f', 'F']) && !s.ends_with("lf") && !s.ends_with("LF") { &s[..s.len() - 1] } else { s };
+                    self.out.t(s, t.span);
+                    i += 1;
+                }
+                Kind::Int => {
+                    let s = t.text.as_ref();
+                    let digits = s.trim_end_matches(['u', 'U']);
+                    if digits.len() > 1 && digits.starts_with('0') && !digits.starts_with("0x") && !digits.starts_with("0X") {
+                        // Octal: naga's lexer reads it as decimal.
+                        let v = u64::from_str_radix(&digits[1..], 8).unwrap_or(0);
+                        let suffix = &s[digits.len()..];
+                        self.out.t(&format!("{v}{suffix}"), t.span);
+                    } else {
+                        self.out.t(s, t.span);
+                    }
+                    i += 1;
+                }
+                Kind::Ident => {
+                    i = self.ident_in_body(i, r.end, &mut frames, &mut pending_suffix, sampler_params);
+                }
+            }
+        }
+    }
+
+    /// Writes the identifier at `i` (and whatever it takes with it); returns the next index.
+    fn ident_in_body(
+        &mut self,
+        i: usize,
+        end: usize,
+        frames: &mut [Frame],
+        pending_suffix: &mut Option<&'static str>,
+        sampler_params: Option<&HashMap<String, SamplerType>>,
+    ) -> usize {
+        let src = self.src;
+        let toks = &src.toks;
+        let t = &toks[i];
+        let name = t.text.as_ref();
+        let next = toks.get(i + 1).filter(|_| i + 1 < end).map(|t| t.text.as_ref());
+        // Samplers: function parameters, then uniforms (maybe inside structs or arrays).
+        if let Some(st) = sampler_params.and_then(|p| p.get(name)) {
+            let (tex, smp) = sampler_binding_names(name);
+            self.sampler_use(i, i + 1, end, frames, st, &tex, &smp);
+            return i + 1;
+        }
+        if let Some(root_ty) = src.sampler_roots.get(name) {
+            return self.sampler_path(i, end, frames, root_ty.clone());
+        }
+        if next == Some("(") {
+            if let Some((new, wrap)) = legacy::texture_call(name) {
+                if wrap {
+                    self.out.ts("vec4 ( vec3 (", t.span);
+                    *pending_suffix = Some(") , 1.0 )");
+                }
+                self.out.t(new, t.span);
+                return i + 1;
+            }
+            if name == "ftransform" && toks.get(i + 2).is_some_and(|t| t.is(")")) {
+                self.out.ts("( gl_ModelViewProjectionMatrix * gl_Vertex )", t.span.to(toks[i + 2].span));
+                return i + 3;
+            }
+        }
+        match name {
+            "gl_VertexID" => self.out.ts("int ( gl_VertexIndex )", t.span),
+            "gl_InstanceID" => self.out.ts("int ( gl_InstanceIndex )", t.span),
+            "gl_PointSize" => self.out.t("glsl_run_PointSize", t.span),
+            _ => self.ident(name, t.span),
+        }
+        i + 1
+    }
+
+    /// Writes a use of one sampler whose texture and sampler are named `tex`/`smp`. Tokens
+    /// `i..after` are the user's expression for it.
+    #[allow(clippy::too_many_arguments)]
+    fn sampler_use(&mut self, i: usize, after: usize, end: usize, frames: &[Frame], st: &SamplerType, tex: &str, smp: &str) {
+        let toks = &self.src.toks;
+        let span = toks[i].span.to(toks[after - 1].span);
+        let prev = (i > 0).then(|| toks[i - 1].text.as_ref());
+        let next = toks.get(after).filter(|_| after < end).map(|t| t.text.as_ref());
+        let direct_arg = matches!(prev, Some("(" | ",")) && matches!(next, Some(")" | ","));
+        let to_user_fn = direct_arg
+            && frames.last().is_some_and(|f| {
+                f.callee.as_ref().and_then(|c| self.src.fn_samplers.get(c)).is_some_and(|flags| flags.get(f.arg) == Some(&true))
+            });
+        if to_user_fn {
+            self.out.t(tex, span);
+            self.out.t(",", span);
+            self.out.t(smp, span);
+        } else if st.multisampled {
+            // Multisampled textures are only read with texelFetch, which takes the texture.
+            self.out.t(tex, span);
+        } else {
+            self.out.t(&st.keyword(), span);
+            self.out.t("(", span);
+            self.out.t(tex, span);
+            self.out.t(",", span);
+            self.out.t(smp, span);
+            self.out.t(")", span);
+        }
+    }
+
+    /// A use of a uniform whose type holds samplers: `tex`, `material.diffuse`, `maps[1]`.
+    fn sampler_path(&mut self, i: usize, end: usize, frames: &[Frame], root_ty: GlType) -> usize {
+        let src = self.src;
+        let toks = &src.toks;
+        let structs = &src.parsed.structs;
+        let mut ty = root_ty;
+        let mut flat = toks[i].text.to_string();
+        let mut j = i + 1;
+        let mut dynamic: Option<Span> = None;
+        loop {
+            if let GlType::Sampler(st) = ty {
+                if let Some(span) = dynamic {
+                    let d = Diagnostic::error("samplers can only be indexed with constant expressions")
+                        .at(src.file, span, "not a constant index")
+                        .note("GLSL 3.30 requires a constant index into sampler arrays; WebGPU has no arrays of bindings");
+                    self.diags.push(d);
+                }
+                let (tex, smp) = sampler_binding_names(&flat);
+                self.sampler_use(i, j, end, frames, &st, &tex, &smp);
+                return j;
+            }
+            if !ty.contains_sampler(structs) {
+                break;
+            }
+            match (&ty, toks.get(j).filter(|_| j < end).map(|t| t.text.as_ref())) {
+                (GlType::Array(e, _), Some("[")) => {
+                    let close = (j..end).find(|&k| toks[k].is("]")).unwrap_or(end - 1);
+                    let span = toks[j].span.to(toks[close].span);
+                    match consteval::eval(&toks[j + 1..close], &src.parsed.consts, structs) {
+                        Ok(v) => match v.data.first() {
+                            Some(consteval::Num::I(k)) => flat.push_str(&format!("_{k}")),
+                            Some(consteval::Num::U(k)) => flat.push_str(&format!("_{k}")),
+                            _ => dynamic = Some(span),
+                        },
+                        Err(_) => dynamic = Some(span),
+                    }
+                    ty = (**e).clone();
+                    j = close + 1;
+                }
+                (GlType::Struct(sname), Some(".")) => {
+                    let Some(m) = toks.get(j + 1) else { break };
+                    let member = structs.get(sname).and_then(|d| d.members.iter().find(|x| x.name == m.text.as_ref()));
+                    let Some(member) = member else { break };
+                    if !member.ty.contains_sampler(structs) {
+                        break; // a data member: the struct in the uniform block has it
+                    }
+                    flat.push('_');
+                    flat.push_str(&member.name);
+                    ty = member.ty.clone();
+                    j += 2;
+                }
+                _ => {
+                    let span = toks[i].span.to(toks[j - 1].span);
+                    let d = Diagnostic::error(format!("`{}` holds samplers and can only be used through them", toks[i].text))
+                        .at(src.file, span, format!("this is a whole {ty}"))
+                        .note("WebGPU binds each texture separately; name one sampler, e.g. `material.diffuse` or `maps[0]`");
+                    self.diags.push(d);
+                    return j;
+                }
+            }
+        }
+        // A data member of a struct that also holds samplers (or a data element): written as is.
+        for k in i..j {
+            let t = &toks[k];
+            if t.kind == Kind::Ident { self.ident(&t.text, t.span) } else { self.out.t(&t.text, t.span) }
+        }
+        j
+    }
+}

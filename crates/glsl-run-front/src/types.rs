@@ -1,0 +1,469 @@
+//! GLSL types as OpenGL sees them (`bool`, `mat2`, `sampler2D`, structs by name) and the std140
+//! layout OpenGL gives them in a uniform block.
+//!
+//! These are the types the reflection reports and the runtime writes by; naga's types are what
+//! the generated WGSL holds. `ir.rs` builds the second from the first and checks that the two
+//! agree byte for byte.
+
+use std::collections::HashMap;
+use std::fmt;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Scalar {
+    Bool,
+    Int,
+    Uint,
+    Float,
+    Double,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Dim {
+    D1,
+    D2,
+    D3,
+    Cube,
+}
+
+/// What a texture's texels read as.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SampleKind {
+    Float,
+    Int,
+    Uint,
+    Depth,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct SamplerType {
+    pub kind: SampleKind,
+    pub dim: Dim,
+    pub array: bool,
+    pub multisampled: bool,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum GlType {
+    Void,
+    Scalar(Scalar),
+    Vector(Scalar, u8),
+    /// `cols` columns of `rows`-component vectors (`mat2x3` has 2 columns of vec3).
+    Matrix { cols: u8, rows: u8, double: bool },
+    Sampler(SamplerType),
+    Struct(String),
+    Array(Box<GlType>, u32),
+}
+
+impl GlType {
+    pub const FLOAT: GlType = GlType::Scalar(Scalar::Float);
+    pub const INT: GlType = GlType::Scalar(Scalar::Int);
+
+    /// The type a built-in type keyword names (`vec3`, `sampler2DShadow`, ...).
+    pub fn from_keyword(k: &str) -> Option<GlType> {
+        use Scalar::*;
+        let t = match k {
+            "void" => GlType::Void,
+            "bool" => GlType::Scalar(Bool),
+            "int" => GlType::Scalar(Int),
+            "uint" => GlType::Scalar(Uint),
+            "float" => GlType::Scalar(Float),
+            "double" => GlType::Scalar(Double),
+            _ => {
+                let vec = |prefix: &str, s: Scalar| -> Option<GlType> {
+                    let n = k.strip_prefix(prefix)?.parse::<u8>().ok()?;
+                    (2..=4).contains(&n).then_some(GlType::Vector(s, n))
+                };
+                if let Some(t) = vec("vec", Float).or_else(|| vec("ivec", Int)).or_else(|| vec("uvec", Uint)) {
+                    return Some(t);
+                }
+                if let Some(t) = vec("bvec", Bool).or_else(|| vec("dvec", Double)) {
+                    return Some(t);
+                }
+                let (double, rest) = match k.strip_prefix("dmat") {
+                    Some(r) => (true, r),
+                    None => (false, k.strip_prefix("mat")?),
+                };
+                let (c, r) = match rest.split_once('x') {
+                    Some((c, r)) => (c.parse::<u8>().ok()?, r.parse::<u8>().ok()?),
+                    None => {
+                        let n = rest.parse::<u8>().ok()?;
+                        (n, n)
+                    }
+                };
+                if !(2..=4).contains(&c) || !(2..=4).contains(&r) {
+                    return None;
+                }
+                return Some(GlType::Matrix { cols: c, rows: r, double });
+            }
+        };
+        Some(t)
+    }
+
+    /// `sampler2D`-style keywords, and whether glsl-run supports them (with the reason if not).
+    pub fn sampler_from_keyword(k: &str) -> Option<Result<SamplerType, &'static str>> {
+        let (kind, rest) = if let Some(r) = k.strip_prefix("isampler") {
+            (SampleKind::Int, r)
+        } else if let Some(r) = k.strip_prefix("usampler") {
+            (SampleKind::Uint, r)
+        } else {
+            (SampleKind::Float, k.strip_prefix("sampler")?)
+        };
+        let (rest, shadow) = match rest.strip_suffix("Shadow") {
+            Some(r) => (r, true),
+            None => (rest, false),
+        };
+        let (dim, array, ms) = match rest {
+            "1D" => (Dim::D1, false, false),
+            "1DArray" => (Dim::D1, true, false),
+            "2D" => (Dim::D2, false, false),
+            "2DArray" => (Dim::D2, true, false),
+            "2DMS" => (Dim::D2, false, true),
+            "3D" => (Dim::D3, false, false),
+            "Cube" => (Dim::Cube, false, false),
+            "CubeArray" => (Dim::Cube, true, false),
+            "2DRect" => return Some(Err("rectangle textures (unnormalized coordinates) have no WebGPU equivalent")),
+            "Buffer" => return Some(Err("buffer textures have no WebGPU equivalent")),
+            "2DMSArray" => return Some(Err("multisampled array textures have no WebGPU equivalent")),
+            _ => return None,
+        };
+        if shadow && (kind != SampleKind::Float || ms) {
+            return None;
+        }
+        if shadow && dim == Dim::D1 {
+            return Some(Err("WebGPU has no 1D depth textures (sampler1DShadow)"));
+        }
+        if dim == Dim::D1 && array {
+            return Some(Err("WebGPU has no 1D array textures"));
+        }
+        if dim == Dim::Cube && array {
+            return Some(Err("cube map arrays are not in WebGPU's core feature set"));
+        }
+        let kind = if shadow { SampleKind::Depth } else { kind };
+        Some(Ok(SamplerType { kind, dim, array, multisampled: ms }))
+    }
+
+    pub fn is_sampler(&self) -> bool {
+        matches!(self, GlType::Sampler(_))
+    }
+
+    /// The element type under any number of array dimensions.
+    pub fn base(&self) -> &GlType {
+        match self {
+            GlType::Array(e, _) => e.base(),
+            t => t,
+        }
+    }
+
+    pub fn scalar(&self) -> Option<Scalar> {
+        match self {
+            GlType::Scalar(s) | GlType::Vector(s, _) => Some(*s),
+            GlType::Matrix { double, .. } => Some(if *double { Scalar::Double } else { Scalar::Float }),
+            GlType::Array(e, _) => e.scalar(),
+            _ => None,
+        }
+    }
+
+    /// Whether an interface variable of this type must be `flat` (integers and doubles).
+    pub fn needs_flat(&self) -> bool {
+        matches!(self.scalar(), Some(Scalar::Int | Scalar::Uint | Scalar::Double | Scalar::Bool))
+    }
+
+    /// Number of interface locations a vertex input or varying of this type takes.
+    pub fn location_slots(&self, structs: &Structs) -> u32 {
+        match self {
+            GlType::Array(e, n) => e.location_slots(structs).saturating_mul(*n),
+            GlType::Matrix { cols, .. } => u32::from(*cols),
+            GlType::Vector(Scalar::Double, n) if *n > 2 => 2,
+            GlType::Struct(name) => structs.get(name).map_or(1, |s| s.members.iter().map(|m| m.ty.location_slots(structs)).sum()),
+            _ => 1,
+        }
+    }
+
+    pub fn contains_sampler(&self, structs: &Structs) -> bool {
+        match self {
+            GlType::Sampler(_) => true,
+            GlType::Array(e, _) => e.contains_sampler(structs),
+            GlType::Struct(n) => structs.get(n).is_some_and(|s| s.members.iter().any(|m| m.ty.contains_sampler(structs))),
+            _ => false,
+        }
+    }
+
+    /// True for `mat2`, `mat3x2`, `mat4x2`: naga cannot lay these out in a std140 struct.
+    pub fn contains_matcx2(&self, structs: &Structs) -> bool {
+        match self {
+            GlType::Matrix { rows: 2, .. } => true,
+            GlType::Array(e, _) => e.contains_matcx2(structs),
+            GlType::Struct(n) => structs.get(n).is_some_and(|s| s.members.iter().any(|m| m.ty.contains_matcx2(structs))),
+            _ => false,
+        }
+    }
+
+    /// Number of scalar components in one value of this type (for defaults).
+    pub fn component_count(&self, structs: &Structs) -> usize {
+        match self {
+            GlType::Void | GlType::Sampler(_) => 0,
+            GlType::Scalar(_) => 1,
+            GlType::Vector(_, n) => usize::from(*n),
+            GlType::Matrix { cols, rows, .. } => usize::from(*cols) * usize::from(*rows),
+            GlType::Array(e, n) => e.component_count(structs).saturating_mul(*n as usize),
+            GlType::Struct(n) => structs.get(n).map_or(0, |s| s.members.iter().map(|m| m.ty.component_count(structs)).sum()),
+        }
+    }
+}
+
+impl fmt::Display for GlType {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fn scalar_prefix(s: Scalar) -> &'static str {
+            match s {
+                Scalar::Bool => "b",
+                Scalar::Int => "i",
+                Scalar::Uint => "u",
+                Scalar::Float => "",
+                Scalar::Double => "d",
+            }
+        }
+        match self {
+            GlType::Void => f.write_str("void"),
+            GlType::Scalar(s) => f.write_str(match s {
+                Scalar::Bool => "bool",
+                Scalar::Int => "int",
+                Scalar::Uint => "uint",
+                Scalar::Float => "float",
+                Scalar::Double => "double",
+            }),
+            GlType::Vector(s, n) => write!(f, "{}vec{n}", scalar_prefix(*s)),
+            GlType::Matrix { cols, rows, double } => {
+                let p = if *double { "d" } else { "" };
+                if cols == rows { write!(f, "{p}mat{cols}") } else { write!(f, "{p}mat{cols}x{rows}") }
+            }
+            GlType::Sampler(s) => f.write_str(&s.keyword()),
+            GlType::Struct(n) => f.write_str(n),
+            GlType::Array(e, n) => {
+                // GLSL writes the outer dimension first: float[2][3] is an array of 2 float[3].
+                let mut dims = vec![*n];
+                let mut b: &GlType = e;
+                while let GlType::Array(inner, m) = b {
+                    dims.push(*m);
+                    b = inner;
+                }
+                write!(f, "{b}")?;
+                for d in dims {
+                    write!(f, "[{d}]")?;
+                }
+                Ok(())
+            }
+        }
+    }
+}
+
+impl SamplerType {
+    /// The GL keyword (`sampler2D`, `usampler3D`, `sampler2DShadow`).
+    pub fn keyword(&self) -> String {
+        let prefix = match self.kind {
+            SampleKind::Int => "i",
+            SampleKind::Uint => "u",
+            _ => "",
+        };
+        let dim = match self.dim {
+            Dim::D1 => "1D",
+            Dim::D2 => "2D",
+            Dim::D3 => "3D",
+            Dim::Cube => "Cube",
+        };
+        let ms = if self.multisampled { "MS" } else { "" };
+        let arr = if self.array { "Array" } else { "" };
+        let shadow = if self.kind == SampleKind::Depth { "Shadow" } else { "" };
+        format!("{prefix}sampler{dim}{ms}{arr}{shadow}")
+    }
+
+    /// naga's separate texture type keyword (`texture2D`, `itexture3D`).
+    pub fn texture_keyword(&self) -> String {
+        self.keyword().replacen("sampler", "texture", 1).replace("Shadow", "")
+    }
+
+    /// naga's sampler type keyword.
+    pub fn sampler_keyword(&self) -> &'static str {
+        if self.kind == SampleKind::Depth { "samplerShadow" } else { "sampler" }
+    }
+
+    pub fn dimension_name(&self) -> &'static str {
+        match (self.dim, self.array) {
+            (Dim::D1, _) => "1d",
+            (Dim::D2, false) => "2d",
+            (Dim::D2, true) => "2d-array",
+            (Dim::D3, _) => "3d",
+            (Dim::Cube, false) => "cube",
+            (Dim::Cube, true) => "cube-array",
+        }
+    }
+}
+
+/// A struct member (GL type, name).
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct Member {
+    pub name: String,
+    pub ty: GlType,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct StructDef {
+    pub name: String,
+    pub members: Vec<Member>,
+}
+
+/// The struct types one stage declares, by name.
+pub type Structs = HashMap<String, StructDef>;
+
+/// Where one value sits in a std140 buffer, recursively.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Layout {
+    /// A scalar, vector or matrix at `offset`; `size` bytes (a matrix: `cols` columns 16 apart).
+    Leaf { offset: u32, size: u32, matrix_stride: u32 },
+    Array { offset: u32, stride: u32, len: u32, elem: Box<Layout> },
+    Struct { offset: u32, size: u32, members: Vec<Layout> },
+}
+
+impl Layout {
+    pub fn offset(&self) -> u32 {
+        match self {
+            Layout::Leaf { offset, .. } | Layout::Array { offset, .. } | Layout::Struct { offset, .. } => *offset,
+        }
+    }
+}
+
+fn round_up(x: u32, a: u32) -> u32 {
+    x.div_ceil(a) * a
+}
+
+/// std140 base alignment and size of a type (GL 4.1 core, section 7.6.2.2, rules 1-10), without
+/// placing it. Doubles are not supported in uniforms (see `check_uniform_type`).
+pub fn std140_align_size(ty: &GlType, structs: &Structs) -> (u32, u32) {
+    match ty {
+        GlType::Scalar(_) => (4, 4),
+        GlType::Vector(_, 2) => (8, 8),
+        GlType::Vector(_, 3) => (16, 12),
+        GlType::Vector(_, _) => (16, 16),
+        GlType::Matrix { cols, .. } => (16, 16 * u32::from(*cols)),
+        GlType::Array(e, n) => {
+            let (a, s) = std140_align_size(e, structs);
+            let stride = round_up(round_up(s, a), 16);
+            (16, stride.saturating_mul(*n))
+        }
+        GlType::Struct(name) => {
+            let Some(def) = structs.get(name) else { return (16, 0) };
+            let mut off = 0u32;
+            let mut align = 16u32;
+            for m in &def.members {
+                let (a, s) = std140_align_size(&m.ty, structs);
+                align = align.max(a);
+                off = round_up(off, a).saturating_add(s);
+            }
+            (round_up(align, 16), round_up(off, 16))
+        }
+        GlType::Void | GlType::Sampler(_) => (4, 0),
+    }
+}
+
+/// Places `ty` at the next std140 position after `cursor` and returns its layout.
+pub fn std140_place(ty: &GlType, structs: &Structs, cursor: &mut u32) -> Layout {
+    let (align, size) = std140_align_size(ty, structs);
+    let offset = round_up(*cursor, align);
+    let layout = match ty {
+        GlType::Array(e, n) => {
+            let (a, s) = std140_align_size(e, structs);
+            let stride = round_up(round_up(s, a), 16);
+            let mut c = 0;
+            let elem = std140_place(e, structs, &mut c);
+            Layout::Array { offset, stride, len: *n, elem: Box::new(elem) }
+        }
+        GlType::Struct(name) => {
+            let mut c = 0;
+            let members = structs.get(name).map_or_else(Vec::new, |d| {
+                d.members.iter().filter(|m| !m.ty.is_sampler()).map(|m| std140_place(&m.ty, structs, &mut c)).collect()
+            });
+            Layout::Struct { offset, size, members }
+        }
+        GlType::Matrix { .. } => Layout::Leaf { offset, size, matrix_stride: 16 },
+        _ => Layout::Leaf { offset, size, matrix_stride: 0 },
+    };
+    *cursor = offset.saturating_add(size);
+    layout
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn s(name: &str, members: &[(&str, &str)]) -> (String, StructDef) {
+        let members = members
+            .iter()
+            .map(|(n, t)| Member { name: n.to_string(), ty: GlType::from_keyword(t).unwrap_or(GlType::Struct(t.to_string())) })
+            .collect();
+        (name.to_string(), StructDef { name: name.to_string(), members })
+    }
+
+    #[test]
+    fn keywords_round_trip() {
+        for k in ["vec3", "ivec2", "bvec4", "mat2", "mat3x2", "float", "bool", "dmat4"] {
+            assert_eq!(GlType::from_keyword(k).map(|t| t.to_string()).as_deref(), Some(k));
+        }
+        let s = GlType::sampler_from_keyword("sampler2DShadow");
+        assert!(matches!(s, Some(Ok(SamplerType { kind: SampleKind::Depth, dim: Dim::D2, .. }))));
+        assert_eq!(GlType::sampler_from_keyword("usampler3D").and_then(Result::ok).map(|s| s.texture_keyword()).as_deref(), Some("utexture3D"));
+        assert!(matches!(GlType::sampler_from_keyword("sampler2DRect"), Some(Err(_))));
+    }
+
+    #[test]
+    fn lecture_light_struct_is_std140() {
+        let structs: Structs = [s(
+            "LightProperties",
+            &[
+                ("isEnabled", "bool"),
+                ("isLocal", "bool"),
+                ("isSpot", "bool"),
+                ("ambient", "vec3"),
+                ("color", "vec3"),
+                ("position", "vec3"),
+                ("halfVector", "vec3"),
+                ("coneDirection", "vec3"),
+                ("spotCosCutoff", "float"),
+                ("spotExponent", "float"),
+                ("constantAttenuation", "float"),
+                ("linearAttenuation", "float"),
+                ("quadraticAttenuation", "float"),
+            ],
+        )]
+        .into();
+        let arr = GlType::Array(Box::new(GlType::Struct("LightProperties".into())), 10);
+        let mut c = 0;
+        let l = std140_place(&arr, &structs, &mut c);
+        let Layout::Array { stride, elem, .. } = l else { panic!() };
+        // bools 0,4,8; ambient 16; color 32; position 48; halfVector 64; coneDirection 80 (+12 = 92);
+        // 5 floats from 92: 92, 96, 100, 104, 108 -> end 112.
+        assert_eq!(stride, 112);
+        let Layout::Struct { members, .. } = *elem else { panic!() };
+        let offs: Vec<u32> = members.iter().map(Layout::offset).collect();
+        assert_eq!(offs, [0, 4, 8, 16, 32, 48, 64, 80, 92, 96, 100, 104, 108]);
+        assert_eq!(c, 1120);
+    }
+
+    #[test]
+    fn rule_9_nested_struct_rounds_up() {
+        let structs: Structs = [s("S", &[("a", "float")])].into();
+        let mut c = 0;
+        let x = std140_place(&GlType::FLOAT, &structs, &mut c);
+        let st = std140_place(&GlType::Struct("S".into()), &structs, &mut c);
+        let y = std140_place(&GlType::FLOAT, &structs, &mut c);
+        assert_eq!((x.offset(), st.offset(), y.offset()), (0, 16, 32));
+        let mut c = 0;
+        let f = GlType::Array(Box::new(GlType::FLOAT), 5);
+        let a = std140_place(&f, &structs, &mut c);
+        assert!(matches!(a, Layout::Array { stride: 16, .. }));
+        assert_eq!(c, 80);
+        let mut c = 0;
+        let m2 = GlType::from_keyword("mat2").unwrap();
+        std140_place(&m2, &structs, &mut c);
+        assert_eq!(c, 32);
+    }
+}

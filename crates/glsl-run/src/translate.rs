@@ -1,0 +1,217 @@
+//! `glsl-run translate`: shaders in, WGSL and a reflection out, diagnostics at the user's lines.
+
+use anyhow::{Context, Result, bail};
+use glsl_run_front::{SourceFile, Stage, render_json, render_text, translate};
+use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Shader files: a vertex and a fragment shader, or one of them. The stage comes from the
+    /// extension (.vert .vs .vsh .vertexshader .glslv / .frag .fs .fsh .fragmentshader .glslf)
+    /// or from --stage. `-` reads standard input.
+    #[arg(required = true, num_args = 1..=2, value_name = "FILE")]
+    files: Vec<String>,
+    /// Stage of a single file whose extension does not tell (or of standard input).
+    #[arg(long, value_enum)]
+    stage: Option<StageArg>,
+    /// Write <name>.vert.wgsl, <name>.frag.wgsl and <name>.reflect.json into DIR instead of
+    /// printing the WGSL.
+    #[arg(short = 'o', long = "out-dir", value_name = "DIR")]
+    out_dir: Option<PathBuf>,
+    /// How to print diagnostics (and, with json and no -o, the WGSL too).
+    #[arg(long, value_enum, default_value = "text")]
+    format: Format,
+    /// Print the GLSL 4.50 that glsl-run hands to naga instead of WGSL (for debugging).
+    #[arg(long)]
+    emit_glsl: bool,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum StageArg {
+    Vertex,
+    Fragment,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    Text,
+    Json,
+}
+
+/// Reads a shader file (or stdin for `-`) into a [`SourceFile`].
+pub fn read_source(path: &str) -> Result<std::result::Result<SourceFile, (SourceFile, glsl_run_front::Span)>> {
+    let mut bytes = Vec::new();
+    if path == "-" {
+        std::io::stdin().read_to_end(&mut bytes).context("cannot read standard input")?;
+    } else {
+        let meta = std::fs::metadata(path).with_context(|| format!("cannot read {path}"))?;
+        if meta.is_dir() {
+            bail!("{path} is a directory, not a shader file");
+        }
+        if meta.len() > glsl_run_front::MAX_SOURCE_BYTES as u64 {
+            bail!("{path} is {} bytes; shaders larger than {} MiB are refused", meta.len(), glsl_run_front::MAX_SOURCE_BYTES >> 20);
+        }
+        bytes = std::fs::read(path).with_context(|| format!("cannot read {path}"))?;
+    }
+    let name = if path == "-" { "<stdin>".to_string() } else { path.to_string() };
+    Ok(SourceFile::from_bytes(name, bytes))
+}
+
+/// Writes `data` to `path` through a temporary file in the same folder, so the file is either
+/// complete or absent.
+pub fn write_atomic(path: &Path, data: &[u8]) -> Result<()> {
+    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
+    let result = (|| -> Result<()> {
+        let mut f = std::fs::File::create(&tmp).with_context(|| format!("cannot create {}", tmp.display()))?;
+        f.write_all(data).with_context(|| format!("cannot write {}", tmp.display()))?;
+        f.sync_all().ok();
+        std::fs::rename(&tmp, path).with_context(|| format!("cannot write {}", path.display()))?;
+        Ok(())
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result
+}
+
+fn stage_of(path: &str, arg: Option<StageArg>, count: usize) -> Result<Stage> {
+    if let Some(s) = Stage::from_path(path) {
+        if let Some(a) = arg
+            && count == 1
+        {
+            return Ok(match a {
+                StageArg::Vertex => Stage::Vertex,
+                StageArg::Fragment => Stage::Fragment,
+            });
+        }
+        return Ok(s);
+    }
+    match (arg, count) {
+        (Some(StageArg::Vertex), 1) => Ok(Stage::Vertex),
+        (Some(StageArg::Fragment), 1) => Ok(Stage::Fragment),
+        (Some(_), _) => bail!("--stage applies to a single file; name the stages of {path} by extension (.vert/.frag)"),
+        (None, _) => bail!(
+            "cannot tell the stage of {path}: use an extension (.vert .vs .vsh .vertexshader .glslv / .frag .fs .fsh .fragmentshader .glslf) or --stage"
+        ),
+    }
+}
+
+/// Loads the files of a program: the sources and each one's stage. Invalid UTF-8 is reported as
+/// a diagnostic at its position (exit 1); missing files are usage errors (exit 2).
+pub fn load_program(paths: &[String], stage: Option<StageArg>) -> Result<(Vec<SourceFile>, Vec<(Stage, usize)>, Vec<glsl_run_front::Diagnostic>)> {
+    let mut files = Vec::new();
+    let mut stages = Vec::new();
+    let mut diags = Vec::new();
+    if paths.iter().filter(|p| p.as_str() == "-").count() > 1 {
+        bail!("standard input can be read only once");
+    }
+    for p in paths {
+        let st = stage_of(p, stage, paths.len())?;
+        let f = match read_source(p)? {
+            Ok(f) => f,
+            Err((f, span)) => {
+                diags.push(glsl_run_front::Diagnostic::error("the file is not valid UTF-8 text").at(files.len(), span, "invalid byte"));
+                f
+            }
+        };
+        stages.push((st, files.len()));
+        files.push(f);
+    }
+    Ok((files, stages, diags))
+}
+
+pub fn run(args: Args) -> u8 {
+    match run_inner(args) {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            2
+        }
+    }
+}
+
+fn run_inner(args: Args) -> Result<u8> {
+    let (files, stages, pre) = load_program(&args.files, args.stage)?;
+    if !pre.is_empty() {
+        print_diags(&pre, &files, args.format, None);
+        return Ok(1);
+    }
+    let t = match translate(&files, &stages) {
+        Ok(t) => t,
+        Err(f) => {
+            print_diags(&f.diagnostics, &files, args.format, None);
+            return Ok(1);
+        }
+    };
+    if let Some(dir) = &args.out_dir {
+        std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+        let stem = program_stem(&args.files[0]);
+        let mut outputs: Vec<(PathBuf, Vec<u8>)> = Vec::new();
+        for s in &t.stages {
+            let ext = match s.stage {
+                Stage::Vertex => "vert",
+                Stage::Fragment => "frag",
+            };
+            let body = if args.emit_glsl { &s.naga_glsl } else { &s.wgsl };
+            let suffix = if args.emit_glsl { "glsl" } else { "wgsl" };
+            outputs.push((dir.join(format!("{stem}.{ext}.{suffix}")), body.as_bytes().to_vec()));
+        }
+        let json = serde_json::to_string_pretty(&t.reflection)? + "\n";
+        outputs.push((dir.join(format!("{stem}.reflect.json")), json.into_bytes()));
+        for (p, d) in &outputs {
+            write_atomic(p, d)?;
+        }
+        print_diags(&t.warnings, &files, args.format, None);
+        if args.format == Format::Text {
+            for (p, _) in &outputs {
+                eprintln!("wrote {}", p.display());
+            }
+        }
+    } else if args.format == Format::Json {
+        let mut wgsl = serde_json::Map::new();
+        for s in &t.stages {
+            wgsl.insert(s.stage.name().into(), (if args.emit_glsl { &s.naga_glsl } else { &s.wgsl }).clone().into());
+        }
+        print_diags(&t.warnings, &files, args.format, Some(serde_json::Value::Object(wgsl)));
+    } else {
+        print_diags(&t.warnings, &files, args.format, None);
+        let mut out = std::io::stdout().lock();
+        for s in &t.stages {
+            if t.stages.len() > 1 {
+                writeln!(out, "// ---- {} stage ({}) ----", s.stage, files[s.file].name)?;
+            }
+            write!(out, "{}", if args.emit_glsl { &s.naga_glsl } else { &s.wgsl })?;
+        }
+    }
+    Ok(0)
+}
+
+/// `shaders/phong.vert` → `phong`.
+pub fn program_stem(path: &str) -> String {
+    if path == "-" {
+        return "stdin".into();
+    }
+    Path::new(path).file_stem().map_or("program".into(), |s| s.to_string_lossy().into_owned())
+}
+
+pub fn print_diags(diags: &[glsl_run_front::Diagnostic], files: &[SourceFile], format: Format, extra: Option<serde_json::Value>) {
+    match format {
+        Format::Text => {
+            if !diags.is_empty() {
+                eprint!("{}", render_text(diags, files));
+            }
+        }
+        Format::Json => {
+            let mut obj = serde_json::Map::new();
+            obj.insert("diagnostics".into(), render_json(diags, files));
+            obj.insert("errors".into(), diags.iter().filter(|d| d.is_error()).count().into());
+            if let Some(w) = extra {
+                obj.insert("wgsl".into(), w);
+            }
+            println!("{}", serde_json::Value::Object(obj));
+        }
+    }
+}

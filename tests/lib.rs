@@ -1,0 +1,1 @@
+//! Shared helpers for the integration tests (see the files in this folder).

@@ -1,0 +1,2 @@
+//! xtask: jobs that are not cargo test.
+fn main() {}
