@@ -157,7 +157,7 @@ impl Ctx<'_> {
                 if self.module.types.get(&first) == Some(orig) {
                     (orig, Mir::Same)
                 } else {
-                    let t = Type { name: Some(format!("{name}_std140")), inner: TypeInner::Struct { members, span: *size } };
+                    let t = Type { name: Some(format!("{name}Std140")), inner: TypeInner::Struct { members, span: *size } };
                     let h = self.module.types.insert(t, Span::UNDEFINED);
                     (h, Mir::Struct { orig, members: map })
                 }

@@ -146,7 +146,8 @@ pub fn translate(files: &[SourceFile], stages: &[(Stage, FileId)]) -> Result<Tra
             Ok(m) => m,
             Err(errs) => {
                 for e in errs.errors {
-                    diags.push(map_error(e.kind.to_string(), e.meta, &[], s.file, out));
+                    let found = e.meta.to_range().and_then(|r| out.original(r.start as u32, r.end as u32)).map(|sp| files[s.file].text.get(sp.range()).unwrap_or("").to_string());
+                    diags.push(map_error(parse_message(&e.kind, found.as_deref()), e.meta, &[], s.file, out));
                 }
                 failed = true;
                 continue;
@@ -174,14 +175,7 @@ pub fn translate(files: &[SourceFile], stages: &[(Stage, FileId)]) -> Result<Tra
             Ok(i) => i,
             Err(e) => {
                 timings.naga_validate += t.elapsed();
-                let labels: Vec<(naga::Span, String)> = e.spans().map(|(sp, l)| (*sp, l.clone())).collect();
-                let mut d = map_error(e.as_inner().to_string(), labels.first().map_or(naga::Span::default(), |l| l.0), &labels, s.file, out);
-                let mut src: Option<&dyn std::error::Error> = std::error::Error::source(e.as_inner());
-                while let Some(cause) = src {
-                    d.notes.push(cause.to_string());
-                    src = cause.source();
-                }
-                diags.push(d);
+                diags.push(validation_diagnostic(&e, s.file, out));
                 failed = true;
                 continue;
             }
@@ -233,6 +227,123 @@ fn map_error(message: String, span: naga::Span, labels: &[(naga::Span, String)],
                 d = if k == 0 { d.at(file, o, l) } else { d.also(file, o, l) };
             }
         }
+    }
+    d
+}
+
+fn token_word(t: &naga::front::glsl::TokenValue) -> String {
+    use naga::front::glsl::TokenValue as T;
+    let p = match t {
+        T::Identifier(name) => return format!("`{name}`"),
+        T::Assign => "=",
+        T::LeftBrace => "{",
+        T::RightBrace => "}",
+        T::LeftParen => "(",
+        T::RightParen => ")",
+        T::LeftBracket => "[",
+        T::RightBracket => "]",
+        T::LeftAngle => "<",
+        T::RightAngle => ">",
+        T::Comma => ",",
+        T::Semicolon => ";",
+        T::Colon => ":",
+        T::Dot => ".",
+        T::Question => "?",
+        other => return format!("{other:?}"),
+    };
+    format!("`{p}`")
+}
+
+/// naga's parse error message, with tokens written as the user wrote them.
+fn parse_message(kind: &naga::front::glsl::ErrorKind, found: Option<&str>) -> String {
+    use naga::front::glsl::{ErrorKind, ExpectedToken};
+    match kind {
+        ErrorKind::InvalidToken(t, expected) => {
+            let exp: Vec<String> = expected
+                .iter()
+                .map(|e| match e {
+                    ExpectedToken::Token(t) => token_word(t),
+                    other => other.to_string(),
+                })
+                .collect();
+            let found = found.filter(|f| !f.is_empty()).map_or_else(|| token_word(t), |f| format!("`{f}`"));
+            let exp = match exp.as_slice() {
+                [] => "something else".to_string(),
+                [one] => one.clone(),
+                [init @ .., last] => format!("{} or {last}", init.join(", ")),
+            };
+            format!("expected {exp}, found {found}")
+        }
+        ErrorKind::EndOfFile => "unexpected end of file".to_string(),
+        other => other.to_string(),
+    }
+}
+
+/// Removes naga's IR handles (`[12]`, `Handle(3)`) from a message meant for a shader author.
+fn strip_handles(msg: &str) -> String {
+    let mut out = String::with_capacity(msg.len());
+    let b = msg.as_bytes();
+    let mut i = 0;
+    while i < b.len() {
+        if b[i] == b'[' {
+            if let Some(len) = msg[i + 1..].find(']')
+                && len > 0
+                && msg[i + 1..i + 1 + len].bytes().all(|c| c.is_ascii_digit())
+            {
+                i += len + 2;
+                if out.ends_with(' ') && msg[i..].starts_with(' ') {
+                    i += 1;
+                }
+                continue;
+            }
+        }
+        let ch = msg[i..].chars().next().unwrap_or(' ');
+        out.push(ch);
+        i += ch.len_utf8();
+    }
+    out.replace("  ", " ").replace(" ''", "").trim().to_string()
+}
+
+/// A naga validation error as a shader author should read it: the most specific cause as the
+/// message, the most specific span as the position, naga's own wording kept as notes.
+fn validation_diagnostic(e: &naga::WithSpan<naga::valid::ValidationError>, file: FileId, out: &emit::Out) -> Diagnostic {
+    let mut chain = vec![e.as_inner().to_string()];
+    let mut src: Option<&dyn std::error::Error> = std::error::Error::source(e.as_inner());
+    while let Some(cause) = src {
+        chain.push(cause.to_string());
+        src = cause.source();
+    }
+    let deepest = chain.last().cloned().unwrap_or_default();
+    let within = chain.first().and_then(|top| {
+        let start = top.find('\'')? + 1;
+        let len = top[start..].find('\'')?;
+        Some(top[start..start + len].to_string()).filter(|n| !n.is_empty())
+    });
+    let friendly = if deepest.contains("doesn't match the type stored in") {
+        "the value's type does not match the type of the variable it is assigned to".to_string()
+    } else if deepest.contains("does not match the declared return type") {
+        "the returned value's type does not match the function's return type".to_string()
+    } else if deepest.contains("is not a boolean scalar") {
+        "the condition is not a bool".to_string()
+    } else if deepest.contains("Multiple bindings at location") {
+        "two inputs or outputs share one location".to_string()
+    } else {
+        strip_handles(&deepest)
+    };
+    let message = match within {
+        Some(f) if f != "main" || !friendly.contains("main") => format!("{friendly} (in `{f}`)"),
+        _ => friendly,
+    };
+    let mut labels: Vec<(naga::Span, String)> = e.spans().map(|(sp, l)| (*sp, l.clone())).collect();
+    // The whole-function label says nothing the message does not; keep the specific ones, the
+    // most specific (last) first.
+    if labels.len() > 1 {
+        labels.retain(|(_, l)| !(l.contains("Function") || l.contains("EntryPoint")));
+    }
+    labels.reverse();
+    let mut d = map_error(message, labels.first().map_or(naga::Span::default(), |l| l.0), &labels, file, out);
+    for c in &chain {
+        d.notes.push(format!("naga: {}", strip_handles(c)));
     }
     d
 }

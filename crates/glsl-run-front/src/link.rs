@@ -695,8 +695,8 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
             diags.push(e);
         }
         v.interp = fi.or(vi).unwrap_or(Interp::Smooth);
-        if v.ty.needs_flat() && v.interp != Interp::Flat {
-            if let Some(fsd) = &v.fs {
+        if v.ty.needs_flat() && (v.interp != Interp::Flat || (v.fs.is_some() && fi != Some(Interp::Flat))) {
+            if let Some(fsd) = v.fs.as_ref().filter(|_| !v.is_block) {
                 let e = Diagnostic::error(format!("integer fragment shader input `{}` must be declared `flat`", v.name))
                     .at(fsd.file, fsd.span, "integers cannot be interpolated");
                 diags.push(e);

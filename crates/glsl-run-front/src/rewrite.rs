@@ -54,8 +54,12 @@ impl StageSrc<'_> {
 
 /// Preprocesses, parses and scans one stage.
 pub(crate) fn analyze<'a>(src: &'a SourceFile, file: FileId, stage: Stage, diags: &mut Vec<Diagnostic>) -> StageSrc<'a> {
+    let before = diags.iter().filter(|d| d.is_error()).count();
     let pre = pp::preprocess(src, file, diags);
-    let parsed = parse::parse(&pre.toks, file, diags);
+    // After a preprocessor error the token stream is incomplete: parsing it would only add
+    // errors that are consequences of the first.
+    let pp_failed = diags.iter().filter(|d| d.is_error()).count() > before;
+    let parsed = if pp_failed { parse::parse(&[], file, diags) } else { parse::parse(&pre.toks, file, diags) };
     let mut s = StageSrc {
         stage,
         file,

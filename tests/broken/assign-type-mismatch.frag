@@ -1,0 +1,7 @@
+#version 330 core
+// expect-error: 6:17 does not match the type
+out vec4 FragColor;
+void main() {
+    vec3 rgb = vec3(0.5);
+    FragColor = rgb;
+}

@@ -1,0 +1,120 @@
+//! Every program in `shaders-glsl/` translates; its WGSL and reflection are pinned as insta
+//! snapshots in `snapshots/wgsl/` and `snapshots/reflect/`; no snapshot there lacks a program;
+//! and every emitted WGSL file passes the `naga` and `tint` command-line validators.
+
+use glsl_run_front::{Stage, render_text, translate};
+use glsl_run_tests::{load, programs, root, run_tool};
+use std::collections::BTreeSet;
+
+const BASE: &str = "shaders-glsl";
+
+fn settings(sub: &str) -> insta::Settings {
+    let mut s = insta::Settings::clone_current();
+    s.set_snapshot_path(root().join("snapshots").join(sub));
+    s.set_prepend_module_to_snapshot(false);
+    s.set_omit_expression(true);
+    s
+}
+
+fn ext(stage: Stage) -> &'static str {
+    match stage {
+        Stage::Vertex => "vert",
+        Stage::Fragment => "frag",
+    }
+}
+
+#[test]
+fn lecture_programs_are_all_there() {
+    let ids: BTreeSet<String> = programs(BASE).iter().map(|p| p.id(BASE)).collect();
+    for want in [
+        "lecture/no-lighting",
+        "lecture/directional-light",
+        "lecture/pvm-red",
+        "lecture/multi-light",
+        "lecture/lambert",
+        "lecture/phong",
+        "lecture/blinn-phong",
+        "lecture/ambient",
+        "lecture/fog-linear",
+        "lecture/fog-exp",
+        "lecture/fog-exp2",
+        "lecture/gouraud",
+        "lecture/textured",
+    ] {
+        assert!(ids.contains(want), "missing {want}");
+    }
+    let corpus = ids.iter().filter(|i| i.starts_with("corpus/")).count();
+    assert!(corpus >= 40, "the corpus has {corpus} programs; at least 40 are expected");
+}
+
+#[test]
+fn every_program_translates_and_matches_its_snapshots() {
+    let mut failures = Vec::new();
+    for p in programs(BASE) {
+        let (files, stages) = load(&p);
+        let t = match translate(&files, &stages) {
+            Ok(t) => t,
+            Err(f) => {
+                failures.push(format!("{}:\n{}", p.id(BASE), render_text(&f.diagnostics, &files)));
+                continue;
+            }
+        };
+        let name = p.snapshot_name(BASE);
+        for s in &t.stages {
+            settings("wgsl").bind(|| insta::assert_snapshot!(format!("{name}.{}", ext(s.stage)), s.wgsl));
+        }
+        let json = serde_json::to_string_pretty(&t.reflection).unwrap_or_default();
+        settings("reflect").bind(|| insta::assert_snapshot!(name.clone(), json));
+    }
+    assert!(failures.is_empty(), "{} programs failed to translate:\n{}", failures.len(), failures.join("\n"));
+}
+
+#[test]
+fn no_unreferenced_snapshots() {
+    let mut expected = BTreeSet::new();
+    for p in programs(BASE) {
+        let name = p.snapshot_name(BASE);
+        for f in &p.files {
+            let stage = Stage::from_path(&f.to_string_lossy()).unwrap_or(Stage::Fragment);
+            expected.insert(format!("wgsl/{name}.{}.snap", ext(stage)));
+        }
+        expected.insert(format!("reflect/{name}.snap"));
+    }
+    let mut stale = Vec::new();
+    for sub in ["wgsl", "reflect"] {
+        let dir = root().join("snapshots").join(sub);
+        for e in std::fs::read_dir(&dir).into_iter().flatten().flatten() {
+            let n = e.file_name().to_string_lossy().into_owned();
+            if n.ends_with(".snap") && !expected.contains(&format!("{sub}/{n}")) {
+                stale.push(format!("snapshots/{sub}/{n}"));
+            }
+        }
+    }
+    assert!(stale.is_empty(), "snapshots without a program (delete them): {stale:?}");
+}
+
+#[test]
+fn naga_and_tint_accept_every_emitted_wgsl() {
+    let out = root().join("target").join("wgsl-check");
+    std::fs::create_dir_all(&out).expect("create target/wgsl-check");
+    let mut failures = Vec::new();
+    let mut checked = 0;
+    for p in programs(BASE) {
+        let (files, stages) = load(&p);
+        let Ok(t) = translate(&files, &stages) else { continue };
+        for s in &t.stages {
+            let path = out.join(format!("{}.{}.wgsl", p.snapshot_name(BASE), ext(s.stage)));
+            std::fs::write(&path, &s.wgsl).expect("write wgsl");
+            let ps = path.to_string_lossy().into_owned();
+            if let Err(e) = run_tool("naga", &[&ps]) {
+                failures.push(format!("naga {ps}:\n{e}"));
+            }
+            if let Err(e) = run_tool("tint", &[&ps, "--format", "wgsl", "-o", "/dev/null"]) {
+                failures.push(format!("tint {ps}:\n{e}"));
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked > 50, "only {checked} WGSL files were checked");
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
