@@ -11,11 +11,13 @@ pub(crate) struct Out {
     pub text: String,
     /// (start in `text`, original span), sorted by start.
     map: Vec<(u32, Span)>,
+    /// The user's `main` (where errors naga gives no position for are shown).
+    pub main_span: Option<Span>,
 }
 
 impl Out {
     pub fn with_capacity(n: usize) -> Out {
-        Out { text: String::with_capacity(n), map: Vec::with_capacity(n / 4) }
+        Out { text: String::with_capacity(n), map: Vec::with_capacity(n / 4), main_span: None }
     }
 
     /// Writes one token that stands for `span` in the user's file.

@@ -81,16 +81,14 @@ pub(crate) fn lex(text: &str, file: FileId, diags: &mut Vec<Diagnostic>) -> Vec<
                 toks.push(RawTok { kind: Kind::Ident, span: Span::new(start as u32, i as u32), line_start });
                 line_start = false;
             }
-            b'0'..=b'9' => {
+            b'0'..=b'9' | b'.' if c != b'.' || b.get(i + 1).is_some_and(u8::is_ascii_digit) => {
                 let start = i;
                 let kind = lex_number(b, &mut i);
-                toks.push(RawTok { kind, span: Span::new(start as u32, i as u32), line_start });
-                line_start = false;
-            }
-            b'.' if b.get(i + 1).is_some_and(u8::is_ascii_digit) => {
-                let start = i;
-                let kind = lex_number(b, &mut i);
-                toks.push(RawTok { kind, span: Span::new(start as u32, i as u32), line_start });
+                let span = Span::new(start as u32, i as u32);
+                if let Err(why) = check_number(&text[start..i], kind) {
+                    diags.push(Diagnostic::error(format!("invalid number `{}`", &text[start..i])).at(file, span, why));
+                }
+                toks.push(RawTok { kind, span, line_start });
                 line_start = false;
             }
             _ => {
@@ -134,6 +132,9 @@ fn lex_number(b: &[u8], i: &mut usize) -> Kind {
             *i += 1;
         }
         if matches!(b.get(*i), Some(b'u' | b'U')) {
+            *i += 1;
+        }
+        while *i < b.len() && (b[*i].is_ascii_alphanumeric() || b[*i] == b'_') {
             *i += 1;
         }
         return Kind::Int;
@@ -183,6 +184,38 @@ fn lex_number(b: &[u8], i: &mut usize) -> Kind {
         *i += 1;
     }
     if float { Kind::Float } else { Kind::Int }
+}
+
+/// Checks a number token against GLSL's literal grammar (and what WebGPU can hold).
+fn check_number(t: &str, kind: Kind) -> Result<(), &'static str> {
+    if kind == Kind::Float {
+        let body = t.strip_suffix(['f', 'F']).unwrap_or(t);
+        if body.ends_with("lf") || body.ends_with("LF") || t.ends_with("lf") || t.ends_with("LF") {
+            return Err("double-precision literals are not supported: WebGPU has no 64-bit floats");
+        }
+        return body.parse::<f64>().map(|_| ()).map_err(|_| "not a floating-point literal");
+    }
+    let digits = t.strip_suffix(['u', 'U']).unwrap_or(t);
+    let value = if let Some(h) = digits.strip_prefix("0x").or_else(|| digits.strip_prefix("0X")) {
+        if h.is_empty() || !h.bytes().all(|c| c.is_ascii_hexdigit()) {
+            return Err("hexadecimal literals need digits 0-9, a-f after `0x`");
+        }
+        u64::from_str_radix(h, 16).map_err(|_| "integer literal too large")?
+    } else if digits.len() > 1 && digits.starts_with('0') {
+        if !digits.bytes().all(|c| (b'0'..=b'7').contains(&c)) {
+            return Err("octal literals (leading 0) take digits 0-7");
+        }
+        u64::from_str_radix(digits, 8).map_err(|_| "integer literal too large")?
+    } else {
+        if !digits.bytes().all(|c| c.is_ascii_digit()) {
+            return Err("not a number: letters are glued to the digits");
+        }
+        digits.parse::<u64>().map_err(|_| "integer literal too large")?
+    };
+    if value > u64::from(u32::MAX) {
+        return Err("integer literal does not fit in 32 bits");
+    }
+    Ok(())
 }
 
 #[cfg(test)]

@@ -93,8 +93,19 @@ pub struct Failed {
     pub diagnostics: Vec<Diagnostic>,
 }
 
+/// Stages whose statements, nesting or `else if` chains exceed these are handed to naga on a
+/// thread with a large stack: naga's parser, validator and writer recurse once per nested
+/// expression or statement. Ordinary shaders stay on the caller's thread.
+const SMALL_STATEMENT: usize = 400;
+const SMALL_NESTING: usize = 24;
+const BIG_STACK_BYTES: usize = 1 << 30;
+
 /// Translates a program: `stages` names each stage's file in `files` (at most one per stage).
 pub fn translate(files: &[SourceFile], stages: &[(Stage, FileId)]) -> Result<Translation, Failed> {
+    translate_here(files, stages)
+}
+
+fn translate_here(files: &[SourceFile], stages: &[(Stage, FileId)]) -> Result<Translation, Failed> {
     let t0 = Instant::now();
     let mut diags = Vec::new();
     let mut timings = Timings::default();
@@ -134,10 +145,44 @@ pub fn translate(files: &[SourceFile], stages: &[(Stage, FileId)]) -> Result<Tra
     }
     timings.rewrite = t0.elapsed();
 
+    let big = srcs.iter().any(|s| s.parsed.complexity.max_statement > SMALL_STATEMENT || s.parsed.complexity.max_nesting > SMALL_NESTING);
+    let (stage_outs, layouts, failed) = if big {
+        let run = || naga_half(&srcs, &outs, &plan, files, &mut diags, &mut timings);
+        std::thread::scope(|scope| {
+            match std::thread::Builder::new().name("glsl-run-naga".into()).stack_size(BIG_STACK_BYTES).spawn_scoped(scope, run) {
+                Ok(h) => h.join().map_err(|_| "the naga thread panicked".to_string()),
+                Err(e) => Err(format!("cannot start a thread for naga: {e}")),
+            }
+        })
+        .map_err(|m| Failed { diagnostics: vec![Diagnostic::error(format!("internal error: {m}"))] })?
+    } else {
+        naga_half(&srcs, &outs, &plan, files, &mut diags, &mut timings)
+    };
+    if failed {
+        return Err(Failed { diagnostics: diags });
+    }
+    let t = Instant::now();
+    let version = srcs.iter().map(|s| s.version.number).max().unwrap_or(110);
+    let reflection = build_reflection(&srcs, &plan, &layouts, version);
+    timings.fixup += t.elapsed();
+    Ok(Translation { stages: stage_outs, reflection, warnings: diags, timings })
+}
+
+type NagaHalf = (Vec<StageOutput>, Vec<(Stage, Vec<ir::BlockLayout>)>, bool);
+
+/// naga's part of a translation: parse, the std140 pass, validate, write WGSL.
+fn naga_half(
+    srcs: &[rewrite::StageSrc<'_>],
+    outs: &[emit::Out],
+    plan: &link::Plan,
+    files: &[SourceFile],
+    diags: &mut Vec<Diagnostic>,
+    timings: &mut Timings,
+) -> NagaHalf {
     let mut stage_outs = Vec::new();
     let mut layouts = Vec::new();
     let mut failed = false;
-    for (s, out) in srcs.iter().zip(&outs) {
+    for (s, out) in srcs.iter().zip(outs) {
         let t = Instant::now();
         let mut frontend = naga::front::glsl::Frontend::default();
         let parsed = frontend.parse(&naga::front::glsl::Options::from(s.stage.naga()), &out.text);
@@ -154,7 +199,7 @@ pub fn translate(files: &[SourceFile], stages: &[(Stage, FileId)]) -> Result<Tra
             }
         };
         let t = Instant::now();
-        let fixes = block_fixes(s, &plan);
+        let fixes = block_fixes(s, plan);
         let lay = match ir::fix_uniform_blocks(&mut module, &fixes) {
             Ok(l) => l,
             Err(msg) => {
@@ -194,14 +239,7 @@ pub fn translate(files: &[SourceFile], stages: &[(Stage, FileId)]) -> Result<Tra
         layouts.push((s.stage, lay));
         stage_outs.push(StageOutput { stage: s.stage, file: s.file, wgsl, module, info, naga_glsl: out.text.clone() });
     }
-    if failed {
-        return Err(Failed { diagnostics: diags });
-    }
-    let t = Instant::now();
-    let version = srcs.iter().map(|s| s.version.number).max().unwrap_or(110);
-    let reflection = build_reflection(&srcs, &plan, &layouts, version);
-    timings.fixup += t.elapsed();
-    Ok(Translation { stages: stage_outs, reflection, warnings: diags, timings })
+    (stage_outs, layouts, failed)
 }
 
 fn stage_word(s: Stage) -> &'static str {
@@ -213,6 +251,16 @@ fn stage_word(s: Stage) -> &'static str {
 
 /// A naga error (message, span in the rewritten text, extra labels) at the user's position.
 fn map_error(message: String, span: naga::Span, labels: &[(naga::Span, String)], file: FileId, out: &emit::Out) -> Diagnostic {
+    let d = map_error_labels(message, span, labels, file, out);
+    if d.labels.is_empty() {
+        // naga gave no position: point at the stage's `main`, the entry point it was checking.
+        let at = out.main_span.unwrap_or_default();
+        return d.at(file, at, "in this shader");
+    }
+    d
+}
+
+fn map_error_labels(message: String, span: naga::Span, labels: &[(naga::Span, String)], file: FileId, out: &emit::Out) -> Diagnostic {
     let mut d = Diagnostic::error(message);
     let map = |sp: naga::Span| sp.to_range().and_then(|r| out.original(r.start as u32, r.end as u32));
     if labels.is_empty() {
@@ -275,6 +323,9 @@ fn parse_message(kind: &naga::front::glsl::ErrorKind, found: Option<&str>) -> St
             format!("expected {exp}, found {found}")
         }
         ErrorKind::EndOfFile => "unexpected end of file".to_string(),
+        ErrorKind::SemanticError(m) if m.contains("cannot be in the left hand side") => {
+            "this expression cannot be assigned, incremented or decremented (is `--` or `++` meant as two signs?)".to_string()
+        }
         other => other.to_string(),
     }
 }

@@ -104,8 +104,16 @@ pub(crate) enum Item {
     Ignored,
 }
 
+/// How deep naga will have to recurse on this stage (see `lib.rs`).
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Complexity {
+    pub max_statement: usize,
+    pub max_nesting: usize,
+}
+
 pub(crate) struct Parsed {
     pub items: Vec<Item>,
+    pub complexity: Complexity,
     pub structs: Structs,
     pub struct_spans: HashMap<String, Span>,
     pub consts: Env,
@@ -113,6 +121,12 @@ pub(crate) struct Parsed {
 
 /// Deepest bracket nesting accepted; naga's recursive parser must never see more.
 pub(crate) const MAX_NESTING: usize = 200;
+/// Most tokens accepted per stage; real shaders have a few thousand.
+pub(crate) const MAX_TOKENS: usize = 200_000;
+/// Longest statement accepted (tokens between `;`, `{` and `}`).
+pub(crate) const MAX_STATEMENT_TOKENS: usize = 16384;
+/// Longest `else if` chain accepted in one block.
+pub(crate) const MAX_ELSE_IF: usize = 1000;
 
 const STORAGE: [(&str, Storage); 6] = [
     ("uniform", Storage::Uniform),
@@ -128,10 +142,26 @@ fn is_precision(s: &str) -> bool {
 }
 
 pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, diags: &mut Vec<Diagnostic>) -> Parsed {
-    let mut p = Parser { toks, pos: 0, file, diags, structs: Structs::new(), struct_spans: HashMap::new(), consts: Env::new() };
+    let mut p = Parser {
+        toks,
+        pos: 0,
+        file,
+        diags,
+        structs: Structs::new(),
+        struct_spans: HashMap::new(),
+        consts: Env::new(),
+        complexity: Complexity::default(),
+    };
     let mut items = Vec::new();
+    if toks.len() > MAX_TOKENS {
+        let span = toks[MAX_TOKENS].span;
+        let d = Diagnostic::error(format!("the shader is too large: more than {MAX_TOKENS} tokens after preprocessing"))
+            .at(file, span, "the limit is reached here");
+        p.diags.push(d);
+        return Parsed { items, complexity: p.complexity, structs: p.structs, struct_spans: p.struct_spans, consts: p.consts };
+    }
     if !p.check_nesting() {
-        return Parsed { items, structs: p.structs, struct_spans: p.struct_spans, consts: p.consts };
+        return Parsed { items, complexity: p.complexity, structs: p.structs, struct_spans: p.struct_spans, consts: p.consts };
     }
     while p.pos < toks.len() {
         let start = p.pos;
@@ -149,7 +179,7 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, diags: &mut Vec<Diagnostic>)
             p.pos += 1;
         }
     }
-    Parsed { items, structs: p.structs, struct_spans: p.struct_spans, consts: p.consts }
+    Parsed { items, complexity: p.complexity, structs: p.structs, struct_spans: p.struct_spans, consts: p.consts }
 }
 
 type PResult<T> = Result<T, (Span, String, String)>;
@@ -162,14 +192,75 @@ struct Parser<'t, 'a, 'd> {
     structs: Structs,
     struct_spans: HashMap<String, Span>,
     consts: Env,
+    complexity: Complexity,
 }
 
 impl<'a> Parser<'_, 'a, '_> {
+    /// Bounds everything naga's recursive parser recurses on: bracket nesting, control
+    /// statements nested without braces (`if (a) if (b) ...`) and `else if` chains.
     fn check_nesting(&mut self) -> bool {
         let mut depth = 0usize;
-        for t in self.toks {
+        let mut controls = 0usize;
+        // `else if` pairs seen at each brace depth.
+        let mut else_ifs: Vec<usize> = vec![0];
+        let mut statement_start = 0usize;
+        for (i, t) in self.toks.iter().enumerate() {
+            if i - statement_start > MAX_STATEMENT_TOKENS {
+                let d = Diagnostic::error("statement too long")
+                    .at(self.file, self.toks[statement_start].span, format!("this statement has more than {MAX_STATEMENT_TOKENS} tokens"))
+                    .note("naga's parser slows down quadratically on longer expressions; split it into several statements");
+                self.diags.push(d);
+                return false;
+            }
+            if t.kind == Kind::Punct && matches!(t.text.as_ref(), ";" | "{" | "}") {
+                self.complexity.max_statement = self.complexity.max_statement.max(i - statement_start);
+                statement_start = i;
+            }
+            let nest = depth + controls + else_ifs.last().copied().unwrap_or(0);
+            self.complexity.max_nesting = self.complexity.max_nesting.max(nest);
+            if t.kind == Kind::Ident {
+                match t.text.as_ref() {
+                    "if" | "for" | "while" | "do" | "else" | "switch" => {
+                        controls += 1;
+                        if t.is("else") && self.toks.get(i + 1).is_some_and(|n| n.is("if")) {
+                            let n = else_ifs.last_mut().map_or(0, |n| {
+                                *n += 1;
+                                *n
+                            });
+                            if n > MAX_ELSE_IF {
+                                let d = Diagnostic::error("`else if` chain too long")
+                                    .at(self.file, t.span, format!("more than {MAX_ELSE_IF} `else if` in one block"));
+                                self.diags.push(d);
+                                return false;
+                            }
+                        }
+                        if controls > MAX_NESTING {
+                            let d = Diagnostic::error("control statements nested too deeply")
+                                .at(self.file, t.span, format!("more than {MAX_NESTING} `if`/`for`/`while` without braces"));
+                            self.diags.push(d);
+                            return false;
+                        }
+                    }
+                    _ => {}
+                }
+                continue;
+            }
             if t.kind != Kind::Punct {
                 continue;
+            }
+            match t.text.as_ref() {
+                ";" => controls = 0,
+                "{" => {
+                    controls = 0;
+                    else_ifs.push(0);
+                }
+                "}" => {
+                    controls = 0;
+                    if else_ifs.len() > 1 {
+                        else_ifs.pop();
+                    }
+                }
+                _ => {}
             }
             match t.text.as_ref() {
                 "(" | "[" | "{" => {

@@ -131,6 +131,9 @@ fn scan(s: &mut StageSrc<'_>, diags: &mut Vec<Diagnostic>) {
                 continue;
             }
             let name = t.text.as_ref();
+            if name == "discard" && s.stage != Stage::Fragment {
+                diags.push(Diagnostic::error("`discard` is only allowed in fragment shaders").at(file, t.span, "in a vertex shader"));
+            }
             if !s.used.contains(name) {
                 s.used.insert(name.to_string());
             }
@@ -152,6 +155,11 @@ fn scan(s: &mut StageSrc<'_>, diags: &mut Vec<Diagnostic>) {
                 s.builtins_used.entry("gl_ModelViewProjectionMatrix".into()).or_insert(t.span);
             }
         }
+    }
+    // Double precision anywhere: WebGPU has no f64.
+    if let Some(t) = s.toks.iter().find(|t| t.is_ident() && GlType::from_keyword(&t.text).is_some_and(|ty| ty.scalar() == Some(crate::types::Scalar::Double))) {
+        let d = Diagnostic::error(format!("`{}` is not supported", t.text)).at(file, t.span, "double precision").note("WebGPU has no 64-bit floats; use float types");
+        diags.push(d);
     }
     // Built-ins that need the compatibility profile, or that glsl-run does not model.
     let compat = s.compat();
@@ -184,6 +192,10 @@ fn scan(s: &mut StageSrc<'_>, diags: &mut Vec<Diagnostic>) {
 /// Writes the stage for naga.
 pub(crate) fn emit(src: &StageSrc<'_>, plan: &Plan, diags: &mut Vec<Diagnostic>) -> Out {
     let mut e = Emitter { src, plan, out: Out::with_capacity(src.toks.len() * 8 + 512), diags };
+    e.out.main_span = src.parsed.items.iter().find_map(|i| match i {
+        Item::Function { name, name_span, body: Some(_), .. } if name == "main" => Some(*name_span),
+        _ => None,
+    });
     e.stage();
     e.out
 }

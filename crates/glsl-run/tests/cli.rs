@@ -1,0 +1,149 @@
+//! The `glsl-run` command as a user meets it: exit codes, output files, stdin, JSON
+//! diagnostics, and no partial output when something fails.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn bin() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_glsl-run"));
+    c.current_dir(root());
+    c
+}
+
+fn run(args: &[&str]) -> Output {
+    bin().args(args).output().expect("run glsl-run")
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+fn tmpdir(name: &str) -> PathBuf {
+    let d = root().join("target").join("cli-tests").join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).expect("mkdir");
+    d
+}
+
+#[test]
+fn translate_prints_wgsl_for_a_program() {
+    let o = run(&["translate", "shaders-glsl/lecture/directional-light.vert", "shaders-glsl/lecture/directional-light.frag"]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let out = text(&o.stdout);
+    assert!(out.contains("@vertex") && out.contains("@fragment"), "{out}");
+    assert!(out.contains("var<uniform> fragment_uniforms: FragmentUniforms"));
+}
+
+#[test]
+fn translate_writes_files_into_a_directory() {
+    let d = tmpdir("outdir");
+    let ds = d.to_string_lossy().into_owned();
+    let o = run(&["translate", "shaders-glsl/lecture/multi-light.vert", "shaders-glsl/lecture/multi-light.frag", "-o", &ds]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    for f in ["multi-light.vert.wgsl", "multi-light.frag.wgsl", "multi-light.reflect.json"] {
+        assert!(d.join(f).is_file(), "missing {f}");
+    }
+    let json: serde_json::Value = serde_json::from_slice(&std::fs::read(d.join("multi-light.reflect.json")).expect("read")).expect("json");
+    let names: Vec<&str> = json["uniforms"].as_array().expect("uniforms").iter().filter_map(|u| u["name"].as_str()).collect();
+    assert!(names.contains(&"Lights[2].color"), "{names:?}");
+    let leftovers: Vec<_> = std::fs::read_dir(&d).expect("ls").flatten().filter(|e| e.file_name().to_string_lossy().ends_with(".tmp")).collect();
+    assert!(leftovers.is_empty());
+}
+
+#[test]
+fn a_shader_error_exits_1_and_writes_nothing() {
+    let d = tmpdir("failing");
+    let src = d.join("bad.frag");
+    std::fs::write(&src, "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0) * missing; }\n").expect("write");
+    let o = run(&["translate", &src.to_string_lossy(), "-o", &d.to_string_lossy()]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = text(&o.stderr);
+    assert!(err.contains("bad.frag:3:31"), "{err}");
+    assert!(err.contains("missing"), "{err}");
+    let files: Vec<String> = std::fs::read_dir(&d).expect("ls").flatten().map(|e| e.file_name().to_string_lossy().into_owned()).collect();
+    assert_eq!(files, ["bad.frag"], "no output may be written on failure");
+}
+
+#[test]
+fn usage_and_io_errors_exit_2() {
+    let o = run(&["translate", "no/such/file.frag"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("no/such/file.frag"));
+    let o = run(&["translate", "README.md"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("cannot tell the stage"), "{}", text(&o.stderr));
+    let o = run(&["translate"]);
+    assert_eq!(o.status.code(), Some(2));
+    let o = run(&["frobnicate"]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn help_lists_the_commands() {
+    let o = run(&["--help"]);
+    assert_eq!(o.status.code(), Some(0));
+    assert!(text(&o.stdout).contains("translate"));
+    let o = run(&["translate", "--help"]);
+    assert!(text(&o.stdout).contains("--out-dir"));
+}
+
+#[test]
+fn stdin_with_an_explicit_stage() {
+    let mut child = bin()
+        .args(["translate", "-", "--stage", "fragment"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn");
+    child
+        .stdin
+        .take()
+        .expect("stdin")
+        .write_all(b"#version 330 core\nout vec4 c;\nvoid main() { c = vec4(gl_FragCoord.xy, 0.0, 1.0); }\n")
+        .expect("write");
+    let o = child.wait_with_output().expect("wait");
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains("@fragment"));
+}
+
+#[test]
+fn json_diagnostics() {
+    let d = tmpdir("json");
+    let src = d.join("bad.frag");
+    std::fs::write(&src, "#version 330 core\nout vec4 c;\nvoid main() {\n  c = vec3(1.0);\n}\n").expect("write");
+    let o = run(&["translate", &src.to_string_lossy(), "--format", "json"]);
+    assert_eq!(o.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json on stdout");
+    let d0 = &v["diagnostics"][0];
+    assert_eq!(d0["severity"], "error");
+    assert_eq!(d0["line"], 4);
+    assert_eq!(d0["column"], 7);
+}
+
+#[test]
+fn invalid_utf8_is_a_positioned_shader_error() {
+    let d = tmpdir("utf8");
+    let src = d.join("bytes.frag");
+    std::fs::write(&src, b"#version 330 core\nout vec4 c; // \xff\xfe\nvoid main() { c = vec4(1.0); }\n").expect("write");
+    let o = run(&["translate", &src.to_string_lossy()]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = text(&o.stderr);
+    assert!(err.contains("bytes.frag:2:16") && err.contains("UTF-8"), "{err}");
+}
+
+#[test]
+fn warnings_for_inactive_uniforms_do_not_fail() {
+    let d = tmpdir("warn");
+    let src = d.join("w.frag");
+    std::fs::write(&src, "#version 330 core\nuniform float unused;\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n").expect("write");
+    let o = run(&["translate", &src.to_string_lossy()]);
+    assert_eq!(o.status.code(), Some(0));
+    let err = text(&o.stderr);
+    assert!(err.contains("warning: uniform `unused` is declared but never used") && err.contains("w.frag:2:15"), "{err}");
+}
