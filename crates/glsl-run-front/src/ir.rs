@@ -313,6 +313,14 @@ fn rewrite_function(f: &mut Function, mirs: &HashMap<Handle<naga::GlobalVariable
     }
     let body = std::mem::take(&mut f.body);
     f.body = rb.block(body)?;
+    // Local variables' constant initializers are expressions of the same arena.
+    for (_, local) in f.local_variables.iter_mut() {
+        if let Some(init) = local.init {
+            local.init = Some(match &rb.vals[init.index()] {
+                Val::Plain(x) | Val::Deferred(x, _) => *x,
+            });
+        }
+    }
     let named = std::mem::take(&mut f.named_expressions);
     for (h, name) in named {
         let nh = match &rb.vals[h.index()] {

@@ -100,6 +100,9 @@ const SMALL_STATEMENT: usize = 400;
 const SMALL_NESTING: usize = 24;
 const BIG_STACK_BYTES: usize = 1 << 30;
 
+/// First line of every fragment stage's WGSL (see where it is added).
+pub const FRAGMENT_PRELUDE: &str = "diagnostic(off, derivative_uniformity);\n\n";
+
 /// Translates a program: `stages` names each stage's file in `files` (at most one per stage).
 pub fn translate(files: &[SourceFile], stages: &[(Stage, FileId)]) -> Result<Translation, Failed> {
     translate_here(files, stages)
@@ -228,6 +231,10 @@ fn naga_half(
         timings.naga_validate += t.elapsed();
         let t = Instant::now();
         let wgsl = match naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty()) {
+            // OpenGL has no uniformity rule for implicit derivatives (texture(), dFdx) in
+            // non-uniform control flow, and course shaders sample inside `if`s; WGSL's default
+            // makes that an error in Tint. naga's writer does not write module diagnostics.
+            Ok(w) if s.stage == Stage::Fragment => format!("{FRAGMENT_PRELUDE}{w}"),
             Ok(w) => w,
             Err(e) => {
                 diags.push(Diagnostic::error(format!("naga could not write WGSL for the {}: {e}", stage_word(s.stage))).at(s.file, Span::default(), "in this shader"));

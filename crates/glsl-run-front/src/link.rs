@@ -652,10 +652,34 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
                     v.fs = Some(side);
                 }
                 None => {
+                    // GL 4.1 / ARB_separate_shader_objects: both sides with the same explicit
+                    // location match whatever their names.
+                    let by_loc = side.location.and_then(|l| {
+                        list.iter_mut().find(|v| {
+                            v.fs.is_none() && !v.is_block && !is_block && v.vs.as_ref().is_some_and(|s| s.location == Some(l))
+                        })
+                    });
+                    if let Some(v) = by_loc {
+                        if v.ty != ty {
+                            let vsd = v.vs.as_ref().map_or((0, Span::default()), |s| (s.file, s.span));
+                            let e = Diagnostic::error(format!("varying at location {} has different types in the two shaders", side.location.unwrap_or(0)))
+                                .at(side.file, side.span, format!("{ty} in the fragment shader"))
+                                .also(vsd.0, vsd.1, format!("{} in the vertex shader", v.ty));
+                            diags.push(e);
+                        }
+                        v.fs_name = name.clone();
+                        v.fs = Some(side);
+                        continue;
+                    }
                     if vs.is_some() {
+                        let note = if side.location.is_some() {
+                            "OpenGL links varyings by name, or by `layout(location)` when both shaders give one: no vertex output has either"
+                        } else {
+                            "OpenGL links varyings by name: declare `out` with the same name and type in the vertex shader"
+                        };
                         let e = Diagnostic::error(format!("fragment shader input `{name}` is not written by the vertex shader"))
                             .at(side.file, side.span, "no vertex shader output has this name")
-                            .note("OpenGL links varyings by name: declare `out` with the same name and type in the vertex shader");
+                            .note(note);
                         diags.push(e);
                         continue;
                     }

@@ -191,7 +191,7 @@ fn scan(s: &mut StageSrc<'_>, diags: &mut Vec<Diagnostic>) {
 
 /// Writes the stage for naga.
 pub(crate) fn emit(src: &StageSrc<'_>, plan: &Plan, diags: &mut Vec<Diagnostic>) -> Out {
-    let mut e = Emitter { src, plan, out: Out::with_capacity(src.toks.len() * 8 + 512), diags };
+    let mut e = Emitter { src, plan, out: Out::with_capacity(src.toks.len() * 8 + 512), diags, lowered: Vec::new() };
     e.out.main_span = src.parsed.items.iter().find_map(|i| match i {
         Item::Function { name, name_span, body: Some(_), .. } if name == "main" => Some(*name_span),
         _ => None,
@@ -205,6 +205,19 @@ struct Emitter<'s, 'a, 'p, 'd> {
     plan: &'p Plan,
     out: Out,
     diags: &'d mut Vec<Diagnostic>,
+    /// Varyings WGSL cannot pass as declared (matrices, blocks holding them): a private copy the
+    /// shader uses, and interface variables the stage wrapper copies to or from.
+    lowered: Vec<Lowered>,
+}
+
+/// One interface variable standing for (part of) a lowered varying.
+struct Lowered {
+    /// The private value, as GLSL: `TBN`, `vs_out . FragPos`, `vs_out . TBN [ 1 ]`.
+    private: String,
+    /// The interface variable.
+    io: String,
+    /// The declaration it comes from.
+    span: Span,
 }
 
 /// An open parenthesis in a function body.
@@ -294,6 +307,22 @@ impl Emitter<'_, '_, '_, '_> {
                         }
                         for d in decls {
                             let Some(v) = self.plan.varying(stage, &d.name) else { continue };
+                            if let GlType::Matrix { cols, rows, .. } = d.ty {
+                                // WGSL passes no matrices between stages: one vector per column.
+                                self.range(ty_range.clone(), None);
+                                self.ident(&d.name, d.span);
+                                self.out.t(";", d.span);
+                                self.out.nl();
+                                let base = d.name.clone();
+                                self.lowered_columns(v, v.location, &base, &base, cols, rows, dir, d.span);
+                                continue;
+                            }
+                            if matches!(d.ty.base(), GlType::Matrix { .. }) {
+                                let e = Diagnostic::error(format!("varying `{}` is an array of matrices, which is not supported", d.name))
+                                    .at(self.src.file, d.span, "pass the columns as vec varyings");
+                                self.diags.push(e);
+                                continue;
+                            }
                             self.layout_location(v.location, d.span);
                             self.varying_quals(v, d.span);
                             self.out.t(dir, d.span);
@@ -328,6 +357,10 @@ impl Emitter<'_, '_, '_, '_> {
                         }
                         _ => {
                             let Some(v) = self.plan.varying(stage, name) else { continue };
+                            if members.iter().any(|m| matches!(m.ty.base(), GlType::Matrix { .. })) {
+                                self.lowered_block(v, name, members, instance.as_ref().map(|i| i.name.as_str()), span);
+                                continue;
+                            }
                             self.layout_location(v.location, span);
                             self.varying_quals(v, span);
                             self.out.t(if stage == Stage::Vertex { "out" } else { "in" }, span);
@@ -360,9 +393,105 @@ impl Emitter<'_, '_, '_, '_> {
                 self.function(ret.clone(), name, *name_span, params, body.clone(), *span);
             }
         }
-        if stage == Stage::Vertex {
-            self.vertex_wrapper();
+        match stage {
+            Stage::Vertex => self.vertex_wrapper(),
+            Stage::Fragment if !self.lowered.is_empty() => self.fragment_wrapper(),
+            Stage::Fragment => {}
         }
+    }
+
+    /// Declares the column vectors of a matrix varying and records the copies.
+    #[allow(clippy::too_many_arguments)]
+    fn lowered_columns(&mut self, v: &crate::link::PVarying, loc: u32, private: &str, io_stem: &str, cols: u8, rows: u8, dir: &str, span: Span) {
+        for c in 0..cols {
+            let io = format!("{io_stem}_col{c}");
+            self.layout_location(loc + u32::from(c), span);
+            self.varying_quals(v, span);
+            self.out.t(dir, span);
+            self.out.t(&format!("vec{rows}"), span);
+            self.out.t(&io, span);
+            self.out.t(";", span);
+            self.out.nl();
+            self.lowered.push(Lowered { private: format!("{private} [ {c} ]"), io, span });
+        }
+    }
+
+    /// An interface block with matrix members: a private struct instance, one interface
+    /// variable per member (per column for matrices).
+    fn lowered_block(&mut self, v: &crate::link::PVarying, name: &str, members: &[parse::MemberDecl], instance: Option<&str>, span: Span) {
+        let stage = self.src.stage;
+        let dir = if stage == Stage::Vertex { "out" } else { "in" };
+        if let Some(inst) = instance {
+            self.out.t("struct", span);
+            self.out.t(name, span);
+            self.out.t("{", span);
+            for m in members {
+                self.range(m.ty_range.clone(), None);
+                self.ident(&m.name, m.span);
+                self.range(m.arr.clone(), None);
+                self.out.t(";", m.span);
+            }
+            self.out.ts("} ;", span);
+            self.out.t(name, span);
+            self.ident(inst, span);
+            self.out.t(";", span);
+            self.out.nl();
+        } else {
+            for m in members {
+                self.range(m.ty_range.clone(), None);
+                self.ident(&m.name, m.span);
+                self.range(m.arr.clone(), None);
+                self.out.t(";", m.span);
+                self.out.nl();
+            }
+        }
+        let mut loc = v.location;
+        for m in members {
+            let private = match instance {
+                Some(i) => format!("{i} . {}", m.name),
+                None => m.name.clone(),
+            };
+            let stem = format!("{}_{}", instance.unwrap_or(name), m.name);
+            match &m.ty {
+                GlType::Matrix { cols, rows, .. } => {
+                    self.lowered_columns(v, loc, &private, &stem, *cols, *rows, dir, m.span);
+                    loc += u32::from(*cols);
+                }
+                t if matches!(t.base(), GlType::Matrix { .. }) => {
+                    let e = Diagnostic::error(format!("block member `{}` is an array of matrices, which is not supported", m.name))
+                        .at(self.src.file, m.span, "pass the columns as vec members");
+                    self.diags.push(e);
+                }
+                t => {
+                    let slots = t.location_slots(&self.src.parsed.structs);
+                    self.layout_location(loc, m.span);
+                    self.varying_quals(v, m.span);
+                    self.out.t(dir, m.span);
+                    self.range(m.ty_range.clone(), None);
+                    self.out.t(&stem, m.span);
+                    self.range(m.arr.clone(), None);
+                    self.out.t(";", m.span);
+                    self.out.nl();
+                    self.lowered.push(Lowered { private, io: stem, span: m.span });
+                    loc += slots;
+                }
+            }
+        }
+    }
+
+    /// The fragment stage's `main` when inputs were lowered: fill the private copies, then run
+    /// the user's `main`.
+    fn fragment_wrapper(&mut self) {
+        let Some(span) = self.out.main_span else { return };
+        self.out.ts("void main ( ) {", span);
+        for l in &self.lowered {
+            self.out.ts(&l.private, l.span);
+            self.out.t("=", l.span);
+            self.out.t(&l.io, l.span);
+            self.out.t(";", l.span);
+        }
+        self.out.ts("glsl_run_main ( ) ; }", span);
+        self.out.nl();
     }
 
     fn layout_location(&mut self, loc: u32, span: Span) {
@@ -528,7 +657,7 @@ impl Emitter<'_, '_, '_, '_> {
         let src = self.src;
         let _ = span;
         self.range(ret, None);
-        if name == "main" && src.stage == Stage::Vertex {
+        if name == "main" && (src.stage == Stage::Vertex || !self.lowered.is_empty()) {
             self.out.t("glsl_run_main", name_span);
         } else {
             self.ident(name, name_span);
@@ -576,9 +705,15 @@ impl Emitter<'_, '_, '_, '_> {
         let Some(span) = span else { return };
         // GL clip space to WebGPU's: y negated (framebuffer row 0 is GL's bottom row; the
         // pipeline's front face is Cw to compensate) and z from [-w, w] to [0, w].
+        self.out.ts("void main ( ) { glsl_run_main ( ) ;", span);
+        for l in &self.lowered {
+            self.out.t(&l.io, l.span);
+            self.out.t("=", l.span);
+            self.out.ts(&l.private, l.span);
+            self.out.t(";", l.span);
+        }
         self.out.ts(
-            "void main ( ) { glsl_run_main ( ) ; gl_Position . y = - gl_Position . y ; \
-             gl_Position . z = ( gl_Position . z + gl_Position . w ) * 0.5 ; }",
+            "gl_Position . y = - gl_Position . y ; gl_Position . z = ( gl_Position . z + gl_Position . w ) * 0.5 ; }",
             span,
         );
         self.out.nl();
@@ -685,6 +820,9 @@ impl Emitter<'_, '_, '_, '_> {
             "gl_VertexID" => self.out.ts("int ( gl_VertexIndex )", t.span),
             "gl_InstanceID" => self.out.ts("int ( gl_InstanceIndex )", t.span),
             "gl_PointSize" => self.out.t("glsl_run_PointSize", t.span),
+            // Points are one pixel (GL without GL_PROGRAM_POINT_SIZE; WebGPU always): the
+            // sprite coordinate of the single fragment is its centre.
+            "gl_PointCoord" => self.out.ts("vec2 ( 0.5 , 0.5 )", t.span),
             _ => self.ident(name, t.span),
         }
         i + 1
