@@ -28,6 +28,8 @@ fn main() -> Result<()> {
                 n += 1;
             }
             println!("{n} translations");
+            let t = translate(files, stages).map_err(|_| anyhow::anyhow!("failed"))?;
+            println!("{:?}", t.timings);
             Ok(())
         }
         _ => {
@@ -92,42 +94,44 @@ fn naga_only(text: &str, stage: Stage) -> Result<()> {
 
 fn bench_translate() -> Result<()> {
     let progs = lecture_programs()?;
-    let iters = 400;
-    println!("translate: median of {iters} runs per lecture program (release build)\n");
-    println!("| program | whole translate | naga share (parse+validate+write) | glsl-run's own | ratio whole/naga |");
+    let iters = 1000;
+    println!("translate: median of {iters} runs per lecture program (release build)");
+    println!("naga's share = naga's GLSL parse + validation + WGSL write, as run inside the translation;");
+    println!("glsl-run's own = preprocess, parse, link, rewrite, std140 pass, reflection.\n");
+    println!("| program | whole translate | naga's share | glsl-run's own | ratio whole/naga |");
     println!("|---|---:|---:|---:|---:|");
     let mut worst: f64 = 0.0;
     let mut slowest = Duration::ZERO;
+    let (mut sum_whole, mut sum_naga) = (Duration::ZERO, Duration::ZERO);
     for (name, files, stages) in &progs {
-        let t = translate(files, stages).map_err(|f| anyhow::anyhow!("{name} failed: {:?}", f.diagnostics))?;
-        let texts: Vec<(Stage, String)> = t.stages.iter().map(|s| (s.stage, s.naga_glsl.clone())).collect();
-        // Warm up both paths.
-        for _ in 0..50 {
+        translate(files, stages).map_err(|f| anyhow::anyhow!("{name} failed: {:?}", f.diagnostics))?;
+        for _ in 0..100 {
             std::hint::black_box(translate(files, stages).ok());
-            for (st, text) in &texts {
-                naga_only(text, *st)?;
-            }
         }
         let mut whole = Vec::with_capacity(iters);
         let mut nagas = Vec::with_capacity(iters);
+        let mut ours = Vec::with_capacity(iters);
         for _ in 0..iters {
             let a = Instant::now();
-            std::hint::black_box(translate(files, stages).ok());
+            let t = translate(files, stages).map_err(|_| anyhow::anyhow!("{name} failed"))?;
             whole.push(a.elapsed());
-            let b = Instant::now();
-            for (st, text) in &texts {
-                naga_only(text, *st)?;
-            }
-            nagas.push(b.elapsed());
+            nagas.push(t.timings.nagas());
+            ours.push(t.timings.ours());
+            std::hint::black_box(t);
         }
-        let (w, n) = (median(whole), median(nagas));
+        let (w, n, o) = (median(whole), median(nagas), median(ours));
         let ratio = w.as_secs_f64() / n.as_secs_f64();
         worst = worst.max(ratio);
         slowest = slowest.max(w);
-        let own = w.saturating_sub(n);
-        println!("| {name} | {:.1} µs | {:.1} µs | {:.1} µs | {ratio:.3} |", us(w), us(n), us(own));
+        sum_whole += w;
+        sum_naga += n;
+        println!("| {name} | {:.1} µs | {:.1} µs | {:.1} µs | {ratio:.3} |", us(w), us(n), us(o));
     }
-    println!("\nworst ratio {worst:.3} (target ≤ 1.2); slowest whole translate {:.1} µs (target < 1000 µs)", us(slowest));
+    println!(
+        "\nall programs: ratio {:.3}; worst {worst:.3} (target ≤ 1.2); slowest whole translate {:.1} µs (target < 1000 µs)",
+        sum_whole.as_secs_f64() / sum_naga.as_secs_f64(),
+        us(slowest)
+    );
     Ok(())
 }
 

@@ -10,7 +10,7 @@ use crate::pp::Tok;
 use crate::lex::Kind;
 use crate::source::Span;
 use crate::types::{GlType, Scalar, Structs};
-use std::collections::HashMap;
+use crate::hash::FxHashMap;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Num {
@@ -70,7 +70,7 @@ pub struct Value {
     pub data: Vec<Num>,
 }
 
-pub(crate) type Env = HashMap<String, Value>;
+pub(crate) type Env = FxHashMap<String, Value>;
 pub(crate) type EvalResult<T> = Result<T, (Span, String)>;
 
 /// Evaluates `toks` as one constant expression.
@@ -222,11 +222,11 @@ impl Eval<'_, '_, '_> {
             match self.peek() {
                 Some(".") => {
                     self.pos += 1;
-                    let t = self.toks.get(self.pos).ok_or((self.here(), "expected a swizzle".to_string()))?;
+                    let t = self.toks.get(self.pos).ok_or_else(|| (self.here(), "expected a swizzle".to_string()))?;
                     let span = t.span;
                     let sw = t.text.to_string();
                     self.pos += 1;
-                    v = swizzle(&v, &sw).ok_or((span, format!("`.{sw}` is not a valid swizzle of {}", v.ty)))?;
+                    v = swizzle(&v, &sw).ok_or_else(|| (span, format!("`.{sw}` is not a valid swizzle of {}", v.ty)))?;
                 }
                 Some("[") => {
                     let span = self.here();
@@ -238,7 +238,7 @@ impl Eval<'_, '_, '_> {
                         [Num::U(n)] => *n as i64,
                         _ => return Err((span, "index must be an integer".into())),
                     };
-                    v = index(&v, idx, self.structs).ok_or((span, format!("index {idx} is out of range for {}", v.ty)))?;
+                    v = index(&v, idx, self.structs).ok_or_else(|| (span, format!("index {idx} is out of range for {}", v.ty)))?;
                 }
                 _ => return Ok(v),
             }
@@ -253,7 +253,7 @@ impl Eval<'_, '_, '_> {
         let text = t.text.to_string();
         self.pos += 1;
         match t.kind {
-            Kind::Int => parse_int(&text).ok_or((span, format!("invalid integer `{text}`"))),
+            Kind::Int => parse_int(&text).ok_or_else(|| (span, format!("invalid integer `{text}`"))),
             Kind::Float => {
                 let s = text.trim_end_matches(['f', 'F']).trim_end_matches(['l', 'L']);
                 s.parse::<f64>()
@@ -308,7 +308,7 @@ impl Eval<'_, '_, '_> {
                         let mut data = Vec::new();
                         for a in &args {
                             let a = convert_implicit(a, &ty, self.structs)
-                                .ok_or((span, format!("array element of type {} where {ty} is expected", a.ty)))?;
+                                .ok_or_else(|| (span, format!("array element of type {} where {ty} is expected", a.ty)))?;
                             data.extend(a.data);
                         }
                         ty = GlType::Array(Box::new(ty), n);
@@ -564,9 +564,9 @@ mod tests {
         let f = SourceFile::new("t", src);
         let mut d = Vec::new();
         let p = crate::pp::preprocess(&f, 0, &mut d);
-        let mut env = Env::new();
+        let mut env = Env::default();
         env.insert("MaxLights".into(), Value { ty: GlType::INT, data: vec![Num::I(10)] });
-        eval(&p.toks, &env, &Structs::new())
+        eval(&p.toks, &env, &Structs::default())
     }
 
     #[test]

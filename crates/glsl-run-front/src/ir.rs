@@ -31,12 +31,40 @@ enum Mir {
     /// `u32` (or `vecN<u32>`) standing for `bool`/`bvecN`.
     Bool,
     /// A scalar or vec2 array element widened to a vec4 (`size` None: scalar), then `inner`.
-    Padded { size: Option<VectorSize>, inner: Box<Mir> },
+    Padded { size: Option<VectorSize>, inner: MirId },
     /// `array<vec4<f32>, cols>` standing for `matCx2`.
     Mat2 { orig: Handle<Type>, cols: u32 },
     /// A struct with padding: shader member `i` is mirror member `members[i].0`.
-    Struct { orig: Handle<Type>, members: Vec<(u32, Mir)> },
-    Array { orig: Handle<Type>, len: u32, elem: Box<Mir> },
+    Struct { orig: Handle<Type>, members: Vec<(u32, MirId)> },
+    Array { orig: Handle<Type>, len: u32, elem: MirId },
+}
+
+/// Index of a [`Mir`] in [`Mirs`] (cheap to copy while rewriting expressions).
+type MirId = u32;
+const SAME: MirId = 0;
+const BOOL: MirId = 1;
+/// A `matCx2` column: a vec4 read as its `.xy`.
+const COL2: MirId = 2;
+
+struct Mirs(Vec<Mir>);
+
+impl Mirs {
+    fn new() -> Mirs {
+        Mirs(vec![Mir::Same, Mir::Bool, Mir::Padded { size: Some(VectorSize::Bi), inner: SAME }])
+    }
+    fn add(&mut self, m: Mir) -> MirId {
+        match m {
+            Mir::Same => SAME,
+            Mir::Bool => BOOL,
+            m => {
+                self.0.push(m);
+                self.0.len() as MirId - 1
+            }
+        }
+    }
+    fn get(&self, id: MirId) -> &Mir {
+        &self.0[id as usize]
+    }
 }
 
 /// One uniform block to fix: its binding in group 0 and its members as GL declares them.
@@ -59,6 +87,7 @@ fn round_up(x: u32, a: u32) -> u32 {
 struct Ctx<'m> {
     module: &'m mut Module,
     structs: &'m Structs,
+    mirs: &'m mut Mirs,
 }
 
 impl Ctx<'_> {
@@ -94,29 +123,19 @@ impl Ctx<'_> {
         }
     }
 
-    fn scalar_kind(s: Scalar) -> naga::Scalar {
-        match s {
-            Scalar::Bool | Scalar::Uint => naga::Scalar::U32,
-            Scalar::Int => naga::Scalar::I32,
-            _ => naga::Scalar::F32,
-        }
-    }
-
     /// Builds the mirror of GL type `gl` whose naga type (as parsed) is `orig`.
-    fn mirror(&mut self, gl: &GlType, orig: Handle<Type>, layout: &Layout) -> Result<(Handle<Type>, Mir), String> {
+    fn mirror(&mut self, gl: &GlType, orig: Handle<Type>, layout: &Layout) -> Result<(Handle<Type>, MirId), String> {
         Ok(match gl {
-            GlType::Scalar(Scalar::Bool) => (self.ty(TypeInner::Scalar(naga::Scalar::U32)), Mir::Bool),
-            GlType::Vector(Scalar::Bool, n) => {
-                (self.ty(TypeInner::Vector { size: vsize(*n)?, scalar: naga::Scalar::U32 }), Mir::Bool)
-            }
-            GlType::Scalar(_) | GlType::Vector(..) => (orig, Mir::Same),
+            GlType::Scalar(Scalar::Bool) => (self.ty(TypeInner::Scalar(naga::Scalar::U32)), BOOL),
+            GlType::Vector(Scalar::Bool, n) => (self.ty(TypeInner::Vector { size: vsize(*n)?, scalar: naga::Scalar::U32 }), BOOL),
+            GlType::Scalar(_) | GlType::Vector(..) => (orig, SAME),
             GlType::Matrix { cols, rows: 2, .. } => {
                 let v4 = self.ty(TypeInner::Vector { size: VectorSize::Quad, scalar: naga::Scalar::F32 });
                 let n = NonZeroU32::new(u32::from(*cols)).ok_or("empty matrix")?;
                 let arr = self.ty(TypeInner::Array { base: v4, size: naga::ArraySize::Constant(n), stride: 16 });
-                (arr, Mir::Mat2 { orig, cols: u32::from(*cols) })
+                (arr, self.mirs.add(Mir::Mat2 { orig, cols: u32::from(*cols) }))
             }
-            GlType::Matrix { .. } => (orig, Mir::Same),
+            GlType::Matrix { .. } => (orig, SAME),
             GlType::Array(e, n) => {
                 let Layout::Array { stride, elem, .. } = layout else { return Err("array without array layout".into()) };
                 let TypeInner::Array { base: orig_e, .. } = self.module.types[orig].inner else {
@@ -131,11 +150,11 @@ impl Ctx<'_> {
                         _ => return Err("unexpected narrow array element".into()),
                     };
                     me = self.ty(TypeInner::Vector { size: VectorSize::Quad, scalar });
-                    mir_e = Mir::Padded { size: vsz, inner: Box::new(mir_e) };
+                    mir_e = self.mirs.add(Mir::Padded { size: vsz, inner: mir_e });
                 }
                 let len = NonZeroU32::new(*n).ok_or("empty array")?;
                 let arr = self.ty(TypeInner::Array { base: me, size: naga::ArraySize::Constant(len), stride: *stride });
-                if arr == orig { (arr, Mir::Same) } else { (arr, Mir::Array { orig, len: *n, elem: Box::new(mir_e) }) }
+                if arr == orig { (arr, SAME) } else { (arr, self.mirs.add(Mir::Array { orig, len: *n, elem: mir_e })) }
             }
             GlType::Struct(name) => {
                 let def = self.structs.get(name).ok_or_else(|| format!("struct {name} is not known"))?;
@@ -155,11 +174,11 @@ impl Ctx<'_> {
                 let (members, map) = self.padded_members(parts, *size)?;
                 let first = Type { name: Some(name.clone()), inner: TypeInner::Struct { members: members.clone(), span: *size } };
                 if self.module.types.get(&first) == Some(orig) {
-                    (orig, Mir::Same)
+                    (orig, SAME)
                 } else {
                     let t = Type { name: Some(format!("{name}Std140")), inner: TypeInner::Struct { members, span: *size } };
                     let h = self.module.types.insert(t, Span::UNDEFINED);
-                    (h, Mir::Struct { orig, members: map })
+                    (h, self.mirs.add(Mir::Struct { orig, members: map }))
                 }
             }
             GlType::Void | GlType::Sampler(_) => return Err(format!("{gl} cannot be in a uniform block")),
@@ -169,7 +188,7 @@ impl Ctx<'_> {
     /// Lays members at their std140 offsets, inserting `u32` padding so that WGSL's natural
     /// layout puts each one exactly there, and checks the result.
     #[allow(clippy::type_complexity)]
-    fn padded_members(&mut self, parts: Vec<(String, Handle<Type>, u32, Mir)>, size: u32) -> Result<(Vec<StructMember>, Vec<(u32, Mir)>), String> {
+    fn padded_members(&mut self, parts: Vec<(String, Handle<Type>, u32, MirId)>, size: u32) -> Result<(Vec<StructMember>, Vec<(u32, MirId)>), String> {
         let u32_ty = self.ty(TypeInner::Scalar(naga::Scalar::U32));
         let mut members = Vec::new();
         let mut map = Vec::new();
@@ -216,7 +235,8 @@ fn vsize(n: u8) -> Result<VectorSize, String> {
 /// Gives each block its std140 mirror type and rewrites the functions that read it.
 /// Returns the layout of each block (same order as `fixes`).
 pub(crate) fn fix_uniform_blocks(module: &mut Module, fixes: &[BlockFix<'_>]) -> Result<Vec<BlockLayout>, String> {
-    let mut mirs: HashMap<Handle<naga::GlobalVariable>, Mir> = HashMap::new();
+    let mut roots: HashMap<Handle<naga::GlobalVariable>, MirId> = HashMap::new();
+    let mut mirs = Mirs::new();
     let mut layouts = Vec::new();
     for fix in fixes {
         let found = module.global_variables.iter().find(|(_, g)| {
@@ -237,14 +257,14 @@ pub(crate) fn fix_uniform_blocks(module: &mut Module, fixes: &[BlockFix<'_>]) ->
         let mut cursor = 0;
         let lays: Vec<Layout> = fix.members.iter().map(|(_, t)| std140_place(t, fix.structs, &mut cursor)).collect();
         let size = round_up(cursor.max(16), 16);
-        let mut ctx = Ctx { module, structs: fix.structs };
+        let mut ctx = Ctx { module, structs: fix.structs, mirs: &mut mirs };
         let mut parts = Vec::new();
         for (((name, gl), om), lay) in fix.members.iter().zip(&orig_members).zip(&lays) {
             let (mt, mir) = ctx.mirror(gl, om.ty, lay)?;
             parts.push((name.to_string(), mt, lay.offset(), mir));
         }
         let (members, map) = ctx.padded_members(parts, size)?;
-        let all_same = members.len() == orig_members.len() && map.iter().all(|m| matches!(m.1, Mir::Same));
+        let all_same = members.len() == orig_members.len() && map.iter().all(|m| m.1 == SAME);
         let new_inner = TypeInner::Struct { members, span: size };
         let new_ty = Type { name: Some(fix.type_name.clone()), inner: new_inner };
         if let Some(existing) = module.types.get(&new_ty) {
@@ -261,55 +281,65 @@ pub(crate) fn fix_uniform_blocks(module: &mut Module, fixes: &[BlockFix<'_>]) ->
         }
         module.global_variables[gh].name = Some(fix.global_name.clone());
         if !all_same {
-            mirs.insert(gh, Mir::Struct { orig: old_ty, members: map });
+            let id = mirs.add(Mir::Struct { orig: old_ty, members: map });
+            roots.insert(gh, id);
         }
         layouts.push((lays, size));
     }
-    if mirs.is_empty() {
+    if roots.is_empty() {
         return Ok(layouts);
     }
     for (_, f) in module.functions.iter_mut() {
-        rewrite_function(f, &mirs)?;
+        rewrite_function(f, &roots, &mirs)?;
     }
     for ep in module.entry_points.iter_mut() {
-        rewrite_function(&mut ep.function, &mirs)?;
+        rewrite_function(&mut ep.function, &roots, &mirs)?;
     }
     Ok(layouts)
 }
 
 /// The value of an old expression in the rebuilt arena.
-#[derive(Clone)]
+#[derive(Clone, Copy)]
 enum Val {
     Plain(Handle<Expression>),
     /// A mirror-typed value that still needs `mir` to become the shader's type.
-    Deferred(Handle<Expression>, Mir),
+    Deferred(Handle<Expression>, MirId),
 }
 
 struct Rebuild<'a> {
-    old: Arena<Expression>,
+    /// The old expressions, taken one by one (in order) as they are rebuilt.
+    old: Vec<Option<(Expression, Span)>>,
     new: Arena<Expression>,
     vals: Vec<Val>,
     /// Index range of the new expressions made for each old expression.
     spans: Vec<(u32, u32)>,
     /// Pointer expressions into a mirrored block, with what they point at.
-    ptr: Vec<Option<Mir>>,
-    mirs: &'a HashMap<Handle<naga::GlobalVariable>, Mir>,
+    ptr: Vec<Option<MirId>>,
+    roots: &'a HashMap<Handle<naga::GlobalVariable>, MirId>,
+    mirs: &'a Mirs,
 }
 
-fn uses_mirrored(f: &Function, mirs: &HashMap<Handle<naga::GlobalVariable>, Mir>) -> bool {
-    f.expressions.iter().any(|(_, e)| matches!(e, Expression::GlobalVariable(g) if mirs.contains_key(g)))
+fn uses_mirrored(f: &Function, roots: &HashMap<Handle<naga::GlobalVariable>, MirId>) -> bool {
+    f.expressions.iter().any(|(_, e)| matches!(e, Expression::GlobalVariable(g) if roots.contains_key(g)))
 }
 
-fn rewrite_function(f: &mut Function, mirs: &HashMap<Handle<naga::GlobalVariable>, Mir>) -> Result<(), String> {
-    if !uses_mirrored(f, mirs) {
+fn rewrite_function(f: &mut Function, roots: &HashMap<Handle<naga::GlobalVariable>, MirId>, mirs: &Mirs) -> Result<(), String> {
+    if !uses_mirrored(f, roots) {
         return Ok(());
     }
-    let old = std::mem::take(&mut f.expressions);
+    let old: Vec<Option<(Expression, Span)>> = std::mem::take(&mut f.expressions).drain().map(|(_, e, s)| Some((e, s))).collect();
     let n = old.len();
-    let mut rb = Rebuild { old, new: Arena::new(), vals: Vec::with_capacity(n), spans: Vec::with_capacity(n), ptr: Vec::with_capacity(n), mirs };
-    let handles: Vec<Handle<Expression>> = rb.old.iter().map(|(h, _)| h).collect();
-    for h in handles {
-        rb.expr(h)?;
+    let mut rb = Rebuild {
+        old,
+        new: Arena::new(),
+        vals: Vec::with_capacity(n),
+        spans: Vec::with_capacity(n),
+        ptr: Vec::with_capacity(n),
+        roots,
+        mirs,
+    };
+    for k in 0..n {
+        rb.expr(k)?;
     }
     let body = std::mem::take(&mut f.body);
     f.body = rb.block(body)?;
@@ -343,8 +373,9 @@ impl Rebuild<'_> {
     }
 
     /// Converts a mirror value to the shader's type, appending expressions.
-    fn convert(&mut self, v: Handle<Expression>, mir: &Mir, span: Span) -> Result<Handle<Expression>, String> {
-        Ok(match mir {
+    fn convert(&mut self, v: Handle<Expression>, mir: MirId, span: Span) -> Result<Handle<Expression>, String> {
+        let mirs = self.mirs;
+        Ok(match mirs.get(mir) {
             Mir::Same => v,
             Mir::Bool => self.push(Expression::As { expr: v, kind: ScalarKind::Bool, convert: Some(naga::BOOL_WIDTH) }, span),
             Mir::Padded { size, inner } => {
@@ -352,7 +383,7 @@ impl Rebuild<'_> {
                     None => self.push(Expression::AccessIndex { base: v, index: 0 }, span),
                     Some(s) => self.push(Expression::Swizzle { size: *s, vector: v, pattern: swz(*s) }, span),
                 };
-                self.convert(x, inner, span)?
+                self.convert(x, *inner, span)?
             }
             Mir::Mat2 { orig, cols } => {
                 let mut comps = Vec::new();
@@ -363,10 +394,10 @@ impl Rebuild<'_> {
                 self.push(Expression::Compose { ty: *orig, components: comps }, span)
             }
             Mir::Struct { orig, members } => {
-                let mut comps = Vec::new();
+                let mut comps = Vec::with_capacity(members.len());
                 for (j, m) in members {
                     let a = self.push(Expression::AccessIndex { base: v, index: *j }, span);
-                    comps.push(self.convert(a, m, span)?);
+                    comps.push(self.convert(a, *m, span)?);
                 }
                 self.push(Expression::Compose { ty: *orig, components: comps }, span)
             }
@@ -377,7 +408,7 @@ impl Rebuild<'_> {
                 let mut comps = Vec::new();
                 for k in 0..*len {
                     let a = self.push(Expression::AccessIndex { base: v, index: k }, span);
-                    comps.push(self.convert(a, elem, span)?);
+                    comps.push(self.convert(a, *elem, span)?);
                 }
                 self.push(Expression::Compose { ty: *orig, components: comps }, span)
             }
@@ -386,30 +417,29 @@ impl Rebuild<'_> {
 
     /// The new handle standing for old `h` as a plain value (converting a deferred one here).
     fn val(&mut self, h: Handle<Expression>, span: Span) -> Result<Handle<Expression>, String> {
-        match self.vals[h.index()].clone() {
+        match self.vals[h.index()] {
             Val::Plain(x) => Ok(x),
-            Val::Deferred(x, mir) => self.convert(x, &mir, span),
+            Val::Deferred(x, mir) => self.convert(x, mir, span),
         }
     }
 
-    fn expr(&mut self, h: Handle<Expression>) -> Result<(), String> {
-        let span = self.old.get_span(h);
-        let e = self.old[h].clone();
+    fn expr(&mut self, k: usize) -> Result<(), String> {
+        let Some((e, span)) = self.old[k].take() else { return Err("expression rebuilt twice".into()) };
         let first = self.new.len() as u32;
         let mut ptr = None;
         let result: Val = match e {
             Expression::GlobalVariable(g) => {
-                ptr = self.mirs.get(&g).cloned();
+                ptr = self.roots.get(&g).copied();
                 Val::Plain(self.push(Expression::GlobalVariable(g), span))
             }
             Expression::AccessIndex { base, index } => {
-                if let Some(pm) = self.ptr[base.index()].clone() {
+                if let Some(pm) = self.ptr[base.index()] {
                     let b = self.val(base, span)?;
-                    let (idx, sub) = sub_index(&pm, index)?;
+                    let (idx, sub) = sub_index(self.mirs, pm, index)?;
                     ptr = Some(sub);
                     Val::Plain(self.push(Expression::AccessIndex { base: b, index: idx }, span))
-                } else if let Val::Deferred(b, m) = self.vals[base.index()].clone() {
-                    let (idx, sub) = sub_index(&m, index)?;
+                } else if let Val::Deferred(b, m) = self.vals[base.index()] {
+                    let (idx, sub) = sub_index(self.mirs, m, index)?;
                     let x = self.push(Expression::AccessIndex { base: b, index: idx }, span);
                     deferred(x, sub)
                 } else {
@@ -419,12 +449,12 @@ impl Rebuild<'_> {
             }
             Expression::Access { base, index } => {
                 let i = self.val(index, span)?;
-                if let Some(pm) = self.ptr[base.index()].clone() {
+                if let Some(pm) = self.ptr[base.index()] {
                     let b = self.val(base, span)?;
-                    ptr = Some(sub_dynamic(&pm)?);
+                    ptr = Some(sub_dynamic(self.mirs, pm)?);
                     Val::Plain(self.push(Expression::Access { base: b, index: i }, span))
-                } else if let Val::Deferred(b, m) = self.vals[base.index()].clone() {
-                    let sub = sub_dynamic(&m)?;
+                } else if let Val::Deferred(b, m) = self.vals[base.index()] {
+                    let sub = sub_dynamic(self.mirs, m)?;
                     let x = self.push(Expression::Access { base: b, index: i }, span);
                     deferred(x, sub)
                 } else {
@@ -435,7 +465,7 @@ impl Rebuild<'_> {
             Expression::Load { pointer } => {
                 let p = self.val(pointer, span)?;
                 let x = self.push(Expression::Load { pointer: p }, span);
-                match self.ptr[pointer.index()].clone() {
+                match self.ptr[pointer.index()] {
                     Some(m) => deferred(x, m),
                     None => Val::Plain(x),
                 }
@@ -566,30 +596,27 @@ impl Rebuild<'_> {
     }
 }
 
-fn deferred(x: Handle<Expression>, m: Mir) -> Val {
-    if matches!(m, Mir::Same) { Val::Plain(x) } else { Val::Deferred(x, m) }
+fn deferred(x: Handle<Expression>, m: MirId) -> Val {
+    if m == SAME { Val::Plain(x) } else { Val::Deferred(x, m) }
 }
 
 /// Member/element `index` of something mirrored as `m`: the mirror's index and what it holds.
-fn sub_index(m: &Mir, index: u32) -> Result<(u32, Mir), String> {
-    Ok(match m {
-        Mir::Same => (index, Mir::Same),
-        Mir::Struct { members, .. } => {
-            let (j, sub) = members.get(index as usize).ok_or("struct member out of range")?;
-            (*j, sub.clone())
-        }
-        _ => (index, sub_dynamic(m)?),
+fn sub_index(mirs: &Mirs, m: MirId, index: u32) -> Result<(u32, MirId), String> {
+    Ok(match mirs.get(m) {
+        Mir::Same => (index, SAME),
+        Mir::Struct { members, .. } => *members.get(index as usize).ok_or("struct member out of range")?,
+        _ => (index, sub_dynamic(mirs, m)?),
     })
 }
 
 /// What an element (by any index) of something mirrored as `m` holds.
-fn sub_dynamic(m: &Mir) -> Result<Mir, String> {
-    Ok(match m {
-        Mir::Same => Mir::Same,
-        Mir::Bool => Mir::Bool,
-        Mir::Array { elem, .. } => (**elem).clone(),
-        Mir::Mat2 { .. } => Mir::Padded { size: Some(VectorSize::Bi), inner: Box::new(Mir::Same) },
-        Mir::Padded { inner, .. } => (**inner).clone(),
+fn sub_dynamic(mirs: &Mirs, m: MirId) -> Result<MirId, String> {
+    Ok(match mirs.get(m) {
+        Mir::Same => SAME,
+        Mir::Bool => BOOL,
+        Mir::Array { elem, .. } => *elem,
+        Mir::Mat2 { .. } => COL2,
+        Mir::Padded { inner, .. } => *inner,
         Mir::Struct { .. } => return Err("dynamic index into a struct".into()),
     })
 }

@@ -128,5 +128,6 @@ pub(crate) const RESERVED_LATER: [(&str, u32); 14] = [
 ];
 
 pub(crate) fn needs_rename(name: &str, version: u32) -> bool {
-    RESERVED_LATER.iter().any(|(w, v)| *w == name && version < *v)
+    matches!(name.as_bytes().first(), Some(b't' | b's' | b'b' | b'c' | b'v' | b'r' | b'w' | b'p'))
+        && RESERVED_LATER.iter().any(|(w, v)| *w == name && version < *v)
 }

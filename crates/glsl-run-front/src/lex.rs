@@ -24,11 +24,20 @@ pub(crate) struct RawTok {
     pub line_start: bool,
 }
 
-const PUNCTS3: [&str; 2] = ["<<=", ">>="];
-const PUNCTS2: [&str; 20] = [
-    "++", "--", "<<", ">>", "<=", ">=", "==", "!=", "&&", "||", "^^", "+=", "-=", "*=", "/=", "%=", "&=", "|=", "^=", "##",
-];
-const PUNCTS1: &[u8] = b"()[]{}.,;:?+-*/%&|^!~=<>#";
+/// Length of the punctuator at the start of `rest` (0: not one). Longest match, as C lexes:
+/// `<<=`, then two-character operators, then single characters.
+fn punct_len(rest: &[u8]) -> usize {
+    let c = rest[0];
+    let n = rest.get(1).copied().unwrap_or(0);
+    match (c, n) {
+        (b'<', b'<') | (b'>', b'>') if rest.get(2) == Some(&b'=') => 3,
+        (b'+', b'+' | b'=') | (b'-', b'-' | b'=') | (b'<', b'<' | b'=') | (b'>', b'>' | b'=') | (b'=', b'=') | (b'!', b'=') => 2,
+        (b'&', b'&' | b'=') | (b'|', b'|' | b'=') | (b'^', b'^' | b'=') | (b'*' | b'/' | b'%', b'=') | (b'#', b'#') => 2,
+        (b'(' | b')' | b'[' | b']' | b'{' | b'}' | b'.' | b',' | b';' | b':' | b'?', _) => 1,
+        (b'+' | b'-' | b'*' | b'/' | b'%' | b'&' | b'|' | b'^' | b'!' | b'~' | b'=' | b'<' | b'>' | b'#', _) => 1,
+        _ => 0,
+    }
+}
 
 /// Lexes a whole file. Errors are pushed to `diags`; lexing always reaches the end.
 pub(crate) fn lex(text: &str, file: FileId, diags: &mut Vec<Diagnostic>) -> Vec<RawTok> {
@@ -92,16 +101,7 @@ pub(crate) fn lex(text: &str, file: FileId, diags: &mut Vec<Diagnostic>) -> Vec<
                 line_start = false;
             }
             _ => {
-                let rest = &b[i..];
-                let len = if PUNCTS3.iter().any(|p| rest.starts_with(p.as_bytes())) {
-                    3
-                } else if PUNCTS2.iter().any(|p| rest.starts_with(p.as_bytes())) {
-                    2
-                } else if PUNCTS1.contains(&c) {
-                    1
-                } else {
-                    0
-                };
+                let len = punct_len(&b[i..]);
                 if len > 0 {
                     toks.push(RawTok { kind: Kind::Punct, span: Span::new(i as u32, (i + len) as u32), line_start });
                     line_start = false;

@@ -11,6 +11,7 @@
 mod consteval;
 mod diag;
 mod emit;
+mod hash;
 mod ir;
 mod legacy;
 mod lex;
@@ -164,6 +165,10 @@ fn translate_here(files: &[SourceFile], stages: &[(Stage, FileId)]) -> Result<Tr
     if failed {
         return Err(Failed { diagnostics: diags });
     }
+    let mut stage_outs = stage_outs;
+    for (so, out) in stage_outs.iter_mut().zip(outs) {
+        so.naga_glsl = out.text;
+    }
     let t = Instant::now();
     let version = srcs.iter().map(|s| s.version.number).max().unwrap_or(110);
     let reflection = build_reflection(&srcs, &plan, &layouts, version);
@@ -230,11 +235,19 @@ fn naga_half(
         };
         timings.naga_validate += t.elapsed();
         let t = Instant::now();
-        let wgsl = match naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty()) {
-            // OpenGL has no uniformity rule for implicit derivatives (texture(), dFdx) in
-            // non-uniform control flow, and course shaders sample inside `if`s; WGSL's default
-            // makes that an error in Tint. naga's writer does not write module diagnostics.
-            Ok(w) if s.stage == Stage::Fragment => format!("{FRAGMENT_PRELUDE}{w}"),
+        // OpenGL has no uniformity rule for implicit derivatives (texture(), dFdx) in
+        // non-uniform control flow, and course shaders sample inside `if`s; WGSL's default makes
+        // that an error in Tint. naga's writer does not write module diagnostics, so the
+        // directive is written first.
+        let mut wgsl = String::with_capacity(out.text.len() * 2);
+        if s.stage == Stage::Fragment {
+            wgsl.push_str(FRAGMENT_PRELUDE);
+        }
+        let written = {
+            let mut w = naga::back::wgsl::Writer::new(&mut wgsl, naga::back::wgsl::WriterFlags::empty());
+            w.write(&module, &info)
+        };
+        let wgsl = match written.map(|()| wgsl) {
             Ok(w) => w,
             Err(e) => {
                 diags.push(Diagnostic::error(format!("naga could not write WGSL for the {}: {e}", stage_word(s.stage))).at(s.file, Span::default(), "in this shader"));
@@ -244,7 +257,7 @@ fn naga_half(
         };
         timings.naga_write += t.elapsed();
         layouts.push((s.stage, lay));
-        stage_outs.push(StageOutput { stage: s.stage, file: s.file, wgsl, module, info, naga_glsl: out.text.clone() });
+        stage_outs.push(StageOutput { stage: s.stage, file: s.file, wgsl, module, info, naga_glsl: String::new() });
     }
     (stage_outs, layouts, failed)
 }
@@ -444,9 +457,21 @@ struct Leaf {
     comps: std::ops::Range<usize>,
 }
 
-fn leaves(name: &str, ty: &GlType, lay: &types::Layout, base: u32, structs: &types::Structs, comp: &mut usize, out: &mut Vec<Leaf>) {
+fn basic_size(t: &GlType, layout_size: u32) -> u32 {
+    match t {
+        GlType::Scalar(_) => 4,
+        GlType::Vector(_, c) => 4 * u32::from(*c),
+        GlType::Matrix { cols, .. } => 16 * u32::from(*cols),
+        _ => layout_size,
+    }
+}
+
+/// The GL-named leaves (scalars, vectors, matrices, arrays of those) of a uniform; `name` is a
+/// buffer holding the path so far.
+fn leaves(name: &mut String, ty: &GlType, lay: &types::Layout, base: u32, structs: &types::Structs, comp: &mut usize, out: &mut Vec<Leaf>) {
     use types::Layout;
     let basic = |t: &GlType| matches!(t, GlType::Scalar(_) | GlType::Vector(..) | GlType::Matrix { .. });
+    let len = name.len();
     match (ty, lay) {
         (GlType::Array(e, n), Layout::Array { offset, stride, elem, .. }) if basic(e) => {
             let (size, ms) = match **elem {
@@ -454,50 +479,60 @@ fn leaves(name: &str, ty: &GlType, lay: &types::Layout, base: u32, structs: &typ
                 _ => (0, 0),
             };
             let k = e.component_count(structs) * *n as usize;
+            name.push_str("[0]");
             out.push(Leaf {
-                name: format!("{name}[0]"),
+                name: name.clone(),
                 ty: (**e).clone(),
                 array_size: *n,
                 array_stride: *stride,
                 matrix_stride: ms,
-                size: match **e {
-                    GlType::Scalar(_) => 4,
-                    GlType::Vector(_, c) => 4 * u32::from(c),
-                    _ => size,
-                },
+                size: basic_size(e, size),
                 offset: base + offset,
                 comps: *comp..*comp + k,
             });
             *comp += k;
         }
         (GlType::Array(e, n), Layout::Array { offset, stride, elem, .. }) => {
+            let mut digits = [0u8; 10];
             for k in 0..*n {
-                leaves(&format!("{name}[{k}]"), e, elem, base + offset + k * stride, structs, comp, out);
+                name.push('[');
+                // Index digits without core::fmt (this runs once per array element).
+                let mut v = k;
+                let mut i = digits.len();
+                loop {
+                    i -= 1;
+                    digits[i] = b'0' + (v % 10) as u8;
+                    v /= 10;
+                    if v == 0 {
+                        break;
+                    }
+                }
+                name.push_str(std::str::from_utf8(&digits[i..]).unwrap_or("0"));
+                name.push(']');
+                leaves(name, e, elem, base + offset + k * stride, structs, comp, out);
+                name.truncate(len);
             }
         }
         (GlType::Struct(sn), Layout::Struct { offset, members, .. }) => {
             if let Some(def) = structs.get(sn) {
                 let data = def.members.iter().filter(|m| m.ty.component_count(structs) > 0);
                 for (m, ml) in data.zip(members) {
-                    leaves(&format!("{name}.{}", m.name), &m.ty, ml, base + offset, structs, comp, out);
+                    name.push('.');
+                    name.push_str(&m.name);
+                    leaves(name, &m.ty, ml, base + offset, structs, comp, out);
+                    name.truncate(len);
                 }
             }
         }
-        (t, Layout::Leaf { offset, matrix_stride, .. }) => {
+        (t, Layout::Leaf { offset, matrix_stride, size }) => {
             let k = t.component_count(structs);
-            let size = match t {
-                GlType::Scalar(_) => 4,
-                GlType::Vector(_, c) => 4 * u32::from(*c),
-                GlType::Matrix { cols, .. } => 16 * u32::from(*cols),
-                _ => 0,
-            };
             out.push(Leaf {
-                name: name.to_string(),
+                name: name.clone(),
                 ty: t.clone(),
                 array_size: 1,
                 array_stride: 0,
                 matrix_stride: *matrix_stride,
-                size,
+                size: basic_size(t, *size),
                 offset: base + offset,
                 comps: *comp..*comp + k,
             });
@@ -505,6 +540,7 @@ fn leaves(name: &str, ty: &GlType, lay: &types::Layout, base: u32, structs: &typ
         }
         _ => {}
     }
+    name.truncate(len);
 }
 
 fn storage_of(t: &GlType) -> &'static str {
@@ -533,62 +569,124 @@ fn default_json(t: &GlType, array_size: u32, data: &[Num]) -> serde_json::Value 
     }
 }
 
+/// One uniform block as the std140 pass laid it out in one stage.
+struct BlockMembers<'p> {
+    block: Option<&'p link::PBlock>,
+    binding: u32,
+    members: Vec<(&'p str, &'p GlType, Option<&'p Value>, bool)>,
+}
+
+/// Adds the leaves of one declared uniform (or block member), merging the locations of a
+/// uniform that several stages declare: each stage's leaves come in the same order.
+#[allow(clippy::too_many_arguments)]
+fn add_uniform(
+    out: &mut Vec<Uniform>,
+    first_stage_start: &mut Option<usize>,
+    gl_name: &str,
+    ty: &GlType,
+    lay: &types::Layout,
+    default: Option<&Value>,
+    builtin: bool,
+    block: Option<&str>,
+    stage: Stage,
+    binding: u32,
+    structs: &types::Structs,
+) {
+    let mut ls = Vec::new();
+    let mut comp = 0;
+    let mut name = String::with_capacity(gl_name.len() + 24);
+    name.push_str(gl_name);
+    leaves(&mut name, ty, lay, 0, structs, &mut comp, &mut ls);
+    if let Some(start) = *first_stage_start {
+        for (k, leaf) in ls.into_iter().enumerate() {
+            if let Some(u) = out.get_mut(start + k) {
+                u.locations.push(UniformLocation { stage, group: 0, binding, offset: leaf.offset });
+            }
+        }
+        return;
+    }
+    *first_stage_start = Some(out.len());
+    out.reserve(ls.len());
+    for leaf in ls {
+        let def = default.and_then(|v| v.data.get(leaf.comps.clone())).map(|d| default_json(&leaf.ty, leaf.array_size, d));
+        out.push(Uniform {
+            gl_type: leaf.ty.basic_name().map_or_else(|| leaf.ty.to_string().into(), std::borrow::Cow::Borrowed),
+            storage: std::borrow::Cow::Borrowed(storage_of(&leaf.ty)),
+            name: leaf.name,
+            array_size: leaf.array_size,
+            array_stride: leaf.array_stride,
+            matrix_stride: leaf.matrix_stride,
+            size: leaf.size,
+            block: block.map(str::to_string),
+            builtin,
+            locations: vec![UniformLocation { stage, group: 0, binding, offset: leaf.offset }],
+            default: def,
+        });
+    }
+}
+
 fn build_reflection(srcs: &[rewrite::StageSrc<'_>], plan: &link::Plan, layouts: &[(Stage, Vec<ir::BlockLayout>)], version: u32) -> Reflection {
     let mut uniforms: Vec<Uniform> = Vec::new();
-    let mut buffers = Vec::new();
-    let stage_structs = |st: Stage| srcs.iter().find(|s| s.stage == st).map(|s| &s.parsed.structs);
-    for (stage, lay) in layouts {
-        let Some(structs) = stage_structs(*stage) else { continue };
-        // Default block (first fix) then declared blocks, as in `block_fixes`.
-        let mut fix_lists: Vec<(Option<&link::PBlock>, Vec<(&str, &GlType, Option<&Value>, bool)>, u32)> = Vec::new();
-        let members: Vec<_> = plan.stage_uniforms(*stage).map(|u| (u.name.as_str(), &u.ty, u.default.as_ref(), u.builtin)).collect();
-        fix_lists.push((None, members, link::DEFAULT_BLOCK_BINDING[*stage as usize]));
-        for b in plan.blocks.iter().filter(|b| b.stages.contains(stage)) {
-            fix_lists.push((Some(b), b.members.iter().map(|m| (m.name.as_str(), &m.ty, None, false)).collect(), b.binding));
-        }
-        for ((block, members, binding), (blays, bsize)) in fix_lists.iter().zip(lay) {
-            if members.is_empty() {
+    let mut buffers: Vec<UniformBuffer> = Vec::new();
+    let structs_of = |st: Stage| srcs.iter().find(|s| s.stage == st).map(|s| &s.parsed.structs);
+    // Per stage: the blocks in the order `block_fixes` gave them to the std140 pass.
+    let per_stage: Vec<(Stage, Vec<BlockMembers<'_>>, &Vec<ir::BlockLayout>)> = layouts
+        .iter()
+        .map(|(stage, lay)| {
+            let mut v = vec![BlockMembers {
+                block: None,
+                binding: link::DEFAULT_BLOCK_BINDING[*stage as usize],
+                members: plan.stage_uniforms(*stage).map(|u| (u.name.as_str(), &u.ty, u.default.as_ref(), u.builtin)).collect(),
+            }];
+            for b in plan.blocks.iter().filter(|b| b.stages.contains(stage)) {
+                v.push(BlockMembers { block: Some(b), binding: b.binding, members: b.members.iter().map(|m| (m.name.as_str(), &m.ty, None, false)).collect() });
+            }
+            (*stage, v, lay)
+        })
+        .collect();
+    for (stage, blocks, lay) in &per_stage {
+        for (bm, (_, bsize)) in blocks.iter().zip(lay.iter()) {
+            if bm.members.is_empty() {
                 continue;
             }
-            let bname = match block {
+            let bname = match bm.block {
                 Some(b) => b.name.clone(),
                 None => format!("{} default block", stage.name()),
             };
-            match buffers.iter_mut().find(|b: &&mut UniformBuffer| b.name == bname) {
+            match buffers.iter_mut().find(|b| b.name == bname) {
                 Some(b) => b.stages.push(*stage),
-                None => buffers.push(UniformBuffer { name: bname, group: 0, binding: *binding, size: *bsize, stages: vec![*stage] }),
+                None => buffers.push(UniformBuffer { name: bname, group: 0, binding: bm.binding, size: *bsize, stages: vec![*stage] }),
             }
-            for ((name, ty, default, builtin), l) in members.iter().zip(blays) {
-                let mut ls = Vec::new();
-                let mut comp = 0;
-                let gl_name = match block.and_then(|b| b.instance.as_ref().map(|_| &b.name)) {
-                    Some(bn) => format!("{bn}.{name}"),
+        }
+    }
+    // Default-block uniforms, program order; each stage's position of it in its block.
+    let mut pos = vec![0usize; per_stage.len()];
+    for u in &plan.uniforms {
+        let mut start = None;
+        for (si, (stage, blocks, lay)) in per_stage.iter().enumerate() {
+            if !u.active_in(*stage) {
+                continue;
+            }
+            let k = pos[si];
+            pos[si] += 1;
+            let (Some(structs), Some((lays, _))) = (structs_of(*stage), lay.first()) else { continue };
+            let Some(l) = lays.get(k) else { continue };
+            add_uniform(&mut uniforms, &mut start, &u.name, &u.ty, l, u.default.as_ref(), u.builtin, None, *stage, blocks[0].binding, structs);
+        }
+    }
+    // Declared uniform blocks.
+    for b in &plan.blocks {
+        let mut starts: Vec<Option<usize>> = vec![None; b.members.len()];
+        for (stage, blocks, lay) in &per_stage {
+            let Some((bi, bm)) = blocks.iter().enumerate().find(|(_, bm)| bm.block.is_some_and(|x| x.name == b.name)) else { continue };
+            let (Some(structs), Some((lays, _))) = (structs_of(*stage), lay.get(bi)) else { continue };
+            for (mi, (((name, ty, _, _), l), start)) in bm.members.iter().zip(lays).zip(starts.iter_mut()).enumerate() {
+                let _ = mi;
+                let gl = match &b.instance {
+                    Some(_) => format!("{}.{name}", b.name),
                     None => name.to_string(),
                 };
-                leaves(&gl_name, ty, l, 0, structs, &mut comp, &mut ls);
-                for leaf in ls {
-                    let loc = UniformLocation { stage: *stage, group: 0, binding: *binding, offset: leaf.offset };
-                    if let Some(u) = uniforms.iter_mut().find(|u| u.name == leaf.name && u.block == block.map(|b| b.name.clone())) {
-                        u.stages.push(*stage);
-                        u.locations.push(loc);
-                        continue;
-                    }
-                    let def = default.and_then(|v| v.data.get(leaf.comps.clone())).map(|d| default_json(&leaf.ty, leaf.array_size, d));
-                    uniforms.push(Uniform {
-                        name: leaf.name,
-                        gl_type: leaf.ty.to_string(),
-                        storage: storage_of(&leaf.ty).into(),
-                        array_size: leaf.array_size,
-                        array_stride: leaf.array_stride,
-                        matrix_stride: leaf.matrix_stride,
-                        size: leaf.size,
-                        block: block.map(|b| b.name.clone()),
-                        builtin: *builtin,
-                        stages: vec![*stage],
-                        locations: vec![loc],
-                        default: def,
-                    });
-                }
+                add_uniform(&mut uniforms, start, &gl, ty, l, None, false, Some(&b.name), *stage, bm.binding, structs);
             }
         }
     }
@@ -658,5 +756,68 @@ fn build_reflection(srcs: &[rewrite::StageSrc<'_>], plan: &link::Plan, layouts: 
             y_flipped: stages.contains(&Stage::Vertex),
             pipeline_front_face: "cw".into(),
         },
+    }
+}
+
+#[cfg(test)]
+mod phase_timings {
+    //! `cargo test --release -p glsl-run-front phase_timings -- --ignored --nocapture`: where the
+    //! front end's own time goes, per phase, for one lecture program.
+    use super::*;
+
+    fn time<T>(n: u32, mut f: impl FnMut() -> T) -> f64 {
+        let t = Instant::now();
+        for _ in 0..n {
+            std::hint::black_box(f());
+        }
+        t.elapsed().as_secs_f64() * 1e6 / f64::from(n)
+    }
+
+    #[test]
+    #[ignore]
+    fn phase_timings() {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../shaders-glsl/lecture/");
+        for stem in ["multi-light", "blinn-phong"] {
+            let files: Vec<SourceFile> = ["vert", "frag"]
+                .iter()
+                .map(|e| SourceFile::new(format!("{stem}.{e}"), std::fs::read_to_string(format!("{dir}{stem}.{e}")).unwrap_or_default()))
+                .collect();
+            let n = 2000;
+            let mut d = Vec::new();
+            let lex = time(n, || lex::lex(&files[1].text, 1, &mut d));
+            let pp = time(n, || pp::preprocess(&files[1], 1, &mut d));
+            let pre = pp::preprocess(&files[1], 1, &mut d);
+            let parse = time(n, || parse::parse(&pre.toks, 1, &mut d));
+            let analyze = time(n, || rewrite::analyze(&files[1], 1, Stage::Fragment, &mut d));
+            let srcs = vec![rewrite::analyze(&files[0], 0, Stage::Vertex, &mut d), rewrite::analyze(&files[1], 1, Stage::Fragment, &mut d)];
+            let link = time(n, || link::link(&srcs, &mut d));
+            let plan = link::link(&srcs, &mut d);
+            let emit = time(n, || rewrite::emit(&srcs[1], &plan, &mut d));
+            let out = rewrite::emit(&srcs[1], &plan, &mut d);
+            let naga_parse = time(n, || naga::front::glsl::Frontend::default().parse(&naga::front::glsl::Options::from(naga::ShaderStage::Fragment), &out.text));
+            let module = naga::front::glsl::Frontend::default().parse(&naga::front::glsl::Options::from(naga::ShaderStage::Fragment), &out.text).expect("parse");
+            let fixes = block_fixes(&srcs[1], &plan);
+            let ir = time(n, || {
+                let mut m = module.clone();
+                ir::fix_uniform_blocks(&mut m, &fixes)
+            });
+            let clone = time(n, || module.clone());
+            let mut m2 = module.clone();
+            let lay_fs = ir::fix_uniform_blocks(&mut m2, &fixes).expect("fix");
+            let mut mv = naga::front::glsl::Frontend::default()
+                .parse(&naga::front::glsl::Options::from(naga::ShaderStage::Vertex), &rewrite::emit(&srcs[0], &plan, &mut d).text)
+                .expect("parse vs");
+            let lay_vs = ir::fix_uniform_blocks(&mut mv, &block_fixes(&srcs[0], &plan)).expect("fix vs");
+            let layouts = vec![(Stage::Vertex, lay_vs), (Stage::Fragment, lay_fs)];
+            let refl = time(n, || build_reflection(&srcs, &plan, &layouts, 330));
+            println!("reflection {refl:.1} µs");
+            let whole = time(n, || translate(&files, &[(Stage::Vertex, 0), (Stage::Fragment, 1)]));
+            let t = translate(&files, &[(Stage::Vertex, 0), (Stage::Fragment, 1)]).expect("translate");
+            println!(
+                "{stem} (fragment): lex {lex:.1} pp {pp:.1} parse {parse:.1} analyze {analyze:.1} | link(both) {link:.1} emit {emit:.1} | naga parse {naga_parse:.1} ir {:.1} | whole(both) {whole:.1} µs; {:?}",
+                ir - clone,
+                t.timings
+            );
+        }
     }
 }

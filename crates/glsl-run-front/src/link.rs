@@ -42,7 +42,8 @@ pub(crate) struct PUniform {
     pub builtin: bool,
     pub decls: Vec<UDecl>,
     pub default: Option<Value>,
-    pub structs: Structs,
+    /// Index (in the stages given to `link`) of the stage whose structs the type names.
+    pub structs_of: usize,
 }
 
 impl PUniform {
@@ -81,7 +82,7 @@ pub(crate) struct PBlock {
     pub members: Vec<Member>,
     pub binding: u32,
     pub stages: Vec<Stage>,
-    pub structs: Structs,
+    pub structs_of: usize,
 }
 
 #[derive(Clone, Debug)]
@@ -230,7 +231,7 @@ fn stage_word(s: Stage) -> &'static str {
 }
 
 fn uniforms(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
-    for s in stages {
+    for (si, s) in stages.iter().enumerate() {
         let structs = &s.parsed.structs;
         for item in &s.parsed.items {
             match item {
@@ -243,7 +244,7 @@ fn uniforms(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
                             diags.push(e);
                             continue;
                         }
-                        let active = s.used.contains(&d.name);
+                        let active = s.is_used(&d.name);
                         // The sampler part.
                         let mut leaves = Vec::new();
                         sampler_leaves(&d.name, &d.name, &d.ty, structs, &mut leaves);
@@ -311,7 +312,7 @@ fn uniforms(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
                         match plan.uniforms.iter_mut().find(|u| u.name == d.name) {
                             Some(u) => {
                                 let prev = u.decls[0].clone();
-                                if !same_type(&u.ty, &u.structs, &d.ty, structs) {
+                                if !same_type(&u.ty, &stages[u.structs_of].parsed.structs, &d.ty, structs) {
                                     let e = Diagnostic::error(format!("uniform `{}` is declared with different types", d.name))
                                         .at(s.file, d.span, format!("{} in the {}", d.ty, stage_word(s.stage)))
                                         .also(prev.file, prev.span, format!("{} in the {}", u.ty, stage_word(prev.stage)))
@@ -337,7 +338,7 @@ fn uniforms(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
                                 builtin: false,
                                 decls: vec![decl],
                                 default,
-                                structs: structs.clone(),
+                                structs_of: si,
                             }),
                         }
                     }
@@ -357,13 +358,13 @@ fn uniforms(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
                         continue;
                     }
                     let active = match instance {
-                        Some(i) => s.used.contains(&i.name),
-                        None => members.iter().any(|m| s.used.contains(&m.name)),
+                        Some(i) => s.is_used(&i.name),
+                        None => members.iter().any(|m| s.is_used(&m.name)),
                     };
                     match plan.blocks.iter_mut().find(|b| &b.name == name) {
                         Some(b) => {
                             let same = b.members.len() == mems.len()
-                                && b.members.iter().zip(&mems).all(|(x, y)| x.name == y.name && same_type(&x.ty, &b.structs, &y.ty, structs));
+                                && b.members.iter().zip(&mems).all(|(x, y)| x.name == y.name && same_type(&x.ty, &stages[b.structs_of].parsed.structs, &y.ty, structs));
                             if !same {
                                 let e = Diagnostic::error(format!("uniform block `{name}` is declared differently in the two shaders"))
                                     .at(s.file, *name_span, "this declaration differs");
@@ -379,7 +380,7 @@ fn uniforms(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
                             members: mems,
                             binding: 0,
                             stages: if active { vec![s.stage] } else { Vec::new() },
-                            structs: structs.clone(),
+                            structs_of: si,
                         }),
                     }
                 }
@@ -408,7 +409,7 @@ fn uniforms(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
                     builtin: true,
                     decls: vec![decl],
                     default: None,
-                    structs: Structs::new(),
+                    structs_of: si,
                 }),
             }
         }
@@ -508,7 +509,7 @@ fn attributes(vs: &StageSrc<'_>, plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
                 diags.push(Diagnostic::error(format!("attribute `{}` has an unsupported type {}", d.name, d.ty)).at(vs.file, d.span, why));
                 continue;
             }
-            if !vs.used.contains(&d.name) {
+            if !vs.is_used(&d.name) {
                 let w = Diagnostic::warning(format!("attribute `{}` is declared but never used", d.name))
                     .at(vs.file, d.span, "inactive: OpenGL gives it no location");
                 diags.push(w);
@@ -699,7 +700,7 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
         }
         let n = stages.iter().map(|s| s.tex_coord_len).max().unwrap_or(1);
         let Some(ty) = legacy::varying_type(vs_name, n) else { continue };
-        let slots = ty.location_slots(&Structs::new());
+        let slots = ty.location_slots(&Structs::default());
         let mut v = new(vs_name, ty, slots, false);
         v.fs_name = fs_name.to_string();
         v.builtin = true;

@@ -11,7 +11,7 @@ use crate::lex::Kind;
 use crate::pp::Tok;
 use crate::source::Span;
 use crate::types::{GlType, Member, StructDef, Structs};
-use std::collections::HashMap;
+use crate::hash::FxHashMap as HashMap;
 use std::ops::Range;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -97,7 +97,7 @@ pub(crate) enum Item {
     /// Emitted as written (precision statements, plain globals, consts).
     Raw(Range<usize>),
     Struct { name: String, span: Span, members: Vec<MemberDecl> },
-    Var { quals: Quals, ty: GlType, ty_range: Range<usize>, decls: Vec<Declarator>, span: Span, range: Range<usize> },
+    Var { quals: Quals, ty_range: Range<usize>, decls: Vec<Declarator>, range: Range<usize> },
     Block { quals: Quals, name: String, name_span: Span, members: Vec<MemberDecl>, instance: Option<Declarator>, span: Span },
     Function { ret: Range<usize>, name: String, name_span: Span, params: Vec<Param>, body: Option<Range<usize>>, span: Span },
     /// `layout(...) in;`, `invariant gl_Position;` and other declarations with no effect here.
@@ -115,7 +115,6 @@ pub(crate) struct Parsed {
     pub items: Vec<Item>,
     pub complexity: Complexity,
     pub structs: Structs,
-    pub struct_spans: HashMap<String, Span>,
     pub consts: Env,
 }
 
@@ -147,9 +146,9 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, diags: &mut Vec<Diagnostic>)
         pos: 0,
         file,
         diags,
-        structs: Structs::new(),
-        struct_spans: HashMap::new(),
-        consts: Env::new(),
+        structs: Structs::default(),
+        struct_spans: HashMap::default(),
+        consts: Env::default(),
         complexity: Complexity::default(),
     };
     let mut items = Vec::new();
@@ -158,10 +157,10 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, diags: &mut Vec<Diagnostic>)
         let d = Diagnostic::error(format!("the shader is too large: more than {MAX_TOKENS} tokens after preprocessing"))
             .at(file, span, "the limit is reached here");
         p.diags.push(d);
-        return Parsed { items, complexity: p.complexity, structs: p.structs, struct_spans: p.struct_spans, consts: p.consts };
+        return Parsed { items, complexity: p.complexity, structs: p.structs, consts: p.consts };
     }
     if !p.check_nesting() {
-        return Parsed { items, complexity: p.complexity, structs: p.structs, struct_spans: p.struct_spans, consts: p.consts };
+        return Parsed { items, complexity: p.complexity, structs: p.structs, consts: p.consts };
     }
     while p.pos < toks.len() {
         let start = p.pos;
@@ -179,7 +178,7 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, diags: &mut Vec<Diagnostic>)
             p.pos += 1;
         }
     }
-    Parsed { items, complexity: p.complexity, structs: p.structs, struct_spans: p.struct_spans, consts: p.consts }
+    Parsed { items, complexity: p.complexity, structs: p.structs, consts: p.consts }
 }
 
 type PResult<T> = Result<T, (Span, String, String)>;
@@ -219,6 +218,9 @@ impl<'a> Parser<'_, 'a, '_> {
             let nest = depth + controls + else_ifs.last().copied().unwrap_or(0);
             self.complexity.max_nesting = self.complexity.max_nesting.max(nest);
             if t.kind == Kind::Ident {
+                if !matches!(t.text.as_bytes().first(), Some(b'i' | b'f' | b'w' | b'd' | b'e' | b's')) || t.text.len() > 6 {
+                    continue;
+                }
                 match t.text.as_ref() {
                     "if" | "for" | "while" | "do" | "else" | "switch" => {
                         controls += 1;
@@ -343,16 +345,20 @@ impl<'a> Parser<'_, 'a, '_> {
     /// Index of the token matching the bracket at `open`.
     fn matching(&self, open: usize) -> Option<usize> {
         let (o, c) = match self.toks.get(open)?.text.as_ref() {
-            "(" => ("(", ")"),
-            "[" => ("[", "]"),
-            "{" => ("{", "}"),
+            "(" => (b'(', b')'),
+            "[" => (b'[', b']'),
+            "{" => (b'{', b'}'),
             _ => return None,
         };
         let mut depth = 0usize;
         for (i, t) in self.toks.iter().enumerate().skip(open) {
-            if t.is(o) {
+            if t.kind != Kind::Punct || t.text.len() != 1 {
+                continue;
+            }
+            let b = t.text.as_bytes()[0];
+            if b == o {
                 depth += 1;
-            } else if t.is(c) {
+            } else if b == c {
                 depth -= 1;
                 if depth == 0 {
                     return Some(i);
@@ -523,13 +529,13 @@ impl<'a> Parser<'_, 'a, '_> {
                 let arr_start = self.pos;
                 let dims = self.array_dims()?;
                 let mty = Self::apply_dims(&ty, &dims, None)
-                    .ok_or((span, format!("member `{name}` needs an array size"), "unsized array".to_string()))?;
+                    .ok_or_else(|| (span, format!("member `{name}` needs an array size"), "unsized array".to_string()))?;
                 members.push(MemberDecl { name, span, ty: mty, ty_range: ty_range.clone(), arr: arr_start..self.pos });
                 if self.peek() == Some(",") {
                     self.pos += 1;
                     continue;
                 }
-                self.expect(";", &format!("after a {what} member"))?;
+                self.expect(";", if what == "struct" { "after a struct member" } else { "after a block member" })?;
                 break;
             }
         }
@@ -584,7 +590,7 @@ impl<'a> Parser<'_, 'a, '_> {
                 let arr_start = self.pos;
                 let dims = self.array_dims()?;
                 let ty = Self::apply_dims(&GlType::Struct(name.clone()), &dims, None)
-                    .ok_or((ispan, "block instance arrays need a size".to_string(), "unsized".to_string()))?;
+                    .ok_or_else(|| (ispan, "block instance arrays need a size".to_string(), "unsized".to_string()))?;
                 instance = Some(Declarator { name: iname, span: ispan, ty, arr: arr_start..self.pos, init: None });
             }
             self.expect(";", "after an interface block")?;
@@ -694,7 +700,7 @@ impl<'a> Parser<'_, 'a, '_> {
                 _ => None,
             });
             let dty = Self::apply_dims(&ty, &dims, init_len)
-                .ok_or((span, format!("`{name}` needs an array size"), "unsized array without initializer".to_string()))?;
+                .ok_or_else(|| (span, format!("`{name}` needs an array size"), "unsized array without initializer".to_string()))?;
             if quals.storage() == Some(Storage::Const)
                 && let Some(v) = init_val
                 && let Some(v) = consteval::convert_implicit(&v, &dty, &self.structs)
@@ -709,10 +715,9 @@ impl<'a> Parser<'_, 'a, '_> {
             self.expect(";", "after a declaration")?;
             break;
         }
-        let span = self.span_from(start);
         // After an inline struct the declaration proper starts at the struct's name.
         let range_start = if out.is_empty() { start } else { ty_range.start };
-        out.push(Item::Var { quals, ty, ty_range, decls, span, range: range_start..self.pos });
+        out.push(Item::Var { quals, ty_range, decls, range: range_start..self.pos });
         Ok(out)
     }
 
@@ -737,7 +742,7 @@ impl<'a> Parser<'_, 'a, '_> {
                 self.pos += 1;
                 arr_start = self.pos;
                 let dims = self.array_dims()?;
-                pty = Self::apply_dims(&pty, &dims, None).ok_or((self.here(), "unsized array parameter".into(), "give the size".into()))?;
+                pty = Self::apply_dims(&pty, &dims, None).ok_or_else(|| (self.here(), "unsized array parameter".into(), "give the size".into()))?;
             } else {
                 arr_start = self.pos;
             }

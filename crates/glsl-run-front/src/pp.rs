@@ -10,7 +10,8 @@ use crate::diag::{Diagnostic, FileId};
 use crate::lex::{self, Kind, RawTok};
 use crate::source::{SourceFile, Span};
 use std::borrow::Cow;
-use std::collections::{HashMap, VecDeque};
+use crate::hash::FxHashMap as HashMap;
+use std::collections::VecDeque;
 
 /// A token after preprocessing.
 #[derive(Clone, Debug)]
@@ -46,13 +47,11 @@ pub struct Version {
     pub profile: Profile,
     /// The whole directive, or an empty span at 0 when absent.
     pub span: Span,
-    pub explicit: bool,
 }
 
 pub(crate) struct Preprocessed<'a> {
     pub toks: Vec<Tok<'a>>,
     pub version: Version,
-    pub extensions: Vec<(String, Span)>,
 }
 
 /// Desktop GLSL versions glsl-run accepts (GL 2.0 to 4.1).
@@ -80,7 +79,6 @@ struct Macro<'a> {
     params: Option<Vec<&'a str>>,
     body: Vec<Tok<'a>>,
     def_span: Span,
-    builtin: bool,
 }
 
 struct Cond {
@@ -111,11 +109,11 @@ pub(crate) fn preprocess<'a>(src: &'a SourceFile, file: FileId, diags: &mut Vec<
         src,
         file,
         diags,
-        macros: HashMap::new(),
+        macros: HashMap::default(),
         hidesets: vec![Vec::new()],
-        hs_union: HashMap::new(),
+        hs_union: HashMap::default(),
         budget: EXPANSION_BUDGET,
-        version: Version { number: 110, profile: Profile::Compatibility, span: Span::default(), explicit: false },
+        version: Version { number: 110, profile: Profile::Compatibility, span: Span::default() },
         stopped: false,
     };
     let mut out = Vec::with_capacity(raw.len());
@@ -145,14 +143,8 @@ pub(crate) fn preprocess<'a>(src: &'a SourceFile, file: FileId, diags: &mut Vec<
                 run.push(pp.tok(t));
             }
         }
-        if first {
-            pp.define_builtins();
-        }
         first = false;
         i = j;
-    }
-    if first {
-        pp.define_builtins();
     }
     if !run.is_empty() && !pp.stopped {
         pp.expand_into(run, &mut out, 0);
@@ -162,7 +154,8 @@ pub(crate) fn preprocess<'a>(src: &'a SourceFile, file: FileId, diags: &mut Vec<
         pp.diags.push(d);
     }
     let version = pp.version;
-    Preprocessed { toks: out, version, extensions }
+    let _ = extensions;
+    Preprocessed { toks: out, version }
 }
 
 impl<'a> Pp<'a, '_> {
@@ -175,39 +168,35 @@ impl<'a> Pp<'a, '_> {
         self.diags.push(d);
     }
 
-    fn define_builtins(&mut self) {
-        if self.macros.contains_key("__VERSION__") {
-            return;
+    /// Value of a predefined macro (`__VERSION__`, `GL_core_profile`, extension names). These
+    /// are answered here instead of living in the macro table, so a shader without macros costs
+    /// no table at all.
+    fn builtin(&self, name: &str) -> Option<&'static str> {
+        let b = name.as_bytes();
+        if b.first() != Some(&b'_') && !name.starts_with("GL_") {
+            return None;
         }
-        let v: &'static str = match self.version.number {
-            110 => "110",
-            120 => "120",
-            130 => "130",
-            140 => "140",
-            150 => "150",
-            330 => "330",
-            400 => "400",
-            _ => "410",
-        };
-        let mut defs: Vec<(&'static str, &'static str)> = vec![("__VERSION__", v), ("__FILE__", "0")];
-        if self.version.number >= 150 {
-            match self.version.profile {
-                Profile::Core => defs.push(("GL_core_profile", "1")),
-                Profile::Compatibility => {
-                    defs.push(("GL_core_profile", "1"));
-                    defs.push(("GL_compatibility_profile", "1"));
-                }
-            }
-        }
-        for name in KNOWN_EXTENSIONS {
-            defs.push((name, "1"));
-        }
-        for (name, val) in defs {
-            let id = self.macros.len() as u32 + 1;
-            let kind = Kind::Int;
-            let body = vec![Tok { kind, text: Cow::Borrowed(val), span: Span::default(), hs: 0 }];
-            self.macros.insert(name, Macro { id, params: None, body, def_span: Span::default(), builtin: true });
-        }
+        Some(match name {
+            "__VERSION__" => match self.version.number {
+                110 => "110",
+                120 => "120",
+                130 => "130",
+                140 => "140",
+                150 => "150",
+                330 => "330",
+                400 => "400",
+                _ => "410",
+            },
+            "__FILE__" => "0",
+            "GL_core_profile" if self.version.number >= 150 => "1",
+            "GL_compatibility_profile" if self.version.number >= 150 && self.version.profile == Profile::Compatibility => "1",
+            n if KNOWN_EXTENSIONS.contains(&n) => "1",
+            _ => return None,
+        })
+    }
+
+    fn is_defined(&self, name: &str) -> bool {
+        name == "__LINE__" || self.macros.contains_key(name) || self.builtin(name).is_some()
     }
 
     fn directive(
@@ -237,7 +226,7 @@ impl<'a> Pp<'a, '_> {
                 } else {
                     match args {
                         [t] if t.kind == Kind::Ident => {
-                            let defined = self.macros.contains_key(self.src.slice(t.span));
+                            let defined = self.is_defined(self.src.slice(t.span));
                             defined == (name == "ifdef")
                         }
                         _ => {
@@ -288,7 +277,7 @@ impl<'a> Pp<'a, '_> {
             "undef" => match args {
                 [t] if t.kind == Kind::Ident => {
                     let n = self.src.slice(t.span);
-                    if self.macros.get(n).is_some_and(|m| m.builtin) {
+                    if self.builtin(n).is_some() || n == "__LINE__" {
                         self.err(t.span, format!("cannot undefine the predefined macro `{n}`"), "predefined by GLSL");
                     } else {
                         self.macros.remove(n);
@@ -389,7 +378,7 @@ impl<'a> Pp<'a, '_> {
         if args.len() > 2 {
             self.err(args[2].span, "unexpected text after #version", "expected end of line");
         }
-        self.version = Version { number: n, profile: prof, span: full, explicit: true };
+        self.version = Version { number: n, profile: prof, span: full };
     }
 
     fn define(&mut self, args: &[RawTok], full: Span) {
@@ -454,13 +443,15 @@ impl<'a> Pp<'a, '_> {
             self.err(full, "`##` cannot be at either end of a macro body", "nothing to paste");
             return;
         }
+        if self.builtin(name).is_some() || name == "__LINE__" {
+            self.err(name_tok.span, format!("cannot redefine the predefined macro `{name}`"), "predefined by GLSL");
+            return;
+        }
         if let Some(old) = self.macros.get(name) {
             let same = old.params == params
                 && old.body.len() == body.len()
                 && old.body.iter().zip(&body).all(|(a, b)| a.text == b.text);
-            if old.builtin {
-                self.err(name_tok.span, format!("cannot redefine the predefined macro `{name}`"), "predefined by GLSL");
-            } else if !same {
+            if !same {
                 let d = Diagnostic::error(format!("macro `{name}` redefined with a different body"))
                     .at(self.file, name_tok.span, "redefined here")
                     .also(self.file, old.def_span, "first defined here");
@@ -469,7 +460,7 @@ impl<'a> Pp<'a, '_> {
             return;
         }
         let id = self.macros.len() as u32 + 1000;
-        self.macros.insert(name, Macro { id, params, body, def_span: full, builtin: false });
+        self.macros.insert(name, Macro { id, params, body, def_span: full });
     }
 
     fn hs_contains(&self, hs: u32, id: u32) -> bool {
@@ -488,8 +479,17 @@ impl<'a> Pp<'a, '_> {
         h
     }
 
+    fn needs_expansion(&self, t: &Tok<'a>) -> bool {
+        t.kind == Kind::Ident && (t.text == "__LINE__" || self.macros.contains_key(t.text.as_ref()) || self.builtin(&t.text).is_some())
+    }
+
     /// Macro-expands `input` (a run of text lines) into `out`.
     fn expand_into(&mut self, input: Vec<Tok<'a>>, out: &mut Vec<Tok<'a>>, nesting: usize) {
+        // Most runs use no macro at all.
+        if !input.iter().any(|t| self.needs_expansion(t)) {
+            out.extend(input);
+            return;
+        }
         let mut q: VecDeque<Tok<'a>> = input.into();
         while let Some(t) = q.pop_front() {
             if self.stopped {
@@ -502,6 +502,10 @@ impl<'a> Pp<'a, '_> {
             if t.is("__LINE__") {
                 let line = self.src.line_of(t.span.start);
                 out.push(Tok { kind: Kind::Int, text: Cow::Owned(line.to_string()), span: t.span, hs: t.hs });
+                continue;
+            }
+            if let Some(v) = self.builtin(&t.text) {
+                out.push(Tok { kind: Kind::Int, text: Cow::Borrowed(v), span: t.span, hs: t.hs });
                 continue;
             }
             let Some(m) = self.macros.get(t.text.as_ref()) else {
@@ -703,7 +707,7 @@ impl<'a> Pp<'a, '_> {
                     self.err(t.span, "`defined` needs a macro name", "expected `defined(NAME)`");
                     return false;
                 };
-                let v = if self.macros.contains_key(self.src.slice(n.span)) { "1" } else { "0" };
+                let v = if self.is_defined(self.src.slice(n.span)) { "1" } else { "0" };
                 toks.push(Tok { kind: Kind::Int, text: Cow::Borrowed(v), span: t.span, hs: 0 });
                 k = next;
             } else {

@@ -6,6 +6,7 @@
 
 use crate::source::Stage;
 use serde::{Deserialize, Serialize};
+use std::borrow::Cow;
 
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct Reflection {
@@ -41,9 +42,9 @@ pub struct Uniform {
     pub name: String,
     /// GL type of one element: `float`, `vec3`, `bool`, `mat2`...
     #[serde(rename = "type")]
-    pub gl_type: String,
+    pub gl_type: Cow<'static, str>,
     /// How each component is stored: `f32`, `i32` or `u32` (bools are `u32`, 0 or 1).
-    pub storage: String,
+    pub storage: Cow<'static, str>,
     pub array_size: u32,
     /// Bytes between array elements (0 when not an array).
     pub array_stride: u32,
@@ -57,7 +58,7 @@ pub struct Uniform {
     /// A legacy built-in such as `gl_ModelViewMatrix`, for the runtime to fill.
     #[serde(skip_serializing_if = "std::ops::Not::not", default)]
     pub builtin: bool,
-    pub stages: Vec<Stage>,
+    /// One entry per stage that uses the uniform (each stage has its own buffer).
     pub locations: Vec<UniformLocation>,
     /// The declared initializer, components flattened (matrices column-major).
     #[serde(skip_serializing_if = "Option::is_none", default)]

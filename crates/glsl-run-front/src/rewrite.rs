@@ -18,7 +18,8 @@ use crate::parse::{self, Interp, Item, Parsed, Storage};
 use crate::pp::{self, Profile, Tok, Version};
 use crate::source::{SourceFile, Span, Stage};
 use crate::types::{GlType, SamplerType};
-use std::collections::{BTreeMap, HashMap, HashSet};
+use crate::hash::{FxHashMap as HashMap, FxHashSet as HashSet};
+use std::collections::BTreeMap;
 use std::ops::Range;
 
 /// One stage after preprocessing and parsing.
@@ -29,8 +30,9 @@ pub(crate) struct StageSrc<'a> {
     pub toks: Vec<Tok<'a>>,
     pub parsed: Parsed,
     /// Identifiers that occur in function bodies: what GL would call active, to a first
-    /// approximation.
-    pub used: HashSet<String>,
+    /// approximation (names a macro pasted together are in `used_pasted`).
+    pub used: HashSet<&'a str>,
+    pub used_pasted: HashSet<String>,
     /// `gl_*` names used in function bodies, with their first use.
     pub builtins_used: BTreeMap<String, Span>,
     /// Elements of `gl_TexCoord` / `gl_FragData` the stage indexes (8 for a dynamic index).
@@ -43,6 +45,10 @@ pub(crate) struct StageSrc<'a> {
 }
 
 impl StageSrc<'_> {
+    pub fn is_used(&self, name: &str) -> bool {
+        self.used.contains(name) || self.used_pasted.contains(name)
+    }
+
     pub fn compat(&self) -> bool {
         self.version.number <= 130 || self.version.profile == Profile::Compatibility && self.version.number >= 150
     }
@@ -66,18 +72,19 @@ pub(crate) fn analyze<'a>(src: &'a SourceFile, file: FileId, stage: Stage, diags
         version: pre.version,
         toks: pre.toks,
         parsed,
-        used: HashSet::new(),
+        used: HashSet::default(),
+        used_pasted: HashSet::default(),
         builtins_used: BTreeMap::new(),
         tex_coord_len: 0,
         frag_data_len: 0,
-        fn_samplers: HashMap::new(),
-        sampler_roots: HashMap::new(),
+        fn_samplers: HashMap::default(),
+        sampler_roots: HashMap::default(),
     };
     scan(&mut s, diags);
     s
 }
 
-fn scan(s: &mut StageSrc<'_>, diags: &mut Vec<Diagnostic>) {
+fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
     let file = s.file;
     // Structs naga cannot lay out.
     for item in &s.parsed.items {
@@ -134,11 +141,18 @@ fn scan(s: &mut StageSrc<'_>, diags: &mut Vec<Diagnostic>) {
             if name == "discard" && s.stage != Stage::Fragment {
                 diags.push(Diagnostic::error("`discard` is only allowed in fragment shaders").at(file, t.span, "in a vertex shader"));
             }
-            if !s.used.contains(name) {
-                s.used.insert(name.to_string());
+            match &t.text {
+                std::borrow::Cow::Borrowed(b) => {
+                    s.used.insert(b);
+                }
+                std::borrow::Cow::Owned(o) => {
+                    s.used_pasted.insert(o.clone());
+                }
             }
             if name.starts_with("gl_") {
-                s.builtins_used.entry(name.to_string()).or_insert(t.span);
+                if !s.builtins_used.contains_key(name) {
+                    s.builtins_used.insert(name.to_string(), t.span);
+                }
                 if name == "gl_TexCoord" || name == "gl_FragData" {
                     let n = match (toks.get(k + 1), toks.get(k + 2), toks.get(k + 3)) {
                         (Some(o), Some(i), Some(c)) if o.is("[") && i.kind == Kind::Int && c.is("]") => {
@@ -150,14 +164,16 @@ fn scan(s: &mut StageSrc<'_>, diags: &mut Vec<Diagnostic>) {
                     *slot = (*slot).max(n.min(8));
                 }
             } else if name == "ftransform" {
-                s.used.insert("gl_Vertex".into());
+                s.used.insert("gl_Vertex");
                 s.builtins_used.entry("gl_Vertex".into()).or_insert(t.span);
                 s.builtins_used.entry("gl_ModelViewProjectionMatrix".into()).or_insert(t.span);
             }
         }
     }
     // Double precision anywhere: WebGPU has no f64.
-    if let Some(t) = s.toks.iter().find(|t| t.is_ident() && GlType::from_keyword(&t.text).is_some_and(|ty| ty.scalar() == Some(crate::types::Scalar::Double))) {
+    if let Some(t) = s.toks.iter().find(|t| {
+        t.is_ident() && t.text.starts_with('d') && GlType::from_keyword(&t.text).is_some_and(|ty| ty.scalar() == Some(crate::types::Scalar::Double))
+    }) {
         let d = Diagnostic::error(format!("`{}` is not supported", t.text)).at(file, t.span, "double precision").note("WebGPU has no 64-bit floats; use float types");
         diags.push(d);
     }
@@ -663,7 +679,7 @@ impl Emitter<'_, '_, '_, '_> {
             self.ident(name, name_span);
         }
         self.out.t("(", name_span);
-        let mut sampler_params: HashMap<String, SamplerType> = HashMap::new();
+        let mut sampler_params: HashMap<String, SamplerType> = HashMap::default();
         for (k, p) in params.iter().enumerate() {
             if k > 0 {
                 self.out.t(",", name_span);

@@ -5,7 +5,7 @@
 //! the generated WGSL holds. `ir.rs` builds the second from the first and checks that the two
 //! agree byte for byte.
 
-use std::collections::HashMap;
+use crate::hash::FxHashMap;
 use std::fmt;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -62,6 +62,10 @@ impl GlType {
     /// The type a built-in type keyword names (`vec3`, `sampler2DShadow`, ...).
     pub fn from_keyword(k: &str) -> Option<GlType> {
         use Scalar::*;
+        // Type keywords start with one of these letters; most identifiers do not.
+        if !matches!(k.as_bytes().first(), Some(b'v' | b'b' | b'i' | b'u' | b'f' | b'd' | b'm')) || k.len() > 7 {
+            return None;
+        }
         let t = match k {
             "void" => GlType::Void,
             "bool" => GlType::Scalar(Bool),
@@ -212,6 +216,37 @@ impl GlType {
     }
 }
 
+impl GlType {
+    /// The keyword of a scalar, vector or matrix type, without allocating.
+    pub fn basic_name(&self) -> Option<&'static str> {
+        const V: [[&str; 3]; 5] = [
+            ["bvec2", "bvec3", "bvec4"],
+            ["ivec2", "ivec3", "ivec4"],
+            ["uvec2", "uvec3", "uvec4"],
+            ["vec2", "vec3", "vec4"],
+            ["dvec2", "dvec3", "dvec4"],
+        ];
+        const M: [[&str; 3]; 3] = [["mat2", "mat2x3", "mat2x4"], ["mat3x2", "mat3", "mat3x4"], ["mat4x2", "mat4x3", "mat4"]];
+        const DM: [[&str; 3]; 3] = [["dmat2", "dmat2x3", "dmat2x4"], ["dmat3x2", "dmat3", "dmat3x4"], ["dmat4x2", "dmat4x3", "dmat4"]];
+        let si = |s: &Scalar| match s {
+            Scalar::Bool => 0,
+            Scalar::Int => 1,
+            Scalar::Uint => 2,
+            Scalar::Float => 3,
+            Scalar::Double => 4,
+        };
+        Some(match self {
+            GlType::Scalar(s) => ["bool", "int", "uint", "float", "double"][si(s)],
+            GlType::Vector(s, n) if (2..=4).contains(n) => V[si(s)][usize::from(*n) - 2],
+            GlType::Matrix { cols, rows, double } if (2..=4).contains(cols) && (2..=4).contains(rows) => {
+                let t = if *double { &DM } else { &M };
+                t[usize::from(*cols) - 2][usize::from(*rows) - 2]
+            }
+            _ => return None,
+        })
+    }
+}
+
 impl fmt::Display for GlType {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         fn scalar_prefix(s: Scalar) -> &'static str {
@@ -313,7 +348,7 @@ pub struct StructDef {
 }
 
 /// The struct types one stage declares, by name.
-pub type Structs = HashMap<String, StructDef>;
+pub type Structs = FxHashMap<String, StructDef>;
 
 /// Where one value sits in a std140 buffer, recursively.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -434,7 +469,8 @@ mod tests {
                 ("quadraticAttenuation", "float"),
             ],
         )]
-        .into();
+        .into_iter()
+        .collect();
         let arr = GlType::Array(Box::new(GlType::Struct("LightProperties".into())), 10);
         let mut c = 0;
         let l = std140_place(&arr, &structs, &mut c);
@@ -450,7 +486,7 @@ mod tests {
 
     #[test]
     fn rule_9_nested_struct_rounds_up() {
-        let structs: Structs = [s("S", &[("a", "float")])].into();
+        let structs: Structs = [s("S", &[("a", "float")])].into_iter().collect();
         let mut c = 0;
         let x = std140_place(&GlType::FLOAT, &structs, &mut c);
         let st = std140_place(&GlType::Struct("S".into()), &structs, &mut c);
