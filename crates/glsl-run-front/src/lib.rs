@@ -24,6 +24,8 @@ mod source;
 mod types;
 
 pub use consteval::{Num, Value};
+/// The JSON value type of reflection defaults.
+pub use serde_json::Value as JsonValue;
 pub use diag::{Diagnostic, FileId, Label, Severity, render_json, render_text};
 pub use parse::Interp;
 pub use pp::{Profile, SUPPORTED_VERSIONS};

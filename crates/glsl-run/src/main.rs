@@ -1,8 +1,10 @@
 //! The `glsl-run` command: argument parsing and output formatting over the library crates.
 //!
 //! Exit codes: 0 success (warnings allowed), 1 errors in the shaders (or failed tests), 2 usage
-//! or I/O errors. Outputs are written atomically: a failed run leaves no partial file behind.
+//! or I/O errors (and no graphics adapter). Outputs are written atomically: a failed run leaves
+//! no partial file behind.
 
+mod render;
 mod translate;
 
 use clap::{Parser, Subcommand};
@@ -19,12 +21,43 @@ struct Cli {
 enum Command {
     /// Translate a GLSL program (a vertex and/or fragment shader) to WGSL plus a reflection.
     Translate(translate::Args),
+    /// Render a program on a scene (default: a lit sphere) to a PNG.
+    Render(render::Args),
+    /// List the graphics adapters wgpu finds, and the one `--backend auto` uses.
+    Info {
+        #[arg(long, value_enum, default_value = "auto")]
+        backend: render::BackendArg,
+    },
+}
+
+fn info(backend: render::BackendArg) -> u8 {
+    let all = glsl_run_gpu::adapters();
+    if all.is_empty() {
+        eprintln!("error: {}", glsl_run_gpu::GpuError::NoAdapter { which: String::new() });
+        return 2;
+    }
+    println!("adapters:");
+    for a in &all {
+        println!("  {} — {} backend, {}{}, driver {}", a.name, a.backend, a.device_type, if a.is_cpu { " (CPU)" } else { "" }, a.driver);
+    }
+    match glsl_run_gpu::Gpu::new(backend.choice()) {
+        Ok(g) => {
+            println!("selected: {} ({} backend)", g.info.name, g.info.backend);
+            0
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            2
+        }
+    }
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let code = match cli.command {
         Command::Translate(args) => translate::run(args),
+        Command::Render(args) => render::run(args),
+        Command::Info { backend } => info(backend),
     };
     ExitCode::from(code)
 }

@@ -9,7 +9,8 @@ use std::path::{Path, PathBuf};
 pub struct Args {
     /// Shader files: a vertex and a fragment shader, or one of them. The stage comes from the
     /// extension (.vert .vs .vsh .vertexshader .glslv / .frag .fs .fsh .fragmentshader .glslf)
-    /// or from --stage. `-` reads standard input.
+    /// or from --stage. `-` reads standard input. A path without extension names a program:
+    /// `lecture/phong` is `lecture/phong.vert` and `lecture/phong.frag`.
     #[arg(required = true, num_args = 1..=2, value_name = "FILE")]
     files: Vec<String>,
     /// Stage of a single file whose extension does not tell (or of standard input).
@@ -28,7 +29,7 @@ pub struct Args {
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
-enum StageArg {
+pub enum StageArg {
     Vertex,
     Fragment,
 }
@@ -101,7 +102,28 @@ fn stage_of(path: &str, arg: Option<StageArg>, count: usize) -> Result<Stage> {
 
 /// Loads the files of a program: the sources and each one's stage. Invalid UTF-8 is reported as
 /// a diagnostic at its position (exit 1); missing files are usage errors (exit 2).
+/// A program named by its stem (`shaders-glsl/lecture/phong` for `phong.vert` + `phong.frag`).
+fn expand_stem(paths: &[String], stage: Option<StageArg>) -> Vec<String> {
+    if let [p] = paths
+        && p != "-"
+        && stage.is_none()
+        && Stage::from_path(p).is_none()
+        && !Path::new(p).is_file()
+    {
+        let found: Vec<String> = ["vert", "vs", "vsh", "glslv", "frag", "fs", "fsh", "glslf"]
+            .iter()
+            .map(|e| format!("{p}.{e}"))
+            .filter(|c| Path::new(c).is_file())
+            .collect();
+        if !found.is_empty() {
+            return found;
+        }
+    }
+    paths.to_vec()
+}
+
 pub fn load_program(paths: &[String], stage: Option<StageArg>) -> Result<(Vec<SourceFile>, Vec<(Stage, usize)>, Vec<glsl_run_front::Diagnostic>)> {
+    let paths = &expand_stem(paths, stage)[..];
     let mut files = Vec::new();
     let mut stages = Vec::new();
     let mut diags = Vec::new();

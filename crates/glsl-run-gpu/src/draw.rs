@@ -1,0 +1,506 @@
+//! Framebuffers, vertex input and drawing with OpenGL's state.
+
+use crate::program::{PipelineKey, Program, vertex_format, view_dimension};
+use crate::texture::TextureUnits;
+use crate::uniforms::Uniforms;
+use crate::{Gpu, GpuError};
+use glsl_run_image::Image;
+use std::sync::Arc;
+use wgpu::util::DeviceExt;
+
+/// GL primitive modes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Topology {
+    Points,
+    Lines,
+    LineStrip,
+    LineLoop,
+    Triangles,
+    TriangleStrip,
+    TriangleFan,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum Cull {
+    #[default]
+    None,
+    Back,
+    Front,
+}
+
+/// Render state (OpenGL's defaults: depth test off, no culling).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct DrawState {
+    pub depth_test: bool,
+    pub cull: Cull,
+}
+
+#[derive(Clone, Debug)]
+pub enum VertexValues {
+    F32(Vec<f32>),
+    I32(Vec<i32>),
+    U32(Vec<u32>),
+}
+
+impl VertexValues {
+    fn len(&self) -> usize {
+        match self {
+            VertexValues::F32(v) => v.len(),
+            VertexValues::I32(v) => v.len(),
+            VertexValues::U32(v) => v.len(),
+        }
+    }
+}
+
+/// One attribute's data: `components` values per vertex.
+#[derive(Clone, Debug)]
+pub struct VertexAttribute {
+    pub name: String,
+    pub components: u32,
+    pub values: VertexValues,
+}
+
+/// What a draw call reads.
+#[derive(Clone, Debug)]
+pub struct VertexInput {
+    pub topology: Topology,
+    /// Vertices (without indices) or indices to draw.
+    pub count: u32,
+    pub attributes: Vec<VertexAttribute>,
+    pub indices: Option<Vec<u32>>,
+    /// Attributes with no data read GL's current value (0, 0, 0, 1) instead of failing (as
+    /// `.shader_test` files expect; scenes want the error).
+    pub constant_missing: bool,
+}
+
+/// A framebuffer: RGBA8 linear colour (GL's default framebuffer), optionally multisampled,
+/// optionally with a depth buffer. Rows are stored GL's way up (row 0 is the bottom).
+pub struct Target {
+    pub width: u32,
+    pub height: u32,
+    pub samples: u32,
+    color: wgpu::Texture,
+    msaa: Option<wgpu::Texture>,
+    depth: Option<wgpu::Texture>,
+    extra: Vec<wgpu::Texture>,
+}
+
+impl Target {
+    pub fn new(gpu: &Gpu, width: u32, height: u32, samples: u32, depth: bool) -> Result<Target, GpuError> {
+        let max = gpu.device.limits().max_texture_dimension_2d;
+        if width == 0 || height == 0 || width > max || height > max {
+            return Err(GpuError::Input(format!("window size {width}×{height} is outside 1..={max}")));
+        }
+        if ![1, 4].contains(&samples) {
+            return Err(GpuError::Input(format!("{samples} samples: WebGPU offers 1 or 4")));
+        }
+        let tex = |label: &str, format: wgpu::TextureFormat, count: u32, usage: wgpu::TextureUsages| {
+            gpu.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(label),
+                size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+                mip_level_count: 1,
+                sample_count: count,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
+        };
+        let rt = wgpu::TextureUsages::RENDER_ATTACHMENT;
+        let color = gpu.checked("framebuffer", || tex("glsl-run colour", wgpu::TextureFormat::Rgba8Unorm, 1, rt | wgpu::TextureUsages::COPY_SRC))?;
+        let msaa = (samples > 1).then(|| tex("glsl-run msaa colour", wgpu::TextureFormat::Rgba8Unorm, samples, rt));
+        let depth = depth.then(|| tex("glsl-run depth", wgpu::TextureFormat::Depth32Float, samples, rt));
+        Ok(Target { width, height, samples, color, msaa, depth, extra: Vec::new() })
+    }
+
+    pub fn has_depth(&self) -> bool {
+        self.depth.is_some()
+    }
+
+    fn extra_views(&mut self, gpu: &Gpu, n: u32) -> Vec<wgpu::TextureView> {
+        while (self.extra.len() as u32) < n {
+            self.extra.push(gpu.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("glsl-run extra colour"),
+                size: wgpu::Extent3d { width: self.width, height: self.height, depth_or_array_layers: 1 },
+                mip_level_count: 1,
+                sample_count: self.samples,
+                dimension: wgpu::TextureDimension::D2,
+                format: wgpu::TextureFormat::Rgba8Unorm,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                view_formats: &[],
+            }));
+        }
+        self.extra.iter().take(n as usize).map(|t| t.create_view(&Default::default())).collect()
+    }
+
+    /// Reads the colour buffer back as an upright image (the one place GL's bottom-up rows are
+    /// turned into top-down ones).
+    pub fn read(&self, gpu: &Gpu) -> Result<Image, GpuError> {
+        let bpr = (self.width * 4).div_ceil(256) * 256;
+        let buf = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("glsl-run readback"),
+            size: u64::from(bpr) * u64::from(self.height),
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let mut enc = gpu.device.create_command_encoder(&Default::default());
+        enc.copy_texture_to_buffer(
+            wgpu::TexelCopyTextureInfo { texture: &self.color, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
+            wgpu::TexelCopyBufferInfo { buffer: &buf, layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(bpr), rows_per_image: Some(self.height) } },
+            wgpu::Extent3d { width: self.width, height: self.height, depth_or_array_layers: 1 },
+        );
+        gpu.queue.submit([enc.finish()]);
+        let slice = buf.slice(..);
+        let (tx, rx) = std::sync::mpsc::channel();
+        slice.map_async(wgpu::MapMode::Read, move |r| {
+            let _ = tx.send(r);
+        });
+        gpu.wait();
+        match rx.recv() {
+            Ok(Ok(())) => {}
+            Ok(Err(e)) => return Err(GpuError::Rejected { what: "read-back".into(), why: e.to_string() }),
+            Err(_) => return Err(GpuError::Rejected { what: "read-back".into(), why: "the map callback never ran".into() }),
+        }
+        let data = slice.get_mapped_range().map_err(|e| GpuError::Rejected { what: "read-back".into(), why: e.to_string() })?;
+        let row = self.width as usize * 4;
+        let mut rows = Vec::with_capacity(row * self.height as usize);
+        for r in 0..self.height as usize {
+            rows.extend_from_slice(&data[r * bpr as usize..r * bpr as usize + row]);
+        }
+        drop(data);
+        buf.unmap();
+        Ok(Image::from_bottom_up(self.width, self.height, &rows))
+    }
+}
+
+/// Vertex data on the device, ready to draw with one program (see [`Gpu::upload`]).
+pub struct Uploaded {
+    buffers: Vec<wgpu::Buffer>,
+    indices: Option<(wgpu::Buffer, u32)>,
+    count: u32,
+    topology: Topology,
+}
+
+/// GL's primitive order as index lists for WebGPU's list topologies: fans and loops expanded,
+/// strips too when flat varyings need each primitive's last vertex moved first (GL's provoking
+/// vertex is the last, WebGPU's the first; rotating a triangle keeps its winding).
+fn list_indices(topology: Topology, base: &[u32], rotate: bool) -> (Topology, Vec<u32>) {
+    let mut out = Vec::with_capacity(base.len() * 3);
+    let tri = |out: &mut Vec<u32>, a: u32, b: u32, c: u32| {
+        if rotate {
+            out.extend_from_slice(&[c, a, b]);
+        } else {
+            out.extend_from_slice(&[a, b, c]);
+        }
+    };
+    match topology {
+        Topology::Triangles => {
+            for t in base.chunks_exact(3) {
+                tri(&mut out, t[0], t[1], t[2]);
+            }
+            (Topology::Triangles, out)
+        }
+        Topology::TriangleStrip => {
+            for k in 0..base.len().saturating_sub(2) {
+                if k % 2 == 0 {
+                    tri(&mut out, base[k], base[k + 1], base[k + 2]);
+                } else {
+                    tri(&mut out, base[k + 1], base[k], base[k + 2]);
+                }
+            }
+            (Topology::Triangles, out)
+        }
+        Topology::TriangleFan => {
+            for k in 1..base.len().saturating_sub(1) {
+                tri(&mut out, base[0], base[k], base[k + 1]);
+            }
+            (Topology::Triangles, out)
+        }
+        Topology::Lines => {
+            for l in base.chunks_exact(2) {
+                if rotate { out.extend_from_slice(&[l[1], l[0]]) } else { out.extend_from_slice(&[l[0], l[1]]) }
+            }
+            (Topology::Lines, out)
+        }
+        Topology::LineStrip | Topology::LineLoop => {
+            let n = base.len();
+            let segs = if topology == Topology::LineLoop && n > 1 { n } else { n.saturating_sub(1) };
+            for k in 0..segs {
+                let (a, b) = (base[k], base[(k + 1) % n]);
+                if rotate { out.extend_from_slice(&[b, a]) } else { out.extend_from_slice(&[a, b]) }
+            }
+            (Topology::Lines, out)
+        }
+        Topology::Points => (Topology::Points, base.to_vec()),
+    }
+}
+
+impl Gpu {
+    /// Uploads vertex data for `program`: one buffer per active attribute, matched by name,
+    /// missing components filled from (0, 0, 0, 1) as GL does.
+    pub fn upload(&self, program: &Program, input: &VertexInput) -> Result<Uploaded, GpuError> {
+        let r = &program.reflection;
+        let vertices = match &input.indices {
+            Some(ix) => ix.iter().copied().max().map_or(0, |m| m + 1),
+            None => input.count,
+        };
+        let mut buffers = Vec::with_capacity(r.attributes.len());
+        for a in &r.attributes {
+            let (_, n) = vertex_format(&a.gl_type).ok_or_else(|| GpuError::Input(format!("attribute `{}` cannot be fed", a.name)))?;
+            let src = input.attributes.iter().find(|x| x.name == a.name);
+            let int = a.gl_type.starts_with('i');
+            let uint = a.gl_type.starts_with('u');
+            let mut bytes: Vec<u8> = Vec::with_capacity(vertices as usize * n as usize * 4);
+            match src {
+                None if !input.constant_missing => {
+                    return Err(GpuError::Input(format!("the program reads attribute `{}` ({}), which the vertex data does not provide", a.name, a.gl_type)));
+                }
+                None => {
+                    for _ in 0..vertices.max(1) {
+                        for c in 0..n {
+                            let v = if c == 3 { 1.0f32 } else { 0.0 };
+                            bytes.extend_from_slice(&(if int { (v as i32).to_le_bytes() } else if uint { (v as u32).to_le_bytes() } else { v.to_le_bytes() }));
+                        }
+                    }
+                }
+                Some(x) => {
+                    let k = x.components.max(1) as usize;
+                    if x.values.len() < vertices as usize * k {
+                        return Err(GpuError::Input(format!(
+                            "attribute `{}` has {} values; {vertices} vertices of {k} components need {}",
+                            a.name,
+                            x.values.len(),
+                            vertices as usize * k
+                        )));
+                    }
+                    for v in 0..vertices as usize {
+                        for c in 0..n as usize {
+                            let default = if c == 3 { 1.0f64 } else { 0.0 };
+                            let val: f64 = if c < k {
+                                match &x.values {
+                                    VertexValues::F32(d) => f64::from(d[v * k + c]),
+                                    VertexValues::I32(d) => f64::from(d[v * k + c]),
+                                    VertexValues::U32(d) => f64::from(d[v * k + c]),
+                                }
+                            } else {
+                                default
+                            };
+                            let b = if int {
+                                (val as i32).to_le_bytes()
+                            } else if uint {
+                                (val as u32).to_le_bytes()
+                            } else {
+                                match &x.values {
+                                    VertexValues::F32(d) if c < k => d[v * k + c].to_le_bytes(),
+                                    _ => (val as f32).to_le_bytes(),
+                                }
+                            };
+                            bytes.extend_from_slice(&b);
+                        }
+                    }
+                }
+            }
+            if bytes.is_empty() {
+                bytes.resize(16, 0);
+            }
+            buffers.push(self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some(&a.name),
+                contents: &bytes,
+                usage: wgpu::BufferUsages::VERTEX,
+            }));
+        }
+        let base: Vec<u32> = match &input.indices {
+            Some(ix) => ix.clone(),
+            None => (0..input.count).collect(),
+        };
+        let needs_list = program.has_flat || matches!(input.topology, Topology::TriangleFan | Topology::LineLoop | Topology::LineStrip | Topology::TriangleStrip);
+        let (topology, indices) = if needs_list || input.indices.is_some() {
+            let (t, ix) = list_indices(input.topology, &base, program.has_flat);
+            (t, Some(ix))
+        } else {
+            (input.topology, None)
+        };
+        let count = indices.as_ref().map_or(input.count, |i| i.len() as u32);
+        let indices = match indices {
+            Some(ix) if !ix.is_empty() => Some((
+                self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    label: Some("glsl-run indices"),
+                    contents: &ix.iter().flat_map(|i| i.to_le_bytes()).collect::<Vec<u8>>(),
+                    usage: wgpu::BufferUsages::INDEX,
+                }),
+                ix.len() as u32,
+            )),
+            _ => None,
+        };
+        Ok(Uploaded { buffers, indices, count, topology })
+    }
+
+    /// Clears the colour and/or depth buffer (GL's `glClear` with the current clear values).
+    pub fn clear(&self, target: &Target, color: Option<[f64; 4]>, depth: Option<f32>) {
+        let view = target.color.create_view(&Default::default());
+        let msaa_view = target.msaa.as_ref().map(|t| t.create_view(&Default::default()));
+        let depth_view = target.depth.as_ref().map(|t| t.create_view(&Default::default()));
+        let mut enc = self.device.create_command_encoder(&Default::default());
+        {
+            let load = match color {
+                Some(c) => wgpu::LoadOp::Clear(wgpu::Color { r: c[0], g: c[1], b: c[2], a: c[3] }),
+                None => wgpu::LoadOp::Load,
+            };
+            let (v, resolve) = match &msaa_view {
+                Some(m) => (m, Some(&view)),
+                None => (&view, None),
+            };
+            let _pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("glsl-run clear"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: v,
+                    depth_slice: None,
+                    resolve_target: resolve,
+                    ops: wgpu::Operations { load, store: wgpu::StoreOp::Store },
+                })],
+                depth_stencil_attachment: depth_view.as_ref().map(|d| wgpu::RenderPassDepthStencilAttachment {
+                    view: d,
+                    depth_ops: Some(wgpu::Operations {
+                        load: match depth {
+                            Some(z) => wgpu::LoadOp::Clear(z),
+                            None => wgpu::LoadOp::Load,
+                        },
+                        store: wgpu::StoreOp::Store,
+                    }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+        }
+        self.queue.submit([enc.finish()]);
+    }
+
+    /// Draws `mesh` with `program` into `target` (GL's `glDrawArrays`/`glDrawElements` with the
+    /// current uniforms and texture units).
+    pub fn draw(&self, target: &mut Target, program: &Program, mesh: &Uploaded, uniforms: &mut Uniforms, units: &TextureUnits, state: DrawState) -> Result<(), GpuError> {
+        let key = PipelineKey { topology: mesh.topology, depth: target.depth.as_ref().map(|_| state.depth_test), samples: target.samples, cull: state.cull };
+        let pipeline = program.pipeline(self, key)?;
+        let bind = self.bind_group(program, uniforms, units)?;
+        let extra = target.extra_views(self, program.extra_targets());
+        let view = target.color.create_view(&Default::default());
+        let msaa_view = target.msaa.as_ref().map(|t| t.create_view(&Default::default()));
+        let depth_view = target.depth.as_ref().map(|t| t.create_view(&Default::default()));
+        let mut enc = self.device.create_command_encoder(&Default::default());
+        {
+            let (v, resolve) = match &msaa_view {
+                Some(m) => (m, Some(&view)),
+                None => (&view, None),
+            };
+            let mut colors = vec![Some(wgpu::RenderPassColorAttachment {
+                view: v,
+                depth_slice: None,
+                resolve_target: resolve,
+                ops: wgpu::Operations { load: wgpu::LoadOp::Load, store: wgpu::StoreOp::Store },
+            })];
+            for (i, e) in extra.iter().enumerate() {
+                let present = program.reflection.fragment_outputs.iter().any(|o| o.location == i as u32 + 1);
+                colors.push(present.then_some(wgpu::RenderPassColorAttachment {
+                    view: e,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations { load: wgpu::LoadOp::Load, store: wgpu::StoreOp::Discard },
+                }));
+            }
+            let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("glsl-run draw"),
+                color_attachments: &colors,
+                depth_stencil_attachment: depth_view.as_ref().map(|d| wgpu::RenderPassDepthStencilAttachment {
+                    view: d,
+                    depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Load, store: wgpu::StoreOp::Store }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            pass.set_pipeline(&pipeline);
+            pass.set_bind_group(0, &bind, &[]);
+            for (i, b) in mesh.buffers.iter().enumerate() {
+                pass.set_vertex_buffer(i as u32, b.slice(..));
+            }
+            match &mesh.indices {
+                Some((ib, n)) => {
+                    pass.set_index_buffer(ib.slice(..), wgpu::IndexFormat::Uint32);
+                    pass.draw_indexed(0..*n, 0, 0..1);
+                }
+                None => pass.draw(0..mesh.count, 0..1),
+            }
+        }
+        let cmd = self.checked("draw", || enc.finish())?;
+        self.queue.submit([cmd]);
+        Ok(())
+    }
+
+    fn bind_group(&self, program: &Program, uniforms: &mut Uniforms, units: &TextureUnits) -> Result<wgpu::BindGroup, GpuError> {
+        let r = &program.reflection;
+        let bufs: Vec<wgpu::Buffer> = uniforms
+            .buffers
+            .iter()
+            .map(|b| {
+                self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    label: Some("glsl-run uniforms"),
+                    contents: &b.bytes,
+                    usage: wgpu::BufferUsages::UNIFORM,
+                })
+            })
+            .collect();
+        let mut views: Vec<(u32, Arc<wgpu::TextureView>, u32, Arc<wgpu::Sampler>, bool)> = Vec::new();
+        for (i, t) in r.textures.iter().enumerate() {
+            let unit = uniforms.units.get(i).copied().unwrap_or(0);
+            let want = view_dimension(&t.dimension);
+            let bound = units.units.get(&unit).filter(|tex| {
+                let d = match tex.dim {
+                    crate::TextureDim::D1 => wgpu::TextureViewDimension::D1,
+                    crate::TextureDim::D2 => wgpu::TextureViewDimension::D2,
+                    crate::TextureDim::D2Array => wgpu::TextureViewDimension::D2Array,
+                    crate::TextureDim::D3 => wgpu::TextureViewDimension::D3,
+                    crate::TextureDim::Cube => wgpu::TextureViewDimension::Cube,
+                };
+                d == want && t.sample_type == "float"
+            });
+            if t.sample_type != "float" && units.units.contains_key(&unit) {
+                return Err(GpuError::Input(format!("sampler `{}` ({}) needs a {} texture; glsl-run's textures are RGBA8 colour", t.name, t.gl_type, t.sample_type)));
+            }
+            let (view, sampler) = match bound {
+                Some(tex) => (tex.view.clone(), tex.sampler.clone()),
+                None => (self.fallbacks.view(want), self.fallbacks.sampler.clone()),
+            };
+            views.push((t.texture_binding, view, t.sampler_binding, sampler, t.multisampled));
+        }
+        let mut entries: Vec<wgpu::BindGroupEntry<'_>> = Vec::new();
+        for (b, buf) in uniforms.buffers.iter().zip(&bufs) {
+            entries.push(wgpu::BindGroupEntry { binding: b.binding, resource: buf.as_entire_binding() });
+        }
+        for (tb, view, sb, sampler, ms) in &views {
+            entries.push(wgpu::BindGroupEntry { binding: *tb, resource: wgpu::BindingResource::TextureView(view) });
+            if !*ms {
+                entries.push(wgpu::BindGroupEntry { binding: *sb, resource: wgpu::BindingResource::Sampler(sampler) });
+            }
+        }
+        self.checked("bind group", || {
+            self.device.create_bind_group(&wgpu::BindGroupDescriptor { label: Some("glsl-run"), layout: &program.bind_layout, entries: &entries })
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn provoking_vertex_rotation_keeps_winding() {
+        let (_, ix) = list_indices(Topology::Triangles, &[0, 1, 2], true);
+        assert_eq!(ix, [2, 0, 1]);
+        let (_, ix) = list_indices(Topology::TriangleStrip, &[0, 1, 2, 3], false);
+        assert_eq!(ix, [0, 1, 2, 2, 1, 3]);
+        let (_, ix) = list_indices(Topology::TriangleFan, &[0, 1, 2, 3], false);
+        assert_eq!(ix, [0, 1, 2, 0, 2, 3]);
+    }
+}

@@ -1,0 +1,173 @@
+//! glsl-run's runtime: the only crate that depends on wgpu.
+//!
+//! It takes a program translated by `glsl-run-front` and draws it headless with OpenGL's render
+//! state: [`Gpu`] (a device on whatever adapter exists), [`Program`] (pipelines from the WGSL and
+//! the reflection), [`Uniforms`] (buffers written by GL name at std140 offsets), [`Texture`]s
+//! bound per texture unit, [`Target`] (an RGBA8 linear framebuffer, optionally multisampled, with
+//! an optional depth buffer) and [`Gpu::draw`]. Read-back images are upright ([`Target::read`]).
+//!
+//! OpenGL conventions kept here (the shader side is in the front end's ARCHITECTURE notes):
+//! the front face is `Cw` because the vertex stage flips y; depth test off until enabled, `LESS`,
+//! clear depth 1.0; culling off; flat varyings take the *last* vertex of a primitive (vertices are
+//! rotated, keeping the winding); triangle fans are expanded to lists.
+
+mod draw;
+mod program;
+mod texture;
+mod uniforms;
+
+pub use draw::{Cull, DrawState, Target, Topology, Uploaded, VertexAttribute, VertexInput, VertexValues};
+pub use program::Program;
+pub use texture::{Filter, Texture, TextureDesc, TextureDim, TextureUnits, Wrap};
+pub use uniforms::{SetError, UniformValue, Uniforms};
+
+use std::sync::Arc;
+
+/// Which wgpu backend to use.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum BackendChoice {
+    /// A hardware GPU if there is one, else the best CPU driver (see [`Gpu::new`]).
+    #[default]
+    Auto,
+    Vulkan,
+    Gl,
+}
+
+#[derive(Clone, Debug)]
+pub struct AdapterInfo {
+    pub name: String,
+    pub backend: String,
+    pub device_type: String,
+    pub driver: String,
+    pub is_cpu: bool,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum GpuError {
+    #[error(
+        "no graphics adapter found{which}; on a Linux machine without a GPU install Mesa's software drivers: `apt-get install mesa-vulkan-drivers` (Vulkan, lavapipe) or `libegl-mesa0 libgl1-mesa-dri` (OpenGL, llvmpipe)"
+    )]
+    NoAdapter { which: String },
+    #[error("cannot open the {adapter} device: {why}")]
+    Device { adapter: String, why: String },
+    #[error("wgpu rejected the {what}: {why}")]
+    Rejected { what: String, why: String },
+    #[error("{0}")]
+    Input(String),
+}
+
+fn backends(choice: BackendChoice) -> wgpu::Backends {
+    match choice {
+        BackendChoice::Auto => wgpu::Backends::VULKAN | wgpu::Backends::GL,
+        BackendChoice::Vulkan => wgpu::Backends::VULKAN,
+        BackendChoice::Gl => wgpu::Backends::GL,
+    }
+}
+
+fn instance(choice: BackendChoice) -> wgpu::Instance {
+    let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
+    desc.backends = backends(choice);
+    desc.flags = wgpu::InstanceFlags::empty();
+    wgpu::Instance::new(desc)
+}
+
+fn info_of(a: &wgpu::Adapter) -> AdapterInfo {
+    let i = a.get_info();
+    AdapterInfo {
+        name: i.name.clone(),
+        backend: format!("{:?}", i.backend).to_lowercase(),
+        device_type: format!("{:?}", i.device_type),
+        driver: format!("{} {}", i.driver, i.driver_info).trim().to_string(),
+        is_cpu: i.device_type == wgpu::DeviceType::Cpu || i.name.contains("llvmpipe") || i.name.contains("lavapipe"),
+    }
+}
+
+/// Every adapter wgpu finds on the Vulkan and GL backends.
+pub fn adapters() -> Vec<AdapterInfo> {
+    let inst = instance(BackendChoice::Auto);
+    pollster::block_on(inst.enumerate_adapters(wgpu::Backends::VULKAN | wgpu::Backends::GL)).iter().map(info_of).collect()
+}
+
+/// A device and its queue, shared by every program and target drawn with it.
+pub struct Gpu {
+    pub device: wgpu::Device,
+    pub queue: wgpu::Queue,
+    pub info: AdapterInfo,
+    /// 1×1 (0, 0, 0, 1) textures for units with nothing bound (GL samples an incomplete texture
+    /// as black with alpha 1); one per dimension.
+    pub(crate) fallbacks: texture::Fallbacks,
+}
+
+impl Gpu {
+    /// Opens a device. `Auto` prefers a hardware GPU; on a machine with only Mesa's CPU drivers it
+    /// takes llvmpipe through wgpu's GL backend, which renders the lecture scenes faster than
+    /// lavapipe (see README, "Rendering speed"), then lavapipe.
+    pub fn new(choice: BackendChoice) -> Result<Gpu, GpuError> {
+        let inst = instance(choice);
+        let all = pollster::block_on(inst.enumerate_adapters(backends(choice)));
+        let rank = |a: &wgpu::Adapter| {
+            let i = a.get_info();
+            let hw = matches!(i.device_type, wgpu::DeviceType::DiscreteGpu | wgpu::DeviceType::IntegratedGpu);
+            let backend_pref = match (choice, i.backend) {
+                (BackendChoice::Auto, wgpu::Backend::Gl) if !hw => 0,
+                (BackendChoice::Auto, wgpu::Backend::Vulkan) if hw => 0,
+                _ => 1,
+            };
+            (if hw { 0 } else { 1 }, backend_pref)
+        };
+        let Some(adapter) = all.into_iter().min_by_key(rank) else {
+            let which = match choice {
+                BackendChoice::Auto => String::new(),
+                BackendChoice::Vulkan => " on the Vulkan backend".into(),
+                BackendChoice::Gl => " on the GL backend".into(),
+            };
+            return Err(GpuError::NoAdapter { which });
+        };
+        let info = info_of(&adapter);
+        let limits = adapter.limits();
+        let desc = wgpu::DeviceDescriptor {
+            label: Some("glsl-run"),
+            required_features: wgpu::Features::empty(),
+            required_limits: limits,
+            experimental_features: wgpu::ExperimentalFeatures::disabled(),
+            memory_hints: wgpu::MemoryHints::Performance,
+            trace: wgpu::Trace::Off,
+        };
+        let (device, queue) = pollster::block_on(adapter.request_device(&desc))
+            .map_err(|e| GpuError::Device { adapter: info.name.clone(), why: e.to_string() })?;
+        // Errors are caught with error scopes where they can occur; anything else is reported,
+        // never a panic.
+        device.on_uncaptured_error(Arc::new(|e| eprintln!("glsl-run: unexpected wgpu error: {e}")));
+        let fallbacks = texture::Fallbacks::new(&device, &queue);
+        Ok(Gpu { device, queue, info, fallbacks })
+    }
+
+    /// Runs `f` inside a validation error scope; a wgpu error becomes `GpuError::Rejected`.
+    pub(crate) fn checked<T>(&self, what: &str, f: impl FnOnce() -> T) -> Result<T, GpuError> {
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let v = f();
+        match pollster::block_on(scope.pop()) {
+            None => Ok(v),
+            Some(e) => Err(GpuError::Rejected { what: what.to_string(), why: error_text(&e) }),
+        }
+    }
+
+    /// Waits until the device is idle.
+    pub fn wait(&self) {
+        let _ = self.device.poll(wgpu::PollType::wait_indefinitely());
+    }
+}
+
+fn error_text(e: &wgpu::Error) -> String {
+    let mut s = e.to_string();
+    let mut src = std::error::Error::source(e);
+    while let Some(c) = src {
+        let t = c.to_string();
+        if !s.contains(&t) {
+            s.push_str(": ");
+            s.push_str(&t);
+        }
+        src = c.source();
+    }
+    s
+}

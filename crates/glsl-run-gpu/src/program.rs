@@ -1,0 +1,232 @@
+//! A translated program on the device: shader modules, the bind group layout the reflection
+//! describes, and render pipelines made on demand for each combination of render state.
+
+use crate::draw::{Cull, Topology};
+use crate::{Gpu, GpuError};
+use glsl_run_front::{Reflection, Stage, Translation};
+use std::collections::HashMap;
+use std::num::NonZeroU64;
+use std::sync::{Arc, Mutex};
+
+/// The render state a pipeline depends on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub(crate) struct PipelineKey {
+    pub topology: Topology,
+    /// `None`: the target has no depth buffer.
+    pub depth: Option<bool>,
+    pub samples: u32,
+    pub cull: Cull,
+}
+
+pub struct Program {
+    pub reflection: Arc<Reflection>,
+    vs: wgpu::ShaderModule,
+    fs: Option<wgpu::ShaderModule>,
+    pub(crate) bind_layout: wgpu::BindGroupLayout,
+    layout: wgpu::PipelineLayout,
+    pipelines: Mutex<HashMap<PipelineKey, Arc<wgpu::RenderPipeline>>>,
+    /// Flat varyings take GL's last vertex: draws rotate primitives when this is set.
+    pub(crate) has_flat: bool,
+}
+
+fn stages_visibility(stages: &[Stage]) -> wgpu::ShaderStages {
+    let mut v = wgpu::ShaderStages::empty();
+    for s in stages {
+        v |= match s {
+            Stage::Vertex => wgpu::ShaderStages::VERTEX,
+            Stage::Fragment => wgpu::ShaderStages::FRAGMENT,
+        };
+    }
+    v
+}
+
+pub(crate) fn vertex_format(gl_type: &str) -> Option<(wgpu::VertexFormat, u32)> {
+    use wgpu::VertexFormat as F;
+    Some(match gl_type {
+        "float" => (F::Float32, 1),
+        "vec2" => (F::Float32x2, 2),
+        "vec3" => (F::Float32x3, 3),
+        "vec4" => (F::Float32x4, 4),
+        "int" => (F::Sint32, 1),
+        "ivec2" => (F::Sint32x2, 2),
+        "ivec3" => (F::Sint32x3, 3),
+        "ivec4" => (F::Sint32x4, 4),
+        "uint" => (F::Uint32, 1),
+        "uvec2" => (F::Uint32x2, 2),
+        "uvec3" => (F::Uint32x3, 3),
+        "uvec4" => (F::Uint32x4, 4),
+        _ => return None,
+    })
+}
+
+pub(crate) fn view_dimension(dim: &str) -> wgpu::TextureViewDimension {
+    match dim {
+        "1d" => wgpu::TextureViewDimension::D1,
+        "2d-array" => wgpu::TextureViewDimension::D2Array,
+        "3d" => wgpu::TextureViewDimension::D3,
+        "cube" => wgpu::TextureViewDimension::Cube,
+        "cube-array" => wgpu::TextureViewDimension::CubeArray,
+        _ => wgpu::TextureViewDimension::D2,
+    }
+}
+
+impl Program {
+    /// Puts a translated program on the device (a single fragment stage needs a vertex stage
+    /// next to it: translate the pair).
+    pub fn new(gpu: &Gpu, t: &Translation) -> Result<Program, GpuError> {
+        let vs_out = t.stage(Stage::Vertex).ok_or_else(|| GpuError::Input("the program has no vertex shader".into()))?;
+        let reflection = Arc::new(t.reflection.clone());
+        let module = |label: &str, src: &str| {
+            gpu.checked(&format!("{label} shader"), || {
+                gpu.device.create_shader_module(wgpu::ShaderModuleDescriptor { label: Some(label), source: wgpu::ShaderSource::Wgsl(src.into()) })
+            })
+        };
+        let vs = module("vertex", &vs_out.wgsl)?;
+        let fs = match t.stage(Stage::Fragment) {
+            Some(f) => Some(module("fragment", &f.wgsl)?),
+            None => None,
+        };
+        let mut entries = Vec::new();
+        for b in &reflection.uniform_buffers {
+            entries.push(wgpu::BindGroupLayoutEntry {
+                binding: b.binding,
+                visibility: stages_visibility(&b.stages),
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: NonZeroU64::new(u64::from(b.size)),
+                },
+                count: None,
+            });
+        }
+        for tx in &reflection.textures {
+            let visibility = stages_visibility(&tx.stages);
+            let sample_type = match tx.sample_type.as_str() {
+                "int" => wgpu::TextureSampleType::Sint,
+                "uint" => wgpu::TextureSampleType::Uint,
+                "depth" => wgpu::TextureSampleType::Depth,
+                _ => wgpu::TextureSampleType::Float { filterable: !tx.multisampled },
+            };
+            entries.push(wgpu::BindGroupLayoutEntry {
+                binding: tx.texture_binding,
+                visibility,
+                ty: wgpu::BindingType::Texture { sample_type, view_dimension: view_dimension(&tx.dimension), multisampled: tx.multisampled },
+                count: None,
+            });
+            if !tx.multisampled {
+                let st = if tx.sample_type == "depth" { wgpu::SamplerBindingType::Comparison } else { wgpu::SamplerBindingType::Filtering };
+                entries.push(wgpu::BindGroupLayoutEntry { binding: tx.sampler_binding, visibility, ty: wgpu::BindingType::Sampler(st), count: None });
+            }
+        }
+        let bind_layout = gpu.checked("bind group layout", || {
+            gpu.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: Some("glsl-run group 0"), entries: &entries })
+        })?;
+        let layout = gpu.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("glsl-run"),
+            bind_group_layouts: &[Some(&bind_layout)],
+            immediate_size: 0,
+        });
+        for a in &reflection.attributes {
+            if vertex_format(&a.gl_type).is_none() {
+                return Err(GpuError::Input(format!("attribute `{}` has type {}, which cannot be a vertex input", a.name, a.gl_type)));
+            }
+        }
+        let has_flat = reflection.varyings.iter().any(|v| v.interpolation == "flat");
+        Ok(Program { reflection, vs, fs, bind_layout, layout, pipelines: Mutex::new(HashMap::new()), has_flat })
+    }
+
+    pub(crate) fn pipeline(&self, gpu: &Gpu, key: PipelineKey) -> Result<Arc<wgpu::RenderPipeline>, GpuError> {
+        if let Some(p) = self.pipelines.lock().ok().and_then(|m| m.get(&key).cloned()) {
+            return Ok(p);
+        }
+        let attrs: Vec<(wgpu::VertexFormat, u32, u32)> = self
+            .reflection
+            .attributes
+            .iter()
+            .filter_map(|a| vertex_format(&a.gl_type).map(|(f, n)| (f, n, a.location)))
+            .collect();
+        let attr_descs: Vec<[wgpu::VertexAttribute; 1]> =
+            attrs.iter().map(|(f, _, loc)| [wgpu::VertexAttribute { format: *f, offset: 0, shader_location: *loc }]).collect();
+        let buffers: Vec<Option<wgpu::VertexBufferLayout<'_>>> = attrs
+            .iter()
+            .zip(&attr_descs)
+            .map(|((_, n, _), d)| {
+                Some(wgpu::VertexBufferLayout { array_stride: u64::from(*n) * 4, step_mode: wgpu::VertexStepMode::Vertex, attributes: d })
+            })
+            .collect();
+        let topology = match key.topology {
+            Topology::Points => wgpu::PrimitiveTopology::PointList,
+            Topology::Lines | Topology::LineStrip | Topology::LineLoop => wgpu::PrimitiveTopology::LineList,
+            _ => wgpu::PrimitiveTopology::TriangleList,
+        };
+        let outputs = &self.reflection.fragment_outputs;
+        let writes_color = outputs.iter().any(|o| o.location == 0);
+        let max_loc = outputs.iter().map(|o| o.location).max().unwrap_or(0);
+        // One RGBA8 target at location 0; outputs at other locations (gl_FragData[1], MRT)
+        // are written to targets the caller never reads.
+        let targets: Vec<Option<wgpu::ColorTargetState>> = (0..=max_loc)
+            .map(|l| {
+                let present = outputs.iter().any(|o| o.location == l);
+                (l == 0 || present).then_some(wgpu::ColorTargetState {
+                    format: wgpu::TextureFormat::Rgba8Unorm,
+                    blend: None,
+                    write_mask: if l == 0 && !writes_color { wgpu::ColorWrites::empty() } else { wgpu::ColorWrites::ALL },
+                })
+            })
+            .collect();
+        let depth_stencil = key.depth.map(|test| wgpu::DepthStencilState {
+            format: wgpu::TextureFormat::Depth32Float,
+            // GL writes depth only while the depth test is enabled.
+            depth_write_enabled: Some(test),
+            depth_compare: Some(if test { wgpu::CompareFunction::Less } else { wgpu::CompareFunction::Always }),
+            stencil: wgpu::StencilState::default(),
+            bias: wgpu::DepthBiasState::default(),
+        });
+        let cull_mode = match key.cull {
+            Cull::None => None,
+            Cull::Back => Some(wgpu::Face::Back),
+            Cull::Front => Some(wgpu::Face::Front),
+        };
+        let desc = wgpu::RenderPipelineDescriptor {
+            label: Some("glsl-run"),
+            layout: Some(&self.layout),
+            vertex: wgpu::VertexState {
+                module: &self.vs,
+                entry_point: Some("main"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                buffers: &buffers,
+            },
+            primitive: wgpu::PrimitiveState {
+                topology,
+                strip_index_format: None,
+                // The vertex stage negates y (GL's bottom-left origin), which reverses the
+                // winding: GL's counter-clockwise front faces are clockwise here.
+                front_face: wgpu::FrontFace::Cw,
+                cull_mode,
+                unclipped_depth: false,
+                polygon_mode: wgpu::PolygonMode::Fill,
+                conservative: false,
+            },
+            depth_stencil,
+            multisample: wgpu::MultisampleState { count: key.samples, mask: !0, alpha_to_coverage_enabled: false },
+            fragment: self.fs.as_ref().map(|fs| wgpu::FragmentState {
+                module: fs,
+                entry_point: Some("main"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                targets: &targets,
+            }),
+            multiview_mask: None,
+            cache: None,
+        };
+        let p = Arc::new(gpu.checked("render pipeline", || gpu.device.create_render_pipeline(&desc))?);
+        if let Ok(mut m) = self.pipelines.lock() {
+            m.insert(key, p.clone());
+        }
+        Ok(p)
+    }
+
+    /// Extra colour attachments the pipelines write (locations 1.. of MRT programs).
+    pub(crate) fn extra_targets(&self) -> u32 {
+        self.reflection.fragment_outputs.iter().map(|o| o.location).max().unwrap_or(0)
+    }
+}

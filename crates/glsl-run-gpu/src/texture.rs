@@ -1,0 +1,211 @@
+//! Textures and texture units: what a sampler uniform's unit points at.
+
+use crate::{Gpu, GpuError};
+use std::collections::HashMap;
+use std::sync::Arc;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Filter {
+    #[default]
+    Nearest,
+    Linear,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Wrap {
+    #[default]
+    ClampToEdge,
+    Repeat,
+    MirroredRepeat,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum TextureDim {
+    D1,
+    #[default]
+    D2,
+    D2Array,
+    D3,
+    Cube,
+}
+
+/// An RGBA8 texture to upload. `data` holds `width × height × layers` texels, row 0 first: row 0
+/// is texture coordinate t = 0, GL's bottom row (texel addressing is the same in GL and WebGPU,
+/// so no flip is needed). Cube maps have 6 layers (+X, −X, +Y, −Y, +Z, −Z).
+#[derive(Clone, Debug)]
+pub struct TextureDesc {
+    pub width: u32,
+    pub height: u32,
+    pub layers: u32,
+    pub dim: TextureDim,
+    pub data: Vec<u8>,
+    pub filter: Filter,
+    pub wrap: Wrap,
+    /// Build a full mip chain (box filter) and sample it with the filter between levels.
+    pub mipmaps: bool,
+}
+
+/// An uploaded texture with its sampler.
+#[derive(Clone)]
+pub struct Texture {
+    pub(crate) view: Arc<wgpu::TextureView>,
+    pub(crate) sampler: Arc<wgpu::Sampler>,
+    pub dim: TextureDim,
+}
+
+/// What each texture unit holds (GL's `glActiveTexture` + `glBindTexture`).
+#[derive(Clone, Default)]
+pub struct TextureUnits {
+    pub units: HashMap<u32, Texture>,
+}
+
+impl TextureUnits {
+    pub fn bind(&mut self, unit: u32, t: Texture) {
+        self.units.insert(unit, t);
+    }
+}
+
+pub(crate) struct Fallbacks {
+    pub by_dim: Vec<(wgpu::TextureViewDimension, Arc<wgpu::TextureView>)>,
+    pub sampler: Arc<wgpu::Sampler>,
+}
+
+impl Fallbacks {
+    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> Fallbacks {
+        let mut by_dim = Vec::new();
+        for (vd, dim, layers) in [
+            (wgpu::TextureViewDimension::D1, wgpu::TextureDimension::D1, 1),
+            (wgpu::TextureViewDimension::D2, wgpu::TextureDimension::D2, 1),
+            (wgpu::TextureViewDimension::D2Array, wgpu::TextureDimension::D2, 1),
+            (wgpu::TextureViewDimension::D3, wgpu::TextureDimension::D3, 1),
+            (wgpu::TextureViewDimension::Cube, wgpu::TextureDimension::D2, 6),
+        ] {
+            let t = device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("glsl-run incomplete texture"),
+                size: wgpu::Extent3d { width: 1, height: 1, depth_or_array_layers: layers },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: dim,
+                format: wgpu::TextureFormat::Rgba8Unorm,
+                usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+                view_formats: &[],
+            });
+            let data: Vec<u8> = [0u8, 0, 0, 255].iter().copied().cycle().take(4 * layers as usize).collect();
+            queue.write_texture(
+                wgpu::TexelCopyTextureInfo { texture: &t, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
+                &data,
+                wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(4), rows_per_image: Some(1) },
+                wgpu::Extent3d { width: 1, height: 1, depth_or_array_layers: layers },
+            );
+            let view = t.create_view(&wgpu::TextureViewDescriptor { dimension: Some(vd), ..Default::default() });
+            by_dim.push((vd, Arc::new(view)));
+        }
+        let sampler = Arc::new(device.create_sampler(&wgpu::SamplerDescriptor::default()));
+        Fallbacks { by_dim, sampler }
+    }
+
+    pub fn view(&self, d: wgpu::TextureViewDimension) -> Arc<wgpu::TextureView> {
+        self.by_dim.iter().find(|(x, _)| *x == d).map_or_else(|| self.by_dim[1].1.clone(), |(_, v)| v.clone())
+    }
+}
+
+fn address(w: Wrap) -> wgpu::AddressMode {
+    match w {
+        Wrap::ClampToEdge => wgpu::AddressMode::ClampToEdge,
+        Wrap::Repeat => wgpu::AddressMode::Repeat,
+        Wrap::MirroredRepeat => wgpu::AddressMode::MirrorRepeat,
+    }
+}
+
+/// Halves an RGBA8 image (box filter; odd edges clamp).
+fn downsample(data: &[u8], w: u32, h: u32, layers: u32) -> (Vec<u8>, u32, u32) {
+    let (nw, nh) = ((w / 2).max(1), (h / 2).max(1));
+    let mut out = vec![0u8; (nw * nh * layers * 4) as usize];
+    for l in 0..layers {
+        for y in 0..nh {
+            for x in 0..nw {
+                for c in 0..4 {
+                    let mut sum = 0u32;
+                    for (dx, dy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
+                        let sx = (2 * x + dx).min(w - 1);
+                        let sy = (2 * y + dy).min(h - 1);
+                        sum += u32::from(data[(((l * h + sy) * w + sx) * 4 + c) as usize]);
+                    }
+                    out[(((l * nh + y) * nw + x) * 4 + c) as usize] = ((sum + 2) / 4) as u8;
+                }
+            }
+        }
+    }
+    (out, nw, nh)
+}
+
+impl Gpu {
+    pub fn create_texture(&self, d: &TextureDesc) -> Result<Texture, GpuError> {
+        let layers = match d.dim {
+            TextureDim::Cube => 6,
+            TextureDim::D2Array | TextureDim::D3 => d.layers.max(1),
+            _ => 1,
+        };
+        let expected = (d.width * d.height * layers * 4) as usize;
+        if d.width == 0 || d.height == 0 || d.data.len() != expected {
+            return Err(GpuError::Input(format!("texture data has {} bytes; {}×{}×{layers} RGBA8 texels need {expected}", d.data.len(), d.width, d.height)));
+        }
+        let dimension = match d.dim {
+            TextureDim::D1 => wgpu::TextureDimension::D1,
+            TextureDim::D3 => wgpu::TextureDimension::D3,
+            _ => wgpu::TextureDimension::D2,
+        };
+        let levels = if d.mipmaps && d.dim != TextureDim::D1 && d.dim != TextureDim::D3 { 32 - d.width.max(d.height).leading_zeros() } else { 1 };
+        let tex = self.checked("texture", || {
+            self.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("glsl-run texture"),
+                size: wgpu::Extent3d { width: d.width, height: d.height, depth_or_array_layers: layers },
+                mip_level_count: levels,
+                sample_count: 1,
+                dimension,
+                format: wgpu::TextureFormat::Rgba8Unorm,
+                usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+                view_formats: &[],
+            })
+        })?;
+        let (mut data, mut w, mut h) = (d.data.clone(), d.width, d.height);
+        for level in 0..levels {
+            self.queue.write_texture(
+                wgpu::TexelCopyTextureInfo { texture: &tex, mip_level: level, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
+                &data,
+                wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(w * 4), rows_per_image: Some(h) },
+                wgpu::Extent3d { width: w, height: h, depth_or_array_layers: layers },
+            );
+            if level + 1 < levels {
+                (data, w, h) = downsample(&data, w, h, layers);
+            }
+        }
+        let vd = match d.dim {
+            TextureDim::D1 => wgpu::TextureViewDimension::D1,
+            TextureDim::D2 => wgpu::TextureViewDimension::D2,
+            TextureDim::D2Array => wgpu::TextureViewDimension::D2Array,
+            TextureDim::D3 => wgpu::TextureViewDimension::D3,
+            TextureDim::Cube => wgpu::TextureViewDimension::Cube,
+        };
+        let view = tex.create_view(&wgpu::TextureViewDescriptor { dimension: Some(vd), ..Default::default() });
+        let f = match d.filter {
+            Filter::Nearest => wgpu::FilterMode::Nearest,
+            Filter::Linear => wgpu::FilterMode::Linear,
+        };
+        let mip = match d.filter {
+            Filter::Nearest => wgpu::MipmapFilterMode::Nearest,
+            Filter::Linear => wgpu::MipmapFilterMode::Linear,
+        };
+        let sampler = self.device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("glsl-run sampler"),
+            address_mode_u: address(d.wrap),
+            address_mode_v: address(d.wrap),
+            address_mode_w: address(d.wrap),
+            mag_filter: f,
+            min_filter: f,
+            mipmap_filter: mip,
+            ..Default::default()
+        });
+        Ok(Texture { view: Arc::new(view), sampler: Arc::new(sampler), dim: d.dim })
+    }
+}

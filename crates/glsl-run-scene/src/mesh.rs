@@ -1,0 +1,208 @@
+//! Meshes: the built-in shapes and `.obj` files, as indexed triangle lists.
+//!
+//! Every mesh has positions, normals, texture coordinates and counter-clockwise front faces
+//! (seen from outside), as OpenGL expects by default.
+
+use glam::Vec3;
+
+#[derive(Clone, Debug, Default)]
+pub struct Mesh {
+    pub positions: Vec<[f32; 3]>,
+    pub normals: Vec<[f32; 3]>,
+    pub texcoords: Vec<[f32; 2]>,
+    pub indices: Vec<u32>,
+}
+
+impl Mesh {
+    pub fn triangles(&self) -> usize {
+        self.indices.len() / 3
+    }
+
+    fn push(&mut self, p: Vec3, n: Vec3, uv: [f32; 2]) -> u32 {
+        self.positions.push(p.to_array());
+        self.normals.push(n.to_array());
+        self.texcoords.push(uv);
+        self.positions.len() as u32 - 1
+    }
+}
+
+/// One triangle in the z = 0 plane, facing +z.
+pub fn triangle() -> Mesh {
+    let mut m = Mesh::default();
+    let n = Vec3::Z;
+    m.push(Vec3::new(-0.8, -0.8, 0.0), n, [0.0, 0.0]);
+    m.push(Vec3::new(0.8, -0.8, 0.0), n, [1.0, 0.0]);
+    m.push(Vec3::new(0.0, 0.8, 0.0), n, [0.5, 1.0]);
+    m.indices = vec![0, 1, 2];
+    m
+}
+
+/// The square [-1, 1]² in the z = 0 plane, facing +z.
+pub fn quad() -> Mesh {
+    let mut m = Mesh::default();
+    let n = Vec3::Z;
+    m.push(Vec3::new(-1.0, -1.0, 0.0), n, [0.0, 0.0]);
+    m.push(Vec3::new(1.0, -1.0, 0.0), n, [1.0, 0.0]);
+    m.push(Vec3::new(1.0, 1.0, 0.0), n, [1.0, 1.0]);
+    m.push(Vec3::new(-1.0, 1.0, 0.0), n, [0.0, 1.0]);
+    m.indices = vec![0, 1, 2, 0, 2, 3];
+    m
+}
+
+/// An axis-aligned cube of edge `size` centred at the origin, with one normal per face.
+pub fn cube(size: f32) -> Mesh {
+    let h = size / 2.0;
+    let mut m = Mesh::default();
+    // (normal, u axis, v axis): u × v = normal, so the face winds counter-clockwise outside.
+    let faces = [
+        (Vec3::X, Vec3::NEG_Z, Vec3::Y),
+        (Vec3::NEG_X, Vec3::Z, Vec3::Y),
+        (Vec3::Y, Vec3::X, Vec3::NEG_Z),
+        (Vec3::NEG_Y, Vec3::X, Vec3::Z),
+        (Vec3::Z, Vec3::X, Vec3::Y),
+        (Vec3::NEG_Z, Vec3::NEG_X, Vec3::Y),
+    ];
+    for (n, u, v) in faces {
+        let c = n * h;
+        let a = m.push(c - u * h - v * h, n, [0.0, 0.0]);
+        m.push(c + u * h - v * h, n, [1.0, 0.0]);
+        m.push(c + u * h + v * h, n, [1.0, 1.0]);
+        m.push(c - u * h + v * h, n, [0.0, 1.0]);
+        m.indices.extend_from_slice(&[a, a + 1, a + 2, a, a + 2, a + 3]);
+    }
+    m
+}
+
+/// A UV sphere: `segments` around the axis (longitude), `rings` from pole to pole; normals are
+/// exact (the position divided by the radius). 2 × segments × rings triangles, minus the
+/// degenerate ones at the poles.
+pub fn uv_sphere(radius: f32, segments: u32, rings: u32) -> Mesh {
+    let mut m = Mesh::default();
+    for r in 0..=rings {
+        let v = r as f32 / rings as f32;
+        let theta = v * std::f32::consts::PI; // from +y down to -y
+        for s in 0..=segments {
+            let u = s as f32 / segments as f32;
+            let phi = u * std::f32::consts::TAU;
+            let n = Vec3::new(theta.sin() * phi.sin(), theta.cos(), theta.sin() * phi.cos());
+            m.push(n * radius, n, [u, 1.0 - v]);
+        }
+    }
+    let row = segments + 1;
+    for r in 0..rings {
+        for s in 0..segments {
+            let a = r * row + s;
+            let b = a + row;
+            if r != 0 {
+                m.indices.extend_from_slice(&[a, b, a + 1]);
+            }
+            if r != rings - 1 {
+                m.indices.extend_from_slice(&[a + 1, b, b + 1]);
+            }
+        }
+    }
+    m
+}
+
+/// A torus around the y axis.
+pub fn torus(major: f32, minor: f32, segments: u32, rings: u32) -> Mesh {
+    let mut m = Mesh::default();
+    for i in 0..=segments {
+        let u = i as f32 / segments as f32;
+        let a = u * std::f32::consts::TAU;
+        let centre = Vec3::new(a.sin(), 0.0, a.cos()) * major;
+        for j in 0..=rings {
+            let v = j as f32 / rings as f32;
+            let b = v * std::f32::consts::TAU;
+            let out = Vec3::new(a.sin(), 0.0, a.cos());
+            let n = out * b.cos() + Vec3::Y * b.sin();
+            m.push(centre + n * minor, n, [u, v]);
+        }
+    }
+    let row = rings + 1;
+    for i in 0..segments {
+        for j in 0..rings {
+            let a = i * row + j;
+            let b = a + row;
+            m.indices.extend_from_slice(&[a, b, a + 1, a + 1, b, b + 1]);
+        }
+    }
+    m
+}
+
+/// A square of edge `size` in the y = 0 plane facing +y, split into `subdivisions`² quads.
+pub fn plane(size: f32, subdivisions: u32) -> Mesh {
+    let mut m = Mesh::default();
+    let n = subdivisions.max(1);
+    for z in 0..=n {
+        for x in 0..=n {
+            let (u, v) = (x as f32 / n as f32, z as f32 / n as f32);
+            m.push(Vec3::new((u - 0.5) * size, 0.0, (0.5 - v) * size), Vec3::Y, [u, v]);
+        }
+    }
+    let row = n + 1;
+    for z in 0..n {
+        for x in 0..n {
+            let a = z * row + x;
+            m.indices.extend_from_slice(&[a, a + 1, a + row + 1, a, a + row + 1, a + row]);
+        }
+    }
+    m
+}
+
+/// An `.obj` file, triangulated, one index per vertex; faces without normals get smooth normals
+/// computed from the faces around each vertex.
+pub fn obj(path: &std::path::Path) -> Result<Mesh, String> {
+    let opts = tobj::LoadOptions { triangulate: true, single_index: true, ..Default::default() };
+    let (models, _) = tobj::load_obj(path, &opts).map_err(|e| e.to_string())?;
+    let mut m = Mesh::default();
+    for model in models {
+        let mesh = model.mesh;
+        let base = m.positions.len() as u32;
+        let n = mesh.positions.len() / 3;
+        for i in 0..n {
+            m.positions.push([mesh.positions[3 * i], mesh.positions[3 * i + 1], mesh.positions[3 * i + 2]]);
+            m.normals.push(if mesh.normals.len() >= 3 * n { [mesh.normals[3 * i], mesh.normals[3 * i + 1], mesh.normals[3 * i + 2]] } else { [0.0; 3] });
+            m.texcoords.push(if mesh.texcoords.len() >= 2 * n { [mesh.texcoords[2 * i], mesh.texcoords[2 * i + 1]] } else { [0.0; 2] });
+        }
+        m.indices.extend(mesh.indices.iter().map(|i| base + i));
+        if mesh.normals.len() < 3 * n {
+            let mut acc = vec![Vec3::ZERO; n];
+            for t in mesh.indices.chunks_exact(3) {
+                let p = |k: u32| Vec3::from(m.positions[(base + k) as usize]);
+                let fnorm = (p(t[1]) - p(t[0])).cross(p(t[2]) - p(t[0]));
+                for &k in t {
+                    acc[k as usize] += fnorm;
+                }
+            }
+            for (i, a) in acc.iter().enumerate() {
+                m.normals[base as usize + i] = a.normalize_or_zero().to_array();
+            }
+        }
+    }
+    if m.indices.is_empty() {
+        return Err("the file has no faces".into());
+    }
+    Ok(m)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn outward_ccw(m: &Mesh) -> bool {
+        m.indices.chunks_exact(3).all(|t| {
+            let p = |k: u32| Vec3::from(m.positions[k as usize]);
+            let n = (p(t[1]) - p(t[0])).cross(p(t[2]) - p(t[0]));
+            let centre = (p(t[0]) + p(t[1]) + p(t[2])) / 3.0;
+            n.length() < 1e-9 || n.dot(centre) > 0.0
+        })
+    }
+
+    #[test]
+    fn closed_shapes_wind_counter_clockwise_outside() {
+        assert!(outward_ccw(&cube(1.0)));
+        assert!(outward_ccw(&uv_sphere(1.0, 16, 8)));
+        assert_eq!(uv_sphere(1.0, 32, 16).triangles(), 32 * 16 * 2 - 2 * 32);
+    }
+}
