@@ -5,6 +5,7 @@
 //! no partial file behind.
 
 mod render;
+mod test;
 mod translate;
 
 use clap::{Parser, Subcommand};
@@ -23,6 +24,8 @@ enum Command {
     Translate(translate::Args),
     /// Render a program on a scene (default: a lit sphere) to a PNG.
     Render(render::Args),
+    /// Run piglit `.shader_test` files: one PASS/FAIL/SKIP line per file.
+    Test(test::Args),
     /// List the graphics adapters wgpu finds, and the one `--backend auto` uses.
     Info {
         #[arg(long, value_enum, default_value = "auto")]
@@ -57,6 +60,7 @@ fn main() -> ExitCode {
     let code = match cli.command {
         Command::Translate(args) => translate::run(args),
         Command::Render(args) => render::run(args),
+        Command::Test(args) => test::run(args),
         Command::Info { backend } => info(backend),
     };
     ExitCode::from(code)

@@ -1,0 +1,135 @@
+//! Reading a `.shader_test` file: sections, requirements, vertex data and test commands, each
+//! with its line in the file.
+
+use std::ops::Range;
+
+#[derive(Clone, Debug)]
+pub struct Section {
+    /// 1-based line of the section header.
+    pub header_line: usize,
+    /// Byte range of the body in the file text.
+    pub body: Range<usize>,
+}
+
+#[derive(Clone, Debug)]
+pub struct Line {
+    pub number: usize,
+    pub text: String,
+}
+
+#[derive(Clone, Debug, Default)]
+pub struct ShaderTest {
+    pub requires: Vec<Line>,
+    pub vertex: Option<Section>,
+    pub vertex_passthrough: bool,
+    pub fragment: Option<Section>,
+    pub vertex_data: Vec<Line>,
+    pub test: Vec<Line>,
+    /// Sections glsl-run does not run (geometry shaders, ARB programs, ...).
+    pub unsupported: Vec<(String, usize)>,
+}
+
+fn lines_of(text: &str, body: &Range<usize>, first_line: usize, comments: bool) -> Vec<Line> {
+    text[body.clone()]
+        .lines()
+        .enumerate()
+        .filter_map(|(i, l)| {
+            let l = if comments { l.split('#').next().unwrap_or("") } else { l };
+            let t = l.trim();
+            (!t.is_empty()).then(|| Line { number: first_line + i, text: t.to_string() })
+        })
+        .collect()
+}
+
+/// Splits a file into its sections (text before the first section is ignored).
+pub fn parse(text: &str) -> ShaderTest {
+    let mut t = ShaderTest::default();
+    let mut headers: Vec<(String, usize, usize, usize)> = Vec::new(); // (name, line, header start, body start)
+    let mut offset = 0;
+    for (i, line) in text.split_inclusive('\n').enumerate() {
+        let trimmed = line.trim_end_matches(['\n', '\r']);
+        if trimmed.starts_with('[') && trimmed.trim_end().ends_with(']') {
+            let name = trimmed.trim_end().trim_start_matches('[').trim_end_matches(']').trim().to_string();
+            headers.push((name, i + 1, offset, offset + line.len()));
+        }
+        offset += line.len();
+    }
+    for (k, (name, line, _, body_start)) in headers.iter().enumerate() {
+        let end = headers.get(k + 1).map_or(text.len(), |h| h.2);
+        let body = *body_start..end.max(*body_start);
+        let first = line + 1;
+        match name.as_str() {
+            "require" => t.requires = lines_of(text, &body, first, true),
+            "vertex shader" => t.vertex = Some(Section { header_line: *line, body }),
+            "vertex shader passthrough" => t.vertex_passthrough = true,
+            "fragment shader" => t.fragment = Some(Section { header_line: *line, body }),
+            "vertex data" => t.vertex_data = lines_of(text, &body, first, true),
+            "test" => t.test = lines_of(text, &body, first, true),
+            other => t.unsupported.push((other.to_string(), *line)),
+        }
+    }
+    t
+}
+
+/// The file's text with everything but `section` blanked (newlines kept), so a shader compiled
+/// from it reports the file's own line and column numbers.
+pub fn isolate(text: &str, section: &Section) -> String {
+    let mut out = String::with_capacity(text.len());
+    for (i, c) in text.char_indices() {
+        if section.body.contains(&i) || c == '\n' {
+            out.push(c);
+        } else if c != '\r' {
+            out.push(' ');
+        } else {
+            out.push('\r');
+        }
+    }
+    out
+}
+
+/// Numbers in a command, ignoring the punctuation piglit puts around them: `(0.5, 0.25)`.
+pub fn numbers(s: &str) -> Vec<&str> {
+    s.split(|c: char| c.is_whitespace() || c == ',' || c == '(' || c == ')').filter(|w| !w.is_empty()).collect()
+}
+
+/// A float as `.shader_test` writes it: decimal, or `0x…` giving the IEEE-754 bits.
+pub fn float(w: &str) -> Option<f32> {
+    if let Some(h) = w.strip_prefix("0x").or_else(|| w.strip_prefix("0X")) {
+        return u32::from_str_radix(h, 16).ok().map(f32::from_bits);
+    }
+    w.parse::<f32>().ok()
+}
+
+pub fn int(w: &str) -> Option<i64> {
+    if let Some(h) = w.strip_prefix("0x").or_else(|| w.strip_prefix("0X")) {
+        return u32::from_str_radix(h, 16).ok().map(|v| i64::from(v as i32));
+    }
+    if let Some(h) = w.strip_prefix("-0x") {
+        return u32::from_str_radix(h, 16).ok().map(|v| -i64::from(v));
+    }
+    w.parse::<i64>().ok()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sections_and_lines() {
+        let text = "junk\n[require]\nGLSL >= 1.30 # comment\n\n[fragment shader]\nvoid main() {}\n[test]\nclear color 0 1 0 1\nclear\n";
+        let t = parse(text);
+        assert_eq!(t.requires.len(), 1);
+        assert_eq!(t.requires[0].number, 3);
+        assert_eq!(t.requires[0].text, "GLSL >= 1.30");
+        let fs = t.fragment.clone().unwrap();
+        assert_eq!(fs.header_line, 5);
+        assert_eq!(&text[fs.body.clone()], "void main() {}\n");
+        assert_eq!(t.test.len(), 2);
+        assert_eq!(t.test[1].number, 9);
+        let iso = isolate(text, &fs);
+        assert_eq!(iso.lines().nth(5), Some("void main() {}"));
+        assert_eq!(iso.lines().count(), text.lines().count());
+        assert_eq!(numbers("(0.5, 0.25) (1, 0, 0)"), ["0.5", "0.25", "1", "0", "0"]);
+        assert_eq!(float("0x3f800000"), Some(1.0));
+    }
+}

@@ -1,0 +1,159 @@
+//! `glsl-run test`: piglit `.shader_test` files, in parallel on one device, one line per file.
+
+use crate::render::BackendArg;
+use crate::translate::Format;
+use anyhow::{Result, bail};
+use glsl_run_gpu::Gpu;
+use glsl_run_shadertest::{FileResult, Outcome, run_file};
+use std::collections::BTreeMap;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// `.shader_test` files, or folders to search for them.
+    #[arg(required = true, value_name = "FILE")]
+    files: Vec<PathBuf>,
+    /// Write each file's final framebuffer to DIR/<file stem>.png (upright).
+    #[arg(long, value_name = "DIR")]
+    save_image: Option<PathBuf>,
+    #[arg(long, value_enum, default_value = "text")]
+    format: Format,
+    #[arg(long, value_enum, default_value = "auto")]
+    backend: BackendArg,
+    /// Files run at once [default: the number of CPUs].
+    #[arg(long)]
+    jobs: Option<usize>,
+}
+
+fn collect(p: &Path, out: &mut Vec<PathBuf>) -> Result<()> {
+    if p.is_dir() {
+        let mut entries: Vec<PathBuf> = std::fs::read_dir(p)?.flatten().map(|e| e.path()).collect();
+        entries.sort();
+        for e in entries {
+            if e.is_dir() || e.extension().is_some_and(|x| x == "shader_test") {
+                collect(&e, out)?;
+            }
+        }
+        Ok(())
+    } else if p.is_file() {
+        out.push(p.to_path_buf());
+        Ok(())
+    } else {
+        bail!("{}: no such file or folder", p.display())
+    }
+}
+
+fn line(r: &FileResult) -> String {
+    match &r.outcome {
+        Outcome::Pass => format!("PASS {}", r.path),
+        o => format!("{} {}: {}", o.word(), r.path, o.reason()),
+    }
+}
+
+fn json(r: &FileResult) -> serde_json::Value {
+    serde_json::json!({
+        "file": r.path,
+        "result": r.outcome.word(),
+        "reason": r.outcome.reason(),
+        "probes_passed": r.probes_passed,
+        "probes_failed": r.probes_failed,
+        "failures": r.failures,
+        "inactive_uniforms": r.inactive,
+        "diagnostics": r.diagnostics,
+    })
+}
+
+pub fn run(args: Args) -> u8 {
+    match run_inner(args) {
+        Ok(c) => c,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            2
+        }
+    }
+}
+
+fn run_inner(args: Args) -> Result<u8> {
+    let mut files = Vec::new();
+    for f in &args.files {
+        collect(f, &mut files)?;
+    }
+    if files.is_empty() {
+        bail!("no .shader_test files found");
+    }
+    if let Some(d) = &args.save_image {
+        std::fs::create_dir_all(d).map_err(|e| anyhow::anyhow!("cannot create {}: {e}", d.display()))?;
+    }
+    let gpu = Gpu::new(args.backend.choice())?;
+    let jobs = args.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(2, |n| n.get())).clamp(1, 64).min(files.len());
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let (tx, rx) = std::sync::mpsc::channel::<(usize, FileResult)>();
+    let mut results: Vec<Option<FileResult>> = vec![None; files.len()];
+    let mut out = std::io::stdout().lock();
+    let (mut pass, mut fail, mut skip) = (0, 0, 0);
+    let mut json_rows = Vec::new();
+    std::thread::scope(|s| -> Result<()> {
+        for _ in 0..jobs {
+            let tx = tx.clone();
+            let (gpu, files, next) = (&gpu, &files, &next);
+            s.spawn(move || {
+                loop {
+                    let i = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+                    let Some(f) = files.get(i) else { break };
+                    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| run_file(gpu, f))).unwrap_or_else(|_| FileResult {
+                        path: f.display().to_string(),
+                        outcome: Outcome::Fail("internal error: the runner panicked; please report this file".into()),
+                        probes_passed: 0,
+                        probes_failed: 0,
+                        failures: Vec::new(),
+                        inactive: Vec::new(),
+                        diagnostics: None,
+                        image: None,
+                    });
+                    if tx.send((i, r)).is_err() {
+                        break;
+                    }
+                }
+            });
+        }
+        drop(tx);
+        // Print in the order the files were given, as soon as each one's turn comes.
+        let mut printed = 0;
+        let mut pending: BTreeMap<usize, FileResult> = BTreeMap::new();
+        for (i, r) in rx {
+            pending.insert(i, r);
+            while let Some(r) = pending.remove(&printed) {
+                match r.outcome {
+                    Outcome::Pass => pass += 1,
+                    Outcome::Fail(_) => fail += 1,
+                    Outcome::Skip(_) => skip += 1,
+                }
+                if let (Some(d), Some(img)) = (&args.save_image, &r.image) {
+                    let stem = files[printed].file_stem().map_or("test".into(), |s| s.to_string_lossy().into_owned());
+                    img.write_png(&d.join(format!("{stem}.png")))?;
+                }
+                match args.format {
+                    Format::Text => {
+                        writeln!(out, "{}", line(&r))?;
+                        if let (Outcome::Fail(_), Some(d)) = (&r.outcome, &r.diagnostics) {
+                            write!(out, "{d}")?;
+                        }
+                    }
+                    Format::Json => json_rows.push(json(&r)),
+                }
+                results[printed] = Some(r);
+                printed += 1;
+            }
+        }
+        Ok(())
+    })?;
+    match args.format {
+        Format::Text => writeln!(out, "{pass} passed, {fail} failed, {skip} skipped")?,
+        Format::Json => {
+            let v = serde_json::json!({ "files": json_rows, "passed": pass, "failed": fail, "skipped": skip });
+            writeln!(out, "{v}")?;
+        }
+    }
+    Ok(if fail > 0 { 1 } else { 0 })
+}
