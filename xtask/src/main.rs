@@ -1,5 +1,6 @@
 //! `cargo xtask …`: the jobs that are not `cargo test`.
 //!
+//! - `bless-render` — (re)writes the reference images in `snapshots/render/` (CI never does).
 //! - `bench translate` — per lecture program: median time of the whole translation, of naga's
 //!   own share (parse + validate + WGSL write of the GLSL glsl-run hands it, run here on its own),
 //!   and their ratio (target ≤ 1.2, and under 1 ms per program). Ratios are measured in one run.
@@ -17,6 +18,7 @@ fn main() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.iter().map(String::as_str).collect::<Vec<_>>().as_slice() {
         ["bench"] | ["bench", "translate"] => bench_translate(),
+        ["bless-render"] => bless_render(),
         ["profile-translate", name, secs] => {
             // A loop to attach a profiler to: translate one lecture program for `secs` seconds.
             let progs = lecture_programs()?;
@@ -33,10 +35,30 @@ fn main() -> Result<()> {
             Ok(())
         }
         _ => {
-            eprintln!("usage: cargo xtask bench [translate]");
+            eprintln!("usage: cargo xtask bench [translate] | bless-render");
             bail!("unknown xtask command: {args:?}")
         }
     }
+}
+
+/// The device the reference images are rendered on: lavapipe (Vulkan), as in CI, when present.
+fn reference_gpu() -> Result<glsl_run_gpu::Gpu> {
+    glsl_run_gpu::Gpu::new(glsl_run_gpu::BackendChoice::Vulkan)
+        .or_else(|_| glsl_run_gpu::Gpu::new(glsl_run_gpu::BackendChoice::Auto))
+        .map_err(|e| anyhow::anyhow!("{e}"))
+}
+
+fn bless_render() -> Result<()> {
+    let root = root();
+    let gpu = reference_gpu()?;
+    let dir = root.join("snapshots/render");
+    std::fs::create_dir_all(&dir)?;
+    for p in glsl_run_render::reference::programs(&root) {
+        let img = glsl_run_render::reference::render_program(&gpu, &root, &p).map_err(|e| anyhow::anyhow!("{p}: {e}"))?;
+        img.write_png(&dir.join(format!("{p}.png")))?;
+        println!("wrote snapshots/render/{p}.png ({} on {})", glsl_run_render::reference::SIZE, gpu.info.name);
+    }
+    Ok(())
 }
 
 /// The lecture programs: (name, [(stage, file)]).

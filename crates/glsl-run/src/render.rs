@@ -4,9 +4,8 @@
 use crate::translate::{Format, load_program, print_diags, program_stem};
 use anyhow::{Context, Result, bail};
 use glsl_run_front::translate;
-use glsl_run_gpu::{BackendChoice, Cull, DrawState, Filter, Gpu, Program, Target, TextureDesc, TextureDim, TextureUnits, Topology, UniformValue, Uniforms, VertexAttribute, VertexInput, VertexValues, Wrap};
-use glsl_run_image::Image;
-use glsl_run_scene::{Scene, Value};
+use glsl_run_gpu::{BackendChoice, Gpu};
+use glsl_run_scene::Scene;
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
@@ -66,99 +65,6 @@ pub fn parse_size(s: &str) -> Result<(u32, u32)> {
     Ok((w, h))
 }
 
-pub fn to_gpu_value(v: &Value) -> UniformValue {
-    match v {
-        Value::Float(f) => UniformValue::Float(f.clone()),
-        Value::Int(i) => UniformValue::Int(i.clone()),
-        Value::Bool(b) => UniformValue::Bool(b.clone()),
-    }
-}
-
-/// The scene's textures, on the device, by unit.
-pub fn scene_textures(gpu: &Gpu, scene: &Scene) -> Result<TextureUnits> {
-    let mut units = TextureUnits::default();
-    for (i, t) in scene.textures.iter().enumerate() {
-        let (w, h, data) = match t.kind.as_str() {
-            "png" => {
-                let rel = t.path.clone().unwrap_or_default();
-                let img = Image::read_png(&scene.resolve(&rel)).map_err(|e| anyhow::anyhow!("{}: `texture[{i}].path`: {e}", scene.name()))?;
-                // Texture row 0 is t = 0, the bottom of the picture (as course loaders flip).
-                let mut rows = Vec::with_capacity(img.data.len());
-                for y in (0..img.height).rev() {
-                    let s = (y * img.width * 4) as usize;
-                    rows.extend_from_slice(&img.data[s..s + (img.width * 4) as usize]);
-                }
-                (img.width, img.height, rows)
-            }
-            _ => {
-                let [w, h] = t.size.unwrap_or([64, 64]);
-                let n = t.squares.unwrap_or(8).max(1);
-                let [a, b] = t.colors.unwrap_or([[1.0, 1.0, 1.0, 1.0], [0.1, 0.1, 0.1, 1.0]]);
-                let to8 = |c: [f32; 4]| c.map(|x| (x.clamp(0.0, 1.0) * 255.0).round() as u8);
-                let (a, b) = (to8(a), to8(b));
-                let mut d = Vec::with_capacity((w * h * 4) as usize);
-                for y in 0..h {
-                    for x in 0..w {
-                        let odd = ((x * n / w.max(1)) + (y * n / h.max(1))) % 2 == 1;
-                        d.extend_from_slice(if odd { &b } else { &a });
-                    }
-                }
-                (w, h, d)
-            }
-        };
-        let desc = TextureDesc {
-            width: w,
-            height: h,
-            layers: 1,
-            dim: TextureDim::D2,
-            data,
-            filter: if t.linear { Filter::Linear } else { Filter::Nearest },
-            wrap: Wrap::Repeat,
-            mipmaps: t.mipmaps,
-        };
-        units.bind(t.unit, gpu.create_texture(&desc)?);
-    }
-    Ok(units)
-}
-
-/// Everything a scene render needs on the device, ready to draw (shared with the benchmarks).
-pub struct Prepared {
-    pub program: Program,
-    pub mesh: glsl_run_gpu::Uploaded,
-    pub uniforms: Uniforms,
-    pub units: TextureUnits,
-    pub state: DrawState,
-    pub report: glsl_run_scene::FillReport,
-    pub triangles: usize,
-}
-
-pub fn prepare(gpu: &Gpu, t: &glsl_run_front::Translation, scene: &Scene, width: u32, height: u32) -> Result<Prepared> {
-    let program = Program::new(gpu, t)?;
-    let mesh = glsl_run_scene::mesh_of(scene)?;
-    let attrs = glsl_run_scene::attributes(&program.reflection, &mesh, scene)?;
-    let input = VertexInput {
-        topology: Topology::Triangles,
-        count: mesh.indices.len() as u32,
-        attributes: attrs.into_iter().map(|(name, components, v)| VertexAttribute { name, components, values: VertexValues::F32(v) }).collect(),
-        indices: Some(mesh.indices.clone()),
-        constant_missing: false,
-    };
-    let uploaded = gpu.upload(&program, &input)?;
-    let report = glsl_run_scene::fill(&program.reflection, scene, width, height)?;
-    let mut uniforms = Uniforms::new(program.reflection.clone());
-    for f in &report.filled {
-        uniforms.set(&f.name, &to_gpu_value(&f.value)).map_err(|e| anyhow::anyhow!("{}: {e} (from {})", scene.name(), f.source))?;
-    }
-    let units = scene_textures(gpu, scene)?;
-    let cull = match scene.window.cull.as_deref() {
-        Some("back") => Cull::Back,
-        Some("front") => Cull::Front,
-        _ => Cull::None,
-    };
-    let state = DrawState { depth_test: scene.window.depth_test, cull };
-    Ok(Prepared { program, mesh: uploaded, uniforms, units, state, report, triangles: mesh.triangles() })
-}
-
 pub fn run(args: Args) -> u8 {
     match run_inner(args) {
         Ok(code) => code,
@@ -208,20 +114,9 @@ fn run_inner(args: Args) -> Result<u8> {
     let gpu = Gpu::new(args.backend.choice())?;
     steps.push(("startup (device)", t.elapsed()));
     let [w, h] = scene.window.size;
-    let t = Instant::now();
-    let mut p = prepare(&gpu, &translation, &scene, w, h)?;
-    let mut target = Target::new(&gpu, w, h, scene.window.samples.unwrap_or(1), true)?;
-    gpu.wait();
-    steps.push(("pipeline and upload", t.elapsed()));
-    let t = Instant::now();
-    let c = scene.window.clear;
-    gpu.clear(&target, Some(c.map(f64::from)), Some(1.0));
-    gpu.draw(&mut target, &p.program, &p.mesh, &mut p.uniforms, &p.units, p.state)?;
-    gpu.wait();
-    steps.push(("draw", t.elapsed()));
-    let t = Instant::now();
-    let img = target.read(&gpu)?;
-    steps.push(("readback", t.elapsed()));
+    let mut rsteps = glsl_run_render::Steps::default();
+    let (img, p) = glsl_run_render::render(&gpu, &translation, &scene, &mut rsteps)?;
+    steps.extend(rsteps.0);
     let t = Instant::now();
     img.write_png(&output)?;
     steps.push(("PNG write", t.elapsed()));

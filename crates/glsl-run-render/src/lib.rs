@@ -1,0 +1,241 @@
+//! A translated program drawn on a scene: mesh and attributes from `glsl-run-scene`, uniform
+//! values by name, the scene's textures per unit, GL's render state, all put on the device with
+//! `glsl-run-gpu`. Used by `glsl-run render`, the render snapshot tests and the benchmarks, so
+//! all three draw the same way.
+
+use glsl_run_gpu::{Cull, DrawState, Filter, Gpu, GpuError, Program, Target, TextureDesc, TextureDim, TextureUnits, Topology, UniformValue, Uniforms, Uploaded, VertexAttribute, VertexInput, VertexValues, Wrap};
+use glsl_run_image::Image;
+use glsl_run_scene::{FillReport, Scene, SceneError, Value};
+use std::time::{Duration, Instant};
+
+#[derive(Debug, thiserror::Error)]
+pub enum RenderError {
+    #[error(transparent)]
+    Scene(#[from] SceneError),
+    #[error(transparent)]
+    Gpu(#[from] GpuError),
+    #[error("{0}")]
+    Other(String),
+}
+
+pub fn to_gpu_value(v: &Value) -> UniformValue {
+    match v {
+        Value::Float(f) => UniformValue::Float(f.clone()),
+        Value::Int(i) => UniformValue::Int(i.clone()),
+        Value::Bool(b) => UniformValue::Bool(b.clone()),
+    }
+}
+
+/// The scene's textures, on the device, by unit. A PNG's bottom row becomes texture row 0
+/// (t = 0), as course code that flips on load gets it.
+pub fn scene_textures(gpu: &Gpu, scene: &Scene) -> Result<TextureUnits, RenderError> {
+    let mut units = TextureUnits::default();
+    for (i, t) in scene.textures.iter().enumerate() {
+        let (w, h, data) = match t.kind.as_str() {
+            "png" => {
+                let rel = t.path.clone().unwrap_or_default();
+                let img = Image::read_png(&scene.resolve(&rel))
+                    .map_err(|e| SceneError::Invalid { path: scene.name(), message: format!("`texture[{i}].path`: {e}") })?;
+                let mut rows = Vec::with_capacity(img.data.len());
+                for y in (0..img.height).rev() {
+                    let s = (y * img.width * 4) as usize;
+                    rows.extend_from_slice(&img.data[s..s + (img.width * 4) as usize]);
+                }
+                (img.width, img.height, rows)
+            }
+            _ => {
+                let [w, h] = t.size.unwrap_or([64, 64]);
+                let n = t.squares.unwrap_or(8).max(1);
+                let [a, b] = t.colors.unwrap_or([[1.0, 1.0, 1.0, 1.0], [0.1, 0.1, 0.1, 1.0]]);
+                let to8 = |c: [f32; 4]| c.map(|x| (x.clamp(0.0, 1.0) * 255.0).round() as u8);
+                let (a, b) = (to8(a), to8(b));
+                let mut d = Vec::with_capacity((w * h * 4) as usize);
+                for y in 0..h {
+                    for x in 0..w {
+                        let odd = ((x * n / w.max(1)) + (y * n / h.max(1))) % 2 == 1;
+                        d.extend_from_slice(if odd { &b } else { &a });
+                    }
+                }
+                (w, h, d)
+            }
+        };
+        let desc = TextureDesc {
+            width: w,
+            height: h,
+            layers: 1,
+            dim: TextureDim::D2,
+            data,
+            filter: if t.linear { Filter::Linear } else { Filter::Nearest },
+            wrap: Wrap::Repeat,
+            mipmaps: t.mipmaps,
+        };
+        units.bind(t.unit, gpu.create_texture(&desc)?);
+    }
+    Ok(units)
+}
+
+/// Everything a scene draw needs on the device.
+pub struct Prepared {
+    pub program: Program,
+    pub mesh: Uploaded,
+    pub uniforms: Uniforms,
+    pub units: TextureUnits,
+    pub state: DrawState,
+    pub report: FillReport,
+    pub triangles: usize,
+    pub width: u32,
+    pub height: u32,
+    pub samples: u32,
+    pub clear: [f64; 4],
+}
+
+pub fn prepare(gpu: &Gpu, t: &glsl_run_front::Translation, scene: &Scene) -> Result<Prepared, RenderError> {
+    let [width, height] = scene.window.size;
+    let program = Program::new(gpu, t)?;
+    let mesh = glsl_run_scene::mesh_of(scene)?;
+    let attrs = glsl_run_scene::attributes(&program.reflection, &mesh, scene)?;
+    let input = VertexInput {
+        topology: Topology::Triangles,
+        count: mesh.indices.len() as u32,
+        attributes: attrs.into_iter().map(|(name, components, v)| VertexAttribute { name, components, values: VertexValues::F32(v) }).collect(),
+        indices: Some(mesh.indices.clone()),
+        constant_missing: false,
+    };
+    let uploaded = gpu.upload(&program, &input)?;
+    let report = glsl_run_scene::fill(&program.reflection, scene, width, height)?;
+    let mut uniforms = Uniforms::new(program.reflection.clone());
+    for f in &report.filled {
+        uniforms
+            .set(&f.name, &to_gpu_value(&f.value))
+            .map_err(|e| SceneError::Invalid { path: scene.name(), message: format!("{e} (value from {})", f.source) })?;
+    }
+    let units = scene_textures(gpu, scene)?;
+    let cull = match scene.window.cull.as_deref() {
+        Some("back") => Cull::Back,
+        Some("front") => Cull::Front,
+        _ => Cull::None,
+    };
+    let state = DrawState { depth_test: scene.window.depth_test, cull };
+    let c = scene.window.clear;
+    Ok(Prepared {
+        program,
+        mesh: uploaded,
+        uniforms,
+        units,
+        state,
+        report,
+        triangles: mesh.triangles(),
+        width,
+        height,
+        samples: scene.window.samples.unwrap_or(1),
+        clear: c.map(f64::from),
+    })
+}
+
+impl Prepared {
+    /// A framebuffer for this scene (with a depth buffer).
+    pub fn target(&self, gpu: &Gpu) -> Result<Target, RenderError> {
+        Ok(Target::new(gpu, self.width, self.height, self.samples, true)?)
+    }
+
+    /// Clears and draws one frame into `target`.
+    pub fn frame(&mut self, gpu: &Gpu, target: &mut Target) -> Result<(), RenderError> {
+        gpu.clear(target, Some(self.clear), Some(1.0));
+        gpu.draw(target, &self.program, &self.mesh, &mut self.uniforms, &self.units, self.state)?;
+        Ok(())
+    }
+}
+
+/// Timings of one scene render, step by step.
+#[derive(Clone, Debug, Default)]
+pub struct Steps(pub Vec<(&'static str, Duration)>);
+
+/// Renders a translated program on a scene to an upright image.
+pub fn render(gpu: &Gpu, t: &glsl_run_front::Translation, scene: &Scene, steps: &mut Steps) -> Result<(Image, Prepared), RenderError> {
+    let s = Instant::now();
+    let mut p = prepare(gpu, t, scene)?;
+    let mut target = p.target(gpu)?;
+    gpu.wait();
+    steps.0.push(("pipeline and upload", s.elapsed()));
+    let s = Instant::now();
+    p.frame(gpu, &mut target)?;
+    gpu.wait();
+    steps.0.push(("draw", s.elapsed()));
+    let s = Instant::now();
+    let img = target.read(gpu)?;
+    steps.0.push(("readback", s.elapsed()));
+    Ok((img, p))
+}
+
+/// The reference renders pinned in `snapshots/render/`: each lecture program on its scene
+/// (`scenes/lecture-scenes.toml`, else the built-in scene) at 256×256. `cargo xtask
+/// bless-render` writes them; the render snapshot test compares with them.
+pub mod reference {
+    use super::{RenderError, Steps, render};
+    use glsl_run_front::{SourceFile, Stage, translate};
+    use glsl_run_gpu::Gpu;
+    use glsl_run_image::Image;
+    use glsl_run_scene::Scene;
+    use std::path::Path;
+
+    pub const SIZE: u32 = 256;
+
+    /// The lecture programs (stems in `shaders-glsl/lecture/`), sorted.
+    pub fn programs(root: &Path) -> Vec<String> {
+        let mut v: Vec<String> = std::fs::read_dir(root.join("shaders-glsl/lecture"))
+            .into_iter()
+            .flatten()
+            .flatten()
+            .filter_map(|e| e.file_name().to_string_lossy().strip_suffix(".frag").map(str::to_string))
+            .collect();
+        v.sort();
+        v
+    }
+
+    pub fn scene_for(root: &Path, program: &str) -> Result<Scene, RenderError> {
+        let map_path = root.join("scenes/lecture-scenes.toml");
+        let map: toml_map::Table = match std::fs::read_to_string(&map_path) {
+            Ok(t) => toml_map::parse(&t).map_err(|e| RenderError::Other(format!("{}: {e}", map_path.display())))?,
+            Err(_) => Default::default(),
+        };
+        let mut scene = match map.get(program) {
+            Some(file) => Scene::load(&root.join("scenes").join(file))?,
+            None => Scene::default_scene(),
+        };
+        scene.window.size = [SIZE, SIZE];
+        Ok(scene)
+    }
+
+    pub fn render_program(gpu: &Gpu, root: &Path, program: &str) -> Result<Image, RenderError> {
+        let dir = root.join("shaders-glsl/lecture");
+        let mut files = Vec::new();
+        let mut stages = Vec::new();
+        for (ext, st) in [("vert", Stage::Vertex), ("frag", Stage::Fragment)] {
+            let p = dir.join(format!("{program}.{ext}"));
+            let text = std::fs::read_to_string(&p).map_err(|e| RenderError::Other(format!("{}: {e}", p.display())))?;
+            stages.push((st, files.len()));
+            files.push(SourceFile::new(format!("shaders-glsl/lecture/{program}.{ext}"), text));
+        }
+        let t = translate(&files, &stages)
+            .map_err(|f| RenderError::Other(glsl_run_front::render_text(&f.diagnostics, &files)))?;
+        let scene = scene_for(root, program)?;
+        Ok(render(gpu, &t, &scene, &mut Steps::default())?.0)
+    }
+
+    /// A `name = "file"` table (the mapping file is that simple).
+    mod toml_map {
+        pub type Table = std::collections::BTreeMap<String, String>;
+        pub fn parse(text: &str) -> Result<Table, String> {
+            let mut t = Table::new();
+            for (i, line) in text.lines().enumerate() {
+                let l = line.split('#').next().unwrap_or("").trim();
+                if l.is_empty() {
+                    continue;
+                }
+                let (k, v) = l.split_once('=').ok_or_else(|| format!("line {}: expected `program = \"scene.toml\"`", i + 1))?;
+                t.insert(k.trim().to_string(), v.trim().trim_matches('"').to_string());
+            }
+            Ok(t)
+        }
+    }
+}
