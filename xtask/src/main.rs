@@ -1,6 +1,11 @@
 //! `cargo xtask …`: the jobs that are not `cargo test`.
 //!
 //! - `bless-render` — (re)writes the reference images in `snapshots/render/` (CI never does).
+//! - `bench render` — the lecture's directional-light program on a lit sphere, through glsl-run
+//!   and as hand-written WGSL (`xtask/wgsl/`) through the same wgpu setup: median frame times and
+//!   their ratio (target ≤ 1.05), per backend.
+//! - `bench growth` — frame time and peak memory as the sphere grows from 1 k to 1 M triangles
+//!   and the window from 256² to 2048² (each point in its own process, for its peak memory).
 //! - `bench translate` — per lecture program: median time of the whole translation, of naga's
 //!   own share (parse + validate + WGSL write of the GLSL glsl-run hands it, run here on its own),
 //!   and their ratio (target ≤ 1.2, and under 1 ms per program). Ratios are measured in one run.
@@ -17,8 +22,16 @@ fn root() -> PathBuf {
 fn main() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.iter().map(String::as_str).collect::<Vec<_>>().as_slice() {
-        ["bench"] | ["bench", "translate"] => bench_translate(),
+        ["bench"] => {
+            bench_translate()?;
+            bench_render()?;
+            bench_growth()
+        }
+        ["bench", "translate"] => bench_translate(),
         ["bless-render"] => bless_render(),
+        ["bench", "render"] => bench_render(),
+        ["bench", "growth"] => bench_growth(),
+        ["bench-point", seg, rings, size, backend, frames] => bench_point(seg.parse()?, rings.parse()?, size.parse()?, backend, frames.parse()?),
         ["profile-translate", name, secs] => {
             // A loop to attach a profiler to: translate one lecture program for `secs` seconds.
             let progs = lecture_programs()?;
@@ -94,26 +107,6 @@ fn median(mut v: Vec<Duration>) -> Duration {
     v[v.len() / 2]
 }
 
-fn naga_only(text: &str, stage: Stage) -> Result<()> {
-    let st = match stage {
-        Stage::Vertex => naga::ShaderStage::Vertex,
-        Stage::Fragment => naga::ShaderStage::Fragment,
-    };
-    let module = naga::front::glsl::Frontend::default()
-        .parse(&naga::front::glsl::Options::from(st), text)
-        .map_err(|e| anyhow::anyhow!("{e:?}"))?;
-    let mut v = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::MULTISAMPLED_SHADING);
-    match v.validate(&module) {
-        Ok(info) => {
-            std::hint::black_box(naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty())?);
-        }
-        // The rewritten text alone has bool/mat2 uniforms only glsl-run's std140 pass makes
-        // valid; naga's share then ends at validation (it does all of validation's work).
-        Err(_) => {}
-    }
-    Ok(())
-}
-
 fn bench_translate() -> Result<()> {
     let progs = lecture_programs()?;
     let iters = 1000;
@@ -159,4 +152,135 @@ fn bench_translate() -> Result<()> {
 
 fn us(d: Duration) -> f64 {
     d.as_secs_f64() * 1e6
+}
+
+
+fn backend_named(name: &str) -> glsl_run_gpu::BackendChoice {
+    match name {
+        "vulkan" => glsl_run_gpu::BackendChoice::Vulkan,
+        "gl" => glsl_run_gpu::BackendChoice::Gl,
+        _ => glsl_run_gpu::BackendChoice::Auto,
+    }
+}
+
+fn lecture(name: &str) -> Result<glsl_run_front::Translation> {
+    let progs = lecture_programs()?;
+    let (_, files, stages) = progs.into_iter().find(|p| p.0 == name).context("no such lecture program")?;
+    translate(&files, &stages).map_err(|f| anyhow::anyhow!("{:?}", f.diagnostics))
+}
+
+fn sphere_scene(segments: u32, rings: u32, size: u32) -> glsl_run_scene::Scene {
+    let mut s = glsl_run_scene::Scene::default_scene();
+    s.mesh.segments = Some(segments);
+    s.mesh.rings = Some(rings);
+    s.window.size = [size, size];
+    s
+}
+
+/// Median frame time (clear + draw, waited for) over `frames` frames after warm-up.
+fn frame_times(gpu: &glsl_run_gpu::Gpu, p: &mut glsl_run_render::Prepared, target: &mut glsl_run_gpu::Target, frames: usize) -> Result<Vec<Duration>> {
+    let mut v = Vec::with_capacity(frames);
+    for i in 0..frames + 3 {
+        let t = Instant::now();
+        p.frame(gpu, target).map_err(|e| anyhow::anyhow!("{e}"))?;
+        gpu.wait();
+        if i >= 3 {
+            v.push(t.elapsed());
+        }
+    }
+    Ok(v)
+}
+
+fn bench_render() -> Result<()> {
+    let t = lecture("directional-light")?;
+    let hand = std::fs::read_to_string(root().join("xtask/wgsl/directional-light.wgsl"))?;
+    let vs = hand.replace("fn vs_main", "fn main");
+    let fs = hand.replace("fn fs_main", "fn main");
+    println!("\nrender: the directional-light lecture program on a lit sphere (512×512), median of 40 frames");
+    println!("(a frame = clear + draw, waited for), generated WGSL vs the hand-written WGSL in xtask/wgsl/\n");
+    println!("| backend | adapter | triangles | glsl-run | hand-written | ratio | images differ by |");
+    println!("|---|---|---:|---:|---:|---:|---:|");
+    for backend in ["gl", "vulkan"] {
+        let Ok(gpu) = glsl_run_gpu::Gpu::new(backend_named(backend)) else {
+            println!("| {backend} | (not available) | | | | | |");
+            continue;
+        };
+        for (seg, rings) in [(64, 32), (256, 128)] {
+            let scene = sphere_scene(seg, rings, 512);
+            let mut ours = glsl_run_render::prepare(&gpu, &t, &scene).map_err(|e| anyhow::anyhow!("{e}"))?;
+            let prog = glsl_run_gpu::Program::from_wgsl(&gpu, &vs, Some(&fs), t.reflection.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
+            let mut base = glsl_run_render::prepare_program(&gpu, prog, &scene).map_err(|e| anyhow::anyhow!("{e}"))?;
+            let mut ta = ours.target(&gpu).map_err(|e| anyhow::anyhow!("{e}"))?;
+            let mut tb = base.target(&gpu).map_err(|e| anyhow::anyhow!("{e}"))?;
+            // Interleave so both see the same machine state.
+            let (mut a, mut b) = (Vec::new(), Vec::new());
+            for _ in 0..4 {
+                a.extend(frame_times(&gpu, &mut ours, &mut ta, 10)?);
+                b.extend(frame_times(&gpu, &mut base, &mut tb, 10)?);
+            }
+            let (ma, mb) = (median(a), median(b));
+            let ia = ta.read(&gpu).map_err(|e| anyhow::anyhow!("{e}"))?;
+            let ib = tb.read(&gpu).map_err(|e| anyhow::anyhow!("{e}"))?;
+            let diff = glsl_run_image::compare(&ia, &ib).map_or(255, |d| d.max);
+            println!(
+                "| {backend} | {} | {} | {:.2} ms | {:.2} ms | {:.3} | {diff}/255 |",
+                gpu.info.name,
+                ours.triangles,
+                ma.as_secs_f64() * 1e3,
+                mb.as_secs_f64() * 1e3,
+                ma.as_secs_f64() / mb.as_secs_f64()
+            );
+        }
+    }
+    Ok(())
+}
+
+/// One point of the growth table, in this process: prints `frame_ms peak_kib`.
+fn bench_point(segments: u32, rings: u32, size: u32, backend: &str, frames: usize) -> Result<()> {
+    let t = lecture("directional-light")?;
+    let gpu = glsl_run_gpu::Gpu::new(backend_named(backend)).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let scene = sphere_scene(segments, rings, size);
+    let mut p = glsl_run_render::prepare(&gpu, &t, &scene).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let mut target = p.target(&gpu).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let times = frame_times(&gpu, &mut p, &mut target, frames)?;
+    let peak = std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| s.lines().find(|l| l.starts_with("VmHWM:")).and_then(|l| l.split_whitespace().nth(1)).and_then(|v| v.parse::<u64>().ok()))
+        .unwrap_or(0);
+    println!("{} {:.3} {peak}", p.triangles, median(times).as_secs_f64() * 1e3);
+    Ok(())
+}
+
+fn bench_growth() -> Result<()> {
+    let exe = std::env::current_exe()?;
+    let backend = std::env::var("GLSL_RUN_BENCH_BACKEND").unwrap_or_else(|_| "auto".into());
+    println!("\ncost growth: directional-light on a sphere, {backend} backend; frame time (median) / peak resident memory of the process\n");
+    let sizes = [256u32, 512, 1024, 2048];
+    print!("| triangles |");
+    for s in sizes {
+        print!(" {s}² |");
+    }
+    println!();
+    println!("|---:|{}", "---:|".repeat(sizes.len()));
+    for (seg, rings) in [(32u32, 16u32), (128, 64), (512, 256), (1024, 512)] {
+        let mut row = String::new();
+        let mut tris = String::new();
+        for s in sizes {
+            let frames = if seg >= 512 || s >= 2048 { "5" } else { "15" };
+            let out = std::process::Command::new(&exe)
+                .args(["bench-point", &seg.to_string(), &rings.to_string(), &s.to_string(), &backend, frames])
+                .output()?;
+            let text = String::from_utf8_lossy(&out.stdout);
+            let f: Vec<&str> = text.split_whitespace().collect();
+            match f.as_slice() {
+                [t, ms, kb] => {
+                    tris = t.to_string();
+                    row.push_str(&format!(" {ms} ms / {} MiB |", kb.parse::<u64>().unwrap_or(0) / 1024));
+                }
+                _ => row.push_str(" failed |"),
+            }
+        }
+        println!("| {tris} |{row}");
+    }
+    Ok(())
 }

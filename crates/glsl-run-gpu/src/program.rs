@@ -75,15 +75,22 @@ impl Program {
     /// next to it: translate the pair).
     pub fn new(gpu: &Gpu, t: &Translation) -> Result<Program, GpuError> {
         let vs_out = t.stage(Stage::Vertex).ok_or_else(|| GpuError::Input("the program has no vertex shader".into()))?;
-        let reflection = Arc::new(t.reflection.clone());
+        let fs = t.stage(Stage::Fragment).map(|f| f.wgsl.as_str());
+        Program::from_wgsl(gpu, &vs_out.wgsl, fs, t.reflection.clone())
+    }
+
+    /// A program from WGSL written elsewhere (entry points `main`) that follows `reflection`'s
+    /// bindings and locations, e.g. a hand-written baseline for benchmarks.
+    pub fn from_wgsl(gpu: &Gpu, vs_wgsl: &str, fs_wgsl: Option<&str>, reflection: Reflection) -> Result<Program, GpuError> {
+        let reflection = Arc::new(reflection);
         let module = |label: &str, src: &str| {
             gpu.checked(&format!("{label} shader"), || {
                 gpu.device.create_shader_module(wgpu::ShaderModuleDescriptor { label: Some(label), source: wgpu::ShaderSource::Wgsl(src.into()) })
             })
         };
-        let vs = module("vertex", &vs_out.wgsl)?;
-        let fs = match t.stage(Stage::Fragment) {
-            Some(f) => Some(module("fragment", &f.wgsl)?),
+        let vs = module("vertex", vs_wgsl)?;
+        let fs = match fs_wgsl {
+            Some(f) => Some(module("fragment", f)?),
             None => None,
         };
         let mut entries = Vec::new();

@@ -90,8 +90,12 @@ pub struct Prepared {
 }
 
 pub fn prepare(gpu: &Gpu, t: &glsl_run_front::Translation, scene: &Scene) -> Result<Prepared, RenderError> {
+    prepare_program(gpu, Program::new(gpu, t)?, scene)
+}
+
+/// As [`prepare`], for a program already on the device.
+pub fn prepare_program(gpu: &Gpu, program: Program, scene: &Scene) -> Result<Prepared, RenderError> {
     let [width, height] = scene.window.size;
-    let program = Program::new(gpu, t)?;
     let mesh = glsl_run_scene::mesh_of(scene)?;
     let attrs = glsl_run_scene::attributes(&program.reflection, &mesh, scene)?;
     let input = VertexInput {
