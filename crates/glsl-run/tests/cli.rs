@@ -147,3 +147,92 @@ fn warnings_for_inactive_uniforms_do_not_fail() {
     let err = text(&o.stderr);
     assert!(err.contains("warning: uniform `unused` is declared but never used") && err.contains("w.frag:2:15"), "{err}");
 }
+
+fn xdg() -> String {
+    let d = root().join("target").join("xdg");
+    let _ = std::fs::create_dir_all(&d);
+    d.to_string_lossy().into_owned()
+}
+
+fn render(args: &[&str]) -> Output {
+    bin().env("XDG_RUNTIME_DIR", xdg()).arg("render").args(args).output().expect("run glsl-run render")
+}
+
+#[test]
+fn render_writes_a_png_on_the_default_scene() {
+    let d = tmpdir("render-default");
+    let out = d.join("dl.png");
+    let o = render(&["shaders-glsl/lecture/directional-light", "--size", "64x64", "-o", &out.to_string_lossy(), "--timings"]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let err = text(&o.stderr);
+    assert!(err.contains("MVPMatrix") && err.contains("camera"), "{err}");
+    assert!(err.contains("readback") && err.contains("PNG write"), "{err}");
+    let img = glsl_run_image::Image::read_png(&out).expect("png");
+    assert_eq!((img.width, img.height), (64, 64));
+    // The sphere is in the middle, the clear colour in the corner.
+    assert_ne!(img.pixel(32, 32), img.pixel(1, 1));
+}
+
+#[test]
+fn render_an_obj_mesh_with_msaa() {
+    let d = tmpdir("render-obj");
+    let out = d.join("t.png");
+    let o = render(&["shaders-glsl/lecture/lambert", "--scene", "tests/scenes/obj-mesh.toml", "-o", &out.to_string_lossy()]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert!(text(&o.stderr).contains("4 triangles"), "{}", text(&o.stderr));
+    assert!(out.is_file());
+}
+
+#[test]
+fn uniforms_table_overrides_conventions() {
+    let d = tmpdir("render-override");
+    let out = d.join("o.png");
+    let o = render(&["shaders-glsl/lecture/directional-light", "--scene", "tests/scenes/override.toml", "-o", &out.to_string_lossy()]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let img = glsl_run_image::Image::read_png(&out).expect("png");
+    let p = img.pixel(32, 28);
+    assert!(p[0] > 40 && p[1] == 0 && p[2] == 0, "lit by red only: {p:?}");
+}
+
+#[test]
+fn bad_scenes_name_the_file_and_key_and_write_nothing() {
+    let d = tmpdir("render-bad");
+    for (scene, words) in [
+        ("bad-key.toml", vec!["bad-key.toml", "colour", "line 3"]),
+        ("missing-obj.toml", vec!["missing-obj.toml", "mesh.path", "no-such-mesh.obj"]),
+        ("unknown-uniform.toml", vec!["unknown-uniform.toml", "uniforms.Shinyness", "no uniform"]),
+        ("wrong-type.toml", vec!["wrong-type.toml", "uniforms.LightColor", "vec3"]),
+    ] {
+        let out = d.join("never.png");
+        let o = render(&["shaders-glsl/lecture/directional-light", "--scene", &format!("tests/scenes/{scene}"), "-o", &out.to_string_lossy()]);
+        assert_eq!(o.status.code(), Some(2), "{scene}: {}", text(&o.stderr));
+        let err = text(&o.stderr);
+        for w in words {
+            assert!(err.contains(w), "{scene}: `{w}` missing from: {err}");
+        }
+        assert!(!out.exists(), "{scene}: an output file was written");
+    }
+    let leftovers = std::fs::read_dir(&d).expect("ls").count();
+    assert_eq!(leftovers, 0);
+}
+
+#[test]
+fn render_reports_shader_errors_with_exit_1() {
+    let d = tmpdir("render-shader-error");
+    let v = d.join("a.vert");
+    let f = d.join("a.frag");
+    std::fs::write(&v, "#version 330 core\nin vec4 VertexPosition;\nvoid main() { gl_Position = VertexPosition; }\n").expect("w");
+    std::fs::write(&f, "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0) * undefined; }\n").expect("w");
+    let out = d.join("a.png");
+    let o = render(&[&v.to_string_lossy(), &f.to_string_lossy(), "-o", &out.to_string_lossy()]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(text(&o.stderr).contains("a.frag:3:31"), "{}", text(&o.stderr));
+    assert!(!out.exists());
+}
+
+#[test]
+fn info_lists_adapters() {
+    let o = bin().env("XDG_RUNTIME_DIR", xdg()).arg("info").output().expect("run");
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains("selected:"));
+}
