@@ -6,72 +6,8 @@ use crate::uniforms::Uniforms;
 use crate::{Gpu, GpuError};
 use glsl_run_image::Image;
 use std::sync::Arc;
+use glsl_run_inputs::{DrawState, Topology, VertexInput, VertexValues};
 use wgpu::util::DeviceExt;
-
-/// GL primitive modes.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Topology {
-    Points,
-    Lines,
-    LineStrip,
-    LineLoop,
-    Triangles,
-    TriangleStrip,
-    TriangleFan,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
-pub enum Cull {
-    #[default]
-    None,
-    Back,
-    Front,
-}
-
-/// Render state (OpenGL's defaults: depth test off, no culling).
-#[derive(Clone, Copy, Debug, Default)]
-pub struct DrawState {
-    pub depth_test: bool,
-    pub cull: Cull,
-}
-
-#[derive(Clone, Debug)]
-pub enum VertexValues {
-    F32(Vec<f32>),
-    I32(Vec<i32>),
-    U32(Vec<u32>),
-}
-
-impl VertexValues {
-    fn len(&self) -> usize {
-        match self {
-            VertexValues::F32(v) => v.len(),
-            VertexValues::I32(v) => v.len(),
-            VertexValues::U32(v) => v.len(),
-        }
-    }
-}
-
-/// One attribute's data: `components` values per vertex.
-#[derive(Clone, Debug)]
-pub struct VertexAttribute {
-    pub name: String,
-    pub components: u32,
-    pub values: VertexValues,
-}
-
-/// What a draw call reads.
-#[derive(Clone, Debug)]
-pub struct VertexInput {
-    pub topology: Topology,
-    /// Vertices (without indices) or indices to draw.
-    pub count: u32,
-    pub attributes: Vec<VertexAttribute>,
-    pub indices: Option<Vec<u32>>,
-    /// Attributes with no data read GL's current value (0, 0, 0, 1) instead of failing (as
-    /// `.shader_test` files expect; scenes want the error).
-    pub constant_missing: bool,
-}
 
 /// A framebuffer: RGBA8 linear colour (GL's default framebuffer), optionally multisampled,
 /// optionally with a depth buffer. Rows are stored GL's way up (row 0 is the bottom).

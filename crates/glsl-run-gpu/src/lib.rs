@@ -16,10 +16,11 @@ mod program;
 mod texture;
 mod uniforms;
 
-pub use draw::{Cull, DrawState, Target, Topology, Uploaded, VertexAttribute, VertexInput, VertexValues};
+pub use draw::{Target, Uploaded};
+pub use glsl_run_inputs::{Cull, DrawState, Filter, TextureDesc, TextureDim, Topology, UniformValue, VertexAttribute, VertexInput, VertexValues, Wrap};
 pub use program::Program;
-pub use texture::{Filter, Texture, TextureDesc, TextureDim, TextureUnits, Wrap};
-pub use uniforms::{SetError, UniformValue, Uniforms};
+pub use texture::{Texture, TextureUnits};
+pub use uniforms::{SetError, Uniforms};
 
 use std::sync::Arc;
 

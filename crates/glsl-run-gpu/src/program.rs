@@ -1,7 +1,7 @@
 //! A translated program on the device: shader modules, the bind group layout the reflection
 //! describes, and render pipelines made on demand for each combination of render state.
 
-use crate::draw::{Cull, Topology};
+use glsl_run_inputs::{Cull, Topology};
 use crate::{Gpu, GpuError};
 use glsl_run_front::{Reflection, Stage, Translation};
 use std::collections::HashMap;

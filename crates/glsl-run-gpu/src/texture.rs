@@ -1,49 +1,9 @@
 //! Textures and texture units: what a sampler uniform's unit points at.
 
 use crate::{Gpu, GpuError};
+use glsl_run_inputs::{Filter, TextureDesc, TextureDim, Wrap};
 use std::collections::HashMap;
 use std::sync::Arc;
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum Filter {
-    #[default]
-    Nearest,
-    Linear,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum Wrap {
-    #[default]
-    ClampToEdge,
-    Repeat,
-    MirroredRepeat,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum TextureDim {
-    D1,
-    #[default]
-    D2,
-    D2Array,
-    D3,
-    Cube,
-}
-
-/// An RGBA8 texture to upload. `data` holds `width × height × layers` texels, row 0 first: row 0
-/// is texture coordinate t = 0, GL's bottom row (texel addressing is the same in GL and WebGPU,
-/// so no flip is needed). Cube maps have 6 layers (+X, −X, +Y, −Y, +Z, −Z).
-#[derive(Clone, Debug)]
-pub struct TextureDesc {
-    pub width: u32,
-    pub height: u32,
-    pub layers: u32,
-    pub dim: TextureDim,
-    pub data: Vec<u8>,
-    pub filter: Filter,
-    pub wrap: Wrap,
-    /// Build a full mip chain (box filter) and sample it with the filter between levels.
-    pub mipmaps: bool,
-}
 
 /// An uploaded texture with its sampler.
 #[derive(Clone)]
@@ -117,28 +77,6 @@ fn address(w: Wrap) -> wgpu::AddressMode {
     }
 }
 
-/// Halves an RGBA8 image (box filter; odd edges clamp).
-fn downsample(data: &[u8], w: u32, h: u32, layers: u32) -> (Vec<u8>, u32, u32) {
-    let (nw, nh) = ((w / 2).max(1), (h / 2).max(1));
-    let mut out = vec![0u8; (nw * nh * layers * 4) as usize];
-    for l in 0..layers {
-        for y in 0..nh {
-            for x in 0..nw {
-                for c in 0..4 {
-                    let mut sum = 0u32;
-                    for (dx, dy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
-                        let sx = (2 * x + dx).min(w - 1);
-                        let sy = (2 * y + dy).min(h - 1);
-                        sum += u32::from(data[(((l * h + sy) * w + sx) * 4 + c) as usize]);
-                    }
-                    out[(((l * nh + y) * nw + x) * 4 + c) as usize] = ((sum + 2) / 4) as u8;
-                }
-            }
-        }
-    }
-    (out, nw, nh)
-}
-
 impl Gpu {
     pub fn create_texture(&self, d: &TextureDesc) -> Result<Texture, GpuError> {
         let layers = match d.dim {
@@ -177,7 +115,7 @@ impl Gpu {
                 wgpu::Extent3d { width: w, height: h, depth_or_array_layers: layers },
             );
             if level + 1 < levels {
-                (data, w, h) = downsample(&data, w, h, layers);
+                (data, w, h) = glsl_run_inputs::downsample(&data, w, h, layers);
             }
         }
         let vd = match d.dim {

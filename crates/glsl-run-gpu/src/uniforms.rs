@@ -6,61 +6,7 @@
 //! buffers. Unset uniforms keep their declared initializer, or zero (GL's defaults).
 
 use glsl_run_front::{Reflection, Uniform};
-
-/// Components of a value, flattened (matrices column by column).
-#[derive(Clone, Debug, PartialEq)]
-pub enum UniformValue {
-    Float(Vec<f32>),
-    Int(Vec<i32>),
-    Uint(Vec<u32>),
-    Bool(Vec<bool>),
-}
-
-impl UniformValue {
-    pub fn len(&self) -> usize {
-        match self {
-            UniformValue::Float(v) => v.len(),
-            UniformValue::Int(v) => v.len(),
-            UniformValue::Uint(v) => v.len(),
-            UniformValue::Bool(v) => v.len(),
-        }
-    }
-    pub fn is_empty(&self) -> bool {
-        self.len() == 0
-    }
-    fn f32_at(&self, i: usize) -> f32 {
-        match self {
-            UniformValue::Float(v) => v[i],
-            UniformValue::Int(v) => v[i] as f32,
-            UniformValue::Uint(v) => v[i] as f32,
-            UniformValue::Bool(v) => f32::from(u8::from(v[i])),
-        }
-    }
-    fn i32_at(&self, i: usize) -> i32 {
-        match self {
-            UniformValue::Float(v) => v[i] as i32,
-            UniformValue::Int(v) => v[i],
-            UniformValue::Uint(v) => v[i] as i32,
-            UniformValue::Bool(v) => i32::from(v[i]),
-        }
-    }
-    fn u32_at(&self, i: usize) -> u32 {
-        match self {
-            UniformValue::Float(v) => v[i] as u32,
-            UniformValue::Int(v) => v[i] as u32,
-            UniformValue::Uint(v) => v[i],
-            UniformValue::Bool(v) => u32::from(v[i]),
-        }
-    }
-    fn truthy(&self, i: usize) -> bool {
-        match self {
-            UniformValue::Float(v) => v[i] != 0.0,
-            UniformValue::Int(v) => v[i] != 0,
-            UniformValue::Uint(v) => v[i] != 0,
-            UniformValue::Bool(v) => v[i],
-        }
-    }
-}
+use glsl_run_inputs::UniformValue;
 
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum SetError {

@@ -30,6 +30,15 @@ pub fn to_gpu_value(v: &Value) -> UniformValue {
 /// (t = 0), as course code that flips on load gets it.
 pub fn scene_textures(gpu: &Gpu, scene: &Scene) -> Result<TextureUnits, RenderError> {
     let mut units = TextureUnits::default();
+    for (unit, desc) in texture_descs(scene)? {
+        units.bind(unit, gpu.create_texture(&desc)?);
+    }
+    Ok(units)
+}
+
+/// The scene's textures as data, by unit.
+pub fn texture_descs(scene: &Scene) -> Result<Vec<(u32, TextureDesc)>, RenderError> {
+    let mut out = Vec::new();
     for (i, t) in scene.textures.iter().enumerate() {
         let (w, h, data) = match t.kind.as_str() {
             "png" => {
@@ -69,9 +78,9 @@ pub fn scene_textures(gpu: &Gpu, scene: &Scene) -> Result<TextureUnits, RenderEr
             wrap: Wrap::Repeat,
             mipmaps: t.mipmaps,
         };
-        units.bind(t.unit, gpu.create_texture(&desc)?);
+        out.push((t.unit, desc));
     }
-    Ok(units)
+    Ok(out)
 }
 
 /// Everything a scene draw needs on the device.
@@ -82,6 +91,9 @@ pub struct Prepared {
     pub units: TextureUnits,
     pub state: DrawState,
     pub report: FillReport,
+    /// The inputs, kept to replay the draw on another API (`render_gl`).
+    pub input: VertexInput,
+    pub textures: Vec<(u32, TextureDesc)>,
     pub triangles: usize,
     pub width: u32,
     pub height: u32,
@@ -106,6 +118,7 @@ pub fn prepare_program(gpu: &Gpu, program: Program, scene: &Scene) -> Result<Pre
         constant_missing: false,
     };
     let uploaded = gpu.upload(&program, &input)?;
+    let textures = texture_descs(scene)?;
     let report = glsl_run_scene::fill(&program.reflection, scene, width, height)?;
     let mut uniforms = Uniforms::new(program.reflection.clone());
     for f in &report.filled {
@@ -113,7 +126,10 @@ pub fn prepare_program(gpu: &Gpu, program: Program, scene: &Scene) -> Result<Pre
             .set(&f.name, &to_gpu_value(&f.value))
             .map_err(|e| SceneError::Invalid { path: scene.name(), message: format!("{e} (value from {})", f.source) })?;
     }
-    let units = scene_textures(gpu, scene)?;
+    let mut units = TextureUnits::default();
+    for (unit, desc) in &textures {
+        units.bind(*unit, gpu.create_texture(desc)?);
+    }
     let cull = match scene.window.cull.as_deref() {
         Some("back") => Cull::Back,
         Some("front") => Cull::Front,
@@ -128,6 +144,8 @@ pub fn prepare_program(gpu: &Gpu, program: Program, scene: &Scene) -> Result<Pre
         units,
         state,
         report,
+        input,
+        textures,
         triangles: mesh.triangles(),
         width,
         height,
@@ -148,6 +166,24 @@ impl Prepared {
         gpu.draw(target, &self.program, &self.mesh, &mut self.uniforms, &self.units, self.state)?;
         Ok(())
     }
+}
+
+/// The same draw on the platform's OpenGL, from the original GLSL sources.
+pub fn render_gl(gl: &mut glsl_run_gl::Gl, vs: &str, fs: &str, p: &Prepared) -> Result<Image, RenderError> {
+    let e = |e: glsl_run_gl::GlError| RenderError::Other(e.to_string());
+    let prog = gl.program(vs, fs).map_err(e)?;
+    let target = gl.target(p.width, p.height, p.samples, true, prog.compat()).map_err(e)?;
+    let mut textures = Vec::new();
+    for (unit, d) in &p.textures {
+        textures.push((*unit, gl.texture(d, prog.compat()).map_err(e)?));
+    }
+    let units: Vec<(u32, &glsl_run_gl::GlTexture)> = textures.iter().map(|(u, t)| (*u, t)).collect();
+    let values: Vec<(String, UniformValue)> = p.report.filled.iter().map(|f| (f.name.clone(), to_gpu_value(&f.value))).collect();
+    gl.clear(&target, Some(p.clear), Some(1.0)).map_err(e)?;
+    gl.draw(&target, &prog, &p.input, &values, &units, p.state).map_err(e)?;
+    let img = gl.read(&target).map_err(e)?;
+    gl.delete_target(target);
+    Ok(img)
 }
 
 /// Timings of one scene render, step by step.

@@ -32,6 +32,17 @@ pub struct Args {
     /// Print how long each step took.
     #[arg(long)]
     timings: bool,
+    /// Also run the original GLSL on the platform's OpenGL (headless EGL) with the same inputs and
+    /// compare the two images; exit 1 when they differ by more than --max-diff.
+    #[arg(long)]
+    compare_gl: bool,
+    /// With --compare-gl: write a heat map of the difference.
+    #[arg(long, value_name = "PNG")]
+    diff_out: Option<PathBuf>,
+    /// With --compare-gl: the largest difference allowed after a 3×3 neighbourhood minimum, in
+    /// 8-bit steps.
+    #[arg(long, default_value_t = 2)]
+    max_diff: u8,
     /// Print only errors.
     #[arg(short, long)]
     quiet: bool,
@@ -136,6 +147,30 @@ fn run_inner(args: Args) -> Result<u8> {
             eprintln!("  warning: `{n}` in [uniforms] is declared but inactive in the program; ignored");
         }
     }
+    let mut code = 0;
+    if args.compare_gl {
+        let mut gl = glsl_run_gl::Gl::new().map_err(|e| anyhow::anyhow!("{e} (--compare-gl needs OpenGL 3.3+ through EGL, e.g. Mesa's libegl-mesa0 and libgl1-mesa-dri)"))?;
+        let vs = files.iter().zip(&stages).find(|(_, s)| s.0 == glsl_run_front::Stage::Vertex).map(|(f, _)| f.text.clone());
+        let fs = files.iter().zip(&stages).find(|(_, s)| s.0 == glsl_run_front::Stage::Fragment).map(|(f, _)| f.text.clone());
+        let (Some(vs), Some(fs)) = (vs, fs) else { bail!("--compare-gl needs a vertex and a fragment shader") };
+        let t = Instant::now();
+        let reference = glsl_run_render::render_gl(&mut gl, &vs, &fs, &p)?;
+        steps.push(("OpenGL reference", t.elapsed()));
+        let d = glsl_run_image::compare(&img, &reference).context("image sizes differ")?;
+        let verdict = if d.max_neighbourhood <= args.max_diff { "same" } else { "DIFFERENT" };
+        println!(
+            "{verdict}: glsl-run vs {} ({}): max {} /255, RMSE {:.3}, {} pixels differ by more than 1/255, max after 3×3 neighbourhood {} /255 (allowed {})",
+            gl.renderer, gl.version, d.max, d.rmse, d.pixels_over_1, d.max_neighbourhood, args.max_diff
+        );
+        if let Some(out) = &args.diff_out
+            && let Some(h) = glsl_run_image::heat_map(&img, &reference, 16)
+        {
+            h.write_png(out)?;
+        }
+        if d.max_neighbourhood > args.max_diff {
+            code = 1;
+        }
+    }
     if args.timings {
         eprintln!("timings:");
         for (name, d) in &steps {
@@ -143,5 +178,5 @@ fn run_inner(args: Args) -> Result<u8> {
         }
         eprintln!("  {:<20} {:>9.3} ms", "total", t0.elapsed().as_secs_f64() * 1e3);
     }
-    Ok(0)
+    Ok(code)
 }

@@ -1,0 +1,684 @@
+//! The platform's real OpenGL, headless through EGL: what glsl-run compares itself with.
+//!
+//! [`Gl::new`] opens a surfaceless EGL display (Mesa's llvmpipe here; the desktop's driver
+//! elsewhere) and makes a 3.3+ context: core profile for modern GLSL, compatibility profile for
+//! programs that use the legacy built-ins. [`GlProgram`] compiles the user's *original*,
+//! unmodified GLSL. Draws take the same inputs as glsl-run's wgpu runtime (`glsl-run-inputs`):
+//! vertex data by attribute name, uniform values by GL name, RGBA8 textures per unit, GL state.
+//! Everything here is OpenGL's own behaviour: no conventions are emulated.
+//!
+//! GL contexts belong to the thread that made them: a `Gl` is neither `Send` nor `Sync`; make one
+//! per thread.
+
+use glow::HasContext;
+use glsl_run_image::Image;
+use glsl_run_inputs::{Cull, DrawState, Filter, TextureDesc, TextureDim, Topology, UniformValue, VertexInput, VertexValues, Wrap};
+use std::collections::HashMap;
+use std::rc::Rc;
+
+#[derive(Debug, thiserror::Error)]
+pub enum GlError {
+    #[error("OpenGL is not available through EGL: {0}")]
+    Unavailable(String),
+    #[error("{0}")]
+    Compile(String),
+    #[error("OpenGL: {0}")]
+    Call(String),
+}
+
+const EGL_PLATFORM_SURFACELESS_MESA: khronos_egl::Enum = 0x31DD;
+
+type Egl = khronos_egl::DynamicInstance<khronos_egl::EGL1_4>;
+
+struct Ctx {
+    context: khronos_egl::Context,
+    gl: glow::Context,
+}
+
+/// A headless OpenGL, with a core and (on demand) a compatibility context.
+pub struct Gl {
+    egl: Rc<Egl>,
+    display: khronos_egl::Display,
+    config: khronos_egl::Config,
+    core: Option<Ctx>,
+    compat: Option<Ctx>,
+    /// The context current on this thread (true: compatibility).
+    current: Option<bool>,
+    pub renderer: String,
+    pub version: String,
+}
+
+impl Gl {
+    pub fn new() -> Result<Gl, GlError> {
+        let egl = unsafe { Egl::load_required() }.map_err(|e| GlError::Unavailable(format!("cannot load libEGL: {e}")))?;
+        let egl = Rc::new(egl);
+        let display = match egl.upcast::<khronos_egl::EGL1_5>() {
+            Some(e15) => unsafe { e15.get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, khronos_egl::DEFAULT_DISPLAY, &[khronos_egl::ATTRIB_NONE]) }.ok(),
+            None => None,
+        };
+        let display = match display {
+            Some(d) => d,
+            None => unsafe { egl.get_display(khronos_egl::DEFAULT_DISPLAY) }.ok_or_else(|| GlError::Unavailable("no EGL display".into()))?,
+        };
+        egl.initialize(display).map_err(|e| GlError::Unavailable(format!("eglInitialize: {e}")))?;
+        egl.bind_api(khronos_egl::OPENGL_API).map_err(|e| GlError::Unavailable(format!("no desktop OpenGL API: {e}")))?;
+        let attrs = [khronos_egl::RENDERABLE_TYPE, khronos_egl::OPENGL_BIT, khronos_egl::SURFACE_TYPE, 0, khronos_egl::NONE];
+        let config = egl
+            .choose_first_config(display, &attrs)
+            .map_err(|e| GlError::Unavailable(format!("eglChooseConfig: {e}")))?
+            .ok_or_else(|| GlError::Unavailable("no EGL config for desktop OpenGL".into()))?;
+        let mut gl = Gl { egl, display, config, core: None, compat: None, current: None, renderer: String::new(), version: String::new() };
+        gl.make_current(false)?;
+        let ctx = gl.ctx();
+        let (renderer, version) = unsafe { (ctx.get_parameter_string(glow::RENDERER), ctx.get_parameter_string(glow::VERSION)) };
+        gl.renderer = renderer;
+        gl.version = version;
+        Ok(gl)
+    }
+
+    fn create_context(&self, compat: bool) -> Result<Ctx, GlError> {
+        let profile = if compat { khronos_egl::CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT } else { khronos_egl::CONTEXT_OPENGL_CORE_PROFILE_BIT };
+        let mut last = String::new();
+        for (major, minor) in [(4, 5), (4, 1), (3, 3)] {
+            let attrs = [
+                khronos_egl::CONTEXT_MAJOR_VERSION,
+                major,
+                khronos_egl::CONTEXT_MINOR_VERSION,
+                minor,
+                khronos_egl::CONTEXT_OPENGL_PROFILE_MASK,
+                profile,
+                khronos_egl::NONE,
+            ];
+            match self.egl.create_context(self.display, self.config, None, &attrs) {
+                Ok(context) => {
+                    self.egl
+                        .make_current(self.display, None, None, Some(context))
+                        .map_err(|e| GlError::Unavailable(format!("eglMakeCurrent without a surface: {e}")))?;
+                    let egl = self.egl.clone();
+                    let gl = unsafe {
+                        glow::Context::from_loader_function(|s| egl.get_proc_address(s).map_or(std::ptr::null(), |f| f as *const std::ffi::c_void))
+                    };
+                    return Ok(Ctx { context, gl });
+                }
+                Err(e) => last = e.to_string(),
+            }
+        }
+        let which = if compat { "compatibility" } else { "core" };
+        Err(GlError::Unavailable(format!("no OpenGL 3.3+ {which}-profile context: {last}")))
+    }
+
+    fn make_current(&mut self, compat: bool) -> Result<(), GlError> {
+        if self.current == Some(compat) {
+            return Ok(());
+        }
+        let slot_empty = if compat { self.compat.is_none() } else { self.core.is_none() };
+        if slot_empty {
+            let c = self.create_context(compat)?;
+            if compat {
+                self.compat = Some(c);
+            } else {
+                self.core = Some(c);
+            }
+        }
+        let ctx = if compat { self.compat.as_ref() } else { self.core.as_ref() };
+        let ctx = ctx.ok_or_else(|| GlError::Unavailable("no context".into()))?;
+        self.egl.make_current(self.display, None, None, Some(ctx.context)).map_err(|e| GlError::Call(format!("eglMakeCurrent: {e}")))?;
+        self.current = Some(compat);
+        Ok(())
+    }
+
+    fn ctx(&self) -> &glow::Context {
+        let c = match self.current {
+            Some(true) => self.compat.as_ref(),
+            _ => self.core.as_ref(),
+        };
+        // A context always exists once `new` succeeded; `core` is made there.
+        &c.or(self.core.as_ref()).or(self.compat.as_ref()).expect("a current GL context").gl
+    }
+}
+
+impl Drop for Gl {
+    fn drop(&mut self) {
+        let _ = self.egl.make_current(self.display, None, None, None);
+        for c in [self.core.take(), self.compat.take()].into_iter().flatten() {
+            let _ = self.egl.destroy_context(self.display, c.context);
+        }
+        // No eglTerminate: the surfaceless display is the process's one display of that
+        // platform, and wgpu's GL backend may be using it too.
+    }
+}
+
+/// Whether a program needs the compatibility profile (legacy built-ins, GLSL < 1.40).
+pub fn needs_compatibility(sources: &[&str]) -> bool {
+    sources.iter().any(|s| {
+        let mut version = 110;
+        let mut compat = false;
+        for l in s.lines() {
+            let t = l.trim();
+            if let Some(rest) = t.strip_prefix("#version") {
+                let mut w = rest.split_whitespace();
+                version = w.next().and_then(|v| v.parse().ok()).unwrap_or(110);
+                compat = w.next() == Some("compatibility");
+                break;
+            }
+        }
+        version < 140 || compat
+    })
+}
+
+struct ActiveUniform {
+    location: glow::UniformLocation,
+    ty: u32,
+    size: i32,
+}
+
+/// A linked GL program from the original GLSL.
+pub struct GlProgram {
+    program: glow::Program,
+    compat: bool,
+    uniforms: HashMap<String, ActiveUniform>,
+    blocks: Vec<Block>,
+}
+
+struct Block {
+    binding: u32,
+    size: i32,
+    members: Vec<(String, i32, i32, i32, u32)>, // name, offset, array stride, matrix stride, type
+}
+
+/// A framebuffer: RGBA8 (GL's default framebuffer format), optional depth, optional MSAA.
+pub struct GlTarget {
+    pub width: u32,
+    pub height: u32,
+    fbo: glow::Framebuffer,
+    resolve: Option<(glow::Framebuffer, glow::Renderbuffer)>,
+    buffers: Vec<glow::Renderbuffer>,
+    compat: bool,
+}
+
+pub struct GlTexture {
+    texture: glow::Texture,
+    target: u32,
+}
+
+fn components(ty: u32) -> usize {
+    match ty {
+        glow::FLOAT | glow::INT | glow::UNSIGNED_INT | glow::BOOL => 1,
+        glow::FLOAT_VEC2 | glow::INT_VEC2 | glow::UNSIGNED_INT_VEC2 | glow::BOOL_VEC2 => 2,
+        glow::FLOAT_VEC3 | glow::INT_VEC3 | glow::UNSIGNED_INT_VEC3 | glow::BOOL_VEC3 => 3,
+        glow::FLOAT_VEC4 | glow::INT_VEC4 | glow::UNSIGNED_INT_VEC4 | glow::BOOL_VEC4 | glow::FLOAT_MAT2 => 4,
+        glow::FLOAT_MAT3 => 9,
+        glow::FLOAT_MAT4 => 16,
+        glow::FLOAT_MAT2x3 | glow::FLOAT_MAT3x2 => 6,
+        glow::FLOAT_MAT2x4 | glow::FLOAT_MAT4x2 => 8,
+        glow::FLOAT_MAT3x4 | glow::FLOAT_MAT4x3 => 12,
+        _ => 1, // samplers
+    }
+}
+
+/// (columns, rows) of a matrix type.
+fn matrix(ty: u32) -> Option<(usize, usize)> {
+    Some(match ty {
+        glow::FLOAT_MAT2 => (2, 2),
+        glow::FLOAT_MAT3 => (3, 3),
+        glow::FLOAT_MAT4 => (4, 4),
+        glow::FLOAT_MAT2x3 => (2, 3),
+        glow::FLOAT_MAT2x4 => (2, 4),
+        glow::FLOAT_MAT3x2 => (3, 2),
+        glow::FLOAT_MAT3x4 => (3, 4),
+        glow::FLOAT_MAT4x2 => (4, 2),
+        glow::FLOAT_MAT4x3 => (4, 3),
+        _ => return None,
+    })
+}
+
+fn is_int(ty: u32) -> bool {
+    matches!(ty, glow::INT | glow::INT_VEC2 | glow::INT_VEC3 | glow::INT_VEC4 | glow::BOOL | glow::BOOL_VEC2 | glow::BOOL_VEC3 | glow::BOOL_VEC4)
+        || !matches!(
+            ty,
+            glow::FLOAT
+                | glow::FLOAT_VEC2
+                | glow::FLOAT_VEC3
+                | glow::FLOAT_VEC4
+                | glow::UNSIGNED_INT
+                | glow::UNSIGNED_INT_VEC2
+                | glow::UNSIGNED_INT_VEC3
+                | glow::UNSIGNED_INT_VEC4
+        ) && matrix(ty).is_none()
+}
+
+fn is_uint(ty: u32) -> bool {
+    matches!(ty, glow::UNSIGNED_INT | glow::UNSIGNED_INT_VEC2 | glow::UNSIGNED_INT_VEC3 | glow::UNSIGNED_INT_VEC4)
+}
+
+fn mode(t: Topology) -> u32 {
+    match t {
+        Topology::Points => glow::POINTS,
+        Topology::Lines => glow::LINES,
+        Topology::LineStrip => glow::LINE_STRIP,
+        Topology::LineLoop => glow::LINE_LOOP,
+        Topology::Triangles => glow::TRIANGLES,
+        Topology::TriangleStrip => glow::TRIANGLE_STRIP,
+        Topology::TriangleFan => glow::TRIANGLE_FAN,
+    }
+}
+
+impl Gl {
+    /// Compiles and links the original GLSL (vertex, fragment).
+    pub fn program(&mut self, vs: &str, fs: &str) -> Result<GlProgram, GlError> {
+        let compat = needs_compatibility(&[vs, fs]);
+        self.make_current(compat)?;
+        let gl = self.ctx();
+        unsafe {
+            let program = gl.create_program().map_err(GlError::Call)?;
+            let mut shaders = Vec::new();
+            for (kind, src, name) in [(glow::VERTEX_SHADER, vs, "vertex"), (glow::FRAGMENT_SHADER, fs, "fragment")] {
+                let s = gl.create_shader(kind).map_err(GlError::Call)?;
+                gl.shader_source(s, src);
+                gl.compile_shader(s);
+                if !gl.get_shader_compile_status(s) {
+                    let log = gl.get_shader_info_log(s);
+                    gl.delete_shader(s);
+                    gl.delete_program(program);
+                    return Err(GlError::Compile(format!("the {name} shader does not compile with {}: {}", self.renderer, log.trim())));
+                }
+                gl.attach_shader(program, s);
+                shaders.push(s);
+            }
+            gl.link_program(program);
+            for s in shaders {
+                gl.detach_shader(program, s);
+                gl.delete_shader(s);
+            }
+            if !gl.get_program_link_status(program) {
+                let log = gl.get_program_info_log(program);
+                gl.delete_program(program);
+                return Err(GlError::Compile(format!("the program does not link with {}: {}", self.renderer, log.trim())));
+            }
+            let mut uniforms = HashMap::new();
+            for i in 0..gl.get_program_parameter_i32(program, glow::ACTIVE_UNIFORMS) as u32 {
+                let Some(au) = gl.get_active_uniform(program, i) else { continue };
+                let block = gl.get_active_uniforms_parameter(program, &[i], glow::UNIFORM_BLOCK_INDEX).first().copied().unwrap_or(-1);
+                if block >= 0 {
+                    continue;
+                }
+                if let Some(location) = gl.get_uniform_location(program, &au.name) {
+                    uniforms.insert(au.name.clone(), ActiveUniform { location, ty: au.utype, size: au.size });
+                }
+            }
+            let mut blocks = Vec::new();
+            for b in 0..gl.get_program_parameter_i32(program, glow::ACTIVE_UNIFORM_BLOCKS) as u32 {
+                gl.uniform_block_binding(program, b, b);
+                let size = gl.get_active_uniform_block_parameter_i32(program, b, glow::UNIFORM_BLOCK_DATA_SIZE);
+                let mut members = Vec::new();
+                for i in 0..gl.get_program_parameter_i32(program, glow::ACTIVE_UNIFORMS) as u32 {
+                    let bi = gl.get_active_uniforms_parameter(program, &[i], glow::UNIFORM_BLOCK_INDEX).first().copied().unwrap_or(-1);
+                    if bi != b as i32 {
+                        continue;
+                    }
+                    let Some(au) = gl.get_active_uniform(program, i) else { continue };
+                    let p = |what| gl.get_active_uniforms_parameter(program, &[i], what).first().copied().unwrap_or(0);
+                    members.push((au.name, p(glow::UNIFORM_OFFSET), p(glow::UNIFORM_ARRAY_STRIDE), p(glow::UNIFORM_MATRIX_STRIDE), au.utype));
+                }
+                blocks.push(Block { binding: b, size, members });
+            }
+            Ok(GlProgram { program, compat, uniforms, blocks })
+        }
+    }
+
+    pub fn target(&mut self, width: u32, height: u32, samples: u32, depth: bool, compat: bool) -> Result<GlTarget, GlError> {
+        self.make_current(compat)?;
+        let gl = self.ctx();
+        unsafe {
+            let fbo = gl.create_framebuffer().map_err(GlError::Call)?;
+            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(fbo));
+            let mut buffers = Vec::new();
+            let rb = |format: u32, attachment: u32| -> Result<glow::Renderbuffer, GlError> {
+                let r = gl.create_renderbuffer().map_err(GlError::Call)?;
+                gl.bind_renderbuffer(glow::RENDERBUFFER, Some(r));
+                if samples > 1 {
+                    gl.renderbuffer_storage_multisample(glow::RENDERBUFFER, samples as i32, format, width as i32, height as i32);
+                } else {
+                    gl.renderbuffer_storage(glow::RENDERBUFFER, format, width as i32, height as i32);
+                }
+                gl.framebuffer_renderbuffer(glow::FRAMEBUFFER, attachment, glow::RENDERBUFFER, Some(r));
+                Ok(r)
+            };
+            buffers.push(rb(glow::RGBA8, glow::COLOR_ATTACHMENT0)?);
+            if depth {
+                buffers.push(rb(glow::DEPTH_COMPONENT32F, glow::DEPTH_ATTACHMENT)?);
+            }
+            if gl.check_framebuffer_status(glow::FRAMEBUFFER) != glow::FRAMEBUFFER_COMPLETE {
+                return Err(GlError::Call("the framebuffer is incomplete".into()));
+            }
+            let resolve = if samples > 1 {
+                let f = gl.create_framebuffer().map_err(GlError::Call)?;
+                gl.bind_framebuffer(glow::FRAMEBUFFER, Some(f));
+                let r = gl.create_renderbuffer().map_err(GlError::Call)?;
+                gl.bind_renderbuffer(glow::RENDERBUFFER, Some(r));
+                gl.renderbuffer_storage(glow::RENDERBUFFER, glow::RGBA8, width as i32, height as i32);
+                gl.framebuffer_renderbuffer(glow::FRAMEBUFFER, glow::COLOR_ATTACHMENT0, glow::RENDERBUFFER, Some(r));
+                Some((f, r))
+            } else {
+                None
+            };
+            Ok(GlTarget { width, height, fbo, resolve, buffers, compat })
+        }
+    }
+
+    pub fn texture(&mut self, d: &TextureDesc, compat: bool) -> Result<GlTexture, GlError> {
+        self.make_current(compat)?;
+        let gl = self.ctx();
+        if d.dim != TextureDim::D2 {
+            return Err(GlError::Call("only 2D textures are uploaded to the GL reference".into()));
+        }
+        unsafe {
+            let t = gl.create_texture().map_err(GlError::Call)?;
+            gl.bind_texture(glow::TEXTURE_2D, Some(t));
+            let levels = if d.mipmaps { 32 - d.width.max(d.height).leading_zeros() } else { 1 };
+            let (mut data, mut w, mut h) = (d.data.clone(), d.width, d.height);
+            for level in 0..levels {
+                gl.tex_image_2d(
+                    glow::TEXTURE_2D,
+                    level as i32,
+                    glow::RGBA8 as i32,
+                    w as i32,
+                    h as i32,
+                    0,
+                    glow::RGBA,
+                    glow::UNSIGNED_BYTE,
+                    glow::PixelUnpackData::Slice(Some(&data)),
+                );
+                if level + 1 < levels {
+                    (data, w, h) = glsl_run_inputs::downsample(&data, w, h, 1);
+                }
+            }
+            gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_MAX_LEVEL, levels as i32 - 1);
+            let (min, mag) = match (d.filter, d.mipmaps) {
+                (Filter::Nearest, false) => (glow::NEAREST, glow::NEAREST),
+                (Filter::Linear, false) => (glow::LINEAR, glow::LINEAR),
+                (Filter::Nearest, true) => (glow::NEAREST_MIPMAP_NEAREST, glow::NEAREST),
+                (Filter::Linear, true) => (glow::LINEAR_MIPMAP_LINEAR, glow::LINEAR),
+            };
+            gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_MIN_FILTER, min as i32);
+            gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_MAG_FILTER, mag as i32);
+            let wrap = match d.wrap {
+                Wrap::ClampToEdge => glow::CLAMP_TO_EDGE,
+                Wrap::Repeat => glow::REPEAT,
+                Wrap::MirroredRepeat => glow::MIRRORED_REPEAT,
+            } as i32;
+            gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_WRAP_S, wrap);
+            gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_WRAP_T, wrap);
+            Ok(GlTexture { texture: t, target: glow::TEXTURE_2D })
+        }
+    }
+
+    pub fn clear(&mut self, t: &GlTarget, color: Option<[f64; 4]>, depth: Option<f32>) -> Result<(), GlError> {
+        self.make_current(t.compat)?;
+        let gl = self.ctx();
+        unsafe {
+            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(t.fbo));
+            let mut mask = 0;
+            if let Some(c) = color {
+                gl.clear_color(c[0] as f32, c[1] as f32, c[2] as f32, c[3] as f32);
+                mask |= glow::COLOR_BUFFER_BIT;
+            }
+            if let Some(z) = depth {
+                gl.clear_depth_f64(f64::from(z));
+                gl.depth_mask(true);
+                mask |= glow::DEPTH_BUFFER_BIT;
+            }
+            if mask != 0 {
+                gl.clear(mask);
+            }
+        }
+        Ok(())
+    }
+
+    /// Draws with the given uniform values (by GL name; names the program lacks are skipped, as
+    /// GL ignores location -1) and texture units.
+    pub fn draw(
+        &mut self,
+        t: &GlTarget,
+        p: &GlProgram,
+        input: &VertexInput,
+        values: &[(String, UniformValue)],
+        units: &[(u32, &GlTexture)],
+        state: DrawState,
+    ) -> Result<(), GlError> {
+        self.make_current(p.compat)?;
+        let gl = self.ctx();
+        unsafe {
+            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(t.fbo));
+            gl.viewport(0, 0, t.width as i32, t.height as i32);
+            gl.use_program(Some(p.program));
+            for (name, v) in values {
+                set_uniform(gl, p, name, v);
+            }
+            let mut ubos = Vec::new();
+            for b in &p.blocks {
+                let mut bytes = vec![0u8; b.size.max(0) as usize];
+                for (name, off, astride, mstride, ty) in &b.members {
+                    let base = name.trim_end_matches("[0]");
+                    let Some((_, v)) = values.iter().find(|(n, _)| n == name || n == base) else { continue };
+                    write_block(&mut bytes, *off, *astride, *mstride, *ty, v);
+                }
+                let ubo = gl.create_buffer().map_err(GlError::Call)?;
+                gl.bind_buffer(glow::UNIFORM_BUFFER, Some(ubo));
+                gl.buffer_data_u8_slice(glow::UNIFORM_BUFFER, &bytes, glow::STREAM_DRAW);
+                gl.bind_buffer_base(glow::UNIFORM_BUFFER, b.binding, Some(ubo));
+                ubos.push(ubo);
+            }
+            for (unit, tex) in units {
+                gl.active_texture(glow::TEXTURE0 + unit);
+                gl.bind_texture(tex.target, Some(tex.texture));
+            }
+            gl.active_texture(glow::TEXTURE0);
+            let vao = gl.create_vertex_array().map_err(GlError::Call)?;
+            gl.bind_vertex_array(Some(vao));
+            let mut vbos = Vec::new();
+            for a in &input.attributes {
+                let Some(loc) = gl.get_attrib_location(p.program, &a.name) else { continue };
+                let vbo = gl.create_buffer().map_err(GlError::Call)?;
+                gl.bind_buffer(glow::ARRAY_BUFFER, Some(vbo));
+                let (bytes, int, ty): (Vec<u8>, bool, u32) = match &a.values {
+                    VertexValues::F32(v) => (v.iter().flat_map(|x| x.to_le_bytes()).collect(), false, glow::FLOAT),
+                    VertexValues::I32(v) => (v.iter().flat_map(|x| x.to_le_bytes()).collect(), true, glow::INT),
+                    VertexValues::U32(v) => (v.iter().flat_map(|x| x.to_le_bytes()).collect(), true, glow::UNSIGNED_INT),
+                };
+                gl.buffer_data_u8_slice(glow::ARRAY_BUFFER, &bytes, glow::STREAM_DRAW);
+                gl.enable_vertex_attrib_array(loc);
+                let shader_int = {
+                    let n = gl.get_program_parameter_i32(p.program, glow::ACTIVE_ATTRIBUTES) as u32;
+                    (0..n).filter_map(|i| gl.get_active_attribute(p.program, i)).find(|x| x.name == a.name).is_some_and(|x| {
+                        matches!(x.atype, glow::INT | glow::INT_VEC2 | glow::INT_VEC3 | glow::INT_VEC4 | glow::UNSIGNED_INT | glow::UNSIGNED_INT_VEC2 | glow::UNSIGNED_INT_VEC3 | glow::UNSIGNED_INT_VEC4)
+                    })
+                };
+                if int && shader_int {
+                    gl.vertex_attrib_pointer_i32(loc, a.components as i32, ty, 0, 0);
+                } else {
+                    gl.vertex_attrib_pointer_f32(loc, a.components as i32, ty, false, 0, 0);
+                }
+                vbos.push(vbo);
+            }
+            if state.depth_test {
+                gl.enable(glow::DEPTH_TEST);
+                gl.depth_func(glow::LESS);
+            } else {
+                gl.disable(glow::DEPTH_TEST);
+            }
+            match state.cull {
+                Cull::None => gl.disable(glow::CULL_FACE),
+                Cull::Back | Cull::Front => {
+                    gl.enable(glow::CULL_FACE);
+                    gl.cull_face(if state.cull == Cull::Back { glow::BACK } else { glow::FRONT });
+                }
+            }
+            let m = mode(input.topology);
+            match &input.indices {
+                Some(ix) => {
+                    let ebo = gl.create_buffer().map_err(GlError::Call)?;
+                    gl.bind_buffer(glow::ELEMENT_ARRAY_BUFFER, Some(ebo));
+                    let bytes: Vec<u8> = ix.iter().flat_map(|i| i.to_le_bytes()).collect();
+                    gl.buffer_data_u8_slice(glow::ELEMENT_ARRAY_BUFFER, &bytes, glow::STREAM_DRAW);
+                    gl.draw_elements(m, ix.len() as i32, glow::UNSIGNED_INT, 0);
+                    gl.delete_buffer(ebo);
+                }
+                None => gl.draw_arrays(m, 0, input.count as i32),
+            }
+            gl.finish();
+            let err = gl.get_error();
+            gl.bind_vertex_array(None);
+            gl.delete_vertex_array(vao);
+            for b in vbos.into_iter().chain(ubos) {
+                gl.delete_buffer(b);
+            }
+            if err != glow::NO_ERROR {
+                return Err(GlError::Call(format!("draw failed with GL error 0x{err:04x}")));
+            }
+        }
+        Ok(())
+    }
+
+    /// Reads the colour buffer (resolved) as an upright image.
+    pub fn read(&mut self, t: &GlTarget) -> Result<Image, GlError> {
+        self.make_current(t.compat)?;
+        let gl = self.ctx();
+        let mut rows = vec![0u8; (t.width * t.height * 4) as usize];
+        unsafe {
+            let src = match &t.resolve {
+                Some((f, _)) => {
+                    gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(t.fbo));
+                    gl.bind_framebuffer(glow::DRAW_FRAMEBUFFER, Some(*f));
+                    let (w, h) = (t.width as i32, t.height as i32);
+                    gl.blit_framebuffer(0, 0, w, h, 0, 0, w, h, glow::COLOR_BUFFER_BIT, glow::NEAREST);
+                    *f
+                }
+                None => t.fbo,
+            };
+            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(src));
+            gl.pixel_store_i32(glow::PACK_ALIGNMENT, 1);
+            gl.read_pixels(0, 0, t.width as i32, t.height as i32, glow::RGBA, glow::UNSIGNED_BYTE, glow::PixelPackData::Slice(Some(&mut rows)));
+        }
+        Ok(Image::from_bottom_up(t.width, t.height, &rows))
+    }
+
+    pub fn delete_target(&mut self, t: GlTarget) {
+        if self.make_current(t.compat).is_err() {
+            return;
+        }
+        let gl = self.ctx();
+        unsafe {
+            gl.delete_framebuffer(t.fbo);
+            for b in t.buffers {
+                gl.delete_renderbuffer(b);
+            }
+            if let Some((f, r)) = t.resolve {
+                gl.delete_framebuffer(f);
+                gl.delete_renderbuffer(r);
+            }
+        }
+    }
+}
+
+impl GlProgram {
+    pub fn compat(&self) -> bool {
+        self.compat
+    }
+}
+
+/// The active uniform `name` denotes (`w[3]` is element 3 of the active `w[0]`) and its element.
+fn lookup<'p>(p: &'p GlProgram, name: &str) -> Option<(&'p ActiveUniform, i32)> {
+    if let Some(u) = p.uniforms.get(name) {
+        return Some((u, 0));
+    }
+    if let Some(u) = p.uniforms.get(&format!("{name}[0]")) {
+        return Some((u, 0));
+    }
+    let (base, idx) = name.strip_suffix(']')?.rsplit_once('[')?;
+    let i: i32 = idx.parse().ok()?;
+    p.uniforms.get(&format!("{base}[0]")).map(|u| (u, i))
+}
+
+unsafe fn set_uniform(gl: &glow::Context, p: &GlProgram, name: &str, v: &UniformValue) {
+    let Some((u, first)) = lookup(p, name) else { return };
+    let per = components(u.ty);
+    let count = (v.len() / per).min((u.size - first).max(0) as usize);
+    if count == 0 {
+        return;
+    }
+    let loc = if first > 0 {
+        let (base, _) = name.rsplit_once('[').unwrap_or((name, ""));
+        match unsafe { gl.get_uniform_location(p.program, &format!("{base}[{first}]")) } {
+            Some(l) => l,
+            None => return,
+        }
+    } else {
+        u.location.clone()
+    };
+    let n = count * per;
+    let f: Vec<f32> = (0..n).map(|i| v.f32_at(i)).collect();
+    let i: Vec<i32> = (0..n).map(|k| if matches!(v, UniformValue::Bool(_)) { i32::from(v.truthy(k)) } else { v.i32_at(k) }).collect();
+    let u32s: Vec<u32> = (0..n).map(|k| v.u32_at(k)).collect();
+    unsafe {
+        if let Some((c, r)) = matrix(u.ty) {
+            match (c, r) {
+                (2, 2) => gl.uniform_matrix_2_f32_slice(Some(&loc), false, &f),
+                (3, 3) => gl.uniform_matrix_3_f32_slice(Some(&loc), false, &f),
+                (4, 4) => gl.uniform_matrix_4_f32_slice(Some(&loc), false, &f),
+                (2, 3) => gl.uniform_matrix_2x3_f32_slice(Some(&loc), false, &f),
+                (2, 4) => gl.uniform_matrix_2x4_f32_slice(Some(&loc), false, &f),
+                (3, 2) => gl.uniform_matrix_3x2_f32_slice(Some(&loc), false, &f),
+                (3, 4) => gl.uniform_matrix_3x4_f32_slice(Some(&loc), false, &f),
+                (4, 2) => gl.uniform_matrix_4x2_f32_slice(Some(&loc), false, &f),
+                _ => gl.uniform_matrix_4x3_f32_slice(Some(&loc), false, &f),
+            }
+        } else if is_uint(u.ty) {
+            match per {
+                1 => gl.uniform_1_u32_slice(Some(&loc), &u32s),
+                2 => gl.uniform_2_u32_slice(Some(&loc), &u32s),
+                3 => gl.uniform_3_u32_slice(Some(&loc), &u32s),
+                _ => gl.uniform_4_u32_slice(Some(&loc), &u32s),
+            }
+        } else if is_int(u.ty) {
+            match per {
+                1 => gl.uniform_1_i32_slice(Some(&loc), &i),
+                2 => gl.uniform_2_i32_slice(Some(&loc), &i),
+                3 => gl.uniform_3_i32_slice(Some(&loc), &i),
+                _ => gl.uniform_4_i32_slice(Some(&loc), &i),
+            }
+        } else {
+            match per {
+                1 => gl.uniform_1_f32_slice(Some(&loc), &f),
+                2 => gl.uniform_2_f32_slice(Some(&loc), &f),
+                3 => gl.uniform_3_f32_slice(Some(&loc), &f),
+                _ => gl.uniform_4_f32_slice(Some(&loc), &f),
+            }
+        }
+    }
+}
+
+fn write_block(bytes: &mut [u8], off: i32, astride: i32, mstride: i32, ty: u32, v: &UniformValue) {
+    let per = components(ty);
+    let elems = v.len() / per.max(1);
+    for e in 0..elems {
+        let base = off as usize + e * astride.max(0) as usize;
+        for c in 0..per {
+            let at = match matrix(ty) {
+                Some((_, rows)) => base + (c / rows) * mstride as usize + (c % rows) * 4,
+                None => base + c * 4,
+            };
+            let k = e * per + c;
+            let b = if is_uint(ty) {
+                v.u32_at(k).to_le_bytes()
+            } else if is_int(ty) {
+                if matches!(v, UniformValue::Bool(_)) { i32::from(v.truthy(k)).to_le_bytes() } else { v.i32_at(k).to_le_bytes() }
+            } else {
+                v.f32_at(k).to_le_bytes()
+            };
+            if let Some(d) = bytes.get_mut(at..at + 4) {
+                d.copy_from_slice(&b);
+            }
+        }
+    }
+}
