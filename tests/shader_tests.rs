@@ -1,6 +1,8 @@
 //! Every `.shader_test` in `tests/shader_tests/` gives the result its name promises: `skip-*`
 //! files SKIP (with a reason), `fail-*` files FAIL (they check that failures are caught and
-//! reported), every other file PASSes. Run on lavapipe when present (CI installs it).
+//! reported), every other file PASSes — except `fixme-*` files, where glsl-run knowingly differs
+//! from OpenGL: they assert today's result (a `# glsl-run-today: RESULT` line) so the test fails
+//! when that behaviour changes. Run on lavapipe when present (CI installs it).
 
 use glsl_run_gpu::{BackendChoice, Gpu};
 use glsl_run_shadertest::{Outcome, run_file};
@@ -29,7 +31,19 @@ fn shader_tests_give_the_expected_results() {
     for f in &files {
         let name = f.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
         let r = run_file(&g, f);
-        let want = if name.starts_with("skip-") {
+        let text = std::fs::read_to_string(f).unwrap_or_default();
+        let today = text.lines().find_map(|l| l.strip_prefix("# glsl-run-today: ")).map(str::trim);
+        let want = if name.starts_with("fixme-") {
+            match today {
+                Some("PASS") => "PASS",
+                Some("FAIL") => "FAIL",
+                Some("SKIP") => "SKIP",
+                _ => {
+                    problems.push(format!("{name}: a fixme file needs a `# glsl-run-today: PASS|FAIL|SKIP` line"));
+                    continue;
+                }
+            }
+        } else if name.starts_with("skip-") {
             "SKIP"
         } else if name.starts_with("fail-") {
             "FAIL"
@@ -44,7 +58,7 @@ fn shader_tests_give_the_expected_results() {
         if r.outcome.word() != want {
             problems.push(format!("{name}: {} {} (expected {want})", r.outcome.word(), r.outcome.reason()));
         }
-        if want != "PASS" && r.outcome.reason().is_empty() {
+        if want != "PASS" && r.outcome.word() == want && r.outcome.reason().is_empty() {
             problems.push(format!("{name}: {want} without a reason"));
         }
     }

@@ -249,9 +249,13 @@ impl Gpu {
             Some(ix) => ix.clone(),
             None => (0..input.count).collect(),
         };
-        let needs_list = program.has_flat || matches!(input.topology, Topology::TriangleFan | Topology::LineLoop | Topology::LineStrip | Topology::TriangleStrip);
+        // WebGPU's flat varyings take the first vertex of a primitive; wgpu's GL backend leaves
+        // GL's own last-vertex rule in place (it never calls glProvokingVertex), so primitives
+        // are rotated everywhere but there.
+        let rotate = program.has_flat && self.info.backend != "gl";
+        let needs_list = rotate || matches!(input.topology, Topology::TriangleFan | Topology::LineLoop | Topology::LineStrip | Topology::TriangleStrip);
         let (topology, indices) = if needs_list || input.indices.is_some() {
-            let (t, ix) = list_indices(input.topology, &base, program.has_flat);
+            let (t, ix) = list_indices(input.topology, &base, rotate);
             (t, Some(ix))
         } else {
             (input.topology, None)

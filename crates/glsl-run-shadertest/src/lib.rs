@@ -241,6 +241,24 @@ fn topology(name: &str) -> Option<Topology> {
     })
 }
 
+/// Whether the runner knows a `[test]` command (checked before anything runs, so a file with an
+/// unsupported command skips instead of failing on the way to it).
+fn supported(t: &str) -> bool {
+    let w: Vec<&str> = t.split_whitespace().collect();
+    match w.as_slice() {
+        ["clear"] | ["clear", "color", ..] | ["clear", "depth", _] => true,
+        ["draw", "rect", ..] => true,
+        ["draw", "arrays", mode, _, _] => topology(mode).is_some(),
+        ["enable" | "disable", "GL_DEPTH_TEST" | "GL_CULL_FACE"] => true,
+        ["uniform", ..] | ["tolerance", ..] => true,
+        ["texture", "rgbw" | "checkerboard", ..] => true,
+        ["probe", "all", "rgba" | "rgb", ..] => true,
+        ["probe", "rgba" | "rgb", ..] | ["relative", "probe", "rgba" | "rgb", ..] => true,
+        ["probe", "rect", "rgba" | "rgb", ..] | ["relative", "probe", "rect", "rgba" | "rgb", ..] => true,
+        _ => false,
+    }
+}
+
 /// A failure that ends the file (the first reason wins).
 enum Stop {
     Fail(String),
@@ -249,8 +267,9 @@ enum Stop {
 
 struct Runner<'g> {
     gpu: &'g Gpu,
-    program: Program,
-    uniforms: Uniforms,
+    /// `None` for files without shaders (clears and probes only).
+    program: Option<Program>,
+    uniforms: Option<Uniforms>,
     units: TextureUnits,
     target: Target,
     clear_color: [f64; 4],
@@ -282,9 +301,12 @@ impl Runner<'_> {
     }
 
     fn draw(&mut self, input: VertexInput) -> Result<(), Stop> {
-        let mesh = self.gpu.upload(&self.program, &input).map_err(|e| Stop::Fail(e.to_string()))?;
+        let (Some(program), Some(uniforms)) = (&self.program, self.uniforms.as_mut()) else {
+            return Err(Stop::Skip("drawing without shaders needs fixed-function fragment processing, which is not supported".into()));
+        };
+        let mesh = self.gpu.upload(program, &input).map_err(|e| Stop::Fail(e.to_string()))?;
         let state = DrawState { depth_test: self.depth_test, cull: if self.cull { glsl_run_gpu::Cull::Back } else { glsl_run_gpu::Cull::None } };
-        self.gpu.draw(&mut self.target, &self.program, &mesh, &mut self.uniforms, &self.units, state).map_err(|e| Stop::Fail(e.to_string()))?;
+        self.gpu.draw(&mut self.target, program, &mesh, uniforms, &self.units, state).map_err(|e| Stop::Fail(e.to_string()))?;
         self.image = None;
         Ok(())
     }
@@ -309,8 +331,10 @@ impl Runner<'_> {
                 let p = img.gl_pixel(px as u32, py as u32);
                 let bad = (0..n).any(|c| {
                     if bytes {
+                        // piglit's probe_rect_ubyte: expected truncated to a byte, and a
+                        // difference of ceil(tolerance × 255) or more fails.
                         let want = (expected[c] * 255.0) as i32;
-                        (i32::from(p[c]) - want).abs() > (tol[c] * 255.0).ceil() as i32
+                        (i32::from(p[c]) - want).abs() >= (tol[c] * 255.0).ceil() as i32
                     } else {
                         (f32::from(p[c]) / 255.0 - expected[c]).abs() > tol[c]
                     }
@@ -347,11 +371,15 @@ impl Runner<'_> {
         if value.len() != want {
             return Err(Stop::Fail(format!("line {line}: a {ty} takes {want} values, {} given", value.len())));
         }
-        match self.uniforms.set(name, &value) {
+        let Some(uniforms) = self.uniforms.as_mut() else {
+            return Err(Stop::Fail(format!("line {line}: `uniform` in a file without shaders")));
+        };
+        match uniforms.set(name, &value) {
             Ok(()) => Ok(()),
+            // piglit fails a `uniform` command whose location is -1 (unknown or inactive).
             Err(glsl_run_gpu::SetError::Inactive(n)) => {
-                self.result.inactive.push(n);
-                Ok(())
+                self.result.inactive.push(n.clone());
+                Err(Stop::Fail(format!("line {line}: cannot get the location of uniform `{n}`: the program has no active uniform of that name")))
             }
             Err(e) => Err(Stop::Fail(format!("line {line}: {e}"))),
         }
@@ -395,10 +423,13 @@ impl Runner<'_> {
                     Ok(o)
                 };
                 let (a, b) = (c(4)?, c(8)?);
+                // piglit_checkerboard_texture with squares of (w/2, h/2) texels: the first
+                // colour where (x / sw) ^ (y / sh) is even.
+                let (sw, sh) = ((width / 2).max(1), (height / 2).max(1));
                 let mut d = Vec::with_capacity((width * height * 4) as usize);
                 for y in 0..height {
                     for x in 0..width {
-                        let first = (x < width / 2) == (y < height / 2);
+                        let first = ((x / sw) ^ (y / sh)) & 1 == 0;
                         d.extend_from_slice(if first { &a } else { &b });
                     }
                 }
@@ -483,11 +514,11 @@ impl Runner<'_> {
             ["texture", ..] => self.texture(n, &t["texture".len()..])?,
             ["tolerance", ..] => {
                 let v = nums(&t["tolerance".len()..])?;
-                self.tolerance = match v[..] {
-                    [a] => [a; 4],
-                    [a, b, c, d] => [a, b, c, d],
-                    _ => return Err(Stop::Fail(format!("line {n}: `tolerance` takes 1 or 4 numbers"))),
-                };
+                // As piglit's parse_floats: the values given replace the first channels' tolerances.
+                if v.is_empty() || v.len() > 4 {
+                    return Err(Stop::Fail(format!("line {n}: `tolerance` takes 1 to 4 numbers")));
+                }
+                self.tolerance[..v.len()].copy_from_slice(&v);
             }
             ["probe", "all", fmt @ ("rgba" | "rgb"), ..] => {
                 let v = nums(&t[t.find(fmt).unwrap_or(0) + fmt.len()..])?;
@@ -544,6 +575,42 @@ fn result(path: &str, outcome: Outcome) -> FileResult {
     }
 }
 
+/// Compiles a file's shaders (a generated vertex stage when it has none) and puts them on the
+/// device, with GL's initial uniform state.
+fn build_program(gpu: &Gpu, name: &str, text: &str, t: &ShaderTest, fs_section: &parse::Section) -> Result<(Program, Uniforms), Box<FileResult>> {
+    let fs_text = parse::isolate(text, fs_section);
+    let (fv, fcompat) = source_version(&text[fs_section.body.clone()]);
+    let (vs_name, vs_text) = match (&t.vertex, t.vertex_passthrough) {
+        (Some(s), _) => (name.to_string(), parse::isolate(text, s)),
+        (None, true) => ("[vertex shader passthrough]".to_string(), passthrough_vs(fv, fcompat)),
+        (None, false) => ("[fixed-function vertex processing]".to_string(), fixed_function_vs(&text[fs_section.body.clone()])),
+    };
+    let files = [SourceFile::new(vs_name, vs_text), SourceFile::new(name, fs_text)];
+    let tr = match translate(&files, &[(Stage::Vertex, 0), (Stage::Fragment, 1)]) {
+        Ok(t) => t,
+        Err(f) => {
+            let text = render_text(&f.diagnostics, &files);
+            let first = f.diagnostics.iter().find(|d| d.is_error()).map_or_else(String::new, |d| match d.position(&files) {
+                Some((fi, l, c)) => format!("{}:{l}:{c}: {}", files[fi].name, d.message),
+                None => d.message.clone(),
+            });
+            let mut r = result(name, Outcome::Fail(format!("compile error: {first}")));
+            r.diagnostics = Some(text);
+            return Err(Box::new(r));
+        }
+    };
+    let program = Program::new(gpu, &tr).map_err(|e| Box::new(result(name, Outcome::Fail(e.to_string()))))?;
+    let mut uniforms = Uniforms::new(program.reflection.clone());
+    // GL's fixed-function matrices start as the identity.
+    let identity4: Vec<f32> = (0..16).map(|i| if i % 5 == 0 { 1.0 } else { 0.0 }).collect();
+    let identity3: Vec<f32> = (0..9).map(|i| if i % 4 == 0 { 1.0 } else { 0.0 }).collect();
+    for u in program.reflection.uniforms.iter().filter(|u| u.builtin) {
+        let v = if u.gl_type == "mat3" { identity3.clone() } else { identity4.clone() };
+        let _ = uniforms.set(&u.name, &UniformValue::Float(v));
+    }
+    Ok((program, uniforms))
+}
+
 /// Runs one file. Never panics; every problem is an outcome.
 pub fn run_file(gpu: &Gpu, path: &Path) -> FileResult {
     let name = path.display().to_string();
@@ -564,32 +631,9 @@ pub fn run_text(gpu: &Gpu, name: &str, text: &str) -> FileResult {
         Ok(r) => r,
         Err(why) => return result(name, Outcome::Skip(why)),
     };
-    let Some(fs_section) = &t.fragment else { return result(name, Outcome::Skip("no [fragment shader] section".into())) };
-    let fs_text = parse::isolate(text, fs_section);
-    let (fv, fcompat) = source_version(&text[fs_section.body.clone()]);
-    let (vs_name, vs_text) = match (&t.vertex, t.vertex_passthrough) {
-        (Some(s), _) => (name.to_string(), parse::isolate(text, s)),
-        (None, true) => ("[vertex shader passthrough]".to_string(), passthrough_vs(fv, fcompat)),
-        (None, false) => ("[fixed-function vertex processing]".to_string(), fixed_function_vs(&text[fs_section.body.clone()])),
-    };
-    let files = [SourceFile::new(vs_name, vs_text), SourceFile::new(name, fs_text)];
-    let tr = match translate(&files, &[(Stage::Vertex, 0), (Stage::Fragment, 1)]) {
-        Ok(t) => t,
-        Err(f) => {
-            let text = render_text(&f.diagnostics, &files);
-            let first = f.diagnostics.iter().find(|d| d.is_error()).map_or_else(String::new, |d| match d.position(&files) {
-                Some((fi, l, c)) => format!("{}:{l}:{c}: {}", files[fi].name, d.message),
-                None => d.message.clone(),
-            });
-            let mut r = result(name, Outcome::Fail(format!("compile error: {first}")));
-            r.diagnostics = Some(text);
-            return r;
-        }
-    };
-    let program = match Program::new(gpu, &tr) {
-        Ok(p) => p,
-        Err(e) => return result(name, Outcome::Fail(e.to_string())),
-    };
+    if let Some(l) = t.test.iter().find(|l| !supported(&l.text)) {
+        return result(name, Outcome::Skip(format!("line {}: unsupported command `{}`", l.number, l.text)));
+    }
     let columns = match vertex_data(&t.vertex_data) {
         Ok(c) => c,
         Err(why) => return result(name, Outcome::Fail(why)),
@@ -598,14 +642,14 @@ pub fn run_text(gpu: &Gpu, name: &str, text: &str) -> FileResult {
         Ok(t) => t,
         Err(e) => return result(name, Outcome::Fail(e.to_string())),
     };
-    let mut uniforms = Uniforms::new(program.reflection.clone());
-    // GL's fixed-function matrices start as the identity.
-    let identity4: Vec<f32> = (0..16).map(|i| if i % 5 == 0 { 1.0 } else { 0.0 }).collect();
-    let identity3: Vec<f32> = (0..9).map(|i| if i % 4 == 0 { 1.0 } else { 0.0 }).collect();
-    for u in program.reflection.uniforms.iter().filter(|u| u.builtin) {
-        let v = if u.gl_type == "mat3" { identity3.clone() } else { identity4.clone() };
-        let _ = uniforms.set(&u.name, &UniformValue::Float(v));
-    }
+    let (program, uniforms) = match &t.fragment {
+        None if t.vertex.is_none() && !t.vertex_passthrough => (None, None),
+        None => return result(name, Outcome::Skip("a vertex shader without a [fragment shader] needs fixed-function fragment processing".into())),
+        Some(fs_section) => match build_program(gpu, name, text, &t, fs_section) {
+            Ok((p, u)) => (Some(p), Some(u)),
+            Err(r) => return *r,
+        },
+    };
     let mut r = Runner {
         gpu,
         program,
