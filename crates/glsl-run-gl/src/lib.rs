@@ -33,6 +33,44 @@ type Egl = khronos_egl::DynamicInstance<khronos_egl::EGL1_4>;
 struct Ctx {
     context: khronos_egl::Context,
     gl: glow::Context,
+    legacy: Option<Legacy>,
+}
+
+type PointerFn = unsafe extern "system" fn(i32, u32, i32, *const std::ffi::c_void);
+type NormalPointerFn = unsafe extern "system" fn(u32, i32, *const std::ffi::c_void);
+type CapFn = unsafe extern "system" fn(u32);
+
+/// The compatibility profile's client arrays, which feed `gl_Vertex`, `gl_Normal`, `gl_Color`
+/// and `gl_MultiTexCoordN` (glow does not load them).
+#[derive(Clone, Copy)]
+struct Legacy {
+    vertex: PointerFn,
+    normal: NormalPointerFn,
+    color: PointerFn,
+    tex_coord: PointerFn,
+    enable: CapFn,
+    disable: CapFn,
+    client_active_texture: CapFn,
+}
+
+const VERTEX_ARRAY: u32 = 0x8074;
+const NORMAL_ARRAY: u32 = 0x8075;
+const COLOR_ARRAY: u32 = 0x8076;
+const TEXTURE_COORD_ARRAY: u32 = 0x8078;
+
+fn load_legacy(egl: &Egl) -> Option<Legacy> {
+    let f = |name: &str| egl.get_proc_address(name);
+    unsafe {
+        Some(Legacy {
+            vertex: std::mem::transmute::<extern "system" fn(), PointerFn>(f("glVertexPointer")?),
+            normal: std::mem::transmute::<extern "system" fn(), NormalPointerFn>(f("glNormalPointer")?),
+            color: std::mem::transmute::<extern "system" fn(), PointerFn>(f("glColorPointer")?),
+            tex_coord: std::mem::transmute::<extern "system" fn(), PointerFn>(f("glTexCoordPointer")?),
+            enable: std::mem::transmute::<extern "system" fn(), CapFn>(f("glEnableClientState")?),
+            disable: std::mem::transmute::<extern "system" fn(), CapFn>(f("glDisableClientState")?),
+            client_active_texture: std::mem::transmute::<extern "system" fn(), CapFn>(f("glClientActiveTexture")?),
+        })
+    }
 }
 
 /// A headless OpenGL, with a core and (on demand) a compatibility context.
@@ -42,7 +80,7 @@ pub struct Gl {
     config: khronos_egl::Config,
     core: Option<Ctx>,
     compat: Option<Ctx>,
-    /// The context current on this thread (true: compatibility).
+    /// The context made current last (true: compatibility).
     current: Option<bool>,
     pub renderer: String,
     pub version: String,
@@ -98,7 +136,8 @@ impl Gl {
                     let gl = unsafe {
                         glow::Context::from_loader_function(|s| egl.get_proc_address(s).map_or(std::ptr::null(), |f| f as *const std::ffi::c_void))
                     };
-                    return Ok(Ctx { context, gl });
+                    let legacy = if compat { load_legacy(&self.egl) } else { None };
+                    return Ok(Ctx { context, gl, legacy });
                 }
                 Err(e) => last = e.to_string(),
             }
@@ -107,10 +146,9 @@ impl Gl {
         Err(GlError::Unavailable(format!("no OpenGL 3.3+ {which}-profile context: {last}")))
     }
 
+    /// Makes a context current. Always calls eglMakeCurrent: wgpu's GL backend, in the same
+    /// process, makes its own context current (and releases it) around its work.
     fn make_current(&mut self, compat: bool) -> Result<(), GlError> {
-        if self.current == Some(compat) {
-            return Ok(());
-        }
         let slot_empty = if compat { self.compat.is_none() } else { self.core.is_none() };
         if slot_empty {
             let c = self.create_context(compat)?;
@@ -125,6 +163,13 @@ impl Gl {
         self.egl.make_current(self.display, None, None, Some(ctx.context)).map_err(|e| GlError::Call(format!("eglMakeCurrent: {e}")))?;
         self.current = Some(compat);
         Ok(())
+    }
+
+    fn legacy(&self) -> Option<Legacy> {
+        match self.current {
+            Some(true) => self.compat.as_ref().and_then(|c| c.legacy),
+            _ => None,
+        }
     }
 
     fn ctx(&self) -> &glow::Context {
@@ -477,7 +522,31 @@ impl Gl {
             let vao = gl.create_vertex_array().map_err(GlError::Call)?;
             gl.bind_vertex_array(Some(vao));
             let mut vbos = Vec::new();
+            let legacy = self.legacy();
+            let mut client_arrays = Vec::new();
             for a in &input.attributes {
+                // Compatibility built-ins are fed through the client arrays, not generic ones.
+                if let (Some(lg), Some(cap)) = (legacy, legacy_array(&a.name)) {
+                    let VertexValues::F32(v) = &a.values else { continue };
+                    let vbo = gl.create_buffer().map_err(GlError::Call)?;
+                    gl.bind_buffer(glow::ARRAY_BUFFER, Some(vbo));
+                    let bytes: Vec<u8> = v.iter().flat_map(|x| x.to_le_bytes()).collect();
+                    gl.buffer_data_u8_slice(glow::ARRAY_BUFFER, &bytes, glow::STREAM_DRAW);
+                    let n = a.components as i32;
+                    match cap {
+                        (VERTEX_ARRAY, _) => (lg.vertex)(n.max(2), glow::FLOAT, 0, std::ptr::null()),
+                        (NORMAL_ARRAY, _) => (lg.normal)(glow::FLOAT, 0, std::ptr::null()),
+                        (COLOR_ARRAY, _) => (lg.color)(n.max(3), glow::FLOAT, 0, std::ptr::null()),
+                        (_, unit) => {
+                            (lg.client_active_texture)(glow::TEXTURE0 + unit);
+                            (lg.tex_coord)(n, glow::FLOAT, 0, std::ptr::null());
+                        }
+                    }
+                    (lg.enable)(cap.0);
+                    client_arrays.push(cap);
+                    vbos.push(vbo);
+                    continue;
+                }
                 let Some(loc) = gl.get_attrib_location(p.program, &a.name) else { continue };
                 let vbo = gl.create_buffer().map_err(GlError::Call)?;
                 gl.bind_buffer(glow::ARRAY_BUFFER, Some(vbo));
@@ -527,6 +596,15 @@ impl Gl {
                 None => gl.draw_arrays(m, 0, input.count as i32),
             }
             gl.finish();
+            if let Some(lg) = legacy {
+                for (cap, unit) in client_arrays {
+                    if cap == TEXTURE_COORD_ARRAY {
+                        (lg.client_active_texture)(glow::TEXTURE0 + unit);
+                    }
+                    (lg.disable)(cap);
+                }
+                (lg.client_active_texture)(glow::TEXTURE0);
+            }
             let err = gl.get_error();
             gl.bind_vertex_array(None);
             gl.delete_vertex_array(vao);
@@ -585,6 +663,22 @@ impl GlProgram {
     pub fn compat(&self) -> bool {
         self.compat
     }
+
+    /// Whether `name` (GL's way: `w[3]`, `s.member`, a block member) is an active uniform.
+    pub fn has_uniform(&self, name: &str) -> bool {
+        lookup(self, name).is_some_and(|(u, i)| i < u.size)
+            || self.blocks.iter().any(|b| b.members.iter().any(|m| m.0 == name || m.0.trim_end_matches("[0]") == name))
+    }
+}
+
+/// The client array (and texture unit) feeding a compatibility built-in attribute.
+fn legacy_array(name: &str) -> Option<(u32, u32)> {
+    Some(match name {
+        "gl_Vertex" => (VERTEX_ARRAY, 0),
+        "gl_Normal" => (NORMAL_ARRAY, 0),
+        "gl_Color" => (COLOR_ARRAY, 0),
+        n => (TEXTURE_COORD_ARRAY, n.strip_prefix("gl_MultiTexCoord")?.parse().ok()?),
+    })
 }
 
 /// The active uniform `name` denotes (`w[3]` is element 3 of the active `w[0]`) and its element.

@@ -265,13 +265,100 @@ enum Stop {
     Skip(String),
 }
 
-struct Runner<'g> {
+/// What the `[test]` commands need from the API that draws: glsl-run's wgpu runtime, or the
+/// platform's OpenGL for `--compare-gl`.
+pub trait Api {
+    fn clear(&mut self, color: Option<[f64; 4]>, depth: Option<f32>) -> Result<(), String>;
+    /// `Ok(false)`: the program has no active uniform of this name (GL's location -1).
+    fn set_uniform(&mut self, name: &str, value: &UniformValue) -> Result<bool, String>;
+    fn texture(&mut self, unit: u32, desc: &TextureDesc) -> Result<(), String>;
+    /// `Ok(false)`: there is no program (a file without shaders).
+    fn draw(&mut self, input: &VertexInput, state: DrawState) -> Result<bool, String>;
+    fn read(&mut self) -> Result<Image, String>;
+}
+
+/// glsl-run's own path: the translated program on wgpu.
+struct WgpuApi<'g> {
     gpu: &'g Gpu,
     /// `None` for files without shaders (clears and probes only).
-    program: Option<Program>,
-    uniforms: Option<Uniforms>,
+    program: Option<(Program, Uniforms)>,
     units: TextureUnits,
     target: Target,
+}
+
+impl Api for WgpuApi<'_> {
+    fn clear(&mut self, color: Option<[f64; 4]>, depth: Option<f32>) -> Result<(), String> {
+        self.gpu.clear(&self.target, color, depth);
+        Ok(())
+    }
+    fn set_uniform(&mut self, name: &str, value: &UniformValue) -> Result<bool, String> {
+        let Some((_, uniforms)) = self.program.as_mut() else { return Err("`uniform` in a file without shaders".into()) };
+        match uniforms.set(name, value) {
+            Ok(()) => Ok(true),
+            Err(glsl_run_gpu::SetError::Inactive(_)) => Ok(false),
+            Err(e) => Err(e.to_string()),
+        }
+    }
+    fn texture(&mut self, unit: u32, desc: &TextureDesc) -> Result<(), String> {
+        let t = self.gpu.create_texture(desc).map_err(|e| e.to_string())?;
+        self.units.bind(unit, t);
+        Ok(())
+    }
+    fn draw(&mut self, input: &VertexInput, state: DrawState) -> Result<bool, String> {
+        let Some((program, uniforms)) = self.program.as_mut() else { return Ok(false) };
+        let mesh = self.gpu.upload(program, input).map_err(|e| e.to_string())?;
+        self.gpu.draw(&mut self.target, program, &mesh, uniforms, &self.units, state).map_err(|e| e.to_string())?;
+        Ok(true)
+    }
+    fn read(&mut self) -> Result<Image, String> {
+        self.target.read(self.gpu).map_err(|e| e.to_string())
+    }
+}
+
+/// The platform's OpenGL running the file's original GLSL.
+struct GlApi<'a> {
+    gl: &'a mut glsl_run_gl::Gl,
+    program: Option<glsl_run_gl::GlProgram>,
+    values: Vec<(String, UniformValue)>,
+    textures: Vec<(u32, glsl_run_gl::GlTexture)>,
+    target: glsl_run_gl::GlTarget,
+}
+
+impl Api for GlApi<'_> {
+    fn clear(&mut self, color: Option<[f64; 4]>, depth: Option<f32>) -> Result<(), String> {
+        self.gl.clear(&self.target, color, depth).map_err(|e| e.to_string())
+    }
+    fn set_uniform(&mut self, name: &str, value: &UniformValue) -> Result<bool, String> {
+        let Some(p) = &self.program else { return Err("`uniform` in a file without shaders".into()) };
+        if !p.has_uniform(name) {
+            return Ok(false);
+        }
+        self.values.retain(|(n, _)| n != name);
+        self.values.push((name.to_string(), value.clone()));
+        Ok(true)
+    }
+    fn texture(&mut self, unit: u32, desc: &TextureDesc) -> Result<(), String> {
+        let compat = self.program.as_ref().is_some_and(|p| p.compat());
+        let t = self.gl.texture(desc, compat).map_err(|e| e.to_string())?;
+        self.textures.retain(|(u, _)| *u != unit);
+        self.textures.push((unit, t));
+        Ok(())
+    }
+    fn draw(&mut self, input: &VertexInput, state: DrawState) -> Result<bool, String> {
+        let Some(p) = &self.program else { return Ok(false) };
+        let units: Vec<(u32, &glsl_run_gl::GlTexture)> = self.textures.iter().map(|(u, t)| (*u, t)).collect();
+        self.gl.draw(&self.target, p, input, &self.values, &units, state).map_err(|e| e.to_string())?;
+        Ok(true)
+    }
+    fn read(&mut self) -> Result<Image, String> {
+        self.gl.read(&self.target).map_err(|e| e.to_string())
+    }
+}
+
+struct Runner<'g> {
+    api: Box<dyn Api + 'g>,
+    width: u32,
+    height: u32,
     clear_color: [f64; 4],
     clear_depth: f32,
     mask_color: bool,
@@ -301,19 +388,17 @@ impl Runner<'_> {
     }
 
     fn draw(&mut self, input: VertexInput) -> Result<(), Stop> {
-        let (Some(program), Some(uniforms)) = (&self.program, self.uniforms.as_mut()) else {
-            return Err(Stop::Skip("drawing without shaders needs fixed-function fragment processing, which is not supported".into()));
-        };
-        let mesh = self.gpu.upload(program, &input).map_err(|e| Stop::Fail(e.to_string()))?;
         let state = DrawState { depth_test: self.depth_test, cull: if self.cull { glsl_run_gpu::Cull::Back } else { glsl_run_gpu::Cull::None } };
-        self.gpu.draw(&mut self.target, program, &mesh, uniforms, &self.units, state).map_err(|e| Stop::Fail(e.to_string()))?;
+        if !self.api.draw(&input, state).map_err(Stop::Fail)? {
+            return Err(Stop::Skip("drawing without shaders needs fixed-function fragment processing, which is not supported".into()));
+        }
         self.image = None;
         Ok(())
     }
 
     fn framebuffer(&mut self) -> Result<&Image, Stop> {
         if self.image.is_none() {
-            self.image = Some(self.target.read(self.gpu).map_err(|e| Stop::Fail(e.to_string()))?);
+            self.image = Some(self.api.read().map_err(Stop::Fail)?);
         }
         self.image.as_ref().ok_or_else(|| Stop::Fail("no framebuffer".into()))
     }
@@ -371,15 +456,12 @@ impl Runner<'_> {
         if value.len() != want {
             return Err(Stop::Fail(format!("line {line}: a {ty} takes {want} values, {} given", value.len())));
         }
-        let Some(uniforms) = self.uniforms.as_mut() else {
-            return Err(Stop::Fail(format!("line {line}: `uniform` in a file without shaders")));
-        };
-        match uniforms.set(name, &value) {
-            Ok(()) => Ok(()),
+        match self.api.set_uniform(name, &value) {
+            Ok(true) => Ok(()),
             // piglit fails a `uniform` command whose location is -1 (unknown or inactive).
-            Err(glsl_run_gpu::SetError::Inactive(n)) => {
-                self.result.inactive.push(n.clone());
-                Err(Stop::Fail(format!("line {line}: cannot get the location of uniform `{n}`: the program has no active uniform of that name")))
+            Ok(false) => {
+                self.result.inactive.push(name.to_string());
+                Err(Stop::Fail(format!("line {line}: cannot get the location of uniform `{name}`: the program has no active uniform of that name")))
             }
             Err(e) => Err(Stop::Fail(format!("line {line}: {e}"))),
         }
@@ -438,8 +520,7 @@ impl Runner<'_> {
             other => return Err(Stop::Skip(format!("line {line}: unsupported texture kind `{other}`"))),
         };
         let desc = TextureDesc { width, height, layers: 1, dim: TextureDim::D2, data, filter: glsl_run_gpu::Filter::Nearest, wrap: Wrap::ClampToEdge, mipmaps: false };
-        let t = self.gpu.create_texture(&desc).map_err(|e| Stop::Fail(format!("line {line}: {e}")))?;
-        self.units.bind(unit, t);
+        self.api.texture(unit, &desc).map_err(|e| Stop::Fail(format!("line {line}: {e}")))?;
         Ok(())
     }
 
@@ -455,7 +536,7 @@ impl Runner<'_> {
             ["clear"] => {
                 let c = self.mask_color.then_some(self.clear_color);
                 let d = self.mask_depth.then_some(self.clear_depth);
-                self.gpu.clear(&self.target, c, d);
+                self.api.clear(c, d).map_err(Stop::Fail)?;
                 self.image = None;
             }
             ["clear", "color", ..] => {
@@ -478,7 +559,7 @@ impl Runner<'_> {
                 }
                 let (mut x, mut y, mut ww, mut hh) = (v[0], v[1], v[2], v[3]);
                 if ortho {
-                    let (fw, fh) = (self.target.width as f32, self.target.height as f32);
+                    let (fw, fh) = (self.width as f32, self.height as f32);
                     (x, y, ww, hh) = (-1.0 + 2.0 * x / fw, -1.0 + 2.0 * y / fh, 2.0 * ww / fw, 2.0 * hh / fh);
                 }
                 let tc = tex.then(|| [v[4], v[5], v[6], v[7]]);
@@ -526,7 +607,7 @@ impl Runner<'_> {
                 if v.len() != want {
                     return Err(Stop::Fail(format!("line {n}: `probe all {fmt}` takes {want} numbers")));
                 }
-                let (w, h) = (i64::from(self.target.width), i64::from(self.target.height));
+                let (w, h) = (i64::from(self.width), i64::from(self.height));
                 self.probe(n, 0, 0, w, h, &v, true)?;
             }
             ["probe", fmt @ ("rgba" | "rgb"), ..] | ["relative", "probe", fmt @ ("rgba" | "rgb"), ..] => {
@@ -537,12 +618,12 @@ impl Runner<'_> {
                     return Err(Stop::Fail(format!("line {n}: `probe {fmt}` takes x y and {want} numbers")));
                 }
                 let (x, y) = if relative {
-                    ((v[0] * self.target.width as f32) as i64, (v[1] * self.target.height as f32) as i64)
+                    ((v[0] * self.width as f32) as i64, (v[1] * self.height as f32) as i64)
                 } else {
                     (v[0] as i64, v[1] as i64)
                 };
-                let x = x.min(i64::from(self.target.width) - 1);
-                let y = y.min(i64::from(self.target.height) - 1);
+                let x = x.min(i64::from(self.width) - 1);
+                let y = y.min(i64::from(self.height) - 1);
                 self.probe(n, x, y, 1, 1, &v[2..], false)?;
             }
             ["probe", "rect", fmt @ ("rgba" | "rgb"), ..] | ["relative", "probe", "rect", fmt @ ("rgba" | "rgb"), ..] => {
@@ -552,7 +633,7 @@ impl Runner<'_> {
                 if v.len() != 4 + want {
                     return Err(Stop::Fail(format!("line {n}: `probe rect {fmt}` takes (x, y, w, h) and {want} numbers")));
                 }
-                let (fw, fh) = (self.target.width as f32, self.target.height as f32);
+                let (fw, fh) = (self.width as f32, self.height as f32);
                 let r = if relative { [v[0] * fw, v[1] * fh, v[2] * fw, v[3] * fh] } else { [v[0], v[1], v[2], v[3]] };
                 self.probe(n, r[0] as i64, r[1] as i64, r[2] as i64, r[3] as i64, &v[4..], true)?;
             }
@@ -578,14 +659,7 @@ fn result(path: &str, outcome: Outcome) -> FileResult {
 /// Compiles a file's shaders (a generated vertex stage when it has none) and puts them on the
 /// device, with GL's initial uniform state.
 fn build_program(gpu: &Gpu, name: &str, text: &str, t: &ShaderTest, fs_section: &parse::Section) -> Result<(Program, Uniforms), Box<FileResult>> {
-    let fs_text = parse::isolate(text, fs_section);
-    let (fv, fcompat) = source_version(&text[fs_section.body.clone()]);
-    let (vs_name, vs_text) = match (&t.vertex, t.vertex_passthrough) {
-        (Some(s), _) => (name.to_string(), parse::isolate(text, s)),
-        (None, true) => ("[vertex shader passthrough]".to_string(), passthrough_vs(fv, fcompat)),
-        (None, false) => ("[fixed-function vertex processing]".to_string(), fixed_function_vs(&text[fs_section.body.clone()])),
-    };
-    let files = [SourceFile::new(vs_name, vs_text), SourceFile::new(name, fs_text)];
+    let files = sources(name, text, t, fs_section);
     let tr = match translate(&files, &[(Stage::Vertex, 0), (Stage::Fragment, 1)]) {
         Ok(t) => t,
         Err(f) => {
@@ -621,41 +695,93 @@ pub fn run_file(gpu: &Gpu, path: &Path) -> FileResult {
     run_text(gpu, &name, &text)
 }
 
-/// Runs a file's text (`name` is used in messages and diagnostics).
-pub fn run_text(gpu: &Gpu, name: &str, text: &str) -> FileResult {
+/// The checks every run starts with: sections, requirements, commands, vertex data.
+struct Checked {
+    t: ShaderTest,
+    req: Requirements,
+    columns: Option<Columns>,
+}
+
+fn check(name: &str, text: &str) -> Result<Checked, Box<FileResult>> {
     let t = parse(text);
     if let Some((s, line)) = t.unsupported.first() {
-        return result(name, Outcome::Skip(format!("line {line}: unsupported section [{s}]")));
+        return Err(Box::new(result(name, Outcome::Skip(format!("line {line}: unsupported section [{s}]")))));
     }
-    let req = match requirements(&t.requires) {
-        Ok(r) => r,
-        Err(why) => return result(name, Outcome::Skip(why)),
-    };
+    let req = requirements(&t.requires).map_err(|why| Box::new(result(name, Outcome::Skip(why))))?;
     if let Some(l) = t.test.iter().find(|l| !supported(&l.text)) {
-        return result(name, Outcome::Skip(format!("line {}: unsupported command `{}`", l.number, l.text)));
+        return Err(Box::new(result(name, Outcome::Skip(format!("line {}: unsupported command `{}`", l.number, l.text)))));
     }
-    let columns = match vertex_data(&t.vertex_data) {
-        Ok(c) => c,
-        Err(why) => return result(name, Outcome::Fail(why)),
+    if t.fragment.is_none() && (t.vertex.is_some() || t.vertex_passthrough) {
+        return Err(Box::new(result(name, Outcome::Skip("a vertex shader without a [fragment shader] needs fixed-function fragment processing".into()))));
+    }
+    let columns = vertex_data(&t.vertex_data).map_err(|why| Box::new(result(name, Outcome::Fail(why))))?;
+    Ok(Checked { t, req, columns })
+}
+
+/// The vertex and fragment sources of a file, as compiled (file positions kept).
+fn sources(name: &str, text: &str, t: &ShaderTest, fs_section: &parse::Section) -> [SourceFile; 2] {
+    let fs_text = parse::isolate(text, fs_section);
+    let (fv, fcompat) = source_version(&text[fs_section.body.clone()]);
+    let (vs_name, vs_text) = match (&t.vertex, t.vertex_passthrough) {
+        (Some(s), _) => (name.to_string(), parse::isolate(text, s)),
+        (None, true) => ("[vertex shader passthrough]".to_string(), passthrough_vs(fv, fcompat)),
+        (None, false) => ("[fixed-function vertex processing]".to_string(), fixed_function_vs(&text[fs_section.body.clone()])),
     };
-    let target = match Target::new(gpu, req.size.0, req.size.1, 1, req.depth) {
+    [SourceFile::new(vs_name, vs_text), SourceFile::new(name, fs_text)]
+}
+
+/// Runs a file's text on glsl-run (`name` is used in messages and diagnostics).
+pub fn run_text(gpu: &Gpu, name: &str, text: &str) -> FileResult {
+    let c = match check(name, text) {
+        Ok(c) => c,
+        Err(r) => return *r,
+    };
+    let target = match Target::new(gpu, c.req.size.0, c.req.size.1, 1, c.req.depth) {
         Ok(t) => t,
         Err(e) => return result(name, Outcome::Fail(e.to_string())),
     };
-    let (program, uniforms) = match &t.fragment {
-        None if t.vertex.is_none() && !t.vertex_passthrough => (None, None),
-        None => return result(name, Outcome::Skip("a vertex shader without a [fragment shader] needs fixed-function fragment processing".into())),
-        Some(fs_section) => match build_program(gpu, name, text, &t, fs_section) {
-            Ok((p, u)) => (Some(p), Some(u)),
+    let program = match &c.t.fragment {
+        None => None,
+        Some(fs) => match build_program(gpu, name, text, &c.t, fs) {
+            Ok(p) => Some(p),
             Err(r) => return *r,
         },
     };
+    let api = WgpuApi { gpu, program, units: TextureUnits::default(), target };
+    execute(Box::new(api), name, c)
+}
+
+/// Runs a file's original GLSL on the platform's OpenGL (for `--compare-gl`).
+pub fn run_text_gl(gl: &mut glsl_run_gl::Gl, name: &str, text: &str) -> FileResult {
+    let c = match check(name, text) {
+        Ok(c) => c,
+        Err(r) => return *r,
+    };
+    let program = match &c.t.fragment {
+        None => None,
+        Some(fs) => {
+            let [vs, fs] = sources(name, text, &c.t, fs);
+            match gl.program(&vs.text, &fs.text) {
+                Ok(p) => Some(p),
+                Err(e) => return result(name, Outcome::Fail(format!("OpenGL: {e}"))),
+            }
+        }
+    };
+    let compat = program.as_ref().is_some_and(|p| p.compat());
+    let target = match gl.target(c.req.size.0, c.req.size.1, 1, c.req.depth, compat) {
+        Ok(t) => t,
+        Err(e) => return result(name, Outcome::Fail(e.to_string())),
+    };
+    let api = GlApi { gl, program, values: Vec::new(), textures: Vec::new(), target };
+    execute(Box::new(api), name, c)
+}
+
+fn execute(api: Box<dyn Api + '_>, name: &str, c: Checked) -> FileResult {
+    let Checked { t, req, columns } = c;
     let mut r = Runner {
-        gpu,
-        program,
-        uniforms,
-        units: TextureUnits::default(),
-        target,
+        api,
+        width: req.size.0,
+        height: req.size.1,
         clear_color: [0.0; 4],
         clear_depth: 1.0,
         mask_color: false,
@@ -669,7 +795,9 @@ pub fn run_text(gpu: &Gpu, name: &str, text: &str) -> FileResult {
         path: name.to_string(),
     };
     // GL's framebuffer starts undefined; shader_runner clears it to black first.
-    r.gpu.clear(&r.target, Some([0.0; 4]), req.depth.then_some(1.0));
+    if let Err(e) = r.api.clear(Some([0.0; 4]), req.depth.then_some(1.0)) {
+        return result(name, Outcome::Fail(e));
+    }
     let commands = t.test.clone();
     for l in &commands {
         match r.command(l) {

@@ -24,6 +24,56 @@ pub struct Args {
     /// Files run at once [default: the number of CPUs].
     #[arg(long)]
     jobs: Option<usize>,
+    /// Also run each file's original GLSL on the platform's OpenGL (headless EGL) and compare the
+    /// final framebuffers; a file whose images differ by more than --max-diff fails.
+    #[arg(long)]
+    compare_gl: bool,
+    /// With --compare-gl: the largest difference allowed after a 3×3 neighbourhood minimum, in
+    /// 8-bit steps.
+    #[arg(long, default_value_t = 2)]
+    max_diff: u8,
+}
+
+/// The OpenGL side of `--compare-gl` for one file.
+fn compare_with_gl(gl: &mut Option<Result<glsl_run_gl::Gl, String>>, f: &Path, r: &mut FileResult, max_diff: u8) {
+    let gl = match gl.get_or_insert_with(|| glsl_run_gl::Gl::new().map_err(|e| e.to_string())) {
+        Ok(g) => g,
+        Err(e) => {
+            r.outcome = Outcome::Fail(format!("--compare-gl: {e}"));
+            return;
+        }
+    };
+    let text = match std::fs::read(f) {
+        Ok(b) => String::from_utf8_lossy(&b).into_owned(),
+        Err(_) => return,
+    };
+    let g = glsl_run_shadertest::run_text_gl(gl, &r.path, &text);
+    let note = match (&r.image, &g.image) {
+        (Some(a), Some(b)) => match glsl_run_image::compare(a, b) {
+            Some(d) => {
+                let s = format!(
+                    "OpenGL {}; images: max {}/255, RMSE {:.3}, {} pixels > 1/255, after 3×3 neighbourhood {}/255",
+                    g.outcome.word(),
+                    d.max,
+                    d.rmse,
+                    d.pixels_over_1,
+                    d.max_neighbourhood
+                );
+                if d.max_neighbourhood > max_diff && !matches!(r.outcome, Outcome::Skip(_)) {
+                    r.outcome = Outcome::Fail(format!("glsl-run and OpenGL draw different pictures ({s})"));
+                    return;
+                }
+                s
+            }
+            None => "OpenGL framebuffer has another size".into(),
+        },
+        _ => format!("OpenGL {}: {}", g.outcome.word(), g.outcome.reason()),
+    };
+    if g.outcome.word() != r.outcome.word() && matches!(r.outcome, Outcome::Pass) {
+        r.outcome = Outcome::Fail(format!("passes on glsl-run but {} on OpenGL: {}", g.outcome.word(), g.outcome.reason()));
+        return;
+    }
+    r.failures.push(format!("compare-gl: {note}"));
 }
 
 fn collect(p: &Path, out: &mut Vec<PathBuf>) -> Result<()> {
@@ -45,9 +95,10 @@ fn collect(p: &Path, out: &mut Vec<PathBuf>) -> Result<()> {
 }
 
 fn line(r: &FileResult) -> String {
+    let gl = r.failures.iter().find_map(|f| f.strip_prefix("compare-gl: ")).map(|n| format!(" ({n})")).unwrap_or_default();
     match &r.outcome {
-        Outcome::Pass => format!("PASS {}", r.path),
-        o => format!("{} {}: {}", o.word(), r.path, o.reason()),
+        Outcome::Pass => format!("PASS {}{gl}", r.path),
+        o => format!("{} {}: {}{gl}", o.word(), r.path, o.reason()),
     }
 }
 
@@ -86,6 +137,10 @@ fn run_inner(args: Args) -> Result<u8> {
         std::fs::create_dir_all(d).map_err(|e| anyhow::anyhow!("cannot create {}: {e}", d.display()))?;
     }
     let gpu = Gpu::new(args.backend.choice())?;
+    if args.compare_gl {
+        let gl = glsl_run_gl::Gl::new().map_err(|e| anyhow::anyhow!("{e} (--compare-gl needs OpenGL 3.3+ through EGL, e.g. Mesa's libegl-mesa0 and libgl1-mesa-dri)"))?;
+        drop(gl);
+    }
     let jobs = args.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(2, |n| n.get())).clamp(1, 64).min(files.len());
     let next = std::sync::atomic::AtomicUsize::new(0);
     let (tx, rx) = std::sync::mpsc::channel::<(usize, FileResult)>();
@@ -97,7 +152,10 @@ fn run_inner(args: Args) -> Result<u8> {
         for _ in 0..jobs {
             let tx = tx.clone();
             let (gpu, files, next) = (&gpu, &files, &next);
+            let (compare, max_diff) = (args.compare_gl, args.max_diff);
             s.spawn(move || {
+                // GL contexts belong to a thread: one per worker, made on first use.
+                let mut gl: Option<Result<glsl_run_gl::Gl, String>> = None;
                 loop {
                     let i = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
                     let Some(f) = files.get(i) else { break };
@@ -111,6 +169,10 @@ fn run_inner(args: Args) -> Result<u8> {
                         diagnostics: None,
                         image: None,
                     });
+                    let mut r = r;
+                    if compare {
+                        compare_with_gl(&mut gl, f, &mut r, max_diff);
+                    }
                     if tx.send((i, r)).is_err() {
                         break;
                     }
