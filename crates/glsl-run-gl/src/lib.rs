@@ -39,6 +39,7 @@ struct Ctx {
 type PointerFn = unsafe extern "system" fn(i32, u32, i32, *const std::ffi::c_void);
 type NormalPointerFn = unsafe extern "system" fn(u32, i32, *const std::ffi::c_void);
 type CapFn = unsafe extern "system" fn(u32);
+type LoadMatrixFn = unsafe extern "system" fn(*const f32);
 
 /// The compatibility profile's client arrays, which feed `gl_Vertex`, `gl_Normal`, `gl_Color`
 /// and `gl_MultiTexCoordN` (glow does not load them).
@@ -51,12 +52,17 @@ struct Legacy {
     enable: CapFn,
     disable: CapFn,
     client_active_texture: CapFn,
+    matrix_mode: CapFn,
+    load_matrix: LoadMatrixFn,
 }
 
 const VERTEX_ARRAY: u32 = 0x8074;
 const NORMAL_ARRAY: u32 = 0x8075;
 const COLOR_ARRAY: u32 = 0x8076;
 const TEXTURE_COORD_ARRAY: u32 = 0x8078;
+const MODELVIEW: u32 = 0x1700;
+const IDENTITY: [f32; 16] = [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+const PROJECTION: u32 = 0x1701;
 
 fn load_legacy(egl: &Egl) -> Option<Legacy> {
     let f = |name: &str| egl.get_proc_address(name);
@@ -69,6 +75,8 @@ fn load_legacy(egl: &Egl) -> Option<Legacy> {
             enable: std::mem::transmute::<extern "system" fn(), CapFn>(f("glEnableClientState")?),
             disable: std::mem::transmute::<extern "system" fn(), CapFn>(f("glDisableClientState")?),
             client_active_texture: std::mem::transmute::<extern "system" fn(), CapFn>(f("glClientActiveTexture")?),
+            matrix_mode: std::mem::transmute::<extern "system" fn(), CapFn>(f("glMatrixMode")?),
+            load_matrix: std::mem::transmute::<extern "system" fn(), LoadMatrixFn>(f("glLoadMatrixf")?),
         })
     }
 }
@@ -244,6 +252,7 @@ pub struct GlTarget {
 pub struct GlTexture {
     texture: glow::Texture,
     target: u32,
+    compat: bool,
 }
 
 fn components(ty: u32) -> usize {
@@ -454,7 +463,7 @@ impl Gl {
             } as i32;
             gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_WRAP_S, wrap);
             gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_WRAP_T, wrap);
-            Ok(GlTexture { texture: t, target: glow::TEXTURE_2D })
+            Ok(GlTexture { texture: t, target: glow::TEXTURE_2D, compat })
         }
     }
 
@@ -500,6 +509,19 @@ impl Gl {
             for (name, v) in values {
                 set_uniform(gl, p, name, v);
             }
+            // The legacy matrix built-ins (`gl_ModelViewMatrix`, `gl_NormalMatrix`, `ftransform()`,
+            // ...) are the fixed-function matrix stacks: load their tops (identity if not given).
+            if let Some(lg) = self.legacy() {
+                for (mode, name) in [(MODELVIEW, "gl_ModelViewMatrix"), (PROJECTION, "gl_ProjectionMatrix")] {
+                    let m = match values.iter().find(|(n, _)| n == name) {
+                        Some((_, UniformValue::Float(v))) if v.len() == 16 => v.clone(),
+                        _ => IDENTITY.to_vec(),
+                    };
+                    (lg.matrix_mode)(mode);
+                    (lg.load_matrix)(m.as_ptr());
+                }
+                (lg.matrix_mode)(MODELVIEW);
+            }
             let mut ubos = Vec::new();
             for b in &p.blocks {
                 let mut bytes = vec![0u8; b.size.max(0) as usize];
@@ -513,6 +535,14 @@ impl Gl {
                 gl.buffer_data_u8_slice(glow::UNIFORM_BUFFER, &bytes, glow::STREAM_DRAW);
                 gl.bind_buffer_base(glow::UNIFORM_BUFFER, b.binding, Some(ubo));
                 ubos.push(ubo);
+            }
+            // Nothing from an earlier draw stays on a unit: an unbound unit reads GL's
+            // incomplete texture, as glsl-run's do.
+            for unit in 0..32 {
+                gl.active_texture(glow::TEXTURE0 + unit);
+                for target in [glow::TEXTURE_1D, glow::TEXTURE_2D, glow::TEXTURE_3D, glow::TEXTURE_CUBE_MAP, glow::TEXTURE_2D_ARRAY] {
+                    gl.bind_texture(target, None);
+                }
             }
             for (unit, tex) in units {
                 gl.active_texture(glow::TEXTURE0 + unit);
@@ -639,6 +669,13 @@ impl Gl {
             gl.read_pixels(0, 0, t.width as i32, t.height as i32, glow::RGBA, glow::UNSIGNED_BYTE, glow::PixelPackData::Slice(Some(&mut rows)));
         }
         Ok(Image::from_bottom_up(t.width, t.height, &rows))
+    }
+
+    pub fn delete_texture(&mut self, t: GlTexture) {
+        if self.make_current(t.compat).is_err() {
+            return;
+        }
+        unsafe { self.ctx().delete_texture(t.texture) };
     }
 
     pub fn delete_target(&mut self, t: GlTarget) {

@@ -394,6 +394,14 @@ impl Gpu {
         let mut views: Vec<(u32, Arc<wgpu::TextureView>, u32, Arc<wgpu::Sampler>, bool)> = Vec::new();
         for (i, t) in r.textures.iter().enumerate() {
             let unit = uniforms.units.get(i).copied().unwrap_or(0);
+            // OpenGL refuses the draw (GL_INVALID_OPERATION) when samplers of different types
+            // read the same unit; so does glsl-run, rather than draw something GL would not.
+            if let Some(o) = r.textures[..i].iter().enumerate().find(|(j, o)| uniforms.units.get(*j).copied().unwrap_or(0) == unit && o.gl_type != t.gl_type).map(|(_, o)| o) {
+                return Err(GpuError::Input(format!(
+                    "samplers `{}` ({}) and `{}` ({}) both read texture unit {unit}; OpenGL refuses such a draw (GL_INVALID_OPERATION): give one of them another unit (in a scene: `[uniforms] {} = 1`)",
+                    o.name, o.gl_type, t.name, t.gl_type, t.name
+                )));
+            }
             let want = view_dimension(&t.dimension);
             let bound = units.units.get(&unit).filter(|tex| {
                 let d = match tex.dim {
@@ -410,7 +418,7 @@ impl Gpu {
             }
             let (view, sampler) = match bound {
                 Some(tex) => (tex.view.clone(), tex.sampler.clone()),
-                None => (self.fallbacks.view(want), self.fallbacks.sampler.clone()),
+                None => self.fallbacks.get(want, &t.sample_type),
             };
             views.push((t.texture_binding, view, t.sampler_binding, sampler, t.multisampled));
         }

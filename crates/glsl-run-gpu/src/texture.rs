@@ -25,47 +25,86 @@ impl TextureUnits {
     }
 }
 
+/// What an unbound sampler reads: OpenGL's incomplete texture, (0, 0, 0, 1), of each view
+/// dimension and sample type (`float`, `int`, `uint`; `depth` reads 0).
 pub(crate) struct Fallbacks {
-    pub by_dim: Vec<(wgpu::TextureViewDimension, Arc<wgpu::TextureView>)>,
+    pub by_kind: Vec<((wgpu::TextureViewDimension, &'static str), Arc<wgpu::TextureView>)>,
     pub sampler: Arc<wgpu::Sampler>,
+    pub comparison: Arc<wgpu::Sampler>,
 }
 
 impl Fallbacks {
     pub fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> Fallbacks {
-        let mut by_dim = Vec::new();
-        for (vd, dim, layers) in [
-            (wgpu::TextureViewDimension::D1, wgpu::TextureDimension::D1, 1),
-            (wgpu::TextureViewDimension::D2, wgpu::TextureDimension::D2, 1),
-            (wgpu::TextureViewDimension::D2Array, wgpu::TextureDimension::D2, 1),
-            (wgpu::TextureViewDimension::D3, wgpu::TextureDimension::D3, 1),
-            (wgpu::TextureViewDimension::Cube, wgpu::TextureDimension::D2, 6),
-        ] {
-            let t = device.create_texture(&wgpu::TextureDescriptor {
-                label: Some("glsl-run incomplete texture"),
-                size: wgpu::Extent3d { width: 1, height: 1, depth_or_array_layers: layers },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: dim,
-                format: wgpu::TextureFormat::Rgba8Unorm,
-                usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-                view_formats: &[],
-            });
-            let data: Vec<u8> = [0u8, 0, 0, 255].iter().copied().cycle().take(4 * layers as usize).collect();
-            queue.write_texture(
-                wgpu::TexelCopyTextureInfo { texture: &t, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
-                &data,
-                wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(4), rows_per_image: Some(1) },
-                wgpu::Extent3d { width: 1, height: 1, depth_or_array_layers: layers },
-            );
-            let view = t.create_view(&wgpu::TextureViewDescriptor { dimension: Some(vd), ..Default::default() });
-            by_dim.push((vd, Arc::new(view)));
+        let mut by_kind = Vec::new();
+        let kinds: [(&'static str, wgpu::TextureFormat, [u8; 4]); 4] = [
+            ("float", wgpu::TextureFormat::Rgba8Unorm, [0, 0, 0, 255]),
+            ("sint", wgpu::TextureFormat::Rgba8Sint, [0, 0, 0, 1]),
+            ("uint", wgpu::TextureFormat::Rgba8Uint, [0, 0, 0, 1]),
+            ("depth", wgpu::TextureFormat::Depth32Float, [0; 4]),
+        ];
+        for (kind, format, texel) in kinds {
+            for (vd, dim, layers) in [
+                (wgpu::TextureViewDimension::D1, wgpu::TextureDimension::D1, 1),
+                (wgpu::TextureViewDimension::D2, wgpu::TextureDimension::D2, 1),
+                (wgpu::TextureViewDimension::D2Array, wgpu::TextureDimension::D2, 1),
+                (wgpu::TextureViewDimension::D3, wgpu::TextureDimension::D3, 1),
+                (wgpu::TextureViewDimension::Cube, wgpu::TextureDimension::D2, 6),
+            ] {
+                let depth = kind == "depth";
+                if depth && matches!(dim, wgpu::TextureDimension::D1 | wgpu::TextureDimension::D3) {
+                    continue;
+                }
+                let t = device.create_texture(&wgpu::TextureDescriptor {
+                    label: Some("glsl-run incomplete texture"),
+                    size: wgpu::Extent3d { width: 1, height: 1, depth_or_array_layers: layers },
+                    mip_level_count: 1,
+                    sample_count: 1,
+                    dimension: dim,
+                    format,
+                    // Depth: wgpu zero-initialises textures, and 0 is what it should hold.
+                    usage: if depth {
+                        wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::RENDER_ATTACHMENT
+                    } else {
+                        wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST
+                    },
+                    view_formats: &[],
+                });
+                if !depth {
+                    let data: Vec<u8> = texel.iter().copied().cycle().take(4 * layers as usize).collect();
+                    queue.write_texture(
+                        wgpu::TexelCopyTextureInfo { texture: &t, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
+                        &data,
+                        wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(4), rows_per_image: Some(1) },
+                        wgpu::Extent3d { width: 1, height: 1, depth_or_array_layers: layers },
+                    );
+                }
+                let view = t.create_view(&wgpu::TextureViewDescriptor { dimension: Some(vd), ..Default::default() });
+                by_kind.push(((vd, kind), Arc::new(view)));
+            }
         }
         let sampler = Arc::new(device.create_sampler(&wgpu::SamplerDescriptor::default()));
-        Fallbacks { by_dim, sampler }
+        // GL's default comparison function.
+        let comparison = Arc::new(device.create_sampler(&wgpu::SamplerDescriptor { compare: Some(wgpu::CompareFunction::LessEqual), ..Default::default() }));
+        Fallbacks { by_kind, sampler, comparison }
     }
 
-    pub fn view(&self, d: wgpu::TextureViewDimension) -> Arc<wgpu::TextureView> {
-        self.by_dim.iter().find(|(x, _)| *x == d).map_or_else(|| self.by_dim[1].1.clone(), |(_, v)| v.clone())
+    /// The incomplete texture for a view dimension and sample type, with a sampler of the
+    /// binding type the program declares.
+    pub fn get(&self, d: wgpu::TextureViewDimension, sample_type: &str) -> (Arc<wgpu::TextureView>, Arc<wgpu::Sampler>) {
+        let kind = match sample_type {
+            "int" => "sint",
+            "uint" => "uint",
+            "depth" => "depth",
+            _ => "float",
+        };
+        let view = self
+            .by_kind
+            .iter()
+            .find(|((x, k), _)| *x == d && *k == kind)
+            .or_else(|| self.by_kind.iter().find(|((x, k), _)| *x == wgpu::TextureViewDimension::D2 && *k == kind))
+            .map_or_else(|| self.by_kind[1].1.clone(), |(_, v)| v.clone());
+        let sampler = if kind == "depth" { self.comparison.clone() } else { self.sampler.clone() };
+        (view, sampler)
     }
 }
 

@@ -3,7 +3,7 @@
 //! `glsl-run-gpu`. Used by `glsl-run render`, the render snapshot tests and the benchmarks, so
 //! all three draw the same way.
 
-use glsl_run_gpu::{Cull, DrawState, Filter, Gpu, GpuError, Program, Target, TextureDesc, TextureDim, TextureUnits, Topology, UniformValue, Uniforms, Uploaded, VertexAttribute, VertexInput, VertexValues, Wrap};
+use glsl_run_gpu::{Cull, DrawState, Filter, Gpu, GpuError, Program, Target, TextureDesc, TextureDim, TextureUnits, Topology, UniformValue, Uniforms, Uploaded, VertexInput, Wrap};
 use glsl_run_image::Image;
 use glsl_run_scene::{FillReport, Scene, SceneError, Value};
 use std::time::{Duration, Instant};
@@ -113,7 +113,7 @@ pub fn prepare_program(gpu: &Gpu, program: Program, scene: &Scene) -> Result<Pre
     let input = VertexInput {
         topology: Topology::Triangles,
         count: mesh.indices.len() as u32,
-        attributes: attrs.into_iter().map(|(name, components, v)| VertexAttribute { name, components, values: VertexValues::F32(v) }).collect(),
+        attributes: attrs,
         indices: Some(mesh.indices.clone()),
         constant_missing: false,
     };
@@ -174,16 +174,28 @@ pub fn render_gl(gl: &mut glsl_run_gl::Gl, vs: &str, fs: &str, p: &Prepared) -> 
     let prog = gl.program(vs, fs).map_err(e)?;
     let target = gl.target(p.width, p.height, p.samples, true, prog.compat()).map_err(e)?;
     let mut textures = Vec::new();
-    for (unit, d) in &p.textures {
-        textures.push((*unit, gl.texture(d, prog.compat()).map_err(e)?));
-    }
-    let units: Vec<(u32, &glsl_run_gl::GlTexture)> = textures.iter().map(|(u, t)| (*u, t)).collect();
-    let values: Vec<(String, UniformValue)> = p.report.filled.iter().map(|f| (f.name.clone(), to_gpu_value(&f.value))).collect();
-    gl.clear(&target, Some(p.clear), Some(1.0)).map_err(e)?;
-    gl.draw(&target, &prog, &p.input, &values, &units, p.state).map_err(e)?;
-    let img = gl.read(&target).map_err(e)?;
+    let draw = |gl: &mut glsl_run_gl::Gl, textures: &mut Vec<(u32, glsl_run_gl::GlTexture)>| -> Result<Image, RenderError> {
+        for (unit, d) in &p.textures {
+            textures.push((*unit, gl.texture(d, prog.compat()).map_err(e)?));
+        }
+        let units: Vec<(u32, &glsl_run_gl::GlTexture)> = textures.iter().map(|(u, t)| (*u, t)).collect();
+        let mut values: Vec<(String, UniformValue)> = p.report.filled.iter().map(|f| (f.name.clone(), to_gpu_value(&f.value))).collect();
+        // A compatibility program's matrix built-ins come from the fixed-function matrix stacks.
+        for (name, m) in [("gl_ModelViewMatrix", p.report.modelview), ("gl_ProjectionMatrix", p.report.projection)] {
+            if !values.iter().any(|(n, _)| n == name) {
+                values.push((name.to_string(), UniformValue::Float(m.to_vec())));
+            }
+        }
+        gl.clear(&target, Some(p.clear), Some(1.0)).map_err(e)?;
+        gl.draw(&target, &prog, &p.input, &values, &units, p.state).map_err(e)?;
+        gl.read(&target).map_err(e)
+    };
+    let img = draw(gl, &mut textures);
     gl.delete_target(target);
-    Ok(img)
+    for (_, t) in textures {
+        gl.delete_texture(t);
+    }
+    img
 }
 
 /// Timings of one scene render, step by step.

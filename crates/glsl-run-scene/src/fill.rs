@@ -3,6 +3,7 @@
 //! `gl_ModelViewMatrix`, ...), then the scene's `[uniforms]` table over them; attributes by the
 //! usual names (`VertexPosition`, `aPos`, `in_Position`, `gl_Vertex`, ...).
 
+use glsl_run_inputs::{VertexAttribute, VertexValues};
 use crate::mesh::{self, Mesh};
 use crate::{Scene, SceneError, eye_direction, normal_matrix};
 use glam::{Mat3, Mat4, Vec3, Vec4};
@@ -33,6 +34,10 @@ pub struct FillReport {
     pub inactive: Vec<String>,
     /// Light-array elements the scene has no light for: they stay zero, i.e. off.
     pub lights_off: Vec<String>,
+    /// The scene's model-view and projection matrices (column-major): what a compatibility
+    /// context's fixed-function matrix stacks hold for the same scene.
+    pub modelview: [f32; 16],
+    pub projection: [f32; 16],
 }
 
 /// Components a GL type holds.
@@ -296,7 +301,7 @@ fn table_value(v: &toml::Value, u: &Uniform, elements: usize) -> Result<Value, S
 pub fn fill(r: &Reflection, scene: &Scene, width: u32, height: u32) -> Result<FillReport, SceneError> {
     let (model, view, proj) = scene.matrices(width, height);
     let ctx = Ctx { scene, model, view, proj };
-    let mut report = FillReport::default();
+    let mut report = FillReport { modelview: ctx.mv().to_cols_array(), projection: proj.to_cols_array(), ..FillReport::default() };
     let mut done: Vec<String> = Vec::new();
     // [uniforms] first: it overrides the conventions.
     for (key, v) in &scene.uniforms {
@@ -391,7 +396,7 @@ enum Stream {
 /// Which mesh stream an attribute name asks for.
 fn stream_of(name: &str) -> Option<Stream> {
     let mut n = squash(name);
-    for prefix in ["gl", "piglit", "in", "attr", "vertex", "a", "v", "i"] {
+    for prefix in ["gl", "piglit", "in", "attr", "vertex", "mc", "a", "v", "i"] {
         if n.len() > prefix.len() + 1
             && let Some(rest) = n.strip_prefix(prefix)
             && stream_word(rest).is_some()
@@ -413,19 +418,57 @@ fn stream_word(n: &str) -> Option<Stream> {
     })
 }
 
-/// Vertex data for the program's attributes: (name, components, values).
-#[allow(clippy::type_complexity)]
-pub fn attributes(r: &Reflection, mesh: &Mesh, scene: &Scene) -> Result<Vec<(String, u32, Vec<f32>)>, SceneError> {
+/// Vertex data for the program's attributes, by name: the scene's `[attributes]` first, then the
+/// naming conventions (`VertexPosition`, `aNormal`, `gl_MultiTexCoord0`, ...).
+pub fn attributes(r: &Reflection, mesh: &Mesh, scene: &Scene) -> Result<Vec<VertexAttribute>, SceneError> {
+    let invalid = |m: String| SceneError::Invalid { path: scene.name(), message: m };
+    for key in scene.attributes.keys() {
+        if !r.attributes.iter().any(|a| a.name == *key) {
+            let names: Vec<&str> = r.attributes.iter().map(|a| a.name.as_str()).collect();
+            return Err(invalid(format!("`attributes.{key}`: the program reads no attribute of this name (it reads: {})", names.join(", "))));
+        }
+    }
+    let vertices = mesh.positions.len();
     let mut out = Vec::new();
     for a in &r.attributes {
-        let Some(stream) = stream_of(&a.name) else {
-            return Err(SceneError::Invalid {
-                path: scene.name(),
-                message: format!(
-                    "the program reads attribute `{}` ({}), which the mesh cannot provide: meshes give positions (e.g. `VertexPosition`, `aPos`), normals (`VertexNormal`), colours (`VertexColor`) and texture coordinates (`VertexTexCoord`)",
-                    a.name, a.gl_type
-                ),
-            });
+        let ty = a.gl_type.as_ref();
+        let stream = match scene.attributes.get(&a.name) {
+            Some(toml::Value::String(s)) => Some(stream_word(&squash(s)).ok_or_else(|| {
+                invalid(format!("`attributes.{}`: \"{s}\" is not a mesh stream (use \"position\", \"normal\", \"texcoord\" or \"color\", or a constant such as [1, 0, 0])", a.name))
+            })?),
+            Some(v) => {
+                let want = components(ty).max(1);
+                let mut vals = Vec::new();
+                match v {
+                    toml::Value::Array(xs) => {
+                        for x in xs {
+                            vals.push(x.as_float().or_else(|| x.as_integer().map(|i| i as f64)).ok_or_else(|| invalid(format!("`attributes.{}`: expected numbers", a.name)))?);
+                        }
+                    }
+                    x => vals.push(x.as_float().or_else(|| x.as_integer().map(|i| i as f64)).ok_or_else(|| invalid(format!("`attributes.{}`: expected a number, an array of numbers or a stream name", a.name)))?),
+                }
+                if vals.len() != want {
+                    return Err(invalid(format!("`attributes.{}`: {} ({ty}) takes {want} value(s), got {}", a.name, a.name, vals.len())));
+                }
+                let values = if ty.starts_with("int") || ty.starts_with("ivec") {
+                    VertexValues::I32((0..vertices).flat_map(|_| vals.iter().map(|x| *x as i32)).collect())
+                } else if ty.starts_with("uint") || ty.starts_with("uvec") {
+                    VertexValues::U32((0..vertices).flat_map(|_| vals.iter().map(|x| *x as u32)).collect())
+                } else {
+                    VertexValues::F32((0..vertices).flat_map(|_| vals.iter().map(|x| *x as f32)).collect())
+                };
+                out.push(VertexAttribute { name: a.name.clone(), components: want as u32, values });
+                continue;
+            }
+            None => stream_of(&a.name),
+        };
+        let Some(stream) = stream else {
+            return Err(invalid(format!(
+                "the program reads attribute `{}` ({ty}), which the mesh cannot provide: meshes give positions (e.g. `VertexPosition`, `aPos`), normals (`VertexNormal`), colours (`VertexColor`) and texture coordinates (`VertexTexCoord`); give it a value in the scene, e.g. `[attributes] {} = {}`",
+                a.name,
+                a.name,
+                example_value(ty)
+            )));
         };
         let (k, data): (u32, Vec<f32>) = match stream {
             Stream::Position => (3, mesh.positions.iter().flatten().copied().collect()),
@@ -433,9 +476,17 @@ pub fn attributes(r: &Reflection, mesh: &Mesh, scene: &Scene) -> Result<Vec<(Str
             Stream::TexCoord => (2, mesh.texcoords.iter().flatten().copied().collect()),
             Stream::Color => (4, mesh.positions.iter().flat_map(|_| scene.material.diffuse).collect()),
         };
-        out.push((a.name.clone(), k, data));
+        out.push(VertexAttribute { name: a.name.clone(), components: k, values: VertexValues::F32(data) });
     }
     Ok(out)
+}
+
+/// A constant of a GL type, as a scene writes it.
+fn example_value(ty: &str) -> String {
+    match components(ty) {
+        0 | 1 => if ty.starts_with("int") || ty.starts_with("uint") { "0".into() } else { "0.0".into() },
+        n => format!("[{}]", vec!["0.0"; n].join(", ")),
+    }
 }
 
 #[cfg(test)]

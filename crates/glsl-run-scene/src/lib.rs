@@ -283,6 +283,10 @@ pub struct Scene {
     /// Any uniform by GL name; overrides everything else.
     #[serde(default)]
     pub uniforms: toml::Table,
+    /// Vertex attributes the mesh cannot name by convention: a stream (`aSplat = "normal"`) or
+    /// a value every vertex gets (`aTangent = [1, 0, 0]`, `MaterialId = 2`).
+    #[serde(default)]
+    pub attributes: toml::Table,
     /// Where the scene came from (for messages) and what relative paths are relative to.
     #[serde(skip)]
     pub source: Option<PathBuf>,

@@ -37,8 +37,11 @@ pub struct Args {
     #[arg(long)]
     compare_gl: bool,
     /// With --compare-gl: write a heat map of the difference.
-    #[arg(long, value_name = "PNG")]
+    #[arg(long, value_name = "PNG", requires = "compare_gl")]
     diff_out: Option<PathBuf>,
+    /// With --compare-gl: write what OpenGL drew.
+    #[arg(long, value_name = "PNG", requires = "compare_gl")]
+    gl_out: Option<PathBuf>,
     /// With --compare-gl: the largest difference allowed after a 3×3 neighbourhood minimum, in
     /// 8-bit steps.
     #[arg(long, default_value_t = 2)]
@@ -162,6 +165,9 @@ fn run_inner(args: Args) -> Result<u8> {
             "{verdict}: glsl-run vs {} ({}): max {} /255, RMSE {:.3}, {} pixels differ by more than 1/255, max after 3×3 neighbourhood {} /255 (allowed {})",
             gl.renderer, gl.version, d.max, d.rmse, d.pixels_over_1, d.max_neighbourhood, args.max_diff
         );
+        if let Some(out) = &args.gl_out {
+            reference.write_png(out)?;
+        }
         if let Some(out) = &args.diff_out
             && let Some(h) = glsl_run_image::heat_map(&img, &reference, 16)
         {
