@@ -31,6 +31,7 @@ fn main() -> Result<()> {
         ["bless-render"] => bless_render(),
         ["bench", "render"] => bench_render(),
         ["bench", "growth"] => bench_growth(),
+        ["hard-cases"] => hard_cases(),
         ["bench-point", seg, rings, size, backend, frames] => bench_point(seg.parse()?, rings.parse()?, size.parse()?, backend, frames.parse()?),
         ["profile-translate", name, secs] => {
             // A loop to attach a profiler to: translate one lecture program for `secs` seconds.
@@ -48,7 +49,7 @@ fn main() -> Result<()> {
             Ok(())
         }
         _ => {
-            eprintln!("usage: cargo xtask bench [translate] | bless-render");
+            eprintln!("usage: cargo xtask bench [translate|render|growth] | hard-cases | bless-render");
             bail!("unknown xtask command: {args:?}")
         }
     }
@@ -191,18 +192,47 @@ fn frame_times(gpu: &glsl_run_gpu::Gpu, p: &mut glsl_run_render::Prepared, targe
     Ok(v)
 }
 
+/// Median frame time of the original GLSL on the platform's OpenGL: inputs uploaded once, a
+/// frame = clear + draw + glFinish.
+fn gl_frame_times(gl: &mut glsl_run_gl::Gl, vs: &str, fs: &str, p: &glsl_run_render::Prepared, frames: usize) -> Result<(Vec<Duration>, glsl_run_image::Image)> {
+    let e = |e: glsl_run_gl::GlError| anyhow::anyhow!("{e}");
+    let prog = gl.program(vs, fs).map_err(e)?;
+    let target = gl.target(p.width, p.height, p.samples, true, prog.compat()).map_err(e)?;
+    let d = gl.prepare(&prog, &p.input, &glsl_run_render::gl_values(p)).map_err(e)?;
+    let mut v = Vec::with_capacity(frames);
+    for i in 0..frames + 3 {
+        let t = Instant::now();
+        gl.clear(&target, Some(p.clear), Some(1.0)).map_err(e)?;
+        gl.submit(&target, &prog, &d, &[], p.state).map_err(e)?;
+        if i >= 3 {
+            v.push(t.elapsed());
+        }
+    }
+    let img = gl.read(&target).map_err(e)?;
+    gl.release(d);
+    gl.delete_target(target);
+    Ok((v, img))
+}
+
 fn bench_render() -> Result<()> {
     let t = lecture("directional-light")?;
+    let dir = root().join("shaders-glsl/lecture");
+    let (gvs, gfs) = (std::fs::read_to_string(dir.join("directional-light.vert"))?, std::fs::read_to_string(dir.join("directional-light.frag"))?);
     let hand = std::fs::read_to_string(root().join("xtask/wgsl/directional-light.wgsl"))?;
     let vs = hand.replace("fn vs_main", "fn main");
     let fs = hand.replace("fn fs_main", "fn main");
-    println!("\nrender: the directional-light lecture program on a lit sphere (512×512), median of 40 frames");
-    println!("(a frame = clear + draw, waited for), generated WGSL vs the hand-written WGSL in xtask/wgsl/\n");
-    println!("| backend | adapter | triangles | glsl-run | hand-written | ratio | images differ by |");
-    println!("|---|---|---:|---:|---:|---:|---:|");
+    let mut gl = glsl_run_gl::Gl::new().ok();
+    println!("\nrender: the directional-light lecture program on a lit sphere (512×512), median of 80 frames");
+    println!("(a frame = clear + draw, waited for): glsl-run's generated WGSL against the hand-written WGSL");
+    println!("in xtask/wgsl/ (same wgpu setup), and against the original GLSL on native OpenGL ({})\n", gl.as_ref().map_or("not available".into(), |g| format!("{}, {}", g.renderer, g.version)));
+    println!("| backend | adapter | triangles | glsl-run | hand-written WGSL | ratio | native GL | ratio | images differ by (WGSL / GL) |");
+    println!("|---|---|---:|---:|---:|---:|---:|---:|---:|");
+    // wgpu's GL backend terminates the process's EGL display when its device is dropped, which
+    // would take the native GL context with it: every device lives to the end.
+    let mut keep = Vec::new();
     for backend in ["gl", "vulkan"] {
         let Ok(gpu) = glsl_run_gpu::Gpu::new(backend_named(backend)) else {
-            println!("| {backend} | (not available) | | | | | |");
+            println!("| {backend} | (not available) | | | | | | | |");
             continue;
         };
         for (seg, rings) in [(64, 32), (256, 128)] {
@@ -212,18 +242,31 @@ fn bench_render() -> Result<()> {
             let mut base = glsl_run_render::prepare_program(&gpu, prog, &scene).map_err(|e| anyhow::anyhow!("{e}"))?;
             let mut ta = ours.target(&gpu).map_err(|e| anyhow::anyhow!("{e}"))?;
             let mut tb = base.target(&gpu).map_err(|e| anyhow::anyhow!("{e}"))?;
-            // Interleave so both see the same machine state.
-            let (mut a, mut b) = (Vec::new(), Vec::new());
-            for _ in 0..4 {
+            // Interleave so all see the same machine state.
+            let (mut a, mut b, mut c) = (Vec::new(), Vec::new(), Vec::new());
+            let mut gl_img = None;
+            for _ in 0..8 {
                 a.extend(frame_times(&gpu, &mut ours, &mut ta, 10)?);
                 b.extend(frame_times(&gpu, &mut base, &mut tb, 10)?);
+                if let Some(gl) = gl.as_mut() {
+                    let (v, img) = gl_frame_times(gl, &gvs, &gfs, &ours, 10)?;
+                    c.extend(v);
+                    gl_img = Some(img);
+                }
             }
             let (ma, mb) = (median(a), median(b));
             let ia = ta.read(&gpu).map_err(|e| anyhow::anyhow!("{e}"))?;
             let ib = tb.read(&gpu).map_err(|e| anyhow::anyhow!("{e}"))?;
             let diff = glsl_run_image::compare(&ia, &ib).map_or(255, |d| d.max);
+            let (native, native_ratio, gl_diff) = match (&gl_img, c.is_empty()) {
+                (Some(gi), false) => {
+                    let mc = median(c);
+                    (format!("{:.2} ms", mc.as_secs_f64() * 1e3), format!("{:.3}", ma.as_secs_f64() / mc.as_secs_f64()), glsl_run_image::compare(&ia, gi).map_or(255, |d| d.max).to_string())
+                }
+                _ => ("–".into(), "–".into(), "–".into()),
+            };
             println!(
-                "| {backend} | {} | {} | {:.2} ms | {:.2} ms | {:.3} | {diff}/255 |",
+                "| {backend} | {} | {} | {:.2} ms | {:.2} ms | {:.3} | {native} | {native_ratio} | {diff} / {gl_diff} |",
                 gpu.info.name,
                 ours.triangles,
                 ma.as_secs_f64() * 1e3,
@@ -231,6 +274,34 @@ fn bench_render() -> Result<()> {
                 ma.as_secs_f64() / mb.as_secs_f64()
             );
         }
+        keep.push(gpu);
+    }
+    Ok(())
+}
+
+/// The numerical hard cases (`tests/hard-cases/cases.toml`) on every backend, as a table.
+fn hard_cases() -> Result<()> {
+    let r = root();
+    let dir = r.join("tests/hard-cases");
+    let cases = glsl_run_bench::hard_cases::load(&dir.join("cases.toml")).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let mut gl = glsl_run_gl::Gl::new().ok();
+    for backend in ["vulkan", "gl"] {
+        let Ok(gpu) = glsl_run_gpu::Gpu::new(backend_named(backend)) else {
+            println!("\n{backend}: not available");
+            continue;
+        };
+        let mut rows = Vec::new();
+        for c in &cases {
+            rows.push(glsl_run_bench::hard_cases::run(&gpu, gl.as_mut(), &r, &dir, c).map_err(|e| anyhow::anyhow!("{e}"))?);
+        }
+        println!("\n### {backend} backend\n");
+        let device = format!("{} ({backend} backend)", gpu.info.name);
+        let gl_name = gl.as_ref().map(|g| g.renderer.clone());
+        print!("{}", glsl_run_bench::hard_cases::markdown(&rows, &device, gl_name.as_deref()));
+        let worse: Vec<&str> = rows.iter().filter(|r| r.worse_than_gl(1.0)).map(|r| r.case.name.as_str()).collect();
+        println!("\nworse than OpenGL by more than 1/255: {}", if worse.is_empty() { "none".to_string() } else { worse.join(", ") });
+        // See bench_render: the GL backend's device must outlive the native GL context.
+        std::mem::forget(gpu);
     }
     Ok(())
 }

@@ -5,7 +5,10 @@
 //! frames, the triangle count, the error against the exact f64 answer (`glsl-run-reference`,
 //! interior pixels, 8-bit steps) and, when OpenGL is available, against real OpenGL drawing the
 //! same program. [`markdown`], [`csv`], [`json`] format the table; [`plot`] draws error against
-//! time on log axes with the Pareto front (no point both faster and more accurate) marked.
+//! time on log axes with the Pareto front of each window size (no point of that size both
+//! faster and more accurate) marked.
+
+pub mod hard_cases;
 
 use glsl_run_front::{SourceFile, Stage, Translation, translate};
 use glsl_run_gpu::Gpu;
@@ -53,13 +56,16 @@ pub struct Point {
     pub pareto: bool,
 }
 
-fn load(root: &Path, name: &str) -> Result<(Translation, String, String), String> {
-    let dir = root.join("shaders-glsl/lecture");
-    let read = |e: &str| std::fs::read_to_string(dir.join(format!("{name}.{e}"))).map_err(|x| format!("{name}.{e}: {x}"));
-    let (vs, fs) = (read("vert")?, read("frag")?);
-    let files = [SourceFile::new(format!("{name}.vert"), vs.clone()), SourceFile::new(format!("{name}.frag"), fs.clone())];
+/// The two lecture programs the sweep compares, built in so `glsl-run bench` runs anywhere.
+const PROGRAMS: [(&str, &str, &str); 2] = [
+    ("gouraud", include_str!("../../../shaders-glsl/lecture/gouraud.vert"), include_str!("../../../shaders-glsl/lecture/gouraud.frag")),
+    ("blinn-phong", include_str!("../../../shaders-glsl/lecture/blinn-phong.vert"), include_str!("../../../shaders-glsl/lecture/blinn-phong.frag")),
+];
+
+fn load(name: &str, vs: &str, fs: &str) -> Result<(Translation, String, String), String> {
+    let files = [SourceFile::new(format!("{name}.vert"), vs.to_string()), SourceFile::new(format!("{name}.frag"), fs.to_string())];
     let t = translate(&files, &[(Stage::Vertex, 0), (Stage::Fragment, 1)]).map_err(|f| glsl_run_front::render_text(&f.diagnostics, &files))?;
-    Ok((t, vs, fs))
+    Ok((t, vs.to_string(), fs.to_string()))
 }
 
 fn median(mut v: Vec<Duration>) -> Duration {
@@ -68,8 +74,9 @@ fn median(mut v: Vec<Duration>) -> Duration {
 }
 
 /// Runs the sweep. `progress(done, total, what)` is called before each point.
-pub fn sweep(gpu: &Gpu, mut gl: Option<&mut glsl_run_gl::Gl>, root: &Path, o: &Options, progress: &mut dyn FnMut(usize, usize, &str)) -> Result<Vec<Point>, String> {
-    let programs = [("per-vertex", load(root, "gouraud")?), ("per-fragment", load(root, "blinn-phong")?)];
+pub fn sweep(gpu: &Gpu, mut gl: Option<&mut glsl_run_gl::Gl>, o: &Options, progress: &mut dyn FnMut(usize, usize, &str)) -> Result<Vec<Point>, String> {
+    let [g, b] = PROGRAMS;
+    let programs = [("per-vertex", load(g.0, g.1, g.2)?), ("per-fragment", load(b.0, b.1, b.2)?)];
     let total = o.tessellations.len() * programs.len() * o.sizes.len() * o.samples.len();
     let mut points = Vec::with_capacity(total);
     let mut done = 0;
@@ -77,7 +84,7 @@ pub fn sweep(gpu: &Gpu, mut gl: Option<&mut glsl_run_gl::Gl>, root: &Path, o: &O
         // The exact answer depends only on the window and the scene, not on the tessellation.
         let mut base = Scene::default_scene();
         base.window.size = [size, size];
-        let exact = reference(&base, Shading::BlinnPhong, "linear");
+        let exact = reference(&base, Shading::BlinnPhong, "linear")?;
         for &(segments, rings) in &o.tessellations {
             for (lighting, (t, vs, fs)) in &programs {
                 for &samples in &o.samples {
@@ -129,13 +136,14 @@ pub fn sweep(gpu: &Gpu, mut gl: Option<&mut glsl_run_gl::Gl>, root: &Path, o: &O
     Ok(points)
 }
 
-/// A point is on the Pareto front when no other point is at least as fast and at least as
-/// accurate (mean error) and strictly better in one of the two.
+/// A point is on the Pareto front of its window size when no other point of that size is at
+/// least as fast and at least as accurate (mean error) and strictly better in one of the two
+/// (a student picks a tessellation and a shading rate for the window they have).
 fn mark_pareto(points: &mut [Point]) {
-    let snapshot: Vec<(f64, f64)> = points.iter().map(|p| (p.frame_ms, p.mean_error)).collect();
+    let snapshot: Vec<(u32, f64, f64)> = points.iter().map(|p| (p.size, p.frame_ms, p.mean_error)).collect();
     for (i, p) in points.iter_mut().enumerate() {
-        let (t, e) = snapshot[i];
-        p.pareto = !snapshot.iter().enumerate().any(|(j, &(t2, e2))| j != i && t2 <= t && e2 <= e && (t2 < t || e2 < e));
+        let (size, t, e) = snapshot[i];
+        p.pareto = !snapshot.iter().enumerate().any(|(j, &(s2, t2, e2))| j != i && s2 == size && t2 <= t && e2 <= e && (t2 < t || e2 < e));
     }
 }
 
@@ -210,7 +218,7 @@ pub fn plot(points: &[Point], path: &Path) -> Result<(), String> {
         let emin = points.iter().map(|p| p.mean_error.max(0.01)).fold(f64::INFINITY, f64::min) * 0.8;
         let emax = points.iter().map(|p| p.mean_error.max(0.01)).fold(0.0, f64::max).max(emin * 2.0) * 1.25;
         let mut chart = ChartBuilder::on(&root)
-            .caption("lit sphere: mean error vs frame time (★ Pareto front)", ("sans-serif", 26))
+            .caption("lit sphere: mean error vs frame time (lines: Pareto front per window; filled: MSAA 4)", ("sans-serif", 22))
             .margin(20)
             .x_label_area_size(55)
             .y_label_area_size(75)
@@ -252,9 +260,15 @@ pub fn plot(points: &[Point], path: &Path) -> Result<(), String> {
                 }
             }
         }
-        let mut front: Vec<(f64, f64)> = points.iter().filter(|p| p.pareto).map(|p| (p.frame_ms, p.mean_error.max(0.01))).collect();
-        front.sort_by(|a, b| a.0.total_cmp(&b.0));
-        chart.draw_series(LineSeries::new(front, BLACK.stroke_width(2))).map_err(|e| e.to_string())?.label("Pareto front").legend(|(x, y)| PathElement::new([(x - 10, y), (x + 10, y)], BLACK));
+        for (k, size) in sizes.iter().enumerate() {
+            let c = colours[k % colours.len()];
+            let mut front: Vec<(f64, f64)> = points.iter().filter(|p| p.pareto && p.size == *size).map(|p| (p.frame_ms, p.mean_error.max(0.01))).collect();
+            front.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let series = chart.draw_series(LineSeries::new(front, c.stroke_width(2))).map_err(|e| e.to_string())?;
+            if k == 0 {
+                series.label("Pareto front (per window)").legend(|(x, y)| PathElement::new([(x - 10, y), (x + 10, y)], BLACK.stroke_width(2)));
+            }
+        }
         chart
             .configure_series_labels()
             .label_font(("sans-serif", 16))
@@ -272,21 +286,31 @@ pub fn plot(points: &[Point], path: &Path) -> Result<(), String> {
     img.write_png(path).map_err(|e| e.to_string())
 }
 
-/// Translation costs per lecture program: glsl-run's own work against naga's share (µs).
-pub fn translate_costs(root: &Path, iterations: usize) -> Result<Vec<(String, f64, f64)>, String> {
-    let dir = root.join("shaders-glsl/lecture");
-    let mut stems: Vec<String> = std::fs::read_dir(&dir)
-        .map_err(|e| e.to_string())?
-        .flatten()
-        .filter_map(|e| e.file_name().to_string_lossy().strip_suffix(".frag").map(str::to_string))
-        .collect();
-    stems.sort();
+/// Translation costs per program: glsl-run's own work against naga's share (µs, medians).
+/// `dir` holds `.vert`/`.frag` pairs (the lecture programs); without it, the two built in.
+pub fn translate_costs(dir: Option<&Path>, iterations: usize) -> Result<Vec<(String, f64, f64)>, String> {
+    let mut programs: Vec<(String, String, String)> = Vec::new();
+    match dir {
+        Some(dir) => {
+            let mut stems: Vec<String> = std::fs::read_dir(dir)
+                .map_err(|e| format!("{}: {e}", dir.display()))?
+                .flatten()
+                .filter_map(|e| e.file_name().to_string_lossy().strip_suffix(".frag").map(str::to_string))
+                .collect();
+            stems.sort();
+            for s in stems {
+                let read = |e: &str| {
+                    let p = dir.join(format!("{s}.{e}"));
+                    std::fs::read_to_string(&p).map_err(|x| format!("{}: {x}", p.display()))
+                };
+                programs.push((s.clone(), read("vert")?, read("frag")?));
+            }
+        }
+        None => programs.extend(PROGRAMS.iter().map(|(n, v, f)| (n.to_string(), v.to_string(), f.to_string()))),
+    }
     let mut out = Vec::new();
-    for s in stems {
-        let files = [
-            SourceFile::new(format!("{s}.vert"), std::fs::read_to_string(dir.join(format!("{s}.vert"))).unwrap_or_default()),
-            SourceFile::new(format!("{s}.frag"), std::fs::read_to_string(dir.join(format!("{s}.frag"))).unwrap_or_default()),
-        ];
+    for (s, vs, fs) in programs {
+        let files = [SourceFile::new(format!("{s}.vert"), vs), SourceFile::new(format!("{s}.frag"), fs)];
         let stages = [(Stage::Vertex, 0), (Stage::Fragment, 1)];
         let (mut ours, mut nagas) = (Vec::new(), Vec::new());
         for i in 0..iterations + 20 {

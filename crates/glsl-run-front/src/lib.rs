@@ -82,6 +82,8 @@ pub struct Translation {
     /// Warnings (inactive uniforms and attributes, ignored extensions).
     pub warnings: Vec<Diagnostic>,
     pub timings: Timings,
+    /// With `check_nonfinite`: where the program may compute a NaN or an infinity.
+    pub suspects: Vec<Suspect>,
 }
 
 impl Translation {
@@ -106,12 +108,80 @@ const BIG_STACK_BYTES: usize = 1 << 30;
 /// First line of every fragment stage's WGSL (see where it is added).
 pub const FRAGMENT_PRELUDE: &str = "diagnostic(off, derivative_uniformity);\n\n";
 
-/// Translates a program: `stages` names each stage's file in `files` (at most one per stage).
-pub fn translate(files: &[SourceFile], stages: &[(Stage, FileId)]) -> Result<Translation, Failed> {
-    translate_here(files, stages)
+/// What a translation adds to the user's program.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Options {
+    /// Add a fragment output (at the location after the program's last) that records whether
+    /// the colour outputs held a NaN or an infinity before being written; see
+    /// [`Reflection::nonfinite_output`] and [`Translation::suspects`].
+    pub check_nonfinite: bool,
 }
 
-fn translate_here(files: &[SourceFile], stages: &[(Stage, FileId)]) -> Result<Translation, Failed> {
+/// Where a program may compute a NaN or an infinity: a call GLSL leaves undefined for some
+/// arguments, a division, the lecture's half vector.
+#[derive(Clone, Debug)]
+pub struct Suspect {
+    pub file: FileId,
+    pub span: Span,
+    /// What is written there: `pow`, `normalize`, `/`, `HalfVector`.
+    pub what: String,
+    /// When it is undefined.
+    pub why: &'static str,
+}
+
+/// Translates a program: `stages` names each stage's file in `files` (at most one per stage).
+pub fn translate(files: &[SourceFile], stages: &[(Stage, FileId)]) -> Result<Translation, Failed> {
+    translate_here(files, stages, Options::default())
+}
+
+/// [`translate`] with [`Options`].
+pub fn translate_with(files: &[SourceFile], stages: &[(Stage, FileId)], options: Options) -> Result<Translation, Failed> {
+    translate_here(files, stages, options)
+}
+
+/// Why a call or operator may give a NaN or an infinity (GLSL leaves these undefined).
+fn suspect_why(name: &str) -> Option<&'static str> {
+    Some(match name {
+        "pow" => "pow(x, y) is undefined for x < 0, and for x = 0 with y <= 0",
+        "normalize" => "normalize(v) of a zero vector divides by zero",
+        "inversesqrt" => "inversesqrt(x) is undefined for x <= 0",
+        "sqrt" => "sqrt(x) is undefined for x < 0",
+        "log" | "log2" => "log(x) is undefined for x <= 0",
+        "acos" | "asin" => "acos(x) and asin(x) are undefined for |x| > 1",
+        "atan" => "atan(y, x) is undefined for x = y = 0",
+        "/" => "a division by zero gives an infinity, 0.0/0.0 a NaN",
+        "inverse" => "inverse(m) of a singular matrix is undefined",
+        "HalfVector" | "halfVector" | "halfvector" | "half_vector" => {
+            "the half vector normalize(l + v) has no direction when the light and view directions cancel"
+        }
+        _ => return None,
+    })
+}
+
+fn suspects(srcs: &[rewrite::StageSrc<'_>]) -> Vec<Suspect> {
+    let mut out = Vec::new();
+    for s in srcs {
+        for (i, t) in s.toks.iter().enumerate() {
+            let text: &str = t.text.as_ref();
+            let call = t.is_ident() && s.toks.get(i + 1).is_some_and(|n| n.is("("));
+            let hit = match text {
+                "/" | "/=" => Some("/"),
+                "HalfVector" | "halfVector" | "halfvector" | "half_vector" => Some(text),
+                _ if call => suspect_why(text).map(|_| text),
+                _ => None,
+            };
+            if let Some(what) = hit
+                && let Some(why) = suspect_why(what)
+                && !out.iter().any(|o: &Suspect| o.span == t.span && o.file == s.file)
+            {
+                out.push(Suspect { file: s.file, span: t.span, what: what.to_string(), why });
+            }
+        }
+    }
+    out
+}
+
+fn translate_here(files: &[SourceFile], stages: &[(Stage, FileId)], options: Options) -> Result<Translation, Failed> {
     let t0 = Instant::now();
     let mut diags = Vec::new();
     let mut timings = Timings::default();
@@ -141,9 +211,17 @@ fn translate_here(files: &[SourceFile], stages: &[(Stage, FileId)]) -> Result<Tr
     if diags.iter().any(Diagnostic::is_error) {
         return Err(Failed { diagnostics: diags });
     }
-    let plan = link::link(&srcs, &mut diags);
+    let mut plan = link::link(&srcs, &mut diags);
     if diags.iter().any(Diagnostic::is_error) {
         return Err(Failed { diagnostics: diags });
+    }
+    if options.check_nonfinite && srcs.iter().any(|s| s.stage == Stage::Fragment) {
+        let floats = plan.outputs.iter().any(|o| output_components(&o.ty).is_some());
+        if floats {
+            let next = plan.outputs.iter().map(|o| o.location + output_slots(&o.ty)).max().unwrap_or(0);
+            plan.nonfinite = Some(next);
+            plan.outputs.push(link::POutput { name: rewrite::NONFINITE_OUTPUT.into(), ty: GlType::Vector(Scalar::Float, 4), location: next, builtin: true });
+        }
     }
     let outs: Vec<emit::Out> = srcs.iter().map(|s| rewrite::emit(s, &plan, &mut diags)).collect();
     if diags.iter().any(Diagnostic::is_error) {
@@ -175,7 +253,8 @@ fn translate_here(files: &[SourceFile], stages: &[(Stage, FileId)]) -> Result<Tr
     let version = srcs.iter().map(|s| s.version.number).max().unwrap_or(110);
     let reflection = build_reflection(&srcs, &plan, &layouts, version);
     timings.fixup += t.elapsed();
-    Ok(Translation { stages: stage_outs, reflection, warnings: diags, timings })
+    let suspects = if options.check_nonfinite { suspects(&srcs) } else { Vec::new() };
+    Ok(Translation { stages: stage_outs, reflection, warnings: diags, timings, suspects })
 }
 
 type NagaHalf = (Vec<StageOutput>, Vec<(Stage, Vec<ir::BlockLayout>)>, bool);
@@ -758,6 +837,24 @@ fn build_reflection(srcs: &[rewrite::StageSrc<'_>], plan: &link::Plan, layouts: 
             y_flipped: stages.contains(&Stage::Vertex),
             pipeline_front_face: "cw".into(),
         },
+        nonfinite_output: plan.nonfinite,
+    }
+}
+
+/// Float components of a colour output (`None`: an integer output, not checked).
+pub(crate) fn output_components(ty: &GlType) -> Option<(u8, u32)> {
+    match ty {
+        GlType::Scalar(Scalar::Float) => Some((1, 1)),
+        GlType::Vector(Scalar::Float, n) => Some((*n, 1)),
+        GlType::Array(e, n) => output_components(e).map(|(c, _)| (c, *n)),
+        _ => None,
+    }
+}
+
+fn output_slots(ty: &GlType) -> u32 {
+    match ty {
+        GlType::Array(_, n) => *n,
+        _ => 1,
     }
 }
 

@@ -131,6 +131,8 @@ pub(crate) struct POutput {
 
 #[derive(Default, Debug)]
 pub(crate) struct Plan {
+    /// The location of the NaN/infinity check output (`Options::check_nonfinite`).
+    pub nonfinite: Option<u32>,
     pub uniforms: Vec<PUniform>,
     pub samplers: Vec<PSampler>,
     pub blocks: Vec<PBlock>,

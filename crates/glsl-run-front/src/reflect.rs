@@ -23,6 +23,10 @@ pub struct Reflection {
     pub fragment_outputs: Vec<FragmentOutput>,
     pub textures: Vec<Texture>,
     pub conventions: Conventions,
+    /// With `check_nonfinite`: the location of the extra fragment output recording, per pixel,
+    /// whether the program's colour outputs held a NaN (red = 1) or an infinity (green = 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub nonfinite_output: Option<u32>,
 }
 
 /// Where one uniform lives in one stage's buffer.

@@ -205,6 +205,9 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
     }
 }
 
+/// The fragment output `Options::check_nonfinite` adds.
+pub(crate) const NONFINITE_OUTPUT: &str = "glsl_run_nonfinite";
+
 /// Writes the stage for naga.
 pub(crate) fn emit(src: &StageSrc<'_>, plan: &Plan, diags: &mut Vec<Diagnostic>) -> Out {
     let mut e = Emitter { src, plan, out: Out::with_capacity(src.toks.len() * 8 + 512), diags, lowered: Vec::new() };
@@ -411,7 +414,7 @@ impl Emitter<'_, '_, '_, '_> {
         }
         match stage {
             Stage::Vertex => self.vertex_wrapper(),
-            Stage::Fragment if !self.lowered.is_empty() => self.fragment_wrapper(),
+            Stage::Fragment if !self.lowered.is_empty() || self.plan.nonfinite.is_some() => self.fragment_wrapper(),
             Stage::Fragment => {}
         }
     }
@@ -495,10 +498,19 @@ impl Emitter<'_, '_, '_, '_> {
         }
     }
 
-    /// The fragment stage's `main` when inputs were lowered: fill the private copies, then run
-    /// the user's `main`.
+    /// The fragment stage's `main` when inputs were lowered (fill the private copies, then run
+    /// the user's `main`) or outputs are checked for NaN and infinity (after the user's `main`,
+    /// look at the bits of every float output component).
     fn fragment_wrapper(&mut self) {
         let Some(span) = self.out.main_span else { return };
+        if self.plan.nonfinite.is_some() {
+            // Exponent all ones: an infinity (mantissa 0) or a NaN.
+            self.out.ts(
+                "vec2 glsl_run_bad ( float x ) { uint b = floatBitsToUint ( x ) ; bool e = ( b & 2139095040u ) == 2139095040u ; bool m = ( b & 8388607u ) != 0u ; return vec2 ( ( e && m ) ? 1.0 : 0.0 , ( e && ! m ) ? 1.0 : 0.0 ) ; }",
+                span,
+            );
+            self.out.nl();
+        }
         self.out.ts("void main ( ) {", span);
         for l in &self.lowered {
             self.out.ts(&l.private, l.span);
@@ -506,7 +518,23 @@ impl Emitter<'_, '_, '_, '_> {
             self.out.t(&l.io, l.span);
             self.out.t(";", l.span);
         }
-        self.out.ts("glsl_run_main ( ) ; }", span);
+        self.out.ts("glsl_run_main ( ) ;", span);
+        if self.plan.nonfinite.is_some() {
+            self.out.ts("vec2 glsl_run_nf = vec2 ( 0.0 ) ;", span);
+            for o in self.plan.outputs.iter().filter(|o| o.name != NONFINITE_OUTPUT) {
+                let Some((comps, elems)) = crate::output_components(&o.ty) else { continue };
+                let base = if o.builtin || !legacy::needs_rename(&o.name, self.src.version.number) { o.name.clone() } else { format!("{}_", o.name) };
+                for e in 0..elems {
+                    let var = if matches!(o.ty, GlType::Array(..)) { format!("{base} [ {e} ]") } else { base.clone() };
+                    for c in 0..comps {
+                        let x = if comps == 1 { var.clone() } else { format!("{var} . {}", ["x", "y", "z", "w"][c as usize]) };
+                        self.out.ts(&format!("glsl_run_nf = max ( glsl_run_nf , glsl_run_bad ( {x} ) ) ;"), span);
+                    }
+                }
+            }
+            self.out.ts(&format!("{NONFINITE_OUTPUT} = vec4 ( glsl_run_nf , 0.0 , 1.0 ) ;"), span);
+        }
+        self.out.ts("}", span);
         self.out.nl();
     }
 
@@ -673,7 +701,7 @@ impl Emitter<'_, '_, '_, '_> {
         let src = self.src;
         let _ = span;
         self.range(ret, None);
-        if name == "main" && (src.stage == Stage::Vertex || !self.lowered.is_empty()) {
+        if name == "main" && (src.stage == Stage::Vertex || !self.lowered.is_empty() || self.plan.nonfinite.is_some()) {
             self.out.t("glsl_run_main", name_span);
         } else {
             self.ident(name, name_span);

@@ -50,7 +50,6 @@ struct Legacy {
     color: PointerFn,
     tex_coord: PointerFn,
     enable: CapFn,
-    disable: CapFn,
     client_active_texture: CapFn,
     matrix_mode: CapFn,
     load_matrix: LoadMatrixFn,
@@ -73,7 +72,6 @@ fn load_legacy(egl: &Egl) -> Option<Legacy> {
             color: std::mem::transmute::<extern "system" fn(), PointerFn>(f("glColorPointer")?),
             tex_coord: std::mem::transmute::<extern "system" fn(), PointerFn>(f("glTexCoordPointer")?),
             enable: std::mem::transmute::<extern "system" fn(), CapFn>(f("glEnableClientState")?),
-            disable: std::mem::transmute::<extern "system" fn(), CapFn>(f("glDisableClientState")?),
             client_active_texture: std::mem::transmute::<extern "system" fn(), CapFn>(f("glClientActiveTexture")?),
             matrix_mode: std::mem::transmute::<extern "system" fn(), CapFn>(f("glMatrixMode")?),
             load_matrix: std::mem::transmute::<extern "system" fn(), LoadMatrixFn>(f("glLoadMatrixf")?),
@@ -226,6 +224,19 @@ struct ActiveUniform {
 }
 
 /// A linked GL program from the original GLSL.
+/// A draw's inputs on the GL side (see [`Gl::prepare`]).
+pub struct GlDraw {
+    vao: glow::VertexArray,
+    vbos: Vec<glow::Buffer>,
+    ubos: Vec<(u32, glow::Buffer)>,
+    ebo: Option<(glow::Buffer, i32)>,
+    count: i32,
+    mode: u32,
+    /// The fixed-function model-view and projection matrices (compatibility programs).
+    matrices: [Vec<f32>; 2],
+    compat: bool,
+}
+
 pub struct GlProgram {
     program: glow::Program,
     compat: bool,
@@ -489,8 +500,9 @@ impl Gl {
         Ok(())
     }
 
-    /// Draws with the given uniform values (by GL name; names the program lacks are skipped, as
-    /// GL ignores location -1) and texture units.
+    /// One draw with the given uniform values (by GL name; names the program lacks are skipped,
+    /// as GL ignores location -1) and texture units: [`Gl::prepare`], [`Gl::submit`],
+    /// [`Gl::release`].
     pub fn draw(
         &mut self,
         t: &GlTarget,
@@ -500,28 +512,30 @@ impl Gl {
         units: &[(u32, &GlTexture)],
         state: DrawState,
     ) -> Result<(), GlError> {
+        let d = self.prepare(p, input, values)?;
+        let r = self.submit(t, p, &d, units, state);
+        self.release(d);
+        r
+    }
+
+    /// Uploads a draw's inputs once (as a hand-written GL program would): uniform values and
+    /// blocks, vertex and index buffers in a vertex array object.
+    pub fn prepare(&mut self, p: &GlProgram, input: &VertexInput, values: &[(String, UniformValue)]) -> Result<GlDraw, GlError> {
         self.make_current(p.compat)?;
+        let legacy = self.legacy();
         let gl = self.ctx();
         unsafe {
-            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(t.fbo));
-            gl.viewport(0, 0, t.width as i32, t.height as i32);
             gl.use_program(Some(p.program));
             for (name, v) in values {
                 set_uniform(gl, p, name, v);
             }
             // The legacy matrix built-ins (`gl_ModelViewMatrix`, `gl_NormalMatrix`, `ftransform()`,
-            // ...) are the fixed-function matrix stacks: load their tops (identity if not given).
-            if let Some(lg) = self.legacy() {
-                for (mode, name) in [(MODELVIEW, "gl_ModelViewMatrix"), (PROJECTION, "gl_ProjectionMatrix")] {
-                    let m = match values.iter().find(|(n, _)| n == name) {
-                        Some((_, UniformValue::Float(v))) if v.len() == 16 => v.clone(),
-                        _ => IDENTITY.to_vec(),
-                    };
-                    (lg.matrix_mode)(mode);
-                    (lg.load_matrix)(m.as_ptr());
-                }
-                (lg.matrix_mode)(MODELVIEW);
-            }
+            // ...) are the fixed-function matrix stacks: their tops (identity if not given).
+            let matrix = |name: &str| match values.iter().find(|(n, _)| n == name) {
+                Some((_, UniformValue::Float(v))) if v.len() == 16 => v.clone(),
+                _ => IDENTITY.to_vec(),
+            };
+            let matrices = [matrix("gl_ModelViewMatrix"), matrix("gl_ProjectionMatrix")];
             let mut ubos = Vec::new();
             for b in &p.blocks {
                 let mut bytes = vec![0u8; b.size.max(0) as usize];
@@ -532,36 +546,21 @@ impl Gl {
                 }
                 let ubo = gl.create_buffer().map_err(GlError::Call)?;
                 gl.bind_buffer(glow::UNIFORM_BUFFER, Some(ubo));
-                gl.buffer_data_u8_slice(glow::UNIFORM_BUFFER, &bytes, glow::STREAM_DRAW);
-                gl.bind_buffer_base(glow::UNIFORM_BUFFER, b.binding, Some(ubo));
-                ubos.push(ubo);
+                gl.buffer_data_u8_slice(glow::UNIFORM_BUFFER, &bytes, glow::STATIC_DRAW);
+                ubos.push((b.binding, ubo));
             }
-            // Nothing from an earlier draw stays on a unit: an unbound unit reads GL's
-            // incomplete texture, as glsl-run's do.
-            for unit in 0..32 {
-                gl.active_texture(glow::TEXTURE0 + unit);
-                for target in [glow::TEXTURE_1D, glow::TEXTURE_2D, glow::TEXTURE_3D, glow::TEXTURE_CUBE_MAP, glow::TEXTURE_2D_ARRAY] {
-                    gl.bind_texture(target, None);
-                }
-            }
-            for (unit, tex) in units {
-                gl.active_texture(glow::TEXTURE0 + unit);
-                gl.bind_texture(tex.target, Some(tex.texture));
-            }
-            gl.active_texture(glow::TEXTURE0);
             let vao = gl.create_vertex_array().map_err(GlError::Call)?;
             gl.bind_vertex_array(Some(vao));
             let mut vbos = Vec::new();
-            let legacy = self.legacy();
-            let mut client_arrays = Vec::new();
             for a in &input.attributes {
-                // Compatibility built-ins are fed through the client arrays, not generic ones.
+                // Compatibility built-ins are fed through the client arrays, not generic ones
+                // (their enables are vertex array state).
                 if let (Some(lg), Some(cap)) = (legacy, legacy_array(&a.name)) {
                     let VertexValues::F32(v) = &a.values else { continue };
                     let vbo = gl.create_buffer().map_err(GlError::Call)?;
                     gl.bind_buffer(glow::ARRAY_BUFFER, Some(vbo));
                     let bytes: Vec<u8> = v.iter().flat_map(|x| x.to_le_bytes()).collect();
-                    gl.buffer_data_u8_slice(glow::ARRAY_BUFFER, &bytes, glow::STREAM_DRAW);
+                    gl.buffer_data_u8_slice(glow::ARRAY_BUFFER, &bytes, glow::STATIC_DRAW);
                     let n = a.components as i32;
                     match cap {
                         (VERTEX_ARRAY, _) => (lg.vertex)(n.max(2), glow::FLOAT, 0, std::ptr::null()),
@@ -573,7 +572,7 @@ impl Gl {
                         }
                     }
                     (lg.enable)(cap.0);
-                    client_arrays.push(cap);
+                    (lg.client_active_texture)(glow::TEXTURE0);
                     vbos.push(vbo);
                     continue;
                 }
@@ -585,7 +584,7 @@ impl Gl {
                     VertexValues::I32(v) => (v.iter().flat_map(|x| x.to_le_bytes()).collect(), true, glow::INT),
                     VertexValues::U32(v) => (v.iter().flat_map(|x| x.to_le_bytes()).collect(), true, glow::UNSIGNED_INT),
                 };
-                gl.buffer_data_u8_slice(glow::ARRAY_BUFFER, &bytes, glow::STREAM_DRAW);
+                gl.buffer_data_u8_slice(glow::ARRAY_BUFFER, &bytes, glow::STATIC_DRAW);
                 gl.enable_vertex_attrib_array(loc);
                 let shader_int = {
                     let n = gl.get_program_parameter_i32(p.program, glow::ACTIVE_ATTRIBUTES) as u32;
@@ -600,6 +599,55 @@ impl Gl {
                 }
                 vbos.push(vbo);
             }
+            let ebo = match &input.indices {
+                Some(ix) => {
+                    let ebo = gl.create_buffer().map_err(GlError::Call)?;
+                    gl.bind_buffer(glow::ELEMENT_ARRAY_BUFFER, Some(ebo));
+                    let bytes: Vec<u8> = ix.iter().flat_map(|i| i.to_le_bytes()).collect();
+                    gl.buffer_data_u8_slice(glow::ELEMENT_ARRAY_BUFFER, &bytes, glow::STATIC_DRAW);
+                    Some((ebo, ix.len() as i32))
+                }
+                None => None,
+            };
+            gl.bind_vertex_array(None);
+            Ok(GlDraw { vao, vbos, ubos, ebo, count: input.count as i32, mode: mode(input.topology), matrices, compat: p.compat })
+        }
+    }
+
+    /// Draws a prepared draw into `t` with the textures on their units and the GL state, and
+    /// waits for it (`glFinish`).
+    pub fn submit(&mut self, t: &GlTarget, p: &GlProgram, d: &GlDraw, units: &[(u32, &GlTexture)], state: DrawState) -> Result<(), GlError> {
+        self.make_current(p.compat)?;
+        let legacy = self.legacy();
+        let gl = self.ctx();
+        unsafe {
+            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(t.fbo));
+            gl.viewport(0, 0, t.width as i32, t.height as i32);
+            gl.use_program(Some(p.program));
+            if let Some(lg) = legacy {
+                for (mode, m) in [(MODELVIEW, &d.matrices[0]), (PROJECTION, &d.matrices[1])] {
+                    (lg.matrix_mode)(mode);
+                    (lg.load_matrix)(m.as_ptr());
+                }
+                (lg.matrix_mode)(MODELVIEW);
+            }
+            for (binding, ubo) in &d.ubos {
+                gl.bind_buffer_base(glow::UNIFORM_BUFFER, *binding, Some(*ubo));
+            }
+            // Nothing from an earlier draw stays on a unit: an unbound unit reads GL's
+            // incomplete texture, as glsl-run's do.
+            for unit in 0..32 {
+                gl.active_texture(glow::TEXTURE0 + unit);
+                for target in [glow::TEXTURE_1D, glow::TEXTURE_2D, glow::TEXTURE_3D, glow::TEXTURE_CUBE_MAP, glow::TEXTURE_2D_ARRAY] {
+                    gl.bind_texture(target, None);
+                }
+            }
+            for (unit, tex) in units {
+                gl.active_texture(glow::TEXTURE0 + unit);
+                gl.bind_texture(tex.target, Some(tex.texture));
+            }
+            gl.active_texture(glow::TEXTURE0);
+            gl.bind_vertex_array(Some(d.vao));
             if state.depth_test {
                 gl.enable(glow::DEPTH_TEST);
                 gl.depth_func(glow::LESS);
@@ -613,39 +661,32 @@ impl Gl {
                     gl.cull_face(if state.cull == Cull::Back { glow::BACK } else { glow::FRONT });
                 }
             }
-            let m = mode(input.topology);
-            match &input.indices {
-                Some(ix) => {
-                    let ebo = gl.create_buffer().map_err(GlError::Call)?;
-                    gl.bind_buffer(glow::ELEMENT_ARRAY_BUFFER, Some(ebo));
-                    let bytes: Vec<u8> = ix.iter().flat_map(|i| i.to_le_bytes()).collect();
-                    gl.buffer_data_u8_slice(glow::ELEMENT_ARRAY_BUFFER, &bytes, glow::STREAM_DRAW);
-                    gl.draw_elements(m, ix.len() as i32, glow::UNSIGNED_INT, 0);
-                    gl.delete_buffer(ebo);
-                }
-                None => gl.draw_arrays(m, 0, input.count as i32),
+            match d.ebo {
+                Some((_, n)) => gl.draw_elements(d.mode, n, glow::UNSIGNED_INT, 0),
+                None => gl.draw_arrays(d.mode, 0, d.count),
             }
             gl.finish();
-            if let Some(lg) = legacy {
-                for (cap, unit) in client_arrays {
-                    if cap == TEXTURE_COORD_ARRAY {
-                        (lg.client_active_texture)(glow::TEXTURE0 + unit);
-                    }
-                    (lg.disable)(cap);
-                }
-                (lg.client_active_texture)(glow::TEXTURE0);
-            }
             let err = gl.get_error();
             gl.bind_vertex_array(None);
-            gl.delete_vertex_array(vao);
-            for b in vbos.into_iter().chain(ubos) {
-                gl.delete_buffer(b);
-            }
             if err != glow::NO_ERROR {
                 return Err(GlError::Call(format!("draw failed with GL error 0x{err:04x}")));
             }
         }
         Ok(())
+    }
+
+    /// Frees a prepared draw's buffers.
+    pub fn release(&mut self, d: GlDraw) {
+        if self.make_current(d.compat).is_err() {
+            return;
+        }
+        let gl = self.ctx();
+        unsafe {
+            gl.delete_vertex_array(d.vao);
+            for b in d.vbos.into_iter().chain(d.ubos.into_iter().map(|(_, b)| b)).chain(d.ebo.map(|(b, _)| b)) {
+                gl.delete_buffer(b);
+            }
+        }
     }
 
     /// Reads the colour buffer (resolved) as an upright image.

@@ -19,6 +19,16 @@ pub struct Target {
     msaa: Option<wgpu::Texture>,
     depth: Option<wgpu::Texture>,
     extra: Vec<wgpu::Texture>,
+    /// A clear not yet done: the next draw does it as its pass's load operation (one pass and
+    /// one submission per frame); a read does it first.
+    pending: std::cell::Cell<Option<Clear>>,
+}
+
+/// Colour and depth values to clear to.
+#[derive(Clone, Copy, Debug)]
+struct Clear {
+    color: Option<[f64; 4]>,
+    depth: Option<f32>,
 }
 
 impl Target {
@@ -46,7 +56,7 @@ impl Target {
         let color = gpu.checked("framebuffer", || tex("glsl-run colour", wgpu::TextureFormat::Rgba8Unorm, 1, rt | wgpu::TextureUsages::COPY_SRC))?;
         let msaa = (samples > 1).then(|| tex("glsl-run msaa colour", wgpu::TextureFormat::Rgba8Unorm, samples, rt));
         let depth = depth.then(|| tex("glsl-run depth", wgpu::TextureFormat::Depth32Float, samples, rt));
-        Ok(Target { width, height, samples, color, msaa, depth, extra: Vec::new() })
+        Ok(Target { width, height, samples, color, msaa, depth, extra: Vec::new(), pending: std::cell::Cell::new(None) })
     }
 
     pub fn has_depth(&self) -> bool {
@@ -62,7 +72,11 @@ impl Target {
                 sample_count: self.samples,
                 dimension: wgpu::TextureDimension::D2,
                 format: wgpu::TextureFormat::Rgba8Unorm,
-                usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                usage: if self.samples == 1 {
+                    wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC
+                } else {
+                    wgpu::TextureUsages::RENDER_ATTACHMENT
+                },
                 view_formats: &[],
             }));
         }
@@ -72,6 +86,25 @@ impl Target {
     /// Reads the colour buffer back as an upright image (the one place GL's bottom-up rows are
     /// turned into top-down ones).
     pub fn read(&self, gpu: &Gpu) -> Result<Image, GpuError> {
+        gpu.flush_clear(self);
+        self.read_texture(gpu, &self.color)
+    }
+
+    /// Reads the colour attachment of fragment output `location` (1.., written by programs with
+    /// several outputs) of a single-sampled target.
+    pub fn read_output(&self, gpu: &Gpu, location: u32) -> Result<Image, GpuError> {
+        if location == 0 {
+            return self.read(gpu);
+        }
+        if self.samples != 1 {
+            return Err(GpuError::Input("only a single-sampled target's extra outputs can be read".into()));
+        }
+        let t = self.extra.get(location as usize - 1).ok_or_else(|| GpuError::Input(format!("no draw has written fragment output {location} to this target")))?;
+        gpu.flush_clear(self);
+        self.read_texture(gpu, t)
+    }
+
+    fn read_texture(&self, gpu: &Gpu, texture: &wgpu::Texture) -> Result<Image, GpuError> {
         let bpr = (self.width * 4).div_ceil(256) * 256;
         let buf = gpu.device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("glsl-run readback"),
@@ -81,7 +114,7 @@ impl Target {
         });
         let mut enc = gpu.device.create_command_encoder(&Default::default());
         enc.copy_texture_to_buffer(
-            wgpu::TexelCopyTextureInfo { texture: &self.color, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
+            wgpu::TexelCopyTextureInfo { texture, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
             wgpu::TexelCopyBufferInfo { buffer: &buf, layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(bpr), rows_per_image: Some(self.height) } },
             wgpu::Extent3d { width: self.width, height: self.height, depth_or_array_layers: 1 },
         );
@@ -277,6 +310,19 @@ impl Gpu {
 
     /// Clears the colour and/or depth buffer (GL's `glClear` with the current clear values).
     pub fn clear(&self, target: &Target, color: Option<[f64; 4]>, depth: Option<f32>) {
+        let old = target.pending.get();
+        let depth = if target.depth.is_some() { depth } else { None };
+        target.pending.set(Some(Clear { color: color.or(old.and_then(|c| c.color)), depth: depth.or(old.and_then(|c| c.depth)) }));
+    }
+
+    /// Does a pending clear now (before a read).
+    fn flush_clear(&self, target: &Target) {
+        if let Some(c) = target.pending.take() {
+            self.clear_now(target, c.color, c.depth);
+        }
+    }
+
+    fn clear_now(&self, target: &Target, color: Option<[f64; 4]>, depth: Option<f32>) {
         let view = target.color.create_view(&Default::default());
         let msaa_view = target.msaa.as_ref().map(|t| t.create_view(&Default::default()));
         let depth_view = target.depth.as_ref().map(|t| t.create_view(&Default::default()));
@@ -328,6 +374,15 @@ impl Gpu {
         let msaa_view = target.msaa.as_ref().map(|t| t.create_view(&Default::default()));
         let depth_view = target.depth.as_ref().map(|t| t.create_view(&Default::default()));
         let mut enc = self.device.create_command_encoder(&Default::default());
+        let clear = target.pending.take();
+        let color_load = match clear.and_then(|c| c.color) {
+            Some(c) => wgpu::LoadOp::Clear(wgpu::Color { r: c[0], g: c[1], b: c[2], a: c[3] }),
+            None => wgpu::LoadOp::Load,
+        };
+        let depth_load = match clear.and_then(|c| c.depth) {
+            Some(z) => wgpu::LoadOp::Clear(z),
+            None => wgpu::LoadOp::Load,
+        };
         {
             let (v, resolve) = match &msaa_view {
                 Some(m) => (m, Some(&view)),
@@ -337,7 +392,7 @@ impl Gpu {
                 view: v,
                 depth_slice: None,
                 resolve_target: resolve,
-                ops: wgpu::Operations { load: wgpu::LoadOp::Load, store: wgpu::StoreOp::Store },
+                ops: wgpu::Operations { load: color_load, store: wgpu::StoreOp::Store },
             })];
             for (i, e) in extra.iter().enumerate() {
                 let present = program.reflection.fragment_outputs.iter().any(|o| o.location == i as u32 + 1);
@@ -345,7 +400,15 @@ impl Gpu {
                     view: e,
                     depth_slice: None,
                     resolve_target: None,
-                    ops: wgpu::Operations { load: wgpu::LoadOp::Load, store: wgpu::StoreOp::Discard },
+                    // Kept: `Target::read_output` reads them (the non-finite check). glClear
+                    // clears every draw buffer; the non-finite flags start at zero.
+                    ops: wgpu::Operations {
+                        load: match color_load {
+                            wgpu::LoadOp::Clear(_) if program.reflection.nonfinite_output == Some(i as u32 + 1) => wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                            l => l,
+                        },
+                        store: wgpu::StoreOp::Store,
+                    },
                 }));
             }
             let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
@@ -353,7 +416,7 @@ impl Gpu {
                 color_attachments: &colors,
                 depth_stencil_attachment: depth_view.as_ref().map(|d| wgpu::RenderPassDepthStencilAttachment {
                     view: d,
-                    depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Load, store: wgpu::StoreOp::Store }),
+                    depth_ops: Some(wgpu::Operations { load: depth_load, store: wgpu::StoreOp::Store }),
                     stencil_ops: None,
                 }),
                 timestamp_writes: None,
@@ -380,17 +443,32 @@ impl Gpu {
 
     fn bind_group(&self, program: &Program, uniforms: &mut Uniforms, units: &TextureUnits) -> Result<wgpu::BindGroup, GpuError> {
         let r = &program.reflection;
-        let bufs: Vec<wgpu::Buffer> = uniforms
-            .buffers
-            .iter()
-            .map(|b| {
-                self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                    label: Some("glsl-run uniforms"),
-                    contents: &b.bytes,
-                    usage: wgpu::BufferUsages::UNIFORM,
+        // Device buffers are made once and rewritten only when a value changed.
+        let fresh = uniforms.cache.as_ref().is_none_or(|c| c.buffers.len() != uniforms.buffers.len());
+        if fresh {
+            let bufs: Vec<wgpu::Buffer> = uniforms
+                .buffers
+                .iter()
+                .map(|b| {
+                    self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                        label: Some("glsl-run uniforms"),
+                        contents: &b.bytes,
+                        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                    })
                 })
-            })
-            .collect();
+                .collect();
+            uniforms.cache = Some(crate::uniforms::GpuCache { buffers: bufs, bind: None });
+            for b in &mut uniforms.buffers {
+                b.dirty = false;
+            }
+        } else if let Some(c) = &uniforms.cache {
+            for (b, buf) in uniforms.buffers.iter_mut().zip(&c.buffers) {
+                if b.dirty {
+                    self.queue.write_buffer(buf, 0, &b.bytes);
+                    b.dirty = false;
+                }
+            }
+        }
         let mut views: Vec<(u32, Arc<wgpu::TextureView>, u32, Arc<wgpu::Sampler>, bool)> = Vec::new();
         for (i, t) in r.textures.iter().enumerate() {
             let unit = uniforms.units.get(i).copied().unwrap_or(0);
@@ -422,8 +500,20 @@ impl Gpu {
             };
             views.push((t.texture_binding, view, t.sampler_binding, sampler, t.multisampled));
         }
+        // The key holds the views and samplers themselves, so none can be freed and another
+        // made at its address while the cached bind group refers to it.
+        let key: Vec<(Arc<wgpu::TextureView>, Arc<wgpu::Sampler>)> = views.iter().map(|(_, v, _, s, _)| (v.clone(), s.clone())).collect();
+        let Some(cache) = uniforms.cache.as_mut() else { return Err(GpuError::Input("internal error: no uniform buffers".into())) };
+        if let Some((id, k, bg)) = &cache.bind
+            && *id == program.id
+            && k.len() == key.len()
+            && k.iter().zip(&key).all(|(a, b)| Arc::ptr_eq(&a.0, &b.0) && Arc::ptr_eq(&a.1, &b.1))
+        {
+            return Ok(bg.clone());
+        }
+        let bufs = &cache.buffers;
         let mut entries: Vec<wgpu::BindGroupEntry<'_>> = Vec::new();
-        for (b, buf) in uniforms.buffers.iter().zip(&bufs) {
+        for (b, buf) in uniforms.buffers.iter().zip(bufs) {
             entries.push(wgpu::BindGroupEntry { binding: b.binding, resource: buf.as_entire_binding() });
         }
         for (tb, view, sb, sampler, ms) in &views {
@@ -432,9 +522,11 @@ impl Gpu {
                 entries.push(wgpu::BindGroupEntry { binding: *sb, resource: wgpu::BindingResource::Sampler(sampler) });
             }
         }
-        self.checked("bind group", || {
+        let bg = self.checked("bind group", || {
             self.device.create_bind_group(&wgpu::BindGroupDescriptor { label: Some("glsl-run"), layout: &program.bind_layout, entries: &entries })
-        })
+        })?;
+        cache.bind = Some((program.id, key, bg.clone()));
+        Ok(bg)
     }
 }
 

@@ -27,7 +27,11 @@ pub struct Program {
     pipelines: Mutex<HashMap<PipelineKey, Arc<wgpu::RenderPipeline>>>,
     /// Flat varyings take GL's last vertex: draws rotate primitives when this is set.
     pub(crate) has_flat: bool,
+    /// Distinguishes programs in the bind-group cache of [`crate::Uniforms`].
+    pub(crate) id: u64,
 }
+
+static NEXT_PROGRAM_ID: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
 
 fn stages_visibility(stages: &[Stage]) -> wgpu::ShaderStages {
     let mut v = wgpu::ShaderStages::empty();
@@ -139,7 +143,7 @@ impl Program {
             }
         }
         let has_flat = reflection.varyings.iter().any(|v| v.interpolation == "flat");
-        Ok(Program { reflection, vs, fs, bind_layout, layout, pipelines: Mutex::new(HashMap::new()), has_flat })
+        Ok(Program { reflection, vs, fs, bind_layout, layout, pipelines: Mutex::new(HashMap::new()), has_flat, id: NEXT_PROGRAM_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed) })
     }
 
     pub(crate) fn pipeline(&self, gpu: &Gpu, key: PipelineKey) -> Result<Arc<wgpu::RenderPipeline>, GpuError> {

@@ -28,12 +28,34 @@ pub(crate) struct Buffer {
 }
 
 /// The values of a program's uniforms and samplers.
-#[derive(Clone, Debug)]
+#[derive(Debug)]
 pub struct Uniforms {
     pub(crate) buffers: Vec<Buffer>,
     /// Texture unit of each reflected sampler (same order as `Reflection::textures`).
     pub(crate) units: Vec<u32>,
     reflection: std::sync::Arc<Reflection>,
+    /// The device buffers and the last bind group, reused while nothing changes.
+    pub(crate) cache: Option<GpuCache>,
+}
+
+/// A clone gets its own device buffers (made at its first draw).
+impl Clone for Uniforms {
+    fn clone(&self) -> Uniforms {
+        let mut buffers = self.buffers.clone();
+        for b in &mut buffers {
+            b.dirty = true;
+        }
+        Uniforms { buffers, units: self.units.clone(), reflection: self.reflection.clone(), cache: None }
+    }
+}
+
+/// What [`Uniforms`] keeps on the device between draws.
+#[derive(Clone, Debug)]
+pub(crate) struct GpuCache {
+    pub buffers: Vec<wgpu::Buffer>,
+    /// (program id, texture views and samplers bound) → bind group.
+    #[allow(clippy::type_complexity)]
+    pub bind: Option<(u64, Vec<(std::sync::Arc<wgpu::TextureView>, std::sync::Arc<wgpu::Sampler>)>, wgpu::BindGroup)>,
 }
 
 fn element_components(u: &Uniform) -> usize {
@@ -80,7 +102,7 @@ impl Uniforms {
             .map(|b| Buffer { binding: b.binding, bytes: vec![0; b.size as usize], dirty: true })
             .collect();
         let units = reflection.textures.iter().map(|t| t.unit).collect();
-        let mut u = Uniforms { buffers, units, reflection: reflection.clone() };
+        let mut u = Uniforms { buffers, units, reflection: reflection.clone(), cache: None };
         for un in &reflection.uniforms {
             if let Some(d) = &un.default {
                 let mut flat = Vec::new();

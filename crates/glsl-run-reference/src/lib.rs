@@ -1,11 +1,11 @@
-//! The exact answer: the lecture's lighting in f64 on an analytic sphere.
+//! The exact answer: the lecture's lighting in f64 on an analytic surface.
 //!
 //! [`render`] casts one ray through each pixel centre of a scene's camera, intersects the
-//! scene's sphere exactly (no tessellation), takes the exact normal, and evaluates the lecture's
-//! formulas in `f64` with the scene's lights, material and fog — the same parameters glsl-run's
-//! uniform conventions feed the GPU. The result is quantized to 8 bits as a framebuffer would
-//! be. [`score`] compares a GPU image with it over the pixels whose four corners all see the
-//! sphere (so the silhouette's partial coverage is not counted as error).
+//! scene's sphere, quad or plane exactly (no tessellation), takes the exact normal, and
+//! evaluates the lecture's formulas in `f64` with the scene's lights, material and fog — the
+//! same parameters glsl-run's uniform conventions feed the GPU. The result is quantized to 8
+//! bits as a framebuffer would be. [`score`] compares a GPU image with it over the pixels whose
+//! four corners all see the surface (so the silhouette's partial coverage is not counted).
 //!
 //! The formulas (per [`Shading`]) are exactly those of the programs in `shaders-glsl/lecture/`.
 
@@ -201,15 +201,62 @@ fn hit(o: DVec3, d: DVec3, centre: DVec3, r: f64) -> Option<f64> {
     (t > 1e-12).then_some(t)
 }
 
-/// Renders the scene's sphere (`mesh.kind = "uv-sphere"`, translated and uniformly scaled) with
-/// the lecture's model `sh`. `fog_mode` selects the fog formula (`linear`, `exp`, `exp2`).
-pub fn render(scene: &Scene, sh: Shading, fog_mode: &str) -> Reference {
+/// The scene's surface, exactly: a sphere, or a flat quad or plane, placed by the model matrix.
+enum Surface {
+    Sphere { centre: DVec3, radius: f64 },
+    /// In object space, the square of half-side `half` on the plane through the origin with
+    /// normal `n` (`quad`: z = 0, `plane`: y = 0); `normal` is the world normal.
+    Flat { inv: DMat4, normal: DVec3, n: DVec3, half: f64 },
+}
+
+impl Surface {
+    fn of(scene: &Scene, model: DMat4) -> Result<Surface, String> {
+        let m = &scene.mesh;
+        match m.kind.as_str() {
+            "uv-sphere" => {
+                if m.scale[0] != m.scale[1] || m.scale[1] != m.scale[2] {
+                    return Err("the reference sphere needs a uniform `mesh.scale`".into());
+                }
+                Ok(Surface::Sphere { centre: model.transform_point3(DVec3::ZERO), radius: f64::from(m.radius.unwrap_or(1.0)) * f64::from(m.scale[0]) })
+            }
+            "quad" | "plane" => {
+                let (n, half) = if m.kind == "quad" { (DVec3::Z, 1.0) } else { (DVec3::Y, f64::from(m.size.unwrap_or(2.0)) / 2.0) };
+                let inv = model.inverse();
+                let normal = inv.transpose().transform_vector3(n).normalize();
+                Ok(Surface::Flat { inv, normal, n, half })
+            }
+            k => Err(format!("the f64 reference draws spheres, quads and planes, not `{k}` meshes")),
+        }
+    }
+
+    /// First hit of the ray `o + t d` (t > 0): the distance and the unit world normal.
+    fn hit(&self, o: DVec3, d: DVec3) -> Option<(f64, DVec3)> {
+        match self {
+            Surface::Sphere { centre, radius } => hit(o, d, *centre, *radius).map(|t| (t, (o + d * t - *centre).normalize())),
+            Surface::Flat { inv, normal, n, half } => {
+                let (oo, dd) = (inv.transform_point3(o), inv.transform_vector3(d));
+                let denom = dd.dot(*n);
+                if denom == 0.0 {
+                    return None;
+                }
+                let t = -oo.dot(*n) / denom;
+                let p = oo + dd * t;
+                let inside = [p.x, p.y, p.z].iter().zip([n.x, n.y, n.z]).all(|(c, nc)| nc != 0.0 || c.abs() <= *half);
+                (t > 1e-12 && inside).then_some((t, *normal))
+            }
+        }
+    }
+}
+
+/// Renders the scene's surface (`mesh.kind` = `uv-sphere`, `quad` or `plane`, placed by the
+/// mesh transform) with the lecture's model `sh`. `fog_mode` selects the fog formula
+/// (`linear`, `exp`, `exp2`).
+pub fn render(scene: &Scene, sh: Shading, fog_mode: &str) -> Result<Reference, String> {
     let [w, h] = scene.window.size;
     let (model, view, proj) = scene.matrices(w, h);
     let (model, view, proj) = (mat(model), mat(view), mat(proj));
     let inv = (proj * view).inverse();
-    let centre = model.transform_point3(DVec3::ZERO);
-    let radius = f64::from(scene.mesh.radius.unwrap_or(1.0)) * f64::from(scene.mesh.scale[0]);
+    let surface = Surface::of(scene, model)?;
     let eye_world = v3(scene.camera.eye);
     let orthographic = scene.camera.kind == "orthographic";
     let eye = Eye { view };
@@ -228,10 +275,9 @@ pub fn render(scene: &Scene, sh: Shading, fog_mode: &str) -> Reference {
         for col in 0..w {
             let x = f64::from(col);
             let (o, d) = ray(x + 0.5, y + 0.5);
-            let colour = match hit(o, d, centre, radius) {
-                Some(t) => {
+            let colour = match surface.hit(o, d) {
+                Some((t, nw)) => {
                     let pw = o + d * t;
-                    let nw = (pw - centre).normalize();
                     let pe = (view * DVec4::from((pw, 1.0))).truncate();
                     let ne = (view * DVec4::from((nw, 0.0))).truncate().normalize();
                     shade(sh, scene, &eye, pe, ne, fog_mode)
@@ -240,7 +286,7 @@ pub fn render(scene: &Scene, sh: Shading, fog_mode: &str) -> Reference {
             };
             let all = [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (1.0, 1.0)].iter().all(|(dx, dy)| {
                 let (o, d) = ray(x + dx, y + dy);
-                hit(o, d, centre, radius).is_some()
+                surface.hit(o, d).is_some()
             });
             rgba.push(colour);
             interior.push(all);
@@ -251,7 +297,7 @@ pub fn render(scene: &Scene, sh: Shading, fog_mode: &str) -> Reference {
         let q = |v: f64| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
         image.data[i * 4..i * 4 + 4].copy_from_slice(&[q(c[0]), q(c[1]), q(c[2]), q(c[3])]);
     }
-    Reference { width: w, height: h, rgba, interior, image }
+    Ok(Reference { width: w, height: h, rgba, interior, image })
 }
 
 /// Error of an image against the reference over interior pixels, in 8-bit steps (RGB).
@@ -291,7 +337,7 @@ mod tests {
         let mut s = Scene::default_scene();
         s.window.size = [33, 33];
         s.lights[0].direction = Some([0.0, 0.0, 1.0]);
-        let r = render(&s, Shading::Lambert, "linear");
+        let r = render(&s, Shading::Lambert, "linear").expect("a sphere");
         let centre = r.rgba[(16 * 33 + 16) as usize];
         // n·l = 1 at the centre: the colour is k_d I.
         assert!((centre[0] - 0.8).abs() < 1e-3, "{centre:?}");

@@ -168,6 +168,18 @@ impl Prepared {
     }
 }
 
+/// The uniform values of a prepared draw, by GL name, for OpenGL; a compatibility program's
+/// matrix built-ins come from the fixed-function matrix stacks, which these also fill.
+pub fn gl_values(p: &Prepared) -> Vec<(String, UniformValue)> {
+    let mut values: Vec<(String, UniformValue)> = p.report.filled.iter().map(|f| (f.name.clone(), to_gpu_value(&f.value))).collect();
+    for (name, m) in [("gl_ModelViewMatrix", p.report.modelview), ("gl_ProjectionMatrix", p.report.projection)] {
+        if !values.iter().any(|(n, _)| n == name) {
+            values.push((name.to_string(), UniformValue::Float(m.to_vec())));
+        }
+    }
+    values
+}
+
 /// The same draw on the platform's OpenGL, from the original GLSL sources.
 pub fn render_gl(gl: &mut glsl_run_gl::Gl, vs: &str, fs: &str, p: &Prepared) -> Result<Image, RenderError> {
     let e = |e: glsl_run_gl::GlError| RenderError::Other(e.to_string());
@@ -179,13 +191,7 @@ pub fn render_gl(gl: &mut glsl_run_gl::Gl, vs: &str, fs: &str, p: &Prepared) -> 
             textures.push((*unit, gl.texture(d, prog.compat()).map_err(e)?));
         }
         let units: Vec<(u32, &glsl_run_gl::GlTexture)> = textures.iter().map(|(u, t)| (*u, t)).collect();
-        let mut values: Vec<(String, UniformValue)> = p.report.filled.iter().map(|f| (f.name.clone(), to_gpu_value(&f.value))).collect();
-        // A compatibility program's matrix built-ins come from the fixed-function matrix stacks.
-        for (name, m) in [("gl_ModelViewMatrix", p.report.modelview), ("gl_ProjectionMatrix", p.report.projection)] {
-            if !values.iter().any(|(n, _)| n == name) {
-                values.push((name.to_string(), UniformValue::Float(m.to_vec())));
-            }
-        }
+        let values = gl_values(p);
         gl.clear(&target, Some(p.clear), Some(1.0)).map_err(e)?;
         gl.draw(&target, &prog, &p.input, &values, &units, p.state).map_err(e)?;
         gl.read(&target).map_err(e)
@@ -217,6 +223,72 @@ pub fn render(gpu: &Gpu, t: &glsl_run_front::Translation, scene: &Scene, steps: 
     let img = target.read(gpu)?;
     steps.0.push(("readback", s.elapsed()));
     Ok((img, p))
+}
+
+/// Where a draw produced NaN or infinite colours (see [`check_nonfinite`]).
+#[derive(Clone, Debug)]
+pub struct NonFinite {
+    /// Pixels whose fragment wrote a NaN, and an infinity (a pixel may count in both).
+    pub nan: usize,
+    pub inf: usize,
+    /// The smallest rectangle holding them, in image coordinates (top-left origin): x0, y0, x1, y1.
+    pub bounds: Option<(u32, u32, u32, u32)>,
+    /// Red where a NaN was written, yellow where an infinity was, magenta where both; elsewhere
+    /// the picture, dimmed.
+    pub mask: Image,
+}
+
+/// Draws the program again with every float colour output checked before it is written
+/// (`translate_with(.., Options { check_nonfinite: true })`, single-sampled), and reads where
+/// the outputs were NaN or infinite. `picture` (the normal render) is dimmed under the mask.
+/// `Ok(None)`: the program has no float colour output to check.
+pub fn check_nonfinite(gpu: &Gpu, checked: &glsl_run_front::Translation, scene: &Scene, picture: Option<&Image>) -> Result<Option<NonFinite>, RenderError> {
+    let Some(loc) = checked.reflection.nonfinite_output else { return Ok(None) };
+    let mut scene = scene.clone();
+    scene.window.samples = Some(1);
+    let mut p = prepare(gpu, checked, &scene)?;
+    let mut target = p.target(gpu)?;
+    p.frame(gpu, &mut target)?;
+    gpu.wait();
+    let flags = target.read_output(gpu, loc)?;
+    let (w, h) = (flags.width, flags.height);
+    let mut mask = match picture {
+        Some(pic) if pic.width == w && pic.height == h => {
+            let mut m = pic.clone();
+            for px in m.data.chunks_exact_mut(4) {
+                for c in &mut px[..3] {
+                    *c /= 4;
+                }
+                px[3] = 255;
+            }
+            m
+        }
+        _ => Image::new(w, h, [0, 0, 0, 255]),
+    };
+    let (mut nan, mut inf) = (0, 0);
+    let mut bounds: Option<(u32, u32, u32, u32)> = None;
+    for y in 0..h {
+        for x in 0..w {
+            let i = ((y * w + x) * 4) as usize;
+            let (n, f) = (flags.data[i] > 127, flags.data[i + 1] > 127);
+            if !(n || f) {
+                continue;
+            }
+            nan += usize::from(n);
+            inf += usize::from(f);
+            bounds = Some(match bounds {
+                None => (x, y, x, y),
+                Some((x0, y0, x1, y1)) => (x0.min(x), y0.min(y), x1.max(x), y1.max(y)),
+            });
+            let c = match (n, f) {
+                (true, true) => [255, 0, 255, 255],
+                (true, false) => [255, 0, 0, 255],
+                _ => [255, 255, 0, 255],
+            };
+            mask.data[i..i + 4].copy_from_slice(&c);
+        }
+    }
+    Ok(Some(NonFinite { nan, inf, bounds, mask }))
 }
 
 /// The reference renders pinned in `snapshots/render/`: each lecture program on its scene

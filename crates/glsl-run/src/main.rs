@@ -4,6 +4,7 @@
 //! or I/O errors (and no graphics adapter). Outputs are written atomically: a failed run leaves
 //! no partial file behind.
 
+mod bench;
 mod render;
 mod test;
 mod translate;
@@ -26,6 +27,9 @@ enum Command {
     Render(render::Args),
     /// Run piglit `.shader_test` files: one PASS/FAIL/SKIP line per file.
     Test(test::Args),
+    /// Speed against error for a lit sphere (tessellation, per-vertex or per-fragment lighting,
+    /// window, MSAA) against the exact answer and real OpenGL; translation costs against naga's.
+    Bench(bench::Args),
     /// List the graphics adapters wgpu finds, and the one `--backend auto` uses.
     Info {
         #[arg(long, value_enum, default_value = "auto")]
@@ -61,6 +65,7 @@ fn main() -> ExitCode {
         Command::Translate(args) => translate::run(args),
         Command::Render(args) => render::run(args),
         Command::Test(args) => test::run(args),
+        Command::Bench(args) => bench::run(args),
         Command::Info { backend } => info(backend),
     };
     ExitCode::from(code)

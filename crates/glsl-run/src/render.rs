@@ -46,6 +46,15 @@ pub struct Args {
     /// 8-bit steps.
     #[arg(long, default_value_t = 2)]
     max_diff: u8,
+    /// Also record, per pixel, whether the fragment shader's colour outputs were NaN or
+    /// infinite before being written (GLSL leaves pow(0, 0), normalize(vec3(0)), 0.0/0.0, ...
+    /// undefined); report how many pixels and where, name the likely causes, write a mask PNG;
+    /// exit 1 when there are any.
+    #[arg(long)]
+    check_nonfinite: bool,
+    /// With --check-nonfinite: where the mask goes [default: <output>.nonfinite.png].
+    #[arg(long, value_name = "PNG", requires = "check_nonfinite")]
+    nonfinite_mask: Option<PathBuf>,
     /// Print only errors.
     #[arg(short, long)]
     quiet: bool,
@@ -151,6 +160,42 @@ fn run_inner(args: Args) -> Result<u8> {
         }
     }
     let mut code = 0;
+    if args.check_nonfinite {
+        let t = Instant::now();
+        let checked = glsl_run_front::translate_with(&files, &stages, glsl_run_front::Options { check_nonfinite: true })
+            .map_err(|f| anyhow::anyhow!("the checked program does not translate:\n{}", glsl_run_front::render_text(&f.diagnostics, &files)))?;
+        let found = glsl_run_render::check_nonfinite(&gpu, &checked, &scene, Some(&img))?;
+        steps.push(("non-finite check", t.elapsed()));
+        match found {
+            None => println!("non-finite check: the program writes no float colour output"),
+            Some(nf) if nf.nan + nf.inf == 0 => println!("non-finite check: no NaN or infinite colour in any of the {} pixels", w * h),
+            Some(nf) => {
+                code = 1;
+                let mask = args.nonfinite_mask.clone().unwrap_or_else(|| output.with_extension("nonfinite.png"));
+                nf.mask.write_png(&mask)?;
+                let (x0, y0, x1, y1) = nf.bounds.unwrap_or_default();
+                println!(
+                    "NON-FINITE: {} pixels wrote a NaN and {} an infinity, within x {x0}..={x1}, y {y0}..={y1} (image coordinates, top-left origin); mask (red NaN, yellow infinity) → {}",
+                    nf.nan,
+                    nf.inf,
+                    mask.display()
+                );
+                if checked.suspects.is_empty() {
+                    println!("  the program has no call GLSL leaves undefined; look at values read from uniforms and textures");
+                } else {
+                    println!("  likely causes (GLSL leaves these undefined):");
+                    for sp in checked.suspects.iter().take(12) {
+                        let f = &files[sp.file];
+                        let (l, c) = f.line_col(sp.span.start);
+                        println!("    {}:{l}:{c}: `{}`: {}", f.name, sp.what, sp.why);
+                    }
+                    if checked.suspects.len() > 12 {
+                        println!("    … and {} more", checked.suspects.len() - 12);
+                    }
+                }
+            }
+        }
+    }
     if args.compare_gl {
         let mut gl = glsl_run_gl::Gl::new().map_err(|e| anyhow::anyhow!("{e} (--compare-gl needs OpenGL 3.3+ through EGL, e.g. Mesa's libegl-mesa0 and libgl1-mesa-dri)"))?;
         let vs = files.iter().zip(&stages).find(|(_, s)| s.0 == glsl_run_front::Stage::Vertex).map(|(f, _)| f.text.clone());

@@ -236,3 +236,74 @@ fn info_lists_adapters() {
     assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
     assert!(text(&o.stdout).contains("selected:"));
 }
+
+#[test]
+fn check_nonfinite_finds_the_division_by_zero_and_names_it() {
+    let d = tmpdir("nonfinite");
+    let out = d.join("spot.png");
+    let o = run(&[
+        "render",
+        "tests/nonfinite/spot-falloff",
+        "--scene",
+        "tests/nonfinite/hard-edged-spot.toml",
+        "-o",
+        &out.to_string_lossy(),
+        "--check-nonfinite",
+        "-q",
+    ]);
+    let s = text(&o.stdout);
+    assert_eq!(o.status.code(), Some(1), "{s}{}", text(&o.stderr));
+    assert!(s.contains("NON-FINITE:") && s.contains("an infinity"), "{s}");
+    assert!(s.contains("tests/nonfinite/spot-falloff.frag:17:43: `/`"), "{s}");
+    let mask = glsl_run_image::Image::read_png(&d.join("spot.nonfinite.png")).expect("the mask");
+    // Yellow (infinity) pixels on the sphere, dimmed picture elsewhere.
+    assert!(mask.data.chunks_exact(4).any(|p| p == [255, 255, 0, 255]));
+    assert!(out.is_file());
+}
+
+#[test]
+fn check_nonfinite_passes_a_well_behaved_program() {
+    let d = tmpdir("finite");
+    let out = d.join("bp.png");
+    let o = run(&["render", "shaders-glsl/lecture/blinn-phong", "--size", "96x96", "-o", &out.to_string_lossy(), "--check-nonfinite", "-q"]);
+    let s = text(&o.stdout);
+    assert_eq!(o.status.code(), Some(0), "{s}{}", text(&o.stderr));
+    assert!(s.contains("no NaN or infinite colour in any of the 9216 pixels"), "{s}");
+    assert!(!d.join("bp.nonfinite.png").exists());
+}
+
+#[test]
+fn bench_prints_a_table_and_draws_the_plot() {
+    let d = tmpdir("bench");
+    let plot = d.join("plot.png");
+    let o = run(&[
+        "bench",
+        "--tessellations",
+        "8x4,16x8",
+        "--sizes",
+        "64",
+        "--samples",
+        "1",
+        "--frames",
+        "1",
+        "--iterations",
+        "2",
+        "--format",
+        "json",
+        "--plot",
+        &plot.to_string_lossy(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
+    let points = v["points"].as_array().expect("points");
+    // Two tessellations × per-vertex and per-fragment lighting.
+    assert_eq!(points.len(), 4, "{v}");
+    assert!(points.iter().all(|p| p["frame_ms"].as_f64().is_some_and(|t| t > 0.0) && p["mean_error"].as_f64().is_some()));
+    assert!(points.iter().any(|p| p["pareto"] == true));
+    assert!(v["translate"].as_array().is_some_and(|t| t.len() >= 13), "{v}");
+    let img = glsl_run_image::Image::read_png(&plot).expect("the plot");
+    assert_eq!((img.width, img.height), (1200, 800));
+    let bad = run(&["bench", "--tessellations", "8"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(text(&bad.stderr).contains("expected SEGMENTSxRINGS"));
+}
