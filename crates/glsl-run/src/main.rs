@@ -5,6 +5,7 @@
 //! no partial file behind.
 
 mod bench;
+mod grade;
 mod render;
 mod test;
 mod translate;
@@ -30,6 +31,11 @@ enum Command {
     /// Speed against error for a lit sphere (tessellation, per-vertex or per-fragment lighting,
     /// window, MSAA) against the exact answer and real OpenGL; translation costs against naga's.
     Bench(bench::Args),
+    /// Grade a lab's submissions (one folder per student) against its reference program on its
+    /// scenes: report.html, results.json, results.csv.
+    Grade(grade::Args),
+    #[command(hide = true)]
+    GradeWorker(grade::WorkerArgs),
     /// List the graphics adapters wgpu finds, and the one `--backend auto` uses.
     Info {
         #[arg(long, value_enum, default_value = "auto")]
@@ -66,6 +72,8 @@ fn main() -> ExitCode {
         Command::Render(args) => render::run(args),
         Command::Test(args) => test::run(args),
         Command::Bench(args) => bench::run(args),
+        Command::Grade(args) => grade::run(args),
+        Command::GradeWorker(args) => grade::worker(args),
         Command::Info { backend } => info(backend),
     };
     ExitCode::from(code)

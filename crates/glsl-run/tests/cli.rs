@@ -307,3 +307,47 @@ fn bench_prints_a_table_and_draws_the_plot() {
     assert_eq!(bad.status.code(), Some(2));
     assert!(text(&bad.stderr).contains("expected SEGMENTSxRINGS"));
 }
+
+#[test]
+fn grade_gives_each_sample_submission_its_verdict() {
+    let d = tmpdir("grade");
+    let ds = d.to_string_lossy().into_owned();
+    let o = run(&["grade", "labs/blinn-phong/lab.toml", "labs/blinn-phong/submissions", "-o", &ds, "--timeout", "5", "--jobs", "2"]);
+    assert_eq!(o.status.code(), Some(0), "{}{}", text(&o.stdout), text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&std::fs::read(d.join("results.json")).expect("results.json")).expect("JSON");
+    let subs = v["submissions"].as_array().expect("submissions");
+    let verdict = |student: &str| -> Vec<String> {
+        let s = subs.iter().find(|s| s["student"] == student).unwrap_or_else(|| panic!("no {student} in {v}"));
+        s["scenes"].as_array().expect("scenes").iter().map(|x| x["status"].as_str().unwrap_or("").to_string()).collect()
+    };
+    for (student, want) in [
+        ("alice-correct", "pass"),
+        ("bob-reordered", "pass"),
+        ("carol-light-sign", "fail"),
+        ("dave-phong", "fail"),
+        ("erin-no-normalize", "fail"),
+        ("frank-syntax-error", "compile-error"),
+        ("grace-endless-loop", "timeout"),
+        ("heidi-nan", "fail"),
+        ("ivan-missing-file", "missing-files"),
+    ] {
+        assert!(verdict(student).iter().all(|s| s == want), "{student}: {:?}, want {want}", verdict(student));
+    }
+    let find = |student: &str| subs.iter().find(|s| s["student"] == student).expect("student").clone();
+    assert_eq!(find("alice-correct")["score"], 1.0);
+    assert!(find("frank-syntax-error")["scenes"][0]["message"].as_str().is_some_and(|m| m.starts_with("blinn-phong.frag:20:5:")));
+    assert!(find("frank-syntax-error")["diagnostics"].as_str().is_some_and(|m| m.contains("20 │     float specular")));
+    assert!(find("heidi-nan")["scenes"][0]["nonfinite_pixels"].as_u64().is_some_and(|n| n > 1000));
+    let csv = std::fs::read_to_string(d.join("results.csv")).expect("results.csv");
+    assert_eq!(csv.lines().count(), 1 + 9 * 3, "{csv}");
+    let html = std::fs::read_to_string(d.join("report.html")).expect("report.html");
+    assert!(html.contains("images/reference-0.png") && html.contains("alice-correct"));
+    for src in html.split("src=\"").skip(1).filter_map(|s| s.split('"').next()) {
+        assert!(d.join(src).is_file(), "report.html shows {src}, which is missing");
+    }
+    let bad = run(&["grade", "labs/blinn-phong/lab.toml", "no/such/folder"]);
+    assert_eq!(bad.status.code(), Some(2));
+    let broken = run(&["grade", "Cargo.toml", "labs/blinn-phong/submissions", "-o", &ds]);
+    assert_eq!(broken.status.code(), Some(1), "{}", text(&broken.stderr));
+    assert!(text(&broken.stderr).contains("the lab is broken"));
+}
