@@ -32,6 +32,7 @@ fn main() -> Result<()> {
         ["bench", "render"] => bench_render(),
         ["bench", "growth"] => bench_growth(),
         ["hard-cases"] => hard_cases(),
+        ["bench", "grade"] => bench_grade(),
         ["bench-point", seg, rings, size, backend, frames] => bench_point(seg.parse()?, rings.parse()?, size.parse()?, backend, frames.parse()?),
         ["profile-translate", name, secs] => {
             // A loop to attach a profiler to: translate one lecture program for `secs` seconds.
@@ -49,7 +50,7 @@ fn main() -> Result<()> {
             Ok(())
         }
         _ => {
-            eprintln!("usage: cargo xtask bench [translate|render|growth] | hard-cases | bless-render");
+            eprintln!("usage: cargo xtask bench [translate|render|growth|grade] | hard-cases | bless-render");
             bail!("unknown xtask command: {args:?}")
         }
     }
@@ -275,6 +276,54 @@ fn bench_render() -> Result<()> {
             );
         }
         keep.push(gpu);
+    }
+    Ok(())
+}
+
+/// 100 submissions × the sample lab's 3 scenes at 256², graded by the release `glsl-run grade`:
+/// the submissions are the sample lab's, cycled (all but the endless loop, which would only
+/// measure the timeout).
+fn bench_grade() -> Result<()> {
+    let r = root();
+    let status = std::process::Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
+        .args(["build", "--release", "-p", "glsl-run"])
+        .current_dir(&r)
+        .status()?;
+    if !status.success() {
+        bail!("cargo build --release -p glsl-run failed");
+    }
+    let lab = r.join("labs/blinn-phong");
+    let mut samples: Vec<PathBuf> = std::fs::read_dir(lab.join("submissions"))?.flatten().map(|e| e.path()).filter(|p| p.is_dir() && !p.ends_with("grace-endless-loop")).collect();
+    samples.sort();
+    let work = r.join("target/bench-grade");
+    let _ = std::fs::remove_dir_all(&work);
+    let subs = work.join("submissions");
+    for i in 0..100 {
+        let from = &samples[i % samples.len()];
+        let to = subs.join(format!("student-{i:03}-{}", from.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default()));
+        std::fs::create_dir_all(&to)?;
+        for f in std::fs::read_dir(from)?.flatten() {
+            std::fs::copy(f.path(), to.join(f.file_name()))?;
+        }
+    }
+    let exe = r.join("target/release/glsl-run");
+    let t = Instant::now();
+    let out = std::process::Command::new(&exe)
+        .arg("grade")
+        .arg(lab.join("lab.toml"))
+        .arg(&subs)
+        .arg("-o")
+        .arg(work.join("report"))
+        .output()?;
+    let secs = t.elapsed().as_secs_f64();
+    let text = String::from_utf8_lossy(&out.stdout);
+    println!("\ngrade: 100 submissions × 3 scenes at 256² (labs/blinn-phong, submissions cycled), release build\n");
+    for l in text.lines().filter(|l| !l.starts_with("student-")) {
+        println!("{l}");
+    }
+    println!("wall clock {secs:.1} s ({:.2} submissions/s); target: under 60 s", 100.0 / secs);
+    if !out.status.success() {
+        bail!("glsl-run grade failed: {}", String::from_utf8_lossy(&out.stderr));
     }
     Ok(())
 }

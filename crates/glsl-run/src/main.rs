@@ -9,6 +9,7 @@ mod grade;
 mod render;
 mod test;
 mod translate;
+mod watch;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -36,6 +37,9 @@ enum Command {
     Grade(grade::Args),
     #[command(hide = true)]
     GradeWorker(grade::WorkerArgs),
+    /// Re-translate and re-render a program whenever a shader or the scene is saved; shader
+    /// errors are printed at their lines and the last good picture is kept.
+    Watch(watch::Args),
     /// List the graphics adapters wgpu finds, and the one `--backend auto` uses.
     Info {
         #[arg(long, value_enum, default_value = "auto")]
@@ -74,6 +78,7 @@ fn main() -> ExitCode {
         Command::Bench(args) => bench::run(args),
         Command::Grade(args) => grade::run(args),
         Command::GradeWorker(args) => grade::worker(args),
+        Command::Watch(args) => watch::run(args),
         Command::Info { backend } => info(backend),
     };
     ExitCode::from(code)

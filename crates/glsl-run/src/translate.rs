@@ -103,7 +103,7 @@ fn stage_of(path: &str, arg: Option<StageArg>, count: usize) -> Result<Stage> {
 /// Loads the files of a program: the sources and each one's stage. Invalid UTF-8 is reported as
 /// a diagnostic at its position (exit 1); missing files are usage errors (exit 2).
 /// A program named by its stem (`shaders-glsl/lecture/phong` for `phong.vert` + `phong.frag`).
-fn expand_stem(paths: &[String], stage: Option<StageArg>) -> Vec<String> {
+pub fn expand_stem(paths: &[String], stage: Option<StageArg>) -> Vec<String> {
     if let [p] = paths
         && p != "-"
         && stage.is_none()

@@ -351,3 +351,49 @@ fn grade_gives_each_sample_submission_its_verdict() {
     assert_eq!(broken.status.code(), Some(1), "{}", text(&broken.stderr));
     assert!(text(&broken.stderr).contains("the lab is broken"));
 }
+
+#[test]
+fn watch_rerenders_on_save_and_survives_a_shader_error() {
+    use std::io::{BufRead, BufReader};
+    let d = tmpdir("watch");
+    for e in ["vert", "frag"] {
+        std::fs::copy(root().join(format!("shaders-glsl/lecture/lambert.{e}")), d.join(format!("lambert.{e}"))).expect("copy");
+    }
+    let frag = d.join("lambert.frag");
+    let png = d.join("out.png");
+    let mut child = bin()
+        .args(["watch", &d.join("lambert").to_string_lossy(), "-o", &png.to_string_lossy()])
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("start watch");
+    let mut lines = BufReader::new(child.stderr.take().expect("stderr")).lines();
+    let mut wait_for = |what: &str| -> String {
+        let mut seen = String::new();
+        for l in lines.by_ref() {
+            let l = l.expect("line");
+            seen.push_str(&l);
+            seen.push('\n');
+            if l.contains(what) {
+                return seen;
+            }
+        }
+        panic!("watch ended before `{what}`:\n{seen}");
+    };
+    wait_for("rendered →");
+    let first = std::fs::read(&png).expect("first picture");
+    // A broken save: the error at its line, the picture kept.
+    let good = std::fs::read_to_string(&frag).expect("read");
+    std::thread::sleep(std::time::Duration::from_millis(1100));
+    std::fs::write(&frag, good.replacen("vec3 n", "vec3 n = ;\n    vec3 unused", 1)).expect("write");
+    let seen = wait_for("not rendered");
+    assert!(seen.contains("lambert.frag:"), "{seen}");
+    assert_eq!(std::fs::read(&png).expect("kept"), first);
+    // A fixed save with another colour: rendered again.
+    std::thread::sleep(std::time::Duration::from_millis(1100));
+    std::fs::write(&frag, good.replace("FragColor = vec4(", "FragColor = vec4(0.5 * ")).expect("write");
+    wait_for("rendered →");
+    assert_ne!(std::fs::read(&png).expect("new picture"), first);
+    let _ = child.kill();
+    let _ = child.wait();
+}

@@ -1,0 +1,108 @@
+//! `glsl-run watch`: for students — re-translate and re-render whenever a shader (or the scene)
+//! is saved, print the diagnostics at their lines, keep the last good picture, never exit on a
+//! shader error. The files are polled (every 200 ms) for a new modification time or size.
+
+use crate::render::BackendArg;
+use crate::translate::{Format, load_program, print_diags, program_stem};
+use anyhow::Result;
+use glsl_run_gpu::Gpu;
+use glsl_run_scene::Scene;
+use std::path::PathBuf;
+use std::time::{Duration, SystemTime};
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// The program: a vertex and a fragment shader, or a path without extension naming both.
+    #[arg(required = true, num_args = 1..=2, value_name = "SHADER")]
+    files: Vec<String>,
+    /// Scene file (TOML), watched too; without it, the built-in lit sphere.
+    #[arg(long, value_name = "SCENE")]
+    scene: Option<PathBuf>,
+    /// Output PNG [default: <program name>.png].
+    #[arg(short, long, value_name = "PNG")]
+    output: Option<PathBuf>,
+    #[arg(long, value_enum, default_value = "auto")]
+    backend: BackendArg,
+}
+
+fn stamp(paths: &[PathBuf]) -> Vec<Option<(SystemTime, u64)>> {
+    paths.iter().map(|p| std::fs::metadata(p).ok().and_then(|m| Some((m.modified().ok()?, m.len())))).collect()
+}
+
+pub fn run(args: Args) -> u8 {
+    match run_inner(args) {
+        Ok(c) => c,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            2
+        }
+    }
+}
+
+fn run_inner(args: Args) -> Result<u8> {
+    let gpu = Gpu::new(args.backend.choice())?;
+    let output = args.output.clone().unwrap_or_else(|| PathBuf::from(format!("{}.png", program_stem(&args.files[0]))));
+    let mut watched: Vec<PathBuf> = crate::translate::expand_stem(&args.files, None).iter().map(PathBuf::from).collect();
+    if let Some(s) = &args.scene {
+        watched.push(s.clone());
+    }
+    eprintln!("watching {} (Ctrl-C stops); the picture goes to {}", watched.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", "), output.display());
+    let mut last = None;
+    loop {
+        let now = stamp(&watched);
+        if last.as_ref() != Some(&now) {
+            last = Some(now);
+            once(&gpu, &args, &output);
+        }
+        std::thread::sleep(Duration::from_millis(200));
+    }
+}
+
+/// One translate and render; every failure is printed, none ends the watch.
+fn once(gpu: &Gpu, args: &Args, output: &std::path::Path) {
+    let stamp = chrono_free_time();
+    let (files, stages, pre) = match load_program(&args.files, None) {
+        Ok(x) => x,
+        Err(e) => {
+            eprintln!("[{stamp}] error: {e:#} (keeping the last picture)");
+            return;
+        }
+    };
+    if !pre.is_empty() {
+        print_diags(&pre, &files, Format::Text, None);
+        eprintln!("[{stamp}] not rendered: fix the errors above (keeping the last picture)");
+        return;
+    }
+    let t = match glsl_run_front::translate(&files, &stages) {
+        Ok(t) => t,
+        Err(f) => {
+            print_diags(&f.diagnostics, &files, Format::Text, None);
+            eprintln!("[{stamp}] not rendered: fix the errors above (keeping the last picture)");
+            return;
+        }
+    };
+    print_diags(&t.warnings, &files, Format::Text, None);
+    let scene = match &args.scene {
+        Some(p) => match Scene::load(p) {
+            Ok(s) => s,
+            Err(e) => {
+                eprintln!("[{stamp}] error: {e} (keeping the last picture)");
+                return;
+            }
+        },
+        None => Scene::default_scene(),
+    };
+    match glsl_run_render::render(gpu, &t, &scene, &mut Default::default()) {
+        Ok((img, _)) => match img.write_png(output) {
+            Ok(()) => eprintln!("[{stamp}] rendered → {}", output.display()),
+            Err(e) => eprintln!("[{stamp}] error: {e}"),
+        },
+        Err(e) => eprintln!("[{stamp}] error: {e} (keeping the last picture)"),
+    }
+}
+
+/// Wall-clock time of day (UTC), HH:MM:SS.
+fn chrono_free_time() -> String {
+    let s = SystemTime::now().duration_since(SystemTime::UNIX_EPOCH).map_or(0, |d| d.as_secs()) % 86_400;
+    format!("{:02}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60)
+}
