@@ -345,6 +345,19 @@ fn grade_gives_each_sample_submission_its_verdict() {
     for src in html.split("src=\"").skip(1).filter_map(|s| s.split('"').next()) {
         assert!(d.join(src).is_file(), "report.html shows {src}, which is missing");
     }
+    // The page as a person sees it: headless Chromium's screenshot shows the pictures.
+    let shot = d.join("report-screenshot.png");
+    let c = Command::new("chromium")
+        .args(["--headless", "--no-sandbox", "--disable-gpu", "--window-size=1200,900"])
+        .arg(format!("--screenshot={}", shot.display()))
+        .arg(format!("file://{}", std::fs::canonicalize(d.join("report.html")).expect("path").display()))
+        .output()
+        .expect("headless Chromium (apt-get install chromium) renders the report");
+    assert!(shot.is_file(), "no screenshot: {}", text(&c.stderr));
+    let img = glsl_run_image::Image::read_png(&shot).expect("screenshot");
+    // alice's front-light sphere (reference and submission): lit red-orange pixels.
+    let sphere = img.data.chunks_exact(4).filter(|p| p[0] > 150 && p[1] > 40 && p[1] < 130 && p[2] < 110).count();
+    assert!(sphere > 20_000, "the screenshot shows {sphere} sphere pixels: the pictures do not show");
     let bad = run(&["grade", "labs/blinn-phong/lab.toml", "no/such/folder"]);
     assert_eq!(bad.status.code(), Some(2));
     let broken = run(&["grade", "Cargo.toml", "labs/blinn-phong/submissions", "-o", &ds]);
