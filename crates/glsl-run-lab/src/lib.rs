@@ -1,6 +1,6 @@
-//! Teaching labs: a `LAB.toml` names a reference program, scenes and pass thresholds; a
-//! submission (a student's folder) is rendered on every scene and scored against the
-//! reference's images. [`grade`] grades one submission in this process (the CLI runs it in a
+//! Teaching labs: a `LAB.toml` names a reference program, scenes, `.shader_test` files and pass
+//! thresholds; a submission (a student's folder) is rendered on every scene and scored against
+//! the reference's images, and the tests run with its shaders in place of the reference's. [`grade`] grades one submission in this process (the CLI runs it in a
 //! child process per submission, so a hang or a crash ends only that one); [`write_reports`]
 //! writes `report.html`, `results.json` and `results.csv`, each atomically.
 
@@ -31,6 +31,10 @@ struct LabSection {
     files: Vec<String>,
     /// Every scene's window size (default: each scene's own).
     size: Option<[u32; 2]>,
+    /// `.shader_test` files whose probes must pass: their `[vertex shader]` and `[fragment
+    /// shader]` sections are replaced by the submission's shaders (they hold the reference's).
+    #[serde(default)]
+    shader_tests: Vec<PathBuf>,
 }
 
 /// Pass thresholds, in 8-bit steps against the reference picture.
@@ -80,6 +84,8 @@ pub struct Lab {
     pub thresholds: Thresholds,
     /// (name, scene, weight).
     pub scenes: Vec<(String, Scene, f64)>,
+    /// (file name, text).
+    pub shader_tests: Vec<(String, String)>,
 }
 
 impl Lab {
@@ -107,13 +113,20 @@ impl Lab {
             }
             scenes.push((name, scene, s.weight));
         }
-        Ok(Lab { name: f.lab.name, path: path.to_path_buf(), reference: dir.join(&f.lab.reference), files: f.lab.files, thresholds: f.thresholds, scenes })
+        let mut shader_tests = Vec::new();
+        for t in &f.lab.shader_tests {
+            let p = dir.join(t);
+            let text = std::fs::read_to_string(&p).map_err(|e| format!("{}: {e}", p.display()))?;
+            shader_tests.push((t.display().to_string(), text));
+        }
+        Ok(Lab { name: f.lab.name, path: path.to_path_buf(), reference: dir.join(&f.lab.reference), files: f.lab.files, thresholds: f.thresholds, scenes, shader_tests })
     }
 }
 
 /// How one scene of one submission went.
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct SceneResult {
+    /// The scene's name, or the `.shader_test` file's.
     pub scene: String,
     /// `pass`, `fail`, `compile-error`, `missing-files`, `render-error`, `timeout`, `crash`.
     pub status: String,
@@ -145,7 +158,9 @@ impl SubmissionResult {
         let scenes = lab
             .scenes
             .iter()
-            .map(|(n, _, _)| SceneResult {
+            .map(|(n, _, _)| n)
+            .chain(lab.shader_tests.iter().map(|(n, _)| n))
+            .map(|n| SceneResult {
                 scene: n.clone(),
                 status: status.into(),
                 mean: None,
@@ -174,6 +189,49 @@ fn read_program(stem: &Path, names: &[String]) -> Result<(Vec<SourceFile>, Vec<(
     Ok((files, stages))
 }
 
+/// A lab `.shader_test` with its shader sections replaced by `files` (by stage).
+pub fn substitute(test: &str, files: &[SourceFile], stages: &[(Stage, usize)]) -> String {
+    let body = |st: Stage| stages.iter().find(|(s, _)| *s == st).map(|(_, i)| files[*i].text.as_str());
+    let mut out = String::with_capacity(test.len());
+    let mut skipping = false;
+    for line in test.split_inclusive('\n') {
+        let t = line.trim();
+        if t.starts_with('[') {
+            skipping = false;
+            let st = match t {
+                "[vertex shader]" => Some(Stage::Vertex),
+                "[fragment shader]" => Some(Stage::Fragment),
+                _ => None,
+            };
+            if let Some(text) = st.and_then(body) {
+                out.push_str(line);
+                out.push_str(text);
+                if !text.ends_with('\n') {
+                    out.push('\n');
+                }
+                skipping = true;
+                continue;
+            }
+        }
+        if !skipping {
+            out.push_str(line);
+        }
+    }
+    out
+}
+
+/// Runs the lab's `.shader_test` files with `files` as the program: (file, passed, message).
+pub fn run_shader_tests(gpu: &Gpu, lab: &Lab, files: &[SourceFile], stages: &[(Stage, usize)]) -> Vec<(String, bool, String)> {
+    lab.shader_tests
+        .iter()
+        .map(|(name, text)| {
+            let r = glsl_run_shadertest::run_text(gpu, name, &substitute(text, files, stages));
+            let pass = matches!(r.outcome, glsl_run_shadertest::Outcome::Pass);
+            (name.clone(), pass, if pass { String::new() } else { format!("{}: {}", r.outcome.word(), r.outcome.reason()) })
+        })
+        .collect()
+}
+
 /// The reference's picture on every scene, in scene order. An error means the lab is broken.
 pub fn render_references(gpu: &Gpu, lab: &Lab) -> Result<Vec<Image>, String> {
     let dir = lab.reference.parent().unwrap_or(Path::new("."));
@@ -185,6 +243,11 @@ pub fn render_references(gpu: &Gpu, lab: &Lab) -> Result<Vec<Image>, String> {
     for (name, scene, _) in &lab.scenes {
         let (img, _) = glsl_run_render::render(gpu, &t, scene, &mut Default::default()).map_err(|e| format!("the reference on scene `{name}`: {e}"))?;
         out.push(img);
+    }
+    for (name, pass, why) in run_shader_tests(gpu, lab, &files, &stages) {
+        if !pass {
+            return Err(format!("{name} does not pass with the reference program: {why}"));
+        }
     }
     Ok(out)
 }
@@ -272,6 +335,24 @@ pub fn grade(gpu: &Gpu, lab: &Lab, references: &[Image], dir: &Path, images: &Pa
         }
         scenes.push(r);
     }
+    let s = Instant::now();
+    for (name, pass, why) in run_shader_tests(gpu, lab, &files, &stages) {
+        total += 1.0;
+        if pass {
+            passed += 1.0;
+        }
+        scenes.push(SceneResult {
+            scene: name,
+            status: if pass { "pass" } else { "fail" }.into(),
+            mean: None,
+            max_neighbourhood: None,
+            nonfinite_pixels: None,
+            message: why,
+            image: None,
+            diff: None,
+        });
+    }
+    prep += s.elapsed().as_secs_f64();
     timings.push(("pipeline and draw".into(), prep));
     timings.push(("non-finite check".into(), draw));
     timings.push(("diff and PNG".into(), diff_t));
@@ -316,7 +397,7 @@ pub fn write_reports(out: &Path, lab: &Lab, results: &[SubmissionResult]) -> Res
         lab.thresholds.mean,
         lab.thresholds.max_neighbourhood
     );
-    for (n, _, _) in &lab.scenes {
+    for n in lab.scenes.iter().map(|(n, _, _)| n).chain(lab.shader_tests.iter().map(|(n, _)| n)) {
         h.push_str(&format!("<th>{}</th>", esc(n)));
     }
     h.push_str("</tr>\n");
@@ -341,8 +422,9 @@ pub fn write_reports(out: &Path, lab: &Lab, results: &[SubmissionResult]) -> Res
                 _ => String::new(),
             };
             h.push_str(&format!(
-                "<tr><td>{}</td><td><img src=\"images/reference-{k}.png\" alt=\"reference\"></td><td>{}</td><td>{}</td><td class=\"{}\">{}<br>{score}{}</td></tr>\n",
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"{}\">{}<br>{score}{}</td></tr>\n",
                 esc(&s.scene),
+                if k < lab.scenes.len() { format!("<img src=\"images/reference-{k}.png\" alt=\"reference\">") } else { "(probes)".into() },
                 img(&s.image),
                 img(&s.diff),
                 esc(&s.status),

@@ -339,7 +339,7 @@ fn grade_gives_each_sample_submission_its_verdict() {
     assert!(find("frank-syntax-error")["diagnostics"].as_str().is_some_and(|m| m.contains("20 │     float specular")));
     assert!(find("heidi-nan")["scenes"][0]["nonfinite_pixels"].as_u64().is_some_and(|n| n > 1000));
     let csv = std::fs::read_to_string(d.join("results.csv")).expect("results.csv");
-    assert_eq!(csv.lines().count(), 1 + 9 * 3, "{csv}");
+    assert_eq!(csv.lines().count(), 1 + 9 * 4, "{csv}"); // 3 scenes and 1 .shader_test per student
     let html = std::fs::read_to_string(d.join("report.html")).expect("report.html");
     assert!(html.contains("images/reference-0.png") && html.contains("alice-correct"));
     for src in html.split("src=\"").skip(1).filter_map(|s| s.split('"').next()) {
