@@ -92,13 +92,22 @@ fn run_inner(args: Args) -> Result<u8> {
     }
     let lab = Lab::load(&args.lab).map_err(|e| anyhow::anyhow!("the lab is broken: {e}"))?;
     let t0 = Instant::now();
-    let gpu = gpu()?;
-    let refs = glsl_run_lab::render_references(&gpu, &lab).map_err(|e| anyhow::anyhow!("the lab is broken: {e}"))?;
-    drop(gpu);
     let images = args.output.join("images");
     std::fs::create_dir_all(&images).map_err(|e| anyhow::anyhow!("cannot create {}: {e}", images.display()))?;
-    for (k, r) in refs.iter().enumerate() {
-        r.write_png(&images.join(format!("reference-{k}.png")))?;
+    // The reference pictures are rendered once and kept in the report folder, keyed by
+    // everything they depend on; a later run of the same lab reuses them.
+    let key = reference_key(&lab)?;
+    let key_file = images.join("reference.key");
+    let cached = std::fs::read_to_string(&key_file).is_ok_and(|k| k == key) && (0..lab.scenes.len()).all(|k| images.join(format!("reference-{k}.png")).is_file());
+    if !cached {
+        let _ = std::fs::remove_file(&key_file);
+        let gpu = gpu()?;
+        let refs = glsl_run_lab::render_references(&gpu, &lab).map_err(|e| anyhow::anyhow!("the lab is broken: {e}"))?;
+        drop(gpu);
+        for (k, r) in refs.iter().enumerate() {
+            r.write_png(&images.join(format!("reference-{k}.png")))?;
+        }
+        glsl_run_image::write_atomic(&key_file, key.as_bytes())?;
     }
     let mut students: Vec<PathBuf> = std::fs::read_dir(&args.submissions)?.flatten().map(|e| e.path()).filter(|p| p.is_dir()).collect();
     students.sort();
@@ -166,6 +175,30 @@ fn run_inner(args: Args) -> Result<u8> {
     parts.extend(steps.iter().map(|(n, t)| format!("{n} {t:.1} s")));
     println!("  time in the workers: {}", parts.join(", "));
     Ok(0)
+}
+
+/// What the reference pictures depend on: the reference's sources, the scenes, the tests, this
+/// version of glsl-run.
+fn reference_key(lab: &Lab) -> Result<String> {
+    use std::hash::{Hash, Hasher};
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    env!("CARGO_PKG_VERSION").hash(&mut h);
+    std::env::current_exe().ok().and_then(|e| std::fs::metadata(e).ok()).and_then(|m| m.modified().ok()).hash(&mut h);
+    for e in ["vert", "frag"] {
+        let p = PathBuf::from(format!("{}.{e}", lab.reference.display()));
+        std::fs::read(&p).map_err(|x| anyhow::anyhow!("the lab is broken: {}: {x}", p.display()))?.hash(&mut h);
+    }
+    for (n, s, w) in &lab.scenes {
+        n.hash(&mut h);
+        format!("{s:?}").hash(&mut h);
+        w.to_bits().hash(&mut h);
+        // The files a scene reads: its textures and its mesh.
+        for f in s.textures.iter().filter_map(|t| t.path.as_ref()).chain(s.mesh.path.as_ref()) {
+            std::fs::read(s.resolve(f)).ok().hash(&mut h);
+        }
+    }
+    lab.shader_tests.hash(&mut h);
+    Ok(format!("{:016x}\n", h.finish()))
 }
 
 /// Runs one submission's child with the wall-clock limit.
