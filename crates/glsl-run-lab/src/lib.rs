@@ -148,7 +148,8 @@ pub struct SubmissionResult {
     pub score: f64,
     /// Compiler diagnostics with source lines, when it did not compile.
     pub diagnostics: Option<String>,
-    /// Seconds spent: translate, pipeline (prepare), draw and readback, diff.
+    /// Seconds spent: translate, pipeline and upload, draw, readback, the non-finite check, the
+    /// `.shader_test` files, diff and PNGs.
     pub timings: Vec<(String, f64)>,
 }
 
@@ -288,10 +289,15 @@ pub fn grade(gpu: &Gpu, lab: &Lab, references: &[Image], dir: &Path, images: &Pa
     let (mut passed, mut total) = (0.0, 0.0);
     for (k, ((name, scene, weight), reference)) in lab.scenes.iter().zip(references).enumerate() {
         total += weight;
-        let s = Instant::now();
         let mut r = SceneResult { scene: name.clone(), status: "render-error".into(), mean: None, max_neighbourhood: None, nonfinite_pixels: None, message: String::new(), image: None, diff: None };
-        let rendered = glsl_run_render::render(gpu, &t, scene, &mut Default::default());
-        prep += s.elapsed().as_secs_f64();
+        let mut steps = glsl_run_render::Steps::default();
+        let rendered = glsl_run_render::render(gpu, &t, scene, &mut steps);
+        for (n, d) in &steps.0 {
+            match timings.iter_mut().find(|(m, _)| m == n) {
+                Some(e) => e.1 += d.as_secs_f64(),
+                None => timings.push((n.to_string(), d.as_secs_f64())),
+            }
+        }
         let img = match rendered {
             Ok((img, _)) => img,
             Err(e) => {
@@ -353,7 +359,7 @@ pub fn grade(gpu: &Gpu, lab: &Lab, references: &[Image], dir: &Path, images: &Pa
         });
     }
     prep += s.elapsed().as_secs_f64();
-    timings.push(("pipeline and draw".into(), prep));
+    timings.push((".shader_test files".into(), prep));
     timings.push(("non-finite check".into(), draw));
     timings.push(("diff and PNG".into(), diff_t));
     let score = if total > 0.0 { passed / total } else { 0.0 };

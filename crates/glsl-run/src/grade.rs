@@ -2,7 +2,7 @@
 //! limit each: an infinite loop or a driver crash ends that submission, never the batch), with a
 //! progress bar; then the reports. `grade-worker` is the child's side (hidden).
 
-use anyhow::{Result, bail};
+use anyhow::Result;
 use glsl_run_gpu::{BackendChoice, Gpu};
 use glsl_run_lab::{Lab, SubmissionResult};
 use std::path::{Path, PathBuf};
@@ -112,7 +112,8 @@ fn run_inner(args: Args) -> Result<u8> {
     let mut students: Vec<PathBuf> = std::fs::read_dir(&args.submissions)?.flatten().map(|e| e.path()).filter(|p| p.is_dir()).collect();
     students.sort();
     if students.is_empty() {
-        bail!("{}: no submission folders", args.submissions.display());
+        eprintln!("error: {}: no submission folders (one folder per student)", args.submissions.display());
+        return Ok(2);
     }
     let exe = std::env::current_exe()?;
     let jobs = args.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(2, |n| n.get())).clamp(1, 64).min(students.len());
