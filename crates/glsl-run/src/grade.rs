@@ -172,7 +172,7 @@ fn run_inner(args: Args) -> Result<u8> {
         list.len() as f64 / elapsed,
         args.output.join("report.html").display()
     );
-    let mut parts = vec![format!("process start, device and loading {:.1} s", (wall - inside).max(0.0))];
+    let mut parts = vec![format!("process start, device and loading {:.1} s", (wall - inside).max(0.0).abs())];
     parts.extend(steps.iter().map(|(n, t)| format!("{n} {t:.1} s")));
     println!("  time in the workers: {}", parts.join(", "));
     Ok(0)

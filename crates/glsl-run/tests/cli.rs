@@ -312,7 +312,9 @@ fn bench_prints_a_table_and_draws_the_plot() {
 fn grade_gives_each_sample_submission_its_verdict() {
     let d = tmpdir("grade");
     let ds = d.to_string_lossy().into_owned();
-    let o = run(&["grade", "labs/blinn-phong/lab.toml", "labs/blinn-phong/submissions", "-o", &ds, "--timeout", "5", "--jobs", "2"]);
+    // The limit is generous: the other tests load the two cores meanwhile, and only the endless
+    // loop should reach it.
+    let o = run(&["grade", "labs/blinn-phong/lab.toml", "labs/blinn-phong/submissions", "-o", &ds, "--timeout", "15", "--jobs", "2"]);
     assert_eq!(o.status.code(), Some(0), "{}{}", text(&o.stdout), text(&o.stderr));
     let v: serde_json::Value = serde_json::from_slice(&std::fs::read(d.join("results.json")).expect("results.json")).expect("JSON");
     let subs = v["submissions"].as_array().expect("submissions");

@@ -12,10 +12,13 @@ in vec3 Normal;
 in vec4 Position;
 out vec4 FragColor;
 void main() {
-    // "smoothing" that never ends: x stops growing at 2^24, and the loop with it never stops.
+    // "smoothing" that never ends: i and j stay 0 (0 times anything), so i < 1 and j < 1
+    // hold for ever.
     float x = 0.0;
-    while (x >= 0.0)
-        x += 1.0;
+    for (int i = 0; i < 1; i *= int(Strength)) {
+        for (int j = 0; j < 1; j *= int(Strength))
+            x += 1.0;
+    }
     vec3 n = normalize(Normal) * (1.0 + x);
     vec3 l = normalize(LightDirection);
     vec3 v = normalize(-Position.xyz);
