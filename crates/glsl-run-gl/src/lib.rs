@@ -184,7 +184,7 @@ impl Gl {
             _ => self.core.as_ref(),
         };
         // A context always exists once `new` succeeded; `core` is made there.
-        &c.or(self.core.as_ref()).or(self.compat.as_ref()).expect("a current GL context").gl
+        &c.or(self.core.as_ref()).or(self.compat.as_ref()).expect("a current GL context: every caller runs make_current first").gl
     }
 }
 

@@ -644,15 +644,22 @@ impl Runner<'_> {
 }
 
 fn result(path: &str, outcome: Outcome) -> FileResult {
-    FileResult {
-        path: path.to_string(),
-        outcome,
-        probes_passed: 0,
-        probes_failed: 0,
-        failures: Vec::new(),
-        inactive: Vec::new(),
-        diagnostics: None,
-        image: None,
+    FileResult::new(path, outcome)
+}
+
+impl FileResult {
+    /// A result with this outcome and nothing else (no probes, no picture).
+    pub fn new(path: &str, outcome: Outcome) -> FileResult {
+        FileResult {
+            path: path.to_string(),
+            outcome,
+            probes_passed: 0,
+            probes_failed: 0,
+            failures: Vec::new(),
+            inactive: Vec::new(),
+            diagnostics: None,
+            image: None,
+        }
     }
 }
 

@@ -56,13 +56,7 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> u8 {
-    match run_inner(args) {
-        Ok(c) => c,
-        Err(e) => {
-            eprintln!("error: {e:#}");
-            2
-        }
-    }
+    crate::exit_code(run_inner(args), 2)
 }
 
 fn parse_tessellation(s: &str) -> Result<(u32, u32)> {

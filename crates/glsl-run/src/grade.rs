@@ -72,13 +72,7 @@ pub fn worker(a: WorkerArgs) -> u8 {
 }
 
 pub fn run(args: Args) -> u8 {
-    match run_inner(args) {
-        Ok(c) => c,
-        Err(e) => {
-            eprintln!("error: {e:#}");
-            1
-        }
-    }
+    crate::exit_code(run_inner(args), 1)
 }
 
 fn run_inner(args: Args) -> Result<u8> {

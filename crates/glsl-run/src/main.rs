@@ -47,6 +47,14 @@ enum Command {
     },
 }
 
+/// A command's exit code: its own, or `on_error` after printing the error.
+fn exit_code(r: anyhow::Result<u8>, on_error: u8) -> u8 {
+    r.unwrap_or_else(|e| {
+        eprintln!("error: {e:#}");
+        on_error
+    })
+}
+
 fn info(backend: render::BackendArg) -> u8 {
     let all = glsl_run_gpu::adapters();
     if all.is_empty() {

@@ -89,13 +89,7 @@ pub fn parse_size(s: &str) -> Result<(u32, u32)> {
 }
 
 pub fn run(args: Args) -> u8 {
-    match run_inner(args) {
-        Ok(code) => code,
-        Err(e) => {
-            eprintln!("error: {e:#}");
-            2
-        }
-    }
+    crate::exit_code(run_inner(args), 2)
 }
 
 fn run_inner(args: Args) -> Result<u8> {

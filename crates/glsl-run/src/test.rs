@@ -116,13 +116,7 @@ fn json(r: &FileResult) -> serde_json::Value {
 }
 
 pub fn run(args: Args) -> u8 {
-    match run_inner(args) {
-        Ok(c) => c,
-        Err(e) => {
-            eprintln!("error: {e:#}");
-            2
-        }
-    }
+    crate::exit_code(run_inner(args), 2)
 }
 
 fn run_inner(args: Args) -> Result<u8> {
@@ -159,15 +153,8 @@ fn run_inner(args: Args) -> Result<u8> {
                 loop {
                     let i = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
                     let Some(f) = files.get(i) else { break };
-                    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| run_file(gpu, f))).unwrap_or_else(|_| FileResult {
-                        path: f.display().to_string(),
-                        outcome: Outcome::Fail("internal error: the runner panicked; please report this file".into()),
-                        probes_passed: 0,
-                        probes_failed: 0,
-                        failures: Vec::new(),
-                        inactive: Vec::new(),
-                        diagnostics: None,
-                        image: None,
+                    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| run_file(gpu, f))).unwrap_or_else(|_| {
+                        FileResult::new(&f.display().to_string(), Outcome::Fail("internal error: the runner panicked; please report this file".into()))
                     });
                     let mut r = r;
                     if compare {

@@ -146,13 +146,7 @@ pub fn load_program(paths: &[String], stage: Option<StageArg>) -> Result<(Vec<So
 }
 
 pub fn run(args: Args) -> u8 {
-    match run_inner(args) {
-        Ok(code) => code,
-        Err(e) => {
-            eprintln!("error: {e:#}");
-            2
-        }
-    }
+    crate::exit_code(run_inner(args), 2)
 }
 
 fn run_inner(args: Args) -> Result<u8> {

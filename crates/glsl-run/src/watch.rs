@@ -30,13 +30,7 @@ fn stamp(paths: &[PathBuf]) -> Vec<Option<(SystemTime, u64)>> {
 }
 
 pub fn run(args: Args) -> u8 {
-    match run_inner(args) {
-        Ok(c) => c,
-        Err(e) => {
-            eprintln!("error: {e:#}");
-            2
-        }
-    }
+    crate::exit_code(run_inner(args), 2)
 }
 
 fn run_inner(args: Args) -> Result<u8> {
