@@ -273,8 +273,8 @@ fn naga_half(
     let mut failed = false;
     for (s, out) in srcs.iter().zip(outs) {
         let t = Instant::now();
-        let mut frontend = naga::front::glsl::Frontend::default();
-        let parsed = frontend.parse(&naga::front::glsl::Options::from(s.stage.naga()), &out.text);
+        // The frontend is dropped inside the timing: tearing down its tables is part of naga's parse.
+        let parsed = naga::front::glsl::Frontend::default().parse(&naga::front::glsl::Options::from(s.stage.naga()), &out.text);
         timings.naga_parse += t.elapsed();
         let mut module = match parsed {
             Ok(m) => m,
@@ -304,8 +304,8 @@ fn naga_half(
         timings.fixup += t.elapsed();
         let t = Instant::now();
         let caps = naga::valid::Capabilities::MULTISAMPLED_SHADING;
-        let mut validator = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), caps);
-        let info = match validator.validate(&module) {
+        let validated = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), caps).validate(&module);
+        let info = match validated {
             Ok(i) => i,
             Err(e) => {
                 timings.naga_validate += t.elapsed();
@@ -526,9 +526,10 @@ fn block_fixes<'p>(s: &'p rewrite::StageSrc<'_>, plan: &'p link::Plan) -> Vec<ir
     fixes
 }
 
-struct Leaf {
-    name: String,
-    ty: GlType,
+/// One GL-named leaf (a scalar, vector or matrix, or an array of those) of a uniform, as
+/// [`leaves`] hands it on; the name is in the caller's buffer.
+struct Leaf<'t> {
+    ty: &'t GlType,
     array_size: u32,
     array_stride: u32,
     matrix_stride: u32,
@@ -547,30 +548,39 @@ fn basic_size(t: &GlType, layout_size: u32) -> u32 {
     }
 }
 
-/// The GL-named leaves (scalars, vectors, matrices, arrays of those) of a uniform; `name` is a
-/// buffer holding the path so far.
-fn leaves(name: &mut String, ty: &GlType, lay: &types::Layout, base: u32, structs: &types::Structs, comp: &mut usize, out: &mut Vec<Leaf>) {
+/// Components of a basic type without the struct table (0 for anything else).
+fn basic_components(t: &GlType) -> usize {
+    match t {
+        GlType::Scalar(_) => 1,
+        GlType::Vector(_, n) => usize::from(*n),
+        GlType::Matrix { cols, rows, .. } => usize::from(*cols) * usize::from(*rows),
+        _ => 0,
+    }
+}
+
+/// Walks the GL-named leaves of a uniform in GL's order, calling `sink` with each; `name` is a
+/// buffer holding the path so far (the leaf's full name while `sink` runs).
+fn leaves<'t>(
+    name: &mut String,
+    ty: &'t GlType,
+    lay: &types::Layout,
+    base: u32,
+    structs: &'t types::Structs,
+    comp: &mut usize,
+    sink: &mut dyn FnMut(&str, Leaf<'t>),
+) {
     use types::Layout;
-    let basic = |t: &GlType| matches!(t, GlType::Scalar(_) | GlType::Vector(..) | GlType::Matrix { .. });
     let len = name.len();
     match (ty, lay) {
-        (GlType::Array(e, n), Layout::Array { offset, stride, elem, .. }) if basic(e) => {
+        (GlType::Array(e, n), Layout::Array { offset, stride, elem, .. }) if basic_components(e) > 0 => {
             let (size, ms) = match **elem {
                 Layout::Leaf { size, matrix_stride, .. } => (size, matrix_stride),
                 _ => (0, 0),
             };
-            let k = e.component_count(structs) * *n as usize;
+            let k = basic_components(e) * *n as usize;
             name.push_str("[0]");
-            out.push(Leaf {
-                name: name.clone(),
-                ty: (**e).clone(),
-                array_size: *n,
-                array_stride: *stride,
-                matrix_stride: ms,
-                size: basic_size(e, size),
-                offset: base + offset,
-                comps: *comp..*comp + k,
-            });
+            let leaf = Leaf { ty: e, array_size: *n, array_stride: *stride, matrix_stride: ms, size: basic_size(e, size), offset: base + offset, comps: *comp..*comp + k };
+            sink(name, leaf);
             *comp += k;
         }
         (GlType::Array(e, n), Layout::Array { offset, stride, elem, .. }) => {
@@ -590,38 +600,44 @@ fn leaves(name: &mut String, ty: &GlType, lay: &types::Layout, base: u32, struct
                 }
                 name.push_str(std::str::from_utf8(&digits[i..]).unwrap_or("0"));
                 name.push(']');
-                leaves(name, e, elem, base + offset + k * stride, structs, comp, out);
+                leaves(name, e, elem, base + offset + k * stride, structs, comp, sink);
                 name.truncate(len);
             }
         }
         (GlType::Struct(sn), Layout::Struct { offset, members, .. }) => {
             if let Some(def) = structs.get(sn) {
-                let data = def.members.iter().filter(|m| m.ty.component_count(structs) > 0);
+                // std140 lays out the members that hold data (not samplers), in order.
+                let data = def.members.iter().filter(|m| basic_components(&m.ty) > 0 || m.ty.component_count(structs) > 0);
                 for (m, ml) in data.zip(members) {
                     name.push('.');
                     name.push_str(&m.name);
-                    leaves(name, &m.ty, ml, base + offset, structs, comp, out);
+                    leaves(name, &m.ty, ml, base + offset, structs, comp, sink);
                     name.truncate(len);
                 }
             }
         }
         (t, Layout::Leaf { offset, matrix_stride, size }) => {
-            let k = t.component_count(structs);
-            out.push(Leaf {
-                name: name.clone(),
-                ty: t.clone(),
-                array_size: 1,
-                array_stride: 0,
-                matrix_stride: *matrix_stride,
-                size: basic_size(t, *size),
-                offset: base + offset,
-                comps: *comp..*comp + k,
-            });
+            let k = match basic_components(t) {
+                0 => t.component_count(structs),
+                k => k,
+            };
+            sink(name, Leaf { ty: t, array_size: 1, array_stride: 0, matrix_stride: *matrix_stride, size: basic_size(t, *size), offset: base + offset, comps: *comp..*comp + k });
             *comp += k;
         }
         _ => {}
     }
     name.truncate(len);
+}
+
+/// How many entries [`leaves`] gives for a type.
+fn leaf_count(ty: &GlType, structs: &types::Structs) -> usize {
+    match ty {
+        GlType::Array(e, _) if basic_components(e) > 0 => 1,
+        GlType::Array(e, n) => leaf_count(e, structs) * *n as usize,
+        GlType::Struct(sn) => structs.get(sn).map_or(0, |d| d.members.iter().map(|m| leaf_count(&m.ty, structs)).sum()),
+        GlType::Sampler(_) | GlType::Void => 0,
+        _ => 1,
+    }
 }
 
 fn storage_of(t: &GlType) -> &'static str {
@@ -673,27 +689,27 @@ fn add_uniform(
     binding: u32,
     structs: &types::Structs,
 ) {
-    let mut ls = Vec::new();
     let mut comp = 0;
     let mut name = String::with_capacity(gl_name.len() + 24);
     name.push_str(gl_name);
-    leaves(&mut name, ty, lay, 0, structs, &mut comp, &mut ls);
     if let Some(start) = *first_stage_start {
-        for (k, leaf) in ls.into_iter().enumerate() {
-            if let Some(u) = out.get_mut(start + k) {
+        // A later stage: its leaves come in the same order as the first stage's.
+        let mut k = start;
+        leaves(&mut name, ty, lay, 0, structs, &mut comp, &mut |_, leaf| {
+            if let Some(u) = out.get_mut(k) {
                 u.locations.push(UniformLocation { stage, group: 0, binding, offset: leaf.offset });
             }
-        }
+            k += 1;
+        });
         return;
     }
     *first_stage_start = Some(out.len());
-    out.reserve(ls.len());
-    for leaf in ls {
-        let def = default.and_then(|v| v.data.get(leaf.comps.clone())).map(|d| default_json(&leaf.ty, leaf.array_size, d));
+    leaves(&mut name, ty, lay, 0, structs, &mut comp, &mut |name, leaf| {
+        let def = default.and_then(|v| v.data.get(leaf.comps.clone())).map(|d| default_json(leaf.ty, leaf.array_size, d));
         out.push(Uniform {
             gl_type: leaf.ty.basic_name().map_or_else(|| leaf.ty.to_string().into(), std::borrow::Cow::Borrowed),
-            storage: std::borrow::Cow::Borrowed(storage_of(&leaf.ty)),
-            name: leaf.name,
+            storage: std::borrow::Cow::Borrowed(storage_of(leaf.ty)),
+            name: name.to_owned(),
             array_size: leaf.array_size,
             array_stride: leaf.array_stride,
             matrix_stride: leaf.matrix_stride,
@@ -703,13 +719,16 @@ fn add_uniform(
             locations: vec![UniformLocation { stage, group: 0, binding, offset: leaf.offset }],
             default: def,
         });
-    }
+    });
 }
 
 fn build_reflection(srcs: &[rewrite::StageSrc<'_>], plan: &link::Plan, layouts: &[(Stage, Vec<ir::BlockLayout>)], version: u32) -> Reflection {
-    let mut uniforms: Vec<Uniform> = Vec::new();
     let mut buffers: Vec<UniformBuffer> = Vec::new();
     let structs_of = |st: Stage| srcs.iter().find(|s| s.stage == st).map(|s| &s.parsed.structs);
+    // One entry per GL-named leaf: counted first so the list is allocated once.
+    let leaf_total: usize = plan.uniforms.iter().map(|u| srcs.get(u.structs_of).map_or(1, |s| leaf_count(&u.ty, &s.parsed.structs))).sum::<usize>()
+        + plan.blocks.iter().map(|b| b.members.iter().map(|m| b.stages.first().and_then(|s| structs_of(*s)).map_or(1, |st| leaf_count(&m.ty, st))).sum::<usize>()).sum::<usize>();
+    let mut uniforms: Vec<Uniform> = Vec::with_capacity(leaf_total);
     // Per stage: the blocks in the order `block_fixes` gave them to the std140 pass.
     let per_stage: Vec<(Stage, Vec<BlockMembers<'_>>, &Vec<ir::BlockLayout>)> = layouts
         .iter()
