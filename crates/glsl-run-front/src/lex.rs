@@ -39,6 +39,56 @@ fn punct_len(rest: &[u8]) -> usize {
     }
 }
 
+/// Bytes that continue an identifier.
+const IDENT: [bool; 256] = {
+    let mut t = [false; 256];
+    let mut c = 0;
+    while c < 256 {
+        let b = c as u8;
+        t[c] = b.is_ascii_alphanumeric() || b == b'_';
+        c += 1;
+    }
+    t
+};
+
+/// A float of the plain form `digits [. digits] [(e|E) [+|-] digits] [f|F]` (a digit somewhere
+/// before the exponent): always a valid literal, so the full check (which parses it) is skipped.
+fn plain_float(t: &[u8], kind: Kind) -> bool {
+    if kind != Kind::Float {
+        return false;
+    }
+    let t = match t.last() {
+        Some(b'f' | b'F') => &t[..t.len() - 1],
+        _ => t,
+    };
+    let digits = |t: &[u8], i: &mut usize| {
+        let s = *i;
+        while *i < t.len() && t[*i].is_ascii_digit() {
+            *i += 1;
+        }
+        *i - s
+    };
+    let mut i = 0;
+    let mut n = digits(t, &mut i);
+    if t.get(i) == Some(&b'.') {
+        i += 1;
+        n += digits(t, &mut i);
+    }
+    if n == 0 {
+        return false;
+    }
+    if matches!(t.get(i), Some(b'e' | b'E')) {
+        i += 1;
+        if matches!(t.get(i), Some(b'+' | b'-')) {
+            i += 1;
+        }
+        if digits(t, &mut i) == 0 {
+            return false;
+        }
+    }
+    i == t.len()
+}
+
 /// Lexes a whole file. Errors are pushed to `diags`; lexing always reaches the end.
 pub(crate) fn lex(text: &str, file: FileId, diags: &mut Vec<Diagnostic>) -> Vec<RawTok> {
     let b = text.as_bytes();
@@ -56,9 +106,8 @@ pub(crate) fn lex(text: &str, file: FileId, diags: &mut Vec<Diagnostic>) -> Vec<
             b'\\' if matches!(b.get(i + 1), Some(b'\n')) => i += 2,
             b'\\' if b.get(i + 1) == Some(&b'\r') && b.get(i + 2) == Some(&b'\n') => i += 3,
             b'/' if b.get(i + 1) == Some(&b'/') => {
-                while i < b.len() && b[i] != b'\n' {
-                    i += 1;
-                }
+                // To the end of the line (str::find on a byte uses memchr).
+                i = text[i..].find('\n').map_or(b.len(), |k| i + k);
             }
             b'/' if b.get(i + 1) == Some(&b'*') => {
                 let start = i;
@@ -84,7 +133,8 @@ pub(crate) fn lex(text: &str, file: FileId, diags: &mut Vec<Diagnostic>) -> Vec<
             }
             b'a'..=b'z' | b'A'..=b'Z' | b'_' => {
                 let start = i;
-                while i < b.len() && (b[i].is_ascii_alphanumeric() || b[i] == b'_') {
+                i += 1;
+                while i < b.len() && IDENT[b[i] as usize] {
                     i += 1;
                 }
                 toks.push(RawTok { kind: Kind::Ident, span: Span::new(start as u32, i as u32), line_start });
@@ -94,7 +144,9 @@ pub(crate) fn lex(text: &str, file: FileId, diags: &mut Vec<Diagnostic>) -> Vec<
                 let start = i;
                 let kind = lex_number(b, &mut i);
                 let span = Span::new(start as u32, i as u32);
-                if let Err(why) = check_number(&text[start..i], kind) {
+                if !plain_float(&b[start..i], kind)
+                    && let Err(why) = check_number(&text[start..i], kind)
+                {
                     diags.push(Diagnostic::error(format!("invalid number `{}`", &text[start..i])).at(file, span, why));
                 }
                 toks.push(RawTok { kind, span, line_start });
@@ -245,6 +297,20 @@ mod tests {
         assert_eq!(t.len(), 4);
         assert!(t[1].line_start, "a newline inside a block comment starts a line");
         assert!(t[2].line_start);
+    }
+
+    #[test]
+    fn plain_floats_skip_only_valid_checks() {
+        for t in ["1.0", ".5", "1.", "1e5", "1.5e-3f", "2E+10F", "0.0f", "1e", "1.5e", "1e+", "1.0lf", "1.0x", "1ef", "1.5.5"] {
+            let mut i = 0;
+            let kind = lex_number(t.as_bytes(), &mut i);
+            if plain_float(&t.as_bytes()[..i], kind) {
+                assert!(check_number(&t[..i], kind).is_ok(), "{t} skipped the check but is invalid");
+            }
+        }
+        assert!(plain_float(b"1.5e-3f", Kind::Float));
+        assert!(!plain_float(b"1e", Kind::Float));
+        assert!(!plain_float(b"1.0lf", Kind::Float));
     }
 
     #[test]

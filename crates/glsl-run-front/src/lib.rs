@@ -30,7 +30,7 @@ pub use diag::{Diagnostic, FileId, Label, Severity, render_json, render_text};
 pub use parse::Interp;
 pub use pp::{Profile, SUPPORTED_VERSIONS};
 pub use reflect::{
-    Attribute, Conventions, FragmentOutput, Reflection, Texture, Uniform, UniformBuffer, UniformLocation, Varying,
+    Attribute, Conventions, FragmentOutput, Reflection, Texture, Uniform, UniformBuffer, UniformLocation, Locations, Varying,
 };
 pub use source::{MAX_SOURCE_BYTES, SourceFile, Span, Stage};
 pub use types::{Dim, GlType, SampleKind, SamplerType, Scalar};
@@ -697,7 +697,8 @@ fn add_uniform(
         let mut k = start;
         leaves(&mut name, ty, lay, 0, structs, &mut comp, &mut |_, leaf| {
             if let Some(u) = out.get_mut(k) {
-                u.locations.push(UniformLocation { stage, group: 0, binding, offset: leaf.offset });
+                // At most one location per stage, and a program has at most two stages.
+                let _ = u.locations.try_push(UniformLocation { stage, group: 0, binding, offset: leaf.offset });
             }
             k += 1;
         });
@@ -716,7 +717,7 @@ fn add_uniform(
             size: leaf.size,
             block: block.map(str::to_string),
             builtin,
-            locations: vec![UniformLocation { stage, group: 0, binding, offset: leaf.offset }],
+            locations: std::iter::once(UniformLocation { stage, group: 0, binding, offset: leaf.offset }).collect(),
             default: def,
         });
     });

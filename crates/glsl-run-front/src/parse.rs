@@ -151,7 +151,7 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, diags: &mut Vec<Diagnostic>)
         consts: Env::default(),
         complexity: Complexity::default(),
     };
-    let mut items = Vec::new();
+    let mut items = Vec::with_capacity(toks.len() / 24 + 4);
     if toks.len() > MAX_TOKENS {
         let span = toks[MAX_TOKENS].span;
         let d = Diagnostic::error(format!("the shader is too large: more than {MAX_TOKENS} tokens after preprocessing"))
@@ -164,9 +164,11 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, diags: &mut Vec<Diagnostic>)
     }
     while p.pos < toks.len() {
         let start = p.pos;
-        match p.item() {
-            Ok(mut its) => items.append(&mut its),
+        let before = items.len();
+        match p.item(&mut items) {
+            Ok(()) => {}
             Err((span, msg, label)) => {
+                items.truncate(before);
                 let d = Diagnostic::error(msg).at(file, span, label);
                 p.diags.push(d);
                 // Resynchronise after the next `;` or `}` at depth 0.
@@ -542,19 +544,23 @@ impl<'a> Parser<'_, 'a, '_> {
         Ok(members)
     }
 
-    fn item(&mut self) -> PResult<Vec<Item>> {
+    /// Parses one external declaration, pushing its items onto `out` (nothing on an error).
+    fn item(&mut self, out: &mut Vec<Item>) -> PResult<()> {
         let start = self.pos;
+        let first = out.len();
         match self.peek() {
             Some(";") => {
                 self.pos += 1;
-                return Ok(vec![Item::Ignored]);
+                out.push(Item::Ignored);
+                return Ok(());
             }
             Some("precision") => {
                 while !matches!(self.peek(), Some(";") | None) {
                     self.pos += 1;
                 }
                 self.expect(";", "after a precision statement")?;
-                return Ok(vec![Item::Raw(start..self.pos)]);
+                out.push(Item::Raw(start..self.pos));
+                return Ok(());
             }
             _ => {}
         }
@@ -562,7 +568,8 @@ impl<'a> Parser<'_, 'a, '_> {
         // Default declarations: `layout(std140) uniform;`, `layout(early_fragment_tests) in;`.
         if matches!(quals.storage(), Some(Storage::Uniform | Storage::In | Storage::Out)) && self.peek() == Some(";") {
             self.pos += 1;
-            return Ok(vec![Item::Ignored]);
+            out.push(Item::Ignored);
+            return Ok(());
         }
         // `invariant gl_Position;`
         if quals.invariant && quals.storage.is_none() && self.toks.get(self.pos).is_some_and(Tok::is_ident) {
@@ -571,7 +578,8 @@ impl<'a> Parser<'_, 'a, '_> {
                     self.pos += 1;
                 }
                 self.expect(";", "")?;
-                return Ok(vec![Item::Ignored]);
+                out.push(Item::Ignored);
+                return Ok(());
             }
         }
         // Interface blocks: `uniform Name { ... } inst;`
@@ -595,10 +603,10 @@ impl<'a> Parser<'_, 'a, '_> {
             }
             self.expect(";", "after an interface block")?;
             let span = self.span_from(start);
-            return Ok(vec![Item::Block { quals, name, name_span, members, instance, span }]);
+            out.push(Item::Block { quals, name, name_span, members, instance, span });
+            return Ok(());
         }
         // Struct declarations.
-        let mut out = Vec::new();
         let (ty, ty_range) = if self.peek() == Some("struct") {
             let struct_tok = self.pos;
             self.pos += 1;
@@ -629,7 +637,7 @@ impl<'a> Parser<'_, 'a, '_> {
             out.push(Item::Struct { name: name.clone(), span, members });
             if self.peek() == Some(";") && quals.storage.is_none() {
                 self.pos += 1;
-                return Ok(out);
+                return Ok(());
             }
             // `struct S {...} s;` / `uniform struct S {...} s;`: the name token stands for the type.
             let _ = struct_tok;
@@ -665,7 +673,7 @@ impl<'a> Parser<'_, 'a, '_> {
             };
             let span = self.span_from(start);
             out.push(Item::Function { ret: ty_range, name, name_span, params, body, span });
-            return Ok(out);
+            return Ok(());
         }
         // Variable declarations.
         let mut decls = Vec::new();
@@ -716,9 +724,9 @@ impl<'a> Parser<'_, 'a, '_> {
             break;
         }
         // After an inline struct the declaration proper starts at the struct's name.
-        let range_start = if out.is_empty() { start } else { ty_range.start };
+        let range_start = if out.len() == first { start } else { ty_range.start };
         out.push(Item::Var { quals, ty_range, decls, range: range_start..self.pos });
-        Ok(out)
+        Ok(())
     }
 
     fn params(&mut self, from: usize, to: usize) -> PResult<Vec<Param>> {

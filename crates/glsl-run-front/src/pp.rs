@@ -139,8 +139,17 @@ pub(crate) fn preprocess<'a>(src: &'a SourceFile, file: FileId, diags: &mut Vec<
             }
             pp.directive(line, first, active, &mut conds, &mut extensions);
         } else if conds.last().is_none_or(|c| c.active) {
+            // With no macro defined (most shaders), tokens go straight out until one names a
+            // predefined macro; from there the run is expanded as usual.
+            let mut direct = run.is_empty() && pp.macros.is_empty();
             for t in line {
-                run.push(pp.tok(t));
+                let tok = pp.tok(t);
+                if direct && !pp.needs_expansion(&tok) {
+                    out.push(tok);
+                } else {
+                    direct = false;
+                    run.push(tok);
+                }
             }
         }
         first = false;
@@ -480,7 +489,8 @@ impl<'a> Pp<'a, '_> {
     }
 
     fn needs_expansion(&self, t: &Tok<'a>) -> bool {
-        t.kind == Kind::Ident && (t.text == "__LINE__" || self.macros.contains_key(t.text.as_ref()) || self.builtin(&t.text).is_some())
+        t.kind == Kind::Ident
+            && ((!self.macros.is_empty() && self.macros.contains_key(t.text.as_ref())) || t.text == "__LINE__" || self.builtin(&t.text).is_some())
     }
 
     /// Macro-expands `input` (a run of text lines) into `out`.

@@ -29,6 +29,9 @@ pub struct Reflection {
     pub nonfinite_output: Option<u32>,
 }
 
+/// The places of one uniform, one per stage that uses it.
+pub type Locations = arrayvec::ArrayVec<UniformLocation, 2>;
+
 /// Where one uniform lives in one stage's buffer.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq, Eq)]
 pub struct UniformLocation {
@@ -62,8 +65,9 @@ pub struct Uniform {
     /// A legacy built-in such as `gl_ModelViewMatrix`, for the runtime to fill.
     #[serde(skip_serializing_if = "std::ops::Not::not", default)]
     pub builtin: bool,
-    /// One entry per stage that uses the uniform (each stage has its own buffer).
-    pub locations: Vec<UniformLocation>,
+    /// One entry per stage that uses the uniform (each stage has its own buffer; a program has
+    /// at most two stages, so the list lives inline).
+    pub locations: Locations,
     /// The declared initializer, components flattened (matrices column-major).
     #[serde(skip_serializing_if = "Option::is_none", default)]
     pub default: Option<serde_json::Value>,
