@@ -290,12 +290,138 @@ pub(crate) fn fix_uniform_blocks(module: &mut Module, fixes: &[BlockFix<'_>]) ->
         return Ok(layouts);
     }
     for (_, f) in module.functions.iter_mut() {
-        rewrite_function(f, &roots, &mirs)?;
+        if !patch_in_place(f, &roots, &mirs) {
+            rewrite_function(f, &roots, &mirs)?;
+        }
     }
     for ep in module.entry_points.iter_mut() {
-        rewrite_function(&mut ep.function, &roots, &mirs)?;
+        if !patch_in_place(&mut ep.function, &roots, &mirs) {
+            rewrite_function(&mut ep.function, &roots, &mirs)?;
+        }
     }
     Ok(layouts)
+}
+
+/// The common case needs no rebuilt arena: every read of a mirrored `bool` is already wrapped
+/// in `bool(...)` (the rewrite writes `bool(Lights[i].isEnabled)`, naga parses that as an
+/// `As` on the value read), and everything else read from the block is stored as the shader
+/// expects. Then the read yields the mirror's `u32`, the `As` turns it into a bool, and only
+/// member indices past std140 padding change, in place. Returns false, changing nothing, when
+/// any use needs more (a whole struct or array used as a value, a widened element, a
+/// `matCx2`); [`rewrite_function`] handles those.
+fn patch_in_place(f: &mut Function, roots: &HashMap<Handle<naga::GlobalVariable>, MirId>, mirs: &Mirs) -> bool {
+    if !uses_mirrored(f, roots) {
+        return true;
+    }
+    let n = f.expressions.len();
+    // Per expression: what a pointer into a mirrored block points at, and what a value read
+    // from it holds (when not stored as the shader expects).
+    let mut ptr: Vec<Option<MirId>> = vec![None; n];
+    let mut val: Vec<Option<MirId>> = vec![None; n];
+    let mut new_index: Vec<(Handle<Expression>, u32)> = Vec::new();
+    let simple = |m: MirId| matches!(mirs.get(m), Mir::Same | Mir::Bool | Mir::Struct { .. } | Mir::Array { .. });
+    for (h, e) in f.expressions.iter() {
+        let i = h.index();
+        match *e {
+            Expression::GlobalVariable(g) => ptr[i] = roots.get(&g).copied(),
+            Expression::AccessIndex { base, index } => {
+                let (from, is_ptr) = match (ptr[base.index()], val[base.index()]) {
+                    (Some(m), _) => (m, true),
+                    (None, Some(m)) => (m, false),
+                    (None, None) => continue,
+                };
+                let Ok((idx, sub)) = sub_index(mirs, from, index) else { return false };
+                if !simple(sub) {
+                    return false;
+                }
+                if idx != index {
+                    new_index.push((h, idx));
+                }
+                if is_ptr {
+                    ptr[i] = Some(sub);
+                } else if sub != SAME {
+                    val[i] = Some(sub);
+                }
+            }
+            Expression::Access { base, .. } => {
+                let (from, is_ptr) = match (ptr[base.index()], val[base.index()]) {
+                    (Some(m), _) => (m, true),
+                    (None, Some(m)) => (m, false),
+                    (None, None) => continue,
+                };
+                let Ok(sub) = sub_dynamic(mirs, from) else { return false };
+                if !simple(sub) {
+                    return false;
+                }
+                if is_ptr {
+                    ptr[i] = Some(sub);
+                } else if sub != SAME {
+                    val[i] = Some(sub);
+                }
+            }
+            Expression::Load { pointer } => {
+                if let Some(m) = ptr[pointer.index()].filter(|m| *m != SAME) {
+                    val[i] = Some(m);
+                }
+            }
+            _ => {}
+        }
+    }
+    // A pointer into the block may only be indexed or loaded; a mirrored value only indexed
+    // (a struct or array) or converted by `bool(...)` (a bool).
+    let mut ok = true;
+    for (_, e) in f.expressions.iter_mut() {
+        let (access_base, load_ptr, as_bool) = match e {
+            Expression::Access { base, .. } | Expression::AccessIndex { base, .. } => (Some(*base), None, false),
+            Expression::Load { pointer } => (None, Some(*pointer), false),
+            Expression::As { kind: ScalarKind::Bool, convert: Some(_), .. } => (None, None, true),
+            _ => (None, None, false),
+        };
+        let visited = map_expr(e, &mut |x| {
+            let k = x.index();
+            let fine_ptr = ptr[k].is_none() || access_base == Some(x) || load_ptr == Some(x);
+            let fine_val = match val[k] {
+                None => true,
+                Some(BOOL) => as_bool,
+                Some(_) => access_base == Some(x),
+            };
+            ok &= fine_ptr && fine_val;
+            x
+        });
+        if visited.is_err() || !ok {
+            return false;
+        }
+    }
+    // Statements may use neither directly.
+    if !block_operands(&f.body, &mut |x| ptr[x.index()].is_none() && val[x.index()].is_none()) {
+        return false;
+    }
+    if f.local_variables.iter().any(|(_, l)| l.init.is_some_and(|x| ptr[x.index()].is_some() || val[x.index()].is_some())) {
+        return false;
+    }
+    for (h, idx) in new_index {
+        if let Expression::AccessIndex { index, .. } = f.expressions.get_mut(h) {
+            *index = idx;
+        }
+    }
+    true
+}
+
+/// Calls `ok` with every expression a block's statements use directly (not through other
+/// expressions); false when one answers false or a statement is of a kind not handled here.
+fn block_operands(b: &Block, ok: &mut dyn FnMut(Handle<Expression>) -> bool) -> bool {
+    b.iter().all(|s| match s {
+        Statement::Emit(_) | Statement::Break | Statement::Continue | Statement::Kill | Statement::ControlBarrier(_) | Statement::MemoryBarrier(_) => true,
+        Statement::Block(b) => block_operands(b, ok),
+        Statement::If { condition, accept, reject } => ok(*condition) && block_operands(accept, ok) && block_operands(reject, ok),
+        Statement::Switch { selector, cases } => ok(*selector) && cases.iter().all(|c| block_operands(&c.body, ok)),
+        Statement::Loop { body, continuing, break_if } => block_operands(body, ok) && block_operands(continuing, ok) && break_if.is_none_or(|x| ok(x)),
+        Statement::Return { value } => value.is_none_or(|x| ok(x)),
+        Statement::Store { pointer, value } => ok(*pointer) && ok(*value),
+        Statement::ImageStore { image, coordinate, array_index, value } => ok(*image) && ok(*coordinate) && array_index.is_none_or(|x| ok(x)) && ok(*value),
+        Statement::Call { arguments, result, .. } => arguments.iter().all(|x| ok(*x)) && result.is_none_or(|x| ok(x)),
+        _ => false,
+    })
 }
 
 /// The value of an old expression in the rebuilt arena.
@@ -461,6 +587,12 @@ impl Rebuild<'_> {
                     let b = self.val(base, span)?;
                     Val::Plain(self.push(Expression::Access { base: b, index: i }, span))
                 }
+            }
+            // `bool(x)` (as the rewrite writes reads of uniform bools) of a mirrored bool: one
+            // conversion from the u32, not two.
+            Expression::As { expr, kind: ScalarKind::Bool, convert: Some(w) } if matches!(self.vals[expr.index()], Val::Deferred(_, BOOL)) => {
+                let Val::Deferred(x, _) = self.vals[expr.index()] else { return Err("deferred value expected".into()) };
+                Val::Plain(self.push(Expression::As { expr: x, kind: ScalarKind::Bool, convert: Some(w) }, span))
             }
             Expression::Load { pointer } => {
                 let p = self.val(pointer, span)?;
@@ -710,4 +842,46 @@ fn map_expr(e: &mut Expression, f: &mut dyn FnMut(Handle<Expression>) -> Handle<
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{SourceFile, Stage, translate};
+
+    fn fragment_wgsl(frag: &str) -> String {
+        let vert = "#version 330 core\nin vec4 p;\nvoid main() { gl_Position = p; }\n";
+        let files = [SourceFile::new("t.vert", vert), SourceFile::new("t.frag", frag)];
+        match translate(&files, &[(Stage::Vertex, 0), (Stage::Fragment, 1)]) {
+            Ok(t) => t.stage(Stage::Fragment).map(|s| s.wgsl.clone()).unwrap_or_default(),
+            Err(f) => panic!("{}", crate::render_text(&f.diagnostics, &files)),
+        }
+    }
+
+    #[test]
+    fn uniform_bool_reads_convert_once() {
+        let w = fragment_wgsl(
+            "#version 330 core\nstruct L { bool on; vec3 c; bvec2 m; };\nuniform L lights[2];\nuniform bool fog;\nout vec4 o;\n\
+             void main() { vec3 c = vec3(0.0); for (int i = 0; i < 2; ++i) { if (!lights[i].on) continue; c += lights[i].c; }\n\
+             if (fog && lights[1].m.y) c *= 0.5; o = vec4(c, 1.0); }\n",
+        );
+        assert!(w.contains("on: u32") && w.contains("m: vec2<u32>"), "bools stored as u32:\n{w}");
+        assert!(w.contains("bool(") && !w.contains("bool(bool("), "one conversion per read:\n{w}");
+    }
+
+    #[test]
+    fn whole_struct_reads_still_convert() {
+        // A whole struct copied out of the block needs the rebuilt function (no in-place patch).
+        let w = fragment_wgsl(
+            "#version 330 core\nstruct L { bool on; vec3 c; };\nuniform L lights[2];\nout vec4 o;\n\
+             void main() { L l = lights[1]; o = l.on ? vec4(l.c, 1.0) : vec4(0.0); }\n",
+        );
+        assert!(w.contains("on: u32"), "{w}");
+    }
+
+    #[test]
+    fn a_local_hiding_a_bool_uniform_is_not_converted() {
+        // `on` is a float here: wrapping it in bool() would turn 0.25 into 1.0.
+        let w = fragment_wgsl("#version 330 core\nuniform bool on;\nout vec4 o;\nvoid main() { float on = 0.25; o = vec4(on); }\n");
+        assert!(!w.contains("bool("), "{w}");
+    }
 }

@@ -42,6 +42,10 @@ pub(crate) struct StageSrc<'a> {
     pub fn_samplers: HashMap<String, Vec<bool>>,
     /// Uniforms (by name) whose type holds samplers, with that type.
     pub sampler_roots: HashMap<String, GlType>,
+    /// Uniforms (by name) whose type holds `bool`s (and no samplers), with that type, unless a
+    /// declaration in a function body or a parameter may hide the name: reads of their bools are
+    /// written as `bool(...)` (see `Emitter::bool_read`).
+    pub bool_roots: HashMap<String, GlType>,
 }
 
 impl StageSrc<'_> {
@@ -79,6 +83,7 @@ pub(crate) fn analyze<'a>(src: &'a SourceFile, file: FileId, stage: Stage, diags
         frag_data_len: 0,
         fn_samplers: HashMap::default(),
         sampler_roots: HashMap::default(),
+        bool_roots: HashMap::default(),
     };
     scan(&mut s, diags);
     s
@@ -100,6 +105,7 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
         }
     }
     let mut bodies: Vec<Range<usize>> = Vec::new();
+    let mut hidden: Vec<String> = Vec::new();
     for item in &s.parsed.items {
         match item {
             Item::Function { name, params, body, .. } => {
@@ -120,11 +126,18 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
                 if let Some(b) = body {
                     bodies.push(b.clone());
                 }
+                for p in params {
+                    if let Some((n, _)) = &p.name {
+                        hidden.push(n.clone());
+                    }
+                }
             }
             Item::Var { quals, decls, .. } if quals.storage() == Some(Storage::Uniform) => {
                 for d in decls {
                     if d.ty.contains_sampler(&s.parsed.structs) {
                         s.sampler_roots.insert(d.name.clone(), d.ty.clone());
+                    } else if d.ty.contains_bool(&s.parsed.structs) {
+                        s.bool_roots.insert(d.name.clone(), d.ty.clone());
                     }
                 }
             }
@@ -138,6 +151,9 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
                 continue;
             }
             let name = t.text.as_ref();
+            if !s.bool_roots.is_empty() && s.bool_roots.contains_key(name) && k > 0 && may_declare(toks, k) {
+                hidden.push(name.to_string());
+            }
             if name == "discard" && s.stage != Stage::Fragment {
                 diags.push(Diagnostic::error("`discard` is only allowed in fragment shaders").at(file, t.span, "in a vertex shader"));
             }
@@ -169,6 +185,9 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
                 s.builtins_used.entry("gl_ModelViewProjectionMatrix".into()).or_insert(t.span);
             }
         }
+    }
+    for h in hidden {
+        s.bool_roots.remove(&h);
     }
     // Double precision anywhere: WebGPU has no f64.
     if let Some(t) = s.toks.iter().find(|t| {
@@ -203,6 +222,25 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
         let span = s.builtins_used["gl_FragData"];
         diags.push(Diagnostic::error("a shader cannot write both `gl_FragColor` and `gl_FragData`").at(file, span, "second kind of output"));
     }
+}
+
+/// Whether the identifier at `k` (in a function body) may be a name being declared: it follows a
+/// type (`T name`), or a `,` in a statement that starts like a declaration (`T a, name`).
+fn may_declare(toks: &[Tok<'_>], k: usize) -> bool {
+    let prev = &toks[k - 1];
+    if prev.is_ident() {
+        return true;
+    }
+    if !prev.is(",") {
+        return false;
+    }
+    let start = toks[..k].iter().rposition(|t| t.is(";") || t.is("{") || t.is("}")).map_or(0, |p| p + 1);
+    let mut j = start;
+    while toks.get(j).is_some_and(|t| matches!(t.text.as_ref(), "else" | "const" | "highp" | "mediump" | "lowp" | "precise")) {
+        j += 1;
+    }
+    let keyword = |t: &Tok<'_>| matches!(t.text.as_ref(), "return" | "if" | "while" | "for" | "do" | "switch" | "case" | "default" | "discard");
+    matches!((toks.get(j), toks.get(j + 1)), (Some(a), Some(b)) if a.is_ident() && b.is_ident() && !keyword(a))
 }
 
 /// The fragment output `Options::check_nonfinite` adds.
@@ -769,8 +807,15 @@ impl Emitter<'_, '_, '_, '_> {
         let toks = &src.toks;
         let mut frames: Vec<Frame> = Vec::new();
         let mut pending_suffix: Option<&'static str> = None;
+        // `)` to write before token `.0` (closing a `bool(` opened by `bool_read`), innermost last.
+        let mut closes: Vec<(usize, Span)> = Vec::new();
         let mut i = r.start;
         while i < r.end {
+            while closes.last().is_some_and(|c| c.0 <= i) {
+                if let Some((_, span)) = closes.pop() {
+                    self.out.t(")", span);
+                }
+            }
             let t = &toks[i];
             match t.kind {
                 Kind::Punct => {
@@ -817,10 +862,71 @@ impl Emitter<'_, '_, '_, '_> {
                     i += 1;
                 }
                 Kind::Ident => {
+                    if let Some((end, word)) = self.bool_read(i, r.start, r.end) {
+                        self.out.t(word, t.span);
+                        self.out.t("(", t.span);
+                        closes.push((end, toks[end - 1].span));
+                    }
                     i = self.ident_in_body(i, r.end, &mut frames, &mut pending_suffix, sampler_params);
                 }
             }
         }
+        while let Some((_, span)) = closes.pop() {
+            self.out.t(")", span);
+        }
+    }
+
+    /// A read of a `bool` (or `bvecN`) held by a uniform, starting at the uniform's name at `i`:
+    /// `Lights[i].isEnabled`, `useFog`. Returns the end of the access and the conversion to
+    /// wrap it in. naga parses `bool(x)` as a conversion right on the load of `x`, which lets the
+    /// std140 pass store the bool as `u32` without rebuilding the function (`ir::patch_in_place`).
+    fn bool_read(&self, i: usize, start: usize, end: usize) -> Option<(usize, &'static str)> {
+        let src = self.src;
+        if src.bool_roots.is_empty() {
+            return None;
+        }
+        let toks = &src.toks;
+        let mut ty = src.bool_roots.get(toks[i].text.as_ref())?;
+        if i > start && matches!(toks[i - 1].text.as_ref(), "." | "++" | "--") {
+            return None;
+        }
+        let structs = &src.parsed.structs;
+        let mut j = i + 1;
+        loop {
+            match (ty, toks.get(j).filter(|_| j < end).map(|t| t.text.as_ref())) {
+                (GlType::Array(e, _), Some("[")) => {
+                    let mut depth = 0usize;
+                    let close = (j..end).find(|&k| {
+                        match toks[k].text.as_ref() {
+                            "[" => depth += 1,
+                            "]" => depth -= 1,
+                            _ => {}
+                        }
+                        depth == 0
+                    })?;
+                    ty = e;
+                    j = close + 1;
+                }
+                (GlType::Struct(sname), Some(".")) => {
+                    let m = toks.get(j + 1).filter(|_| j + 1 < end)?;
+                    ty = &structs.get(sname)?.members.iter().find(|x| x.name == m.text.as_ref())?.ty;
+                    j += 2;
+                }
+                _ => break,
+            }
+        }
+        let word = match ty {
+            GlType::Scalar(crate::types::Scalar::Bool) => "bool",
+            GlType::Vector(crate::types::Scalar::Bool, 2) => "bvec2",
+            GlType::Vector(crate::types::Scalar::Bool, 3) => "bvec3",
+            GlType::Vector(crate::types::Scalar::Bool, 4) => "bvec4",
+            _ => return None,
+        };
+        let next = toks.get(j).filter(|_| j < end).map(|t| t.text.as_ref());
+        if matches!(next, Some("=" | "+=" | "-=" | "*=" | "/=" | "%=" | "<<=" | ">>=" | "&=" | "|=" | "^=" | "++" | "--" | "(")) {
+            return None;
+        }
+        Some((j, word))
     }
 
     /// Writes the identifier at `i` (and whatever it takes with it); returns the next index.

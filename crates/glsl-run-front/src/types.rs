@@ -193,6 +193,15 @@ impl GlType {
         }
     }
 
+    pub fn contains_bool(&self, structs: &Structs) -> bool {
+        match self {
+            GlType::Scalar(Scalar::Bool) | GlType::Vector(Scalar::Bool, _) => true,
+            GlType::Array(e, _) => e.contains_bool(structs),
+            GlType::Struct(n) => structs.get(n).is_some_and(|s| s.members.iter().any(|m| m.ty.contains_bool(structs))),
+            _ => false,
+        }
+    }
+
     /// True for `mat2`, `mat3x2`, `mat4x2`: naga cannot lay these out in a std140 struct.
     pub fn contains_matcx2(&self, structs: &Structs) -> bool {
         match self {
