@@ -640,6 +640,12 @@ fn leaf_count(ty: &GlType, structs: &types::Structs) -> usize {
     }
 }
 
+/// A GL type's name (`vec3`, `LightProperties`, `float[4]`), formatting only what is not a
+/// basic type.
+fn type_name(t: &GlType) -> String {
+    t.basic_name().map_or_else(|| t.to_string(), str::to_string)
+}
+
 fn storage_of(t: &GlType) -> &'static str {
     match t.scalar() {
         Some(Scalar::Int) => "i32",
@@ -795,14 +801,14 @@ fn build_reflection(srcs: &[rewrite::StageSrc<'_>], plan: &link::Plan, layouts: 
     let attributes = plan
         .attributes
         .iter()
-        .map(|a| Attribute { name: a.name.clone(), gl_type: a.ty.to_string(), location: a.location, builtin: a.builtin })
+        .map(|a| Attribute { name: a.name.clone(), gl_type: type_name(&a.ty), location: a.location, builtin: a.builtin })
         .collect();
     let mut varyings: Vec<Varying> = plan
         .varyings
         .iter()
         .map(|v| Varying {
             name: v.name.clone(),
-            gl_type: v.ty.to_string(),
+            gl_type: type_name(&v.ty),
             location: v.location,
             slots: v.slots,
             interpolation: match v.interp {
@@ -818,7 +824,7 @@ fn build_reflection(srcs: &[rewrite::StageSrc<'_>], plan: &link::Plan, layouts: 
     let fragment_outputs = plan
         .outputs
         .iter()
-        .map(|o| FragmentOutput { name: o.name.clone(), gl_type: o.ty.to_string(), location: o.location })
+        .map(|o| FragmentOutput { name: o.name.clone(), gl_type: type_name(&o.ty), location: o.location })
         .collect();
     let textures = plan
         .samplers
