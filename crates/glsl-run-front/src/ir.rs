@@ -11,6 +11,14 @@
 //! `mat2x2(c0.xy, c1.xy)`). Conversions are made lazily, at the use: `Lights[i].isEnabled`
 //! loads and converts one `u32`, not the whole struct.
 //!
+//! Two ways to convert. Most programs only read single bools, and the rewrite writes those
+//! reads as `bool(Lights[i].isEnabled)` (`rewrite.rs`, `Emitter::bool_read`), which naga
+//! parses as an `As` right on the load: then [`patch_in_place`] only changes types and member
+//! indices and checks that every read of a mirrored bool goes through such an `As`. Anything
+//! else (a whole struct or array read as a value, a widened element, a `matCx2`, a read the
+//! rewrite did not wrap) rebuilds the function's expressions with the conversions inserted
+//! ([`rewrite_function`]). Both give the same WGSL.
+//!
 //! The layout comes from `types::std140_place`, the one std140 implementation; this pass checks
 //! that WGSL's natural layout of every mirror type equals it, so the WGSL written from the
 //! module reads exactly the bytes the reflection describes.
