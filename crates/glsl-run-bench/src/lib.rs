@@ -288,7 +288,24 @@ pub fn plot(points: &[Point], path: &Path) -> Result<(), String> {
 
 /// Translation costs per program: glsl-run's own work against naga's share (µs, medians).
 /// `dir` holds `.vert`/`.frag` pairs (the lecture programs); without it, the two built in.
-pub fn translate_costs(dir: Option<&Path>, iterations: usize) -> Result<Vec<(String, f64, f64)>, String> {
+/// Median translation costs of one program, in µs: glsl-run's own steps and naga's (as timed
+/// inside the translation), and the whole call timed from outside (which also holds what falls
+/// between the steps); the target is `whole / naga` ≤ 1.2.
+#[derive(Clone, Debug)]
+pub struct TranslateCost {
+    pub program: String,
+    pub ours_us: f64,
+    pub naga_us: f64,
+    pub whole_us: f64,
+}
+
+impl TranslateCost {
+    pub fn ratio(&self) -> f64 {
+        self.whole_us / self.naga_us
+    }
+}
+
+pub fn translate_costs(dir: Option<&Path>, iterations: usize) -> Result<Vec<TranslateCost>, String> {
     let mut programs: Vec<(String, String, String)> = Vec::new();
     match dir {
         Some(dir) => {
@@ -312,15 +329,19 @@ pub fn translate_costs(dir: Option<&Path>, iterations: usize) -> Result<Vec<(Str
     for (s, vs, fs) in programs {
         let files = [SourceFile::new(format!("{s}.vert"), vs), SourceFile::new(format!("{s}.frag"), fs)];
         let stages = [(Stage::Vertex, 0), (Stage::Fragment, 1)];
-        let (mut ours, mut nagas) = (Vec::new(), Vec::new());
+        let (mut ours, mut nagas, mut wholes) = (Vec::new(), Vec::new(), Vec::new());
         for i in 0..iterations + 20 {
+            let start = std::time::Instant::now();
             let t = translate(&files, &stages).map_err(|_| format!("{s} does not translate"))?;
+            let whole = start.elapsed();
             if i >= 20 {
                 ours.push(t.timings.ours());
                 nagas.push(t.timings.nagas());
+                wholes.push(whole);
             }
         }
-        out.push((s, median(ours).as_secs_f64() * 1e6, median(nagas).as_secs_f64() * 1e6));
+        let us = |v: Vec<std::time::Duration>| median(v).as_secs_f64() * 1e6;
+        out.push(TranslateCost { program: s, ours_us: us(ours), naga_us: us(nagas), whole_us: us(wholes) });
     }
     Ok(out)
 }

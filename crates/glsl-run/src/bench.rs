@@ -142,8 +142,8 @@ fn run_inner(args: Args) -> Result<u8> {
                 "opengl": gl_name,
                 "frames": o.frames,
                 "points": glsl_run_bench::json(&points),
-                "translate": costs.iter().map(|(n, ours, naga)| serde_json::json!({
-                    "program": n, "glsl_run_us": ours, "naga_us": naga, "ratio": (ours + naga) / naga,
+                "translate": costs.iter().map(|c| serde_json::json!({
+                    "program": c.program, "glsl_run_us": c.ours_us, "naga_us": c.naga_us, "whole_us": c.whole_us, "ratio": c.ratio(),
                 })).collect::<Vec<_>>(),
             });
             format!("{v:#}\n")
@@ -163,16 +163,16 @@ fn write(p: &Path, bytes: &[u8]) -> Result<()> {
     glsl_run_image::write_atomic(p, bytes).map_err(|e| anyhow::anyhow!("cannot write {}: {e}", p.display()))
 }
 
-fn markdown(device: &str, gl: Option<&str>, o: &Options, points: &[Point], costs: &[(String, f64, f64)]) -> String {
+fn markdown(device: &str, gl: Option<&str>, o: &Options, points: &[Point], costs: &[glsl_run_bench::TranslateCost]) -> String {
     let mut s = format!(
         "## Speed against error: lit sphere\n\nglsl-run on {device}; compared with {}. Median of {} frames after 2 warm-up frames. Errors in 8-bit steps over interior pixels against the exact f64 answer (analytic sphere); \"vs GL\": largest difference from real OpenGL after a 3×3 neighbourhood minimum, and the mean. ★: on the Pareto front of its window size (no other point of that size is both faster and more accurate).\n\n",
         gl.unwrap_or("no OpenGL"),
         o.frames
     );
     s.push_str(&glsl_run_bench::markdown(points));
-    s.push_str("\n## Translation: glsl-run's own work against naga's\n\n| program | glsl-run (µs) | naga (µs) | whole / naga |\n|---|---:|---:|---:|\n");
-    for (n, ours, naga) in costs {
-        s.push_str(&format!("| {n} | {ours:.1} | {naga:.1} | {:.3} |\n", (ours + naga) / naga));
+    s.push_str("\n## Translation: glsl-run's own work against naga's\n\nMedians; \"whole\" is the translate call timed from outside (glsl-run's steps, naga's, and what falls between them).\n\n| program | glsl-run (µs) | naga (µs) | whole (µs) | whole / naga |\n|---|---:|---:|---:|---:|\n");
+    for c in costs {
+        s.push_str(&format!("| {} | {:.1} | {:.1} | {:.1} | {:.3} |\n", c.program, c.ours_us, c.naga_us, c.whole_us, c.ratio()));
     }
     s
 }
