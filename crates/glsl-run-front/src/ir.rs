@@ -242,17 +242,31 @@ fn vsize(n: u8) -> Result<VectorSize, String> {
 
 /// Gives each block its std140 mirror type and rewrites the functions that read it.
 /// Returns the layout of each block (same order as `fixes`).
-pub(crate) fn fix_uniform_blocks(module: &mut Module, fixes: &[BlockFix<'_>]) -> Result<Vec<BlockLayout>, String> {
+/// The std140 layout of each block's members and its size, from the GL types alone (the
+/// reflection is built from these before naga runs; [`fix_uniform_blocks`] builds to them).
+pub(crate) fn block_layouts(fixes: &[BlockFix<'_>]) -> Vec<BlockLayout> {
+    fixes
+        .iter()
+        .map(|fix| {
+            let mut cursor = 0;
+            let lays: Vec<Layout> = fix.members.iter().map(|(_, t)| std140_place(t, fix.structs, &mut cursor)).collect();
+            (lays, round_up(cursor.max(16), 16))
+        })
+        .collect()
+}
+
+/// Gives each block of `fixes` (laid out as `layouts`, from [`block_layouts`]) its mirror type
+/// and converts the reads.
+pub(crate) fn fix_uniform_blocks(module: &mut Module, fixes: &[BlockFix<'_>], layouts: &[BlockLayout]) -> Result<(), String> {
     let mut roots: HashMap<Handle<naga::GlobalVariable>, MirId> = HashMap::new();
     let mut mirs = Mirs::new();
-    let mut layouts = Vec::new();
-    for fix in fixes {
+    for (fix, (lays, size)) in fixes.iter().zip(layouts) {
+        let size = *size;
         let found = module.global_variables.iter().find(|(_, g)| {
             g.space == naga::AddressSpace::Uniform && g.binding.as_ref().is_some_and(|b| b.group == 0 && b.binding == fix.binding)
         });
         let Some((gh, g)) = found else {
             // The block was not declared in this stage's text (nothing active): nothing to do.
-            layouts.push((Vec::new(), 0));
             continue;
         };
         let old_ty = g.ty;
@@ -262,12 +276,9 @@ pub(crate) fn fix_uniform_blocks(module: &mut Module, fixes: &[BlockFix<'_>]) ->
         if orig_members.len() != fix.members.len() {
             return Err(format!("block has {} members, expected {}", orig_members.len(), fix.members.len()));
         }
-        let mut cursor = 0;
-        let lays: Vec<Layout> = fix.members.iter().map(|(_, t)| std140_place(t, fix.structs, &mut cursor)).collect();
-        let size = round_up(cursor.max(16), 16);
         let mut ctx = Ctx { module, structs: fix.structs, mirs: &mut mirs };
         let mut parts = Vec::new();
-        for (((name, gl), om), lay) in fix.members.iter().zip(&orig_members).zip(&lays) {
+        for (((name, gl), om), lay) in fix.members.iter().zip(&orig_members).zip(lays) {
             let (mt, mir) = ctx.mirror(gl, om.ty, lay)?;
             parts.push((name.to_string(), mt, lay.offset(), mir));
         }
@@ -292,10 +303,9 @@ pub(crate) fn fix_uniform_blocks(module: &mut Module, fixes: &[BlockFix<'_>]) ->
             let id = mirs.add(Mir::Struct { orig: old_ty, members: map });
             roots.insert(gh, id);
         }
-        layouts.push((lays, size));
     }
     if roots.is_empty() {
-        return Ok(layouts);
+        return Ok(());
     }
     for (_, f) in module.functions.iter_mut() {
         if !patch_in_place(f, &roots, &mirs) {
@@ -307,7 +317,7 @@ pub(crate) fn fix_uniform_blocks(module: &mut Module, fixes: &[BlockFix<'_>]) ->
             rewrite_function(&mut ep.function, &roots, &mirs)?;
         }
     }
-    Ok(layouts)
+    Ok(())
 }
 
 /// The common case needs no rebuilt arena: every read of a mirrored `bool` is already wrapped

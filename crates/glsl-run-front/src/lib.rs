@@ -53,11 +53,12 @@ pub struct StageOutput {
 /// Where the time of a translation went.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Timings {
-    /// Preprocess, parse, link and write the naga GLSL (glsl-run's own work).
+    /// Preprocess, parse, link, write the naga GLSL, and build the reflection (glsl-run's own
+    /// work).
     pub rewrite: Duration,
     /// naga's GLSL parse.
     pub naga_parse: Duration,
-    /// The std140 pass and the reflection (glsl-run's own work).
+    /// The std140 pass on naga's module (glsl-run's own work).
     pub fixup: Duration,
     /// naga's validation.
     pub naga_validate: Duration,
@@ -227,11 +228,17 @@ fn translate_here(files: &[SourceFile], stages: &[(Stage, FileId)], options: Opt
     if diags.iter().any(Diagnostic::is_error) {
         return Err(Failed { diagnostics: diags });
     }
+    // The std140 layouts and the reflection need only the GL types: made now, while the
+    // program's tables are still in cache, not after naga.
+    let fixes: Vec<Vec<ir::BlockFix<'_>>> = srcs.iter().map(|s| block_fixes(s, &plan)).collect();
+    let layouts: Vec<(Stage, Vec<ir::BlockLayout>)> = srcs.iter().zip(&fixes).map(|(s, f)| (s.stage, ir::block_layouts(f))).collect();
+    let version = srcs.iter().map(|s| s.version.number).max().unwrap_or(110);
+    let reflection = build_reflection(&srcs, &plan, &layouts, version);
     timings.rewrite = t0.elapsed();
 
     let big = srcs.iter().any(|s| s.parsed.complexity.max_statement > SMALL_STATEMENT || s.parsed.complexity.max_nesting > SMALL_NESTING);
-    let (stage_outs, layouts, failed) = if big {
-        let run = || naga_half(&srcs, &outs, &plan, files, &mut diags, &mut timings);
+    let (stage_outs, failed) = if big {
+        let run = || naga_half(&srcs, &outs, &plan, &fixes, &layouts, files, &mut diags, &mut timings);
         std::thread::scope(|scope| {
             match std::thread::Builder::new().name("glsl-run-naga".into()).stack_size(BIG_STACK_BYTES).spawn_scoped(scope, run) {
                 Ok(h) => h.join().map_err(|_| "the naga thread panicked".to_string()),
@@ -240,7 +247,7 @@ fn translate_here(files: &[SourceFile], stages: &[(Stage, FileId)], options: Opt
         })
         .map_err(|m| Failed { diagnostics: vec![Diagnostic::error(format!("internal error: {m}"))] })?
     } else {
-        naga_half(&srcs, &outs, &plan, files, &mut diags, &mut timings)
+        naga_half(&srcs, &outs, &plan, &fixes, &layouts, files, &mut diags, &mut timings)
     };
     if failed {
         return Err(Failed { diagnostics: diags });
@@ -249,29 +256,27 @@ fn translate_here(files: &[SourceFile], stages: &[(Stage, FileId)], options: Opt
     for (so, out) in stage_outs.iter_mut().zip(outs) {
         so.naga_glsl = out.text;
     }
-    let t = Instant::now();
-    let version = srcs.iter().map(|s| s.version.number).max().unwrap_or(110);
-    let reflection = build_reflection(&srcs, &plan, &layouts, version);
-    timings.fixup += t.elapsed();
     let suspects = if options.check_nonfinite { suspects(&srcs) } else { Vec::new() };
     Ok(Translation { stages: stage_outs, reflection, warnings: diags, timings, suspects })
 }
 
-type NagaHalf = (Vec<StageOutput>, Vec<(Stage, Vec<ir::BlockLayout>)>, bool);
+type NagaHalf = (Vec<StageOutput>, bool);
 
 /// naga's part of a translation: parse, the std140 pass, validate, write WGSL.
+#[allow(clippy::too_many_arguments)]
 fn naga_half(
     srcs: &[rewrite::StageSrc<'_>],
     outs: &[emit::Out],
     plan: &link::Plan,
+    fixes: &[Vec<ir::BlockFix<'_>>],
+    layouts: &[(Stage, Vec<ir::BlockLayout>)],
     files: &[SourceFile],
     diags: &mut Vec<Diagnostic>,
     timings: &mut Timings,
 ) -> NagaHalf {
     let mut stage_outs = Vec::new();
-    let mut layouts = Vec::new();
     let mut failed = false;
-    for (s, out) in srcs.iter().zip(outs) {
+    for (((s, out), fixes), (_, lay)) in srcs.iter().zip(outs).zip(fixes).zip(layouts) {
         let t = Instant::now();
         // The frontend is dropped inside the timing: tearing down its tables is part of naga's parse.
         let parsed = naga::front::glsl::Frontend::default().parse(&naga::front::glsl::Options::from(s.stage.naga()), &out.text);
@@ -288,9 +293,8 @@ fn naga_half(
             }
         };
         let t = Instant::now();
-        let fixes = block_fixes(s, plan);
-        let lay = match ir::fix_uniform_blocks(&mut module, &fixes) {
-            Ok(l) => l,
+        match ir::fix_uniform_blocks(&mut module, fixes, lay) {
+            Ok(()) => {}
             Err(msg) => {
                 let span = plan.stage_uniforms(s.stage).next().and_then(|u| u.decl(s.stage)).map_or(Span::default(), |d| d.span);
                 let d = Diagnostic::error(format!("internal error in glsl-run's uniform layout: {msg}"))
@@ -337,10 +341,9 @@ fn naga_half(
             }
         };
         timings.naga_write += t.elapsed();
-        layouts.push((s.stage, lay));
         stage_outs.push(StageOutput { stage: s.stage, file: s.file, wgsl, module, info, naga_glsl: String::new() });
     }
-    (stage_outs, layouts, failed)
+    (stage_outs, failed)
 }
 
 fn stage_word(s: Stage) -> &'static str {
@@ -922,18 +925,14 @@ mod phase_timings {
             let naga_parse = time(n, || naga::front::glsl::Frontend::default().parse(&naga::front::glsl::Options::from(naga::ShaderStage::Fragment), &out.text));
             let module = naga::front::glsl::Frontend::default().parse(&naga::front::glsl::Options::from(naga::ShaderStage::Fragment), &out.text).expect("parse");
             let fixes = block_fixes(&srcs[1], &plan);
+            let lay_fs = ir::block_layouts(&fixes);
             let ir = time(n, || {
                 let mut m = module.clone();
-                ir::fix_uniform_blocks(&mut m, &fixes)
+                ir::fix_uniform_blocks(&mut m, &fixes, &lay_fs)
             });
             let clone = time(n, || module.clone());
-            let mut m2 = module.clone();
-            let lay_fs = ir::fix_uniform_blocks(&mut m2, &fixes).expect("fix");
-            let mut mv = naga::front::glsl::Frontend::default()
-                .parse(&naga::front::glsl::Options::from(naga::ShaderStage::Vertex), &rewrite::emit(&srcs[0], &plan, &mut d).text)
-                .expect("parse vs");
-            let lay_vs = ir::fix_uniform_blocks(&mut mv, &block_fixes(&srcs[0], &plan)).expect("fix vs");
-            let layouts = vec![(Stage::Vertex, lay_vs), (Stage::Fragment, lay_fs)];
+            let lay_vs = ir::block_layouts(&block_fixes(&srcs[0], &plan));
+            let layouts = vec![(Stage::Vertex, lay_vs), (Stage::Fragment, lay_fs.clone())];
             let refl = time(n, || build_reflection(&srcs, &plan, &layouts, 330));
             println!("reflection {refl:.1} µs");
             let whole = time(n, || translate(&files, &[(Stage::Vertex, 0), (Stage::Fragment, 1)]));
