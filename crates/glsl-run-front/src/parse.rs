@@ -455,16 +455,16 @@ impl<'a> Parser<'_, 'a, '_> {
     fn type_spec(&mut self) -> PResult<(GlType, Range<usize>)> {
         let start = self.pos;
         let Some(t) = self.toks.get(self.pos) else { return self.fail("expected a type", "expected a type") };
-        let text = t.text.to_string();
-        let mut ty = if let Some(ty) = GlType::from_keyword(&text) {
+        let text: &str = t.text.as_ref();
+        let mut ty = if let Some(ty) = GlType::from_keyword(text) {
             ty
-        } else if let Some(s) = GlType::sampler_from_keyword(&text) {
+        } else if let Some(s) = GlType::sampler_from_keyword(text) {
             match s {
                 Ok(s) => GlType::Sampler(s),
                 Err(why) => return Err((t.span, format!("`{text}` is not supported"), why.to_string())),
             }
-        } else if self.structs.contains_key(&text) {
-            GlType::Struct(text.clone())
+        } else if self.structs.contains_key(text) {
+            GlType::Struct(text.to_string())
         } else if t.is_ident() {
             return Err((t.span, format!("unknown type `{text}`"), "not a GLSL type or a struct declared before".into()));
         } else {

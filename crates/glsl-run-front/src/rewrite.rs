@@ -224,6 +224,20 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
     }
 }
 
+/// The decimal text of a number, without allocating for small ones (locations, bindings).
+fn num_text(n: u32) -> std::borrow::Cow<'static, str> {
+    const N: [&str; 32] = [
+        "0", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10", "11", "12", "13", "14", "15", "16", "17", "18", "19", "20", "21", "22", "23", "24", "25",
+        "26", "27", "28", "29", "30", "31",
+    ];
+    N.get(n as usize).map_or_else(|| n.to_string().into(), |s| std::borrow::Cow::Borrowed(*s))
+}
+
+/// A GL type's keyword, without allocating for the basic types.
+fn type_text(t: &GlType) -> std::borrow::Cow<'static, str> {
+    t.basic_name().map_or_else(|| t.to_string().into(), std::borrow::Cow::Borrowed)
+}
+
 /// Whether the identifier at `k` (in a function body) may be a name being declared: it follows a
 /// type (`T name`), or a `,` in a statement that starts like a declaration (`T a, name`).
 fn may_declare(toks: &[Tok<'_>], k: usize) -> bool {
@@ -408,7 +422,7 @@ impl Emitter<'_, '_, '_, '_> {
                                 continue;
                             }
                             self.out.ts("layout ( std430 , binding =", span);
-                            self.out.t(&b.binding.to_string(), span);
+                            self.out.t(&num_text(b.binding), span);
                             self.out.t(")", span);
                             self.out.t("uniform", span);
                         }
@@ -578,7 +592,7 @@ impl Emitter<'_, '_, '_, '_> {
 
     fn layout_location(&mut self, loc: u32, span: Span) {
         self.out.ts("layout ( location =", span);
-        self.out.t(&loc.to_string(), span);
+        self.out.t(&num_text(loc), span);
         self.out.t(")", span);
     }
 
@@ -610,7 +624,7 @@ impl Emitter<'_, '_, '_, '_> {
         }
         let span = members[0].decl(stage).map_or(Span::default(), |d| d.span);
         self.out.ts("layout ( std430 , binding =", span);
-        self.out.t(&DEFAULT_BLOCK_BINDING[stage as usize].to_string(), span);
+        self.out.t(&num_text(DEFAULT_BLOCK_BINDING[stage as usize]), span);
         self.out.ts(") uniform", span);
         self.out.t(&format!("GlslRunUnusedBlock_{}", stage.short()), span);
         self.out.t("{", span);
@@ -618,7 +632,7 @@ impl Emitter<'_, '_, '_, '_> {
         for u in members {
             if u.builtin {
                 let span = self.src.builtins_used.get(&u.name).copied().unwrap_or_default();
-                self.out.t(&u.ty.to_string(), span);
+                self.out.t(&type_text(&u.ty), span);
                 self.out.t(&u.name, span);
                 self.out.t(";", span);
             } else if let Some(d) = u.decl(stage) {
@@ -643,14 +657,14 @@ impl Emitter<'_, '_, '_, '_> {
             let span = s.decl(stage).unwrap_or_default();
             let (tex, smp) = sampler_binding_names(&s.flat);
             self.out.ts("layout ( binding =", span);
-            self.out.t(&s.texture_binding.to_string(), span);
+            self.out.t(&num_text(s.texture_binding), span);
             self.out.ts(") uniform", span);
             self.out.t(&s.ty.texture_keyword(), span);
             self.out.t(&tex, span);
             self.out.t(";", span);
             if !s.ty.multisampled {
                 self.out.ts("layout ( binding =", span);
-                self.out.t(&s.sampler_binding.to_string(), span);
+                self.out.t(&num_text(s.sampler_binding), span);
                 self.out.ts(") uniform", span);
                 self.out.t(s.ty.sampler_keyword(), span);
                 self.out.t(&smp, span);
@@ -669,7 +683,7 @@ impl Emitter<'_, '_, '_, '_> {
                 let span = use_span(&a.name);
                 self.layout_location(a.location, span);
                 self.out.t("in", span);
-                self.out.t(&a.ty.to_string(), span);
+                self.out.t(&type_text(&a.ty), span);
                 self.out.t(&a.name, span);
                 self.out.t(";", span);
                 self.out.nl();
@@ -695,7 +709,7 @@ impl Emitter<'_, '_, '_, '_> {
                 self.out.t(&name, span);
                 self.out.ts(&format!("[ {n} ]"), span);
             } else {
-                self.out.t(&v.ty.to_string(), span);
+                self.out.t(&type_text(&v.ty), span);
                 self.out.t(&name, span);
             }
             self.out.t(";", span);
@@ -711,7 +725,7 @@ impl Emitter<'_, '_, '_, '_> {
                     self.out.t(&o.name, span);
                     self.out.ts(&format!("[ {n} ]"), span);
                 } else {
-                    self.out.t(&o.ty.to_string(), span);
+                    self.out.t(&type_text(&o.ty), span);
                     self.out.t(&o.name, span);
                 }
                 self.out.t(";", span);
