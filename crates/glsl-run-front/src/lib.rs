@@ -323,16 +323,17 @@ fn naga_half(
         // OpenGL has no uniformity rule for implicit derivatives (texture(), dFdx) in
         // non-uniform control flow, and course shaders sample inside `if`s; WGSL's default makes
         // that an error in Tint. naga's writer does not write module diagnostics, so the
-        // directive is written first.
-        let mut wgsl = String::with_capacity(out.text.len() * 2);
-        if s.stage == Stage::Fragment {
-            wgsl.push_str(FRAGMENT_PRELUDE);
-        }
-        let written = {
-            let mut w = naga::back::wgsl::Writer::new(&mut wgsl, naga::back::wgsl::WriterFlags::empty());
-            w.write(&module, &info)
-        };
-        let wgsl = match written.map(|()| wgsl) {
+        // directive is put first. (`write_string` is naga's own entry point, so the writer is
+        // naga's code as naga's crate compiles it.)
+        let written = naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty());
+        timings.naga_write += t.elapsed();
+        let wgsl = match written {
+            Ok(w) if s.stage == Stage::Fragment => {
+                let mut wgsl = String::with_capacity(FRAGMENT_PRELUDE.len() + w.len());
+                wgsl.push_str(FRAGMENT_PRELUDE);
+                wgsl.push_str(&w);
+                wgsl
+            }
             Ok(w) => w,
             Err(e) => {
                 diags.push(Diagnostic::error(format!("naga could not write WGSL for the {}: {e}", stage_word(s.stage))).at(s.file, Span::default(), "in this shader"));
@@ -340,7 +341,6 @@ fn naga_half(
                 continue;
             }
         };
-        timings.naga_write += t.elapsed();
         stage_outs.push(StageOutput { stage: s.stage, file: s.file, wgsl, module, info, naga_glsl: String::new() });
     }
     (stage_outs, failed)
