@@ -144,6 +144,28 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
             _ => {}
         }
     }
+    // `is_used` is asked only about names declared at global scope (and `gl_` built-ins):
+    // body identifiers are filtered by length and first byte before going into the set.
+    let mut len_mask = 0u64;
+    let mut first = [false; 256];
+    let mut note = |n: &str| {
+        if let Some(&b) = n.as_bytes().first() {
+            len_mask |= 1u64 << n.len().min(63);
+            first[b as usize] = true;
+        }
+    };
+    for item in &s.parsed.items {
+        match item {
+            Item::Var { decls, .. } => decls.iter().for_each(|d| note(&d.name)),
+            Item::Block { members, instance, .. } => {
+                members.iter().for_each(|m| note(&m.name));
+                if let Some(i) = instance {
+                    note(&i.name);
+                }
+            }
+            _ => {}
+        }
+    }
     for b in bodies {
         let toks = &s.toks[b.clone()];
         for (k, t) in toks.iter().enumerate() {
@@ -151,21 +173,25 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
                 continue;
             }
             let name = t.text.as_ref();
+            let candidate = (len_mask >> name.len().min(63)) & 1 == 1 && first[name.as_bytes()[0] as usize];
             if !s.bool_roots.is_empty() && s.bool_roots.contains_key(name) && k > 0 && may_declare(toks, k) {
                 hidden.push(name.to_string());
             }
             if name == "discard" && s.stage != Stage::Fragment {
                 diags.push(Diagnostic::error("`discard` is only allowed in fragment shaders").at(file, t.span, "in a vertex shader"));
             }
-            match &t.text {
-                std::borrow::Cow::Borrowed(b) => {
-                    s.used.insert(b);
-                }
-                std::borrow::Cow::Owned(o) => {
-                    s.used_pasted.insert(o.clone());
+            let builtin = name.starts_with("gl_");
+            if candidate || builtin {
+                match &t.text {
+                    std::borrow::Cow::Borrowed(b) => {
+                        s.used.insert(b);
+                    }
+                    std::borrow::Cow::Owned(o) => {
+                        s.used_pasted.insert(o.clone());
+                    }
                 }
             }
-            if name.starts_with("gl_") {
+            if builtin {
                 if !s.builtins_used.contains_key(name) {
                     s.builtins_used.insert(name.to_string(), t.span);
                 }
