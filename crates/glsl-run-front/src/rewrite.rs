@@ -465,12 +465,7 @@ impl Emitter<'_, '_, '_, '_> {
                     }
                     self.out.t(name, *name_span);
                     self.out.t("{", span);
-                    for m in members {
-                        self.range(m.ty_range.clone(), None);
-                        self.ident(&m.name, m.span);
-                        self.range(m.arr.clone(), None);
-                        self.out.t(";", m.span);
-                    }
+                    self.member_decls(members);
                     self.out.t("}", span);
                     if let Some(inst) = instance {
                         self.ident(&inst.name, inst.span);
@@ -515,6 +510,16 @@ impl Emitter<'_, '_, '_, '_> {
 
     /// An interface block with matrix members: a private struct instance, one interface
     /// variable per member (per column for matrices).
+    /// The members of a struct or block as declared: `type name[dims];` each.
+    fn member_decls(&mut self, members: &[parse::MemberDecl]) {
+        for m in members {
+            self.range(m.ty_range.clone(), None);
+            self.ident(&m.name, m.span);
+            self.range(m.arr.clone(), None);
+            self.out.t(";", m.span);
+        }
+    }
+
     fn lowered_block(&mut self, v: &crate::link::PVarying, name: &str, members: &[parse::MemberDecl], instance: Option<&str>, span: Span) {
         let stage = self.src.stage;
         let dir = if stage == Stage::Vertex { "out" } else { "in" };
@@ -522,12 +527,7 @@ impl Emitter<'_, '_, '_, '_> {
             self.out.t("struct", span);
             self.out.t(name, span);
             self.out.t("{", span);
-            for m in members {
-                self.range(m.ty_range.clone(), None);
-                self.ident(&m.name, m.span);
-                self.range(m.arr.clone(), None);
-                self.out.t(";", m.span);
-            }
+            self.member_decls(members);
             self.out.ts("} ;", span);
             self.out.t(name, span);
             self.ident(inst, span);
