@@ -433,11 +433,11 @@ fn block_operands(b: &Block, ok: &mut dyn FnMut(Handle<Expression>) -> bool) -> 
         Statement::Block(b) => block_operands(b, ok),
         Statement::If { condition, accept, reject } => ok(*condition) && block_operands(accept, ok) && block_operands(reject, ok),
         Statement::Switch { selector, cases } => ok(*selector) && cases.iter().all(|c| block_operands(&c.body, ok)),
-        Statement::Loop { body, continuing, break_if } => block_operands(body, ok) && block_operands(continuing, ok) && break_if.is_none_or(|x| ok(x)),
-        Statement::Return { value } => value.is_none_or(|x| ok(x)),
+        Statement::Loop { body, continuing, break_if } => block_operands(body, ok) && block_operands(continuing, ok) && break_if.is_none_or(&mut *ok),
+        Statement::Return { value } => value.is_none_or(&mut *ok),
         Statement::Store { pointer, value } => ok(*pointer) && ok(*value),
-        Statement::ImageStore { image, coordinate, array_index, value } => ok(*image) && ok(*coordinate) && array_index.is_none_or(|x| ok(x)) && ok(*value),
-        Statement::Call { arguments, result, .. } => arguments.iter().all(|x| ok(*x)) && result.is_none_or(|x| ok(x)),
+        Statement::ImageStore { image, coordinate, array_index, value } => ok(*image) && ok(*coordinate) && array_index.is_none_or(&mut *ok) && ok(*value),
+        Statement::Call { arguments, result, .. } => arguments.iter().all(|x| ok(*x)) && result.is_none_or(&mut *ok),
         _ => false,
     })
 }

@@ -228,8 +228,8 @@ fn translate_here(files: &[SourceFile], stages: &[(Stage, FileId)], options: Opt
     if diags.iter().any(Diagnostic::is_error) {
         return Err(Failed { diagnostics: diags });
     }
-    // The std140 layouts and the reflection need only the GL types: made now, while the
-    // program's tables are still in cache, not after naga.
+    // The std140 layouts come from the GL types alone: the reflection is built from them here,
+    // and the std140 pass gives naga's module the same layouts.
     let fixes: Vec<Vec<ir::BlockFix<'_>>> = srcs.iter().map(|s| block_fixes(s, &plan)).collect();
     let layouts: Vec<(Stage, Vec<ir::BlockLayout>)> = srcs.iter().zip(&fixes).map(|(s, f)| (s.stage, ir::block_layouts(f))).collect();
     let version = srcs.iter().map(|s| s.version.number).max().unwrap_or(110);
