@@ -551,14 +551,9 @@ fn basic_size(t: &GlType, layout_size: u32) -> u32 {
     }
 }
 
-/// Components of a basic type without the struct table (0 for anything else).
-fn basic_components(t: &GlType) -> usize {
-    match t {
-        GlType::Scalar(_) => 1,
-        GlType::Vector(_, n) => usize::from(*n),
-        GlType::Matrix { cols, rows, .. } => usize::from(*cols) * usize::from(*rows),
-        _ => 0,
-    }
+/// A scalar, vector or matrix.
+fn is_basic(t: &GlType) -> bool {
+    matches!(t, GlType::Scalar(_) | GlType::Vector(..) | GlType::Matrix { .. })
 }
 
 /// Walks the GL-named leaves of a uniform in GL's order, calling `sink` with each; `name` is a
@@ -575,12 +570,12 @@ fn leaves<'t>(
     use types::Layout;
     let len = name.len();
     match (ty, lay) {
-        (GlType::Array(e, n), Layout::Array { offset, stride, elem, .. }) if basic_components(e) > 0 => {
+        (GlType::Array(e, n), Layout::Array { offset, stride, elem, .. }) if is_basic(e) => {
             let (size, ms) = match **elem {
                 Layout::Leaf { size, matrix_stride, .. } => (size, matrix_stride),
                 _ => (0, 0),
             };
-            let k = basic_components(e) * *n as usize;
+            let k = e.component_count(structs) * *n as usize;
             name.push_str("[0]");
             let leaf = Leaf { ty: e, array_size: *n, array_stride: *stride, matrix_stride: ms, size: basic_size(e, size), offset: base + offset, comps: *comp..*comp + k };
             sink(name, leaf);
@@ -610,7 +605,7 @@ fn leaves<'t>(
         (GlType::Struct(sn), Layout::Struct { offset, members, .. }) => {
             if let Some(def) = structs.get(sn) {
                 // std140 lays out the members that hold data (not samplers), in order.
-                let data = def.members.iter().filter(|m| basic_components(&m.ty) > 0 || m.ty.component_count(structs) > 0);
+                let data = def.members.iter().filter(|m| is_basic(&m.ty) || m.ty.component_count(structs) > 0);
                 for (m, ml) in data.zip(members) {
                     name.push('.');
                     name.push_str(&m.name);
@@ -620,10 +615,7 @@ fn leaves<'t>(
             }
         }
         (t, Layout::Leaf { offset, matrix_stride, size }) => {
-            let k = match basic_components(t) {
-                0 => t.component_count(structs),
-                k => k,
-            };
+            let k = t.component_count(structs);
             sink(name, Leaf { ty: t, array_size: 1, array_stride: 0, matrix_stride: *matrix_stride, size: basic_size(t, *size), offset: base + offset, comps: *comp..*comp + k });
             *comp += k;
         }
@@ -635,18 +627,12 @@ fn leaves<'t>(
 /// How many entries [`leaves`] gives for a type.
 fn leaf_count(ty: &GlType, structs: &types::Structs) -> usize {
     match ty {
-        GlType::Array(e, _) if basic_components(e) > 0 => 1,
+        GlType::Array(e, _) if is_basic(e) => 1,
         GlType::Array(e, n) => leaf_count(e, structs) * *n as usize,
         GlType::Struct(sn) => structs.get(sn).map_or(0, |d| d.members.iter().map(|m| leaf_count(&m.ty, structs)).sum()),
         GlType::Sampler(_) | GlType::Void => 0,
         _ => 1,
     }
-}
-
-/// A GL type's name (`vec3`, `LightProperties`, `float[4]`), formatting only what is not a
-/// basic type.
-fn type_name(t: &GlType) -> String {
-    t.basic_name().map_or_else(|| t.to_string(), str::to_string)
 }
 
 fn storage_of(t: &GlType) -> &'static str {
@@ -717,7 +703,7 @@ fn add_uniform(
     leaves(&mut name, ty, lay, 0, structs, &mut comp, &mut |name, leaf| {
         let def = default.and_then(|v| v.data.get(leaf.comps.clone())).map(|d| default_json(leaf.ty, leaf.array_size, d));
         out.push(Uniform {
-            gl_type: leaf.ty.basic_name().map_or_else(|| leaf.ty.to_string().into(), std::borrow::Cow::Borrowed),
+            gl_type: leaf.ty.name(),
             storage: std::borrow::Cow::Borrowed(storage_of(leaf.ty)),
             name: name.to_owned(),
             array_size: leaf.array_size,
@@ -804,14 +790,14 @@ fn build_reflection(srcs: &[rewrite::StageSrc<'_>], plan: &link::Plan, layouts: 
     let attributes = plan
         .attributes
         .iter()
-        .map(|a| Attribute { name: a.name.clone(), gl_type: type_name(&a.ty), location: a.location, builtin: a.builtin })
+        .map(|a| Attribute { name: a.name.clone(), gl_type: a.ty.name().into_owned(), location: a.location, builtin: a.builtin })
         .collect();
     let mut varyings: Vec<Varying> = plan
         .varyings
         .iter()
         .map(|v| Varying {
             name: v.name.clone(),
-            gl_type: type_name(&v.ty),
+            gl_type: v.ty.name().into_owned(),
             location: v.location,
             slots: v.slots,
             interpolation: match v.interp {
@@ -827,7 +813,7 @@ fn build_reflection(srcs: &[rewrite::StageSrc<'_>], plan: &link::Plan, layouts: 
     let fragment_outputs = plan
         .outputs
         .iter()
-        .map(|o| FragmentOutput { name: o.name.clone(), gl_type: type_name(&o.ty), location: o.location })
+        .map(|o| FragmentOutput { name: o.name.clone(), gl_type: o.ty.name().into_owned(), location: o.location })
         .collect();
     let textures = plan
         .samplers

@@ -259,11 +259,6 @@ fn num_text(n: u32) -> std::borrow::Cow<'static, str> {
     N.get(n as usize).map_or_else(|| n.to_string().into(), |s| std::borrow::Cow::Borrowed(*s))
 }
 
-/// A GL type's keyword, without allocating for the basic types.
-fn type_text(t: &GlType) -> std::borrow::Cow<'static, str> {
-    t.basic_name().map_or_else(|| t.to_string().into(), std::borrow::Cow::Borrowed)
-}
-
 /// Whether the identifier at `k` (in a function body) may be a name being declared: it follows a
 /// type (`T name`), or a `,` in a statement that starts like a declaration (`T a, name`).
 fn may_declare(toks: &[Tok<'_>], k: usize) -> bool {
@@ -658,7 +653,7 @@ impl Emitter<'_, '_, '_, '_> {
         for u in members {
             if u.builtin {
                 let span = self.src.builtins_used.get(&u.name).copied().unwrap_or_default();
-                self.out.t(&type_text(&u.ty), span);
+                self.out.t(&u.ty.name(), span);
                 self.out.t(&u.name, span);
                 self.out.t(";", span);
             } else if let Some(d) = u.decl(stage) {
@@ -709,7 +704,7 @@ impl Emitter<'_, '_, '_, '_> {
                 let span = use_span(&a.name);
                 self.layout_location(a.location, span);
                 self.out.t("in", span);
-                self.out.t(&type_text(&a.ty), span);
+                self.out.t(&a.ty.name(), span);
                 self.out.t(&a.name, span);
                 self.out.t(";", span);
                 self.out.nl();
@@ -735,7 +730,7 @@ impl Emitter<'_, '_, '_, '_> {
                 self.out.t(&name, span);
                 self.out.ts(&format!("[ {n} ]"), span);
             } else {
-                self.out.t(&type_text(&v.ty), span);
+                self.out.t(&v.ty.name(), span);
                 self.out.t(&name, span);
             }
             self.out.t(";", span);
@@ -751,7 +746,7 @@ impl Emitter<'_, '_, '_, '_> {
                     self.out.t(&o.name, span);
                     self.out.ts(&format!("[ {n} ]"), span);
                 } else {
-                    self.out.t(&type_text(&o.ty), span);
+                    self.out.t(&o.ty.name(), span);
                     self.out.t(&o.name, span);
                 }
                 self.out.t(";", span);

@@ -226,6 +226,12 @@ impl GlType {
 }
 
 impl GlType {
+    /// The type as GLSL writes it (`vec3`, `LightProperties`, `float[4]`), allocating only for
+    /// what is not a basic type.
+    pub fn name(&self) -> std::borrow::Cow<'static, str> {
+        self.basic_name().map_or_else(|| self.to_string().into(), std::borrow::Cow::Borrowed)
+    }
+
     /// The keyword of a scalar, vector or matrix type, without allocating.
     pub fn basic_name(&self) -> Option<&'static str> {
         const V: [[&str; 3]; 5] = [
