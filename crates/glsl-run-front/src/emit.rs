@@ -13,18 +13,21 @@ pub(crate) struct Out {
     map: Vec<(u32, Span)>,
     /// The user's `main` (where errors naga gives no position for are shown).
     pub main_span: Option<Span>,
+    /// The text does not end a line: the next token needs a space before it.
+    mid_line: bool,
 }
 
 impl Out {
     pub fn with_capacity(n: usize) -> Out {
-        Out { text: String::with_capacity(n), map: Vec::with_capacity(n / 4), main_span: None }
+        Out { text: String::with_capacity(n), map: Vec::with_capacity(n / 4), main_span: None, mid_line: false }
     }
 
-    /// Writes one token that stands for `span` in the user's file.
+    /// Writes one token that stands for `span` in the user's file (a token holds no newline).
     pub fn t(&mut self, s: &str, span: Span) {
-        if !self.text.is_empty() && !self.text.ends_with('\n') {
+        if self.mid_line {
             self.text.push(' ');
         }
+        self.mid_line = true;
         self.map.push((self.text.len() as u32, span));
         self.text.push_str(s);
     }
@@ -37,9 +40,10 @@ impl Out {
     }
 
     pub fn nl(&mut self) {
-        if !self.text.ends_with('\n') {
+        if self.mid_line || self.text.is_empty() {
             self.text.push('\n');
         }
+        self.mid_line = false;
     }
 
     fn at(&self, pos: u32) -> Option<Span> {

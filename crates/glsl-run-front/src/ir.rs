@@ -772,9 +772,9 @@ fn sub_dynamic(mirs: &Mirs, m: MirId) -> Result<MirId, String> {
 }
 
 /// Applies `f` to every expression handle an expression refers to.
-fn map_expr(e: &mut Expression, f: &mut dyn FnMut(Handle<Expression>) -> Handle<Expression>) -> Result<(), String> {
+fn map_expr<F: FnMut(Handle<Expression>) -> Handle<Expression>>(e: &mut Expression, f: &mut F) -> Result<(), String> {
     use Expression as E;
-    let o = |x: &mut Option<Handle<Expression>>, f: &mut dyn FnMut(Handle<Expression>) -> Handle<Expression>| {
+    let o = |x: &mut Option<Handle<Expression>>, f: &mut F| {
         if let Some(h) = x {
             *h = f(*h);
         }

@@ -102,7 +102,13 @@ pub(crate) fn lex(text: &str, file: FileId, diags: &mut Vec<Diagnostic>) -> Vec<
                 line_start = true;
                 i += 1;
             }
-            b' ' | b'\t' | b'\r' | 0x0b | 0x0c => i += 1,
+            b' ' | b'\t' | b'\r' | 0x0b | 0x0c => {
+                // Indentation comes in runs.
+                i += 1;
+                while i < b.len() && matches!(b[i], b' ' | b'\t') {
+                    i += 1;
+                }
+            }
             b'\\' if matches!(b.get(i + 1), Some(b'\n')) => i += 2,
             b'\\' if b.get(i + 1) == Some(&b'\r') && b.get(i + 2) == Some(&b'\n') => i += 3,
             b'/' if b.get(i + 1) == Some(&b'/') => {

@@ -531,6 +531,7 @@ fn block_fixes<'p>(s: &'p rewrite::StageSrc<'_>, plan: &'p link::Plan) -> Vec<ir
 
 /// One GL-named leaf (a scalar, vector or matrix, or an array of those) of a uniform, as
 /// [`leaves`] hands it on; the name is in the caller's buffer.
+#[derive(Clone)]
 struct Leaf<'t> {
     ty: &'t GlType,
     array_size: u32,
@@ -582,6 +583,16 @@ fn leaves<'t>(
             *comp += k;
         }
         (GlType::Array(e, n), Layout::Array { offset, stride, elem, .. }) => {
+            // Element 0 is walked once; every other element repeats its leaves `stride` bytes
+            // (and its components) further on, under its own index.
+            let first = *comp;
+            let mut suffixes = String::new();
+            let mut template: Vec<(usize, Leaf<'t>)> = Vec::new();
+            leaves(&mut String::new(), e, elem, base + offset, structs, comp, &mut |sub, leaf| {
+                suffixes.push_str(sub);
+                template.push((suffixes.len(), leaf));
+            });
+            let per = *comp - first;
             let mut digits = [0u8; 10];
             for k in 0..*n {
                 name.push('[');
@@ -598,9 +609,19 @@ fn leaves<'t>(
                 }
                 name.push_str(std::str::from_utf8(&digits[i..]).unwrap_or("0"));
                 name.push(']');
-                leaves(name, e, elem, base + offset + k * stride, structs, comp, sink);
+                let indexed = name.len();
+                let shift = k as usize * per;
+                let mut from = 0;
+                for (to, leaf) in &template {
+                    name.truncate(indexed);
+                    name.push_str(suffixes.get(from..*to).unwrap_or(""));
+                    from = *to;
+                    let comps = leaf.comps.start + shift..leaf.comps.end + shift;
+                    sink(name, Leaf { offset: leaf.offset + k * stride, comps, ..leaf.clone() });
+                }
                 name.truncate(len);
             }
+            *comp = first + per * *n as usize;
         }
         (GlType::Struct(sn), Layout::Struct { offset, members, .. }) => {
             if let Some(def) = structs.get(sn) {

@@ -38,7 +38,7 @@ pub(crate) struct StageSrc<'a> {
     /// Elements of `gl_TexCoord` / `gl_FragData` the stage indexes (8 for a dynamic index).
     pub tex_coord_len: u32,
     pub frag_data_len: u32,
-    /// For each user function, which parameters are samplers.
+    /// For each user function that takes a sampler, which parameters are samplers.
     pub fn_samplers: HashMap<String, Vec<bool>>,
     /// Uniforms (by name) whose type holds samplers, with that type.
     pub sampler_roots: HashMap<String, GlType>,
@@ -109,7 +109,10 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
     for item in &s.parsed.items {
         match item {
             Item::Function { name, params, body, .. } => {
-                s.fn_samplers.insert(name.clone(), params.iter().map(|p| p.ty.is_sampler()).collect());
+                // Only functions that take a sampler need their calls rewritten.
+                if params.iter().any(|p| p.ty.is_sampler()) {
+                    s.fn_samplers.insert(name.clone(), params.iter().map(|p| p.ty.is_sampler()).collect());
+                }
                 for p in params {
                     if let GlType::Array(e, _) = &p.ty
                         && e.contains_sampler(&s.parsed.structs)
@@ -856,7 +859,7 @@ impl Emitter<'_, '_, '_, '_> {
                 Kind::Punct => {
                     match t.text.as_ref() {
                         "(" => {
-                            let callee = (i > r.start && toks[i - 1].is_ident() && src.fn_samplers.contains_key(toks[i - 1].text.as_ref()))
+                            let callee = (i > r.start && !src.fn_samplers.is_empty() && toks[i - 1].is_ident() && src.fn_samplers.contains_key(toks[i - 1].text.as_ref()))
                                 .then(|| toks[i - 1].text.to_string());
                             frames.push(Frame { callee, arg: 0, suffix: pending_suffix.take().unwrap_or("") });
                             self.out.t("(", t.span);
