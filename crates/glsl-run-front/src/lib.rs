@@ -952,3 +952,34 @@ mod phase_timings {
         }
     }
 }
+
+#[cfg(test)]
+mod reflection_leaves {
+    use super::*;
+
+    /// An array of structs holding an array of structs: every element's leaves, at std140
+    /// offsets, named by GL's rules (the per-element template must shift names, offsets and
+    /// nothing else).
+    #[test]
+    fn nested_struct_arrays() {
+        let vert = "#version 330 core\nin vec4 p;\nvoid main() { gl_Position = p; }\n";
+        let frag = "#version 330 core\nstruct Inner { vec3 v; float f; };\nstruct Outer { Inner items[2]; float w; };\n\
+                    uniform Outer o[2];\nout vec4 c;\nvoid main() { c = vec4(o[1].items[1].v * o[0].items[0].f, o[1].w); }\n";
+        let files = [SourceFile::new("t.vert", vert), SourceFile::new("t.frag", frag)];
+        let t = translate(&files, &[(Stage::Vertex, 0), (Stage::Fragment, 1)]).map_err(|f| f.diagnostics).expect("translates");
+        let got: Vec<(&str, u32)> = t.reflection.uniforms.iter().map(|u| (u.name.as_str(), u.locations[0].offset)).collect();
+        let want = [
+            ("o[0].items[0].v", 0),
+            ("o[0].items[0].f", 12),
+            ("o[0].items[1].v", 16),
+            ("o[0].items[1].f", 28),
+            ("o[0].w", 32),
+            ("o[1].items[0].v", 48),
+            ("o[1].items[0].f", 60),
+            ("o[1].items[1].v", 64),
+            ("o[1].items[1].f", 76),
+            ("o[1].w", 80),
+        ];
+        assert_eq!(got, want);
+    }
+}
