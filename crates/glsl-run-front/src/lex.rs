@@ -89,10 +89,28 @@ fn plain_float(t: &[u8], kind: Kind) -> bool {
     i == t.len()
 }
 
+/// Where the lexer puts its tokens, in order.
+pub(crate) trait Sink {
+    fn tok(&mut self, t: RawTok);
+}
+
+impl Sink for Vec<RawTok> {
+    #[inline(always)]
+    fn tok(&mut self, t: RawTok) {
+        self.push(t);
+    }
+}
+
 /// Lexes a whole file. Errors are pushed to `diags`; lexing always reaches the end.
 pub(crate) fn lex(text: &str, file: FileId, diags: &mut Vec<Diagnostic>) -> Vec<RawTok> {
+    let mut toks = Vec::with_capacity(text.len() / 4);
+    lex_into(text, file, diags, &mut toks);
+    toks
+}
+
+/// [`lex`], handing each token to `sink`.
+pub(crate) fn lex_into(text: &str, file: FileId, diags: &mut Vec<Diagnostic>, sink: &mut impl Sink) {
     let b = text.as_bytes();
-    let mut toks = Vec::with_capacity(b.len() / 4);
     let mut i = 0usize;
     let mut line_start = true;
     while i < b.len() {
@@ -143,7 +161,7 @@ pub(crate) fn lex(text: &str, file: FileId, diags: &mut Vec<Diagnostic>) -> Vec<
                 while i < b.len() && IDENT[b[i] as usize] {
                     i += 1;
                 }
-                toks.push(RawTok { kind: Kind::Ident, span: Span::new(start as u32, i as u32), line_start });
+                sink.tok(RawTok { kind: Kind::Ident, span: Span::new(start as u32, i as u32), line_start });
                 line_start = false;
             }
             b'0'..=b'9' | b'.' if c != b'.' || b.get(i + 1).is_some_and(u8::is_ascii_digit) => {
@@ -155,13 +173,13 @@ pub(crate) fn lex(text: &str, file: FileId, diags: &mut Vec<Diagnostic>) -> Vec<
                 {
                     diags.push(Diagnostic::error(format!("invalid number `{}`", &text[start..i])).at(file, span, why));
                 }
-                toks.push(RawTok { kind, span, line_start });
+                sink.tok(RawTok { kind, span, line_start });
                 line_start = false;
             }
             _ => {
                 let len = punct_len(&b[i..]);
                 if len > 0 {
-                    toks.push(RawTok { kind: Kind::Punct, span: Span::new(i as u32, (i + len) as u32), line_start });
+                    sink.tok(RawTok { kind: Kind::Punct, span: Span::new(i as u32, (i + len) as u32), line_start });
                     line_start = false;
                     i += len;
                 } else {
@@ -177,7 +195,6 @@ pub(crate) fn lex(text: &str, file: FileId, diags: &mut Vec<Diagnostic>) -> Vec<
             }
         }
     }
-    toks
 }
 
 /// Consumes a number starting at `*i`: decimal, octal or hex integers with an optional `u`, and

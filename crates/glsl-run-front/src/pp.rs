@@ -102,20 +102,82 @@ struct Pp<'a, 'd> {
     stopped: bool,
 }
 
+/// The lexer's tokens as preprocessor tokens. Directive lines go to `dirs` instead, one range of
+/// it per line; `late` tells that a directive follows ordinary text, `maybe_macro` that a token
+/// outside directives may name a predefined macro.
+struct Lexed<'a> {
+    src: &'a SourceFile,
+    toks: Vec<Tok<'a>>,
+    dirs: Vec<RawTok>,
+    lines: Vec<(usize, usize)>,
+    in_directive: bool,
+    late: bool,
+    maybe_macro: bool,
+}
+
+impl lex::Sink for Lexed<'_> {
+    #[inline(always)]
+    fn tok(&mut self, t: RawTok) {
+        let s = self.src.slice(t.span);
+        if t.line_start {
+            if self.in_directive && let Some(d) = self.lines.last_mut() {
+                d.1 = self.dirs.len();
+            }
+            self.in_directive = s == "#";
+            if self.in_directive {
+                self.late |= !self.toks.is_empty();
+                self.lines.push((self.dirs.len(), self.dirs.len()));
+            }
+        }
+        if self.in_directive {
+            self.dirs.push(t);
+            return;
+        }
+        if t.kind == Kind::Ident && (s.starts_with('_') || s.starts_with("GL_")) {
+            self.maybe_macro = true;
+        }
+        self.toks.push(Tok { kind: t.kind, text: Cow::Borrowed(s), span: t.span, hs: 0 });
+    }
+}
+
 /// Preprocesses one file. Errors go to `diags`; the tokens of active text are returned even then.
 pub(crate) fn preprocess<'a>(src: &'a SourceFile, file: FileId, diags: &mut Vec<Diagnostic>) -> Preprocessed<'a> {
-    let raw = lex::lex(&src.text, file, diags);
-    let mut pp = Pp {
+    // The lexer's tokens go straight to the output when the file needs no preprocessing beyond
+    // its first lines (`#version`, `#extension`, `#pragma`) and names no predefined macro: most
+    // shaders. The directives' token ranges and that check come out of the same pass.
+    let mut lexed = Lexed {
         src,
-        file,
-        diags,
-        macros: HashMap::default(),
-        hidesets: vec![Vec::new()],
-        hs_union: HashMap::default(),
-        budget: EXPANSION_BUDGET,
-        version: Version { number: 110, profile: Profile::Compatibility, span: Span::default() },
-        stopped: false,
+        toks: Vec::with_capacity(src.text.len() / 4),
+        dirs: Vec::new(),
+        lines: Vec::new(),
+        in_directive: false,
+        late: false,
+        maybe_macro: false,
     };
+    lex::lex_into(&src.text, file, diags, &mut lexed);
+    let Lexed { toks, dirs, mut lines, in_directive, late, maybe_macro, .. } = lexed;
+    if in_directive && let Some(d) = lines.last_mut() {
+        d.1 = dirs.len();
+    }
+    // Directives that define no macro and open no conditional (a `#` alone is a null directive).
+    let plain = lines.iter().all(|d| d.1 == d.0 + 1 || matches!(src.slice(dirs[d.0 + 1].span), "version" | "extension" | "pragma" | "line"));
+    if !late && plain && !maybe_macro {
+        let mut pp = Pp::new(src, file, diags);
+        let mut conds = Vec::new();
+        let mut extensions = Vec::new();
+        for (k, d) in lines.iter().enumerate() {
+            pp.directive(&dirs[d.0..d.1], k == 0, true, &mut conds, &mut extensions);
+        }
+        return Preprocessed { toks, version: pp.version };
+    }
+    drop(toks);
+    // The lexer's errors are already reported.
+    general(src, file, diags, &lex::lex(&src.text, file, &mut Vec::new()))
+}
+
+/// The general path: line by line over the raw tokens, with macros and conditionals.
+fn general<'a>(src: &'a SourceFile, file: FileId, diags: &mut Vec<Diagnostic>, raw: &[RawTok]) -> Preprocessed<'a> {
+    let mut pp = Pp::new(src, file, diags);
     let mut out = Vec::with_capacity(raw.len());
     let mut extensions = Vec::new();
     let mut conds: Vec<Cond> = Vec::new();
@@ -167,7 +229,21 @@ pub(crate) fn preprocess<'a>(src: &'a SourceFile, file: FileId, diags: &mut Vec<
     Preprocessed { toks: out, version }
 }
 
-impl<'a> Pp<'a, '_> {
+impl<'a, 'd> Pp<'a, 'd> {
+    fn new(src: &'a SourceFile, file: FileId, diags: &'d mut Vec<Diagnostic>) -> Pp<'a, 'd> {
+        Pp {
+            src,
+            file,
+            diags,
+            macros: HashMap::default(),
+            hidesets: vec![Vec::new()],
+            hs_union: HashMap::default(),
+            budget: EXPANSION_BUDGET,
+            version: Version { number: 110, profile: Profile::Compatibility, span: Span::default() },
+            stopped: false,
+        }
+    }
+
     fn tok(&self, t: &RawTok) -> Tok<'a> {
         Tok { kind: t.kind, text: Cow::Borrowed(self.src.slice(t.span)), span: t.span, hs: 0 }
     }
@@ -887,6 +963,31 @@ impl CondEval<'_, '_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Files the direct path takes give the same tokens, version and diagnostics as the general
+    /// path (the lecture programs, a null directive, `#extension`, a bad version, a stray byte).
+    #[test]
+    fn direct_path_matches_general_path() {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../shaders-glsl/lecture");
+        let mut texts: Vec<String> = std::fs::read_dir(dir).expect("lecture folder").map(|e| std::fs::read_to_string(e.expect("entry").path()).expect("read")).collect();
+        texts.push("// c\n#version 330 core\n#\n#extension GL_ARB_explicit_attrib_location : enable\nvoid main() { float x = 1.0; }\n".into());
+        texts.push("#version 120\n#pragma optimize(off)\nvoid main() { gl_FragColor = vec4(1); }".into());
+        texts.push("#version 500\nvoid main() { int a = 1 @ 2; }".into());
+        texts.push("void main() {}".into());
+        assert!(texts.len() > 20);
+        for text in &texts {
+            let f = SourceFile::new("t.glsl", text.as_str());
+            let (mut d1, mut d2) = (Vec::new(), Vec::new());
+            let fast = preprocess(&f, 0, &mut d1);
+            let raw = lex::lex(&f.text, 0, &mut d2);
+            let slow = general(&f, 0, &mut d2, &raw);
+            let toks = |p: &Preprocessed<'_>| p.toks.iter().map(|t| (t.kind, t.text.to_string(), t.span)).collect::<Vec<_>>();
+            assert_eq!(toks(&fast), toks(&slow), "{text}");
+            assert_eq!((fast.version.number, fast.version.profile, fast.version.span), (slow.version.number, slow.version.profile, slow.version.span));
+            let msgs = |d: &[Diagnostic]| d.iter().map(|x| x.message.clone()).collect::<Vec<_>>();
+            assert_eq!(msgs(&d1), msgs(&d2), "{text}");
+        }
+    }
 
     fn run(src: &str) -> (String, Vec<Diagnostic>) {
         let f = SourceFile::new("t.glsl", src);
