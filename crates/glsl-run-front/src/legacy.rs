@@ -108,26 +108,17 @@ pub(crate) fn texture_call(name: &str) -> Option<(&'static str, bool)> {
     })
 }
 
-/// User identifiers that naga's GLSL 4.50 reserves but older GLSL does not: (word, first GLSL
-/// version that reserves it). A user declaration with such a name is renamed to `name_`.
-pub(crate) const RESERVED_LATER: [(&str, u32); 14] = [
-    ("texture", 130),
-    ("sampler", 9999),
-    ("samplerShadow", 9999),
-    ("sample", 400),
-    ("buffer", 430),
-    ("shared", 430),
-    ("coherent", 420),
-    ("volatile", 420),
-    ("restrict", 420),
-    ("readonly", 420),
-    ("writeonly", 420),
-    ("subroutine", 400),
-    ("patch", 400),
-    ("precise", 400),
-];
-
+/// User identifiers that naga's GLSL 4.50 reserves but older GLSL does not, by the first GLSL
+/// version that reserves them (`sampler` and `samplerShadow` none). A user declaration with such
+/// a name is renamed to `name_`.
 pub(crate) fn needs_rename(name: &str, version: u32) -> bool {
-    matches!(name.as_bytes().first(), Some(b't' | b's' | b'b' | b'c' | b'v' | b'r' | b'w' | b'p'))
-        && RESERVED_LATER.iter().any(|(w, v)| *w == name && version < *v)
+    let reserved_from = match name {
+        "texture" => 130,
+        "sampler" | "samplerShadow" => u32::MAX,
+        "sample" | "subroutine" | "patch" | "precise" => 400,
+        "coherent" | "volatile" | "restrict" | "readonly" | "writeonly" => 420,
+        "buffer" | "shared" => 430,
+        _ => return false,
+    };
+    version < reserved_from
 }

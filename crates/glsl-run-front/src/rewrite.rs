@@ -46,11 +46,20 @@ pub(crate) struct StageSrc<'a> {
     /// declaration in a function body or a parameter may hide the name: reads of their bools are
     /// written as `bool(...)` (see `Emitter::bool_read`).
     pub bool_roots: HashMap<String, GlType>,
+    /// Lengths and first bytes (mod 64) of the `bool_roots` names: most identifiers are not one,
+    /// and this says so without hashing them.
+    pub bool_filter: (u64, u64),
 }
 
 impl StageSrc<'_> {
     pub fn is_used(&self, name: &str) -> bool {
         self.used.contains(name) || self.used_pasted.contains(name)
+    }
+
+    /// False when `name` cannot be one of `bool_roots` (see `bool_filter`).
+    pub fn maybe_bool_root(&self, name: &str) -> bool {
+        let (lens, firsts) = self.bool_filter;
+        name.as_bytes().first().is_some_and(|&b| (lens >> name.len().min(63)) & 1 == 1 && (firsts >> (b & 63)) & 1 == 1)
     }
 
     pub fn compat(&self) -> bool {
@@ -84,6 +93,7 @@ pub(crate) fn analyze<'a>(src: &'a SourceFile, file: FileId, stage: Stage, diags
         fn_samplers: HashMap::default(),
         sampler_roots: HashMap::default(),
         bool_roots: HashMap::default(),
+        bool_filter: (0, 0),
     };
     scan(&mut s, diags);
     s
@@ -140,6 +150,10 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
                     if d.ty.contains_sampler(&s.parsed.structs) {
                         s.sampler_roots.insert(d.name.clone(), d.ty.clone());
                     } else if d.ty.contains_bool(&s.parsed.structs) {
+                        if let Some(&b) = d.name.as_bytes().first() {
+                            s.bool_filter.0 |= 1u64 << d.name.len().min(63);
+                            s.bool_filter.1 |= 1u64 << (b & 63);
+                        }
                         s.bool_roots.insert(d.name.clone(), d.ty.clone());
                     }
                 }
@@ -177,7 +191,7 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
             }
             let name = t.text.as_ref();
             let candidate = (len_mask >> name.len().min(63)) & 1 == 1 && first[name.as_bytes()[0] as usize];
-            if !s.bool_roots.is_empty() && s.bool_roots.contains_key(name) && k > 0 && may_declare(toks, k) {
+            if s.maybe_bool_root(name) && s.bool_roots.contains_key(name) && k > 0 && may_declare(toks, k) {
                 hidden.push(name.to_string());
             }
             if name == "discard" && s.stage != Stage::Fragment {
@@ -920,7 +934,7 @@ impl Emitter<'_, '_, '_, '_> {
     /// std140 pass store the bool as `u32` without rebuilding the function (`ir::patch_in_place`).
     fn bool_read(&self, i: usize, start: usize, end: usize) -> Option<(usize, &'static str)> {
         let src = self.src;
-        if src.bool_roots.is_empty() {
+        if !src.maybe_bool_root(src.toks[i].text.as_ref()) {
             return None;
         }
         let toks = &src.toks;
