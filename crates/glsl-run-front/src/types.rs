@@ -66,42 +66,29 @@ impl GlType {
         if !matches!(k.as_bytes().first(), Some(b'v' | b'b' | b'i' | b'u' | b'f' | b'd' | b'm')) || k.len() > 7 {
             return None;
         }
-        let t = match k {
-            "void" => GlType::Void,
-            "bool" => GlType::Scalar(Bool),
-            "int" => GlType::Scalar(Int),
-            "uint" => GlType::Scalar(Uint),
-            "float" => GlType::Scalar(Float),
-            "double" => GlType::Scalar(Double),
-            _ => {
-                let vec = |prefix: &str, s: Scalar| -> Option<GlType> {
-                    let n = k.strip_prefix(prefix)?.parse::<u8>().ok()?;
-                    (2..=4).contains(&n).then_some(GlType::Vector(s, n))
-                };
-                if let Some(t) = vec("vec", Float).or_else(|| vec("ivec", Int)).or_else(|| vec("uvec", Uint)) {
-                    return Some(t);
-                }
-                if let Some(t) = vec("bvec", Bool).or_else(|| vec("dvec", Double)) {
-                    return Some(t);
-                }
-                let (double, rest) = match k.strip_prefix("dmat") {
-                    Some(r) => (true, r),
-                    None => (false, k.strip_prefix("mat")?),
-                };
-                let (c, r) = match rest.split_once('x') {
-                    Some((c, r)) => (c.parse::<u8>().ok()?, r.parse::<u8>().ok()?),
-                    None => {
-                        let n = rest.parse::<u8>().ok()?;
-                        (n, n)
-                    }
-                };
-                if !(2..=4).contains(&c) || !(2..=4).contains(&r) {
-                    return None;
-                }
-                return Some(GlType::Matrix { cols: c, rows: r, double });
-            }
-        };
-        Some(t)
+        // Byte patterns, not string prefixes and number parsing: this runs for every type in
+        // every declaration.
+        let n = |c: u8| (b'2'..=b'4').contains(&c).then(|| c - b'0');
+        let vector = |s: Scalar, c: u8| Some(GlType::Vector(s, n(c)?));
+        let matrix = |c: u8, r: u8, double: bool| Some(GlType::Matrix { cols: n(c)?, rows: n(r)?, double });
+        match k.as_bytes() {
+            b"void" => Some(GlType::Void),
+            b"bool" => Some(GlType::Scalar(Bool)),
+            b"int" => Some(GlType::Scalar(Int)),
+            b"uint" => Some(GlType::Scalar(Uint)),
+            b"float" => Some(GlType::Scalar(Float)),
+            b"double" => Some(GlType::Scalar(Double)),
+            [b'v', b'e', b'c', c] => vector(Float, *c),
+            [b'i', b'v', b'e', b'c', c] => vector(Int, *c),
+            [b'u', b'v', b'e', b'c', c] => vector(Uint, *c),
+            [b'b', b'v', b'e', b'c', c] => vector(Bool, *c),
+            [b'd', b'v', b'e', b'c', c] => vector(Double, *c),
+            [b'm', b'a', b't', c] => matrix(*c, *c, false),
+            [b'm', b'a', b't', c, b'x', r] => matrix(*c, *r, false),
+            [b'd', b'm', b'a', b't', c] => matrix(*c, *c, true),
+            [b'd', b'm', b'a', b't', c, b'x', r] => matrix(*c, *r, true),
+            _ => None,
+        }
     }
 
     /// `sampler2D`-style keywords, and whether glsl-run supports them (with the reason if not).
