@@ -1,16 +1,17 @@
 //! The text handed to naga, and the map from every byte of it back to the user's source.
 //!
 //! Tokens are written separated by single spaces; each written token records the span of the
-//! user's token it came from (or of the declaration a synthesized token stands for). A span naga
-//! reports in this text is mapped back through [`Out::original`].
+//! user's token it came from (or of the declaration a synthesized token stands for). A run of the
+//! user's tokens that needs no rewriting is copied from the user's text as one piece, and maps
+//! back byte for byte. A span naga reports in this text is mapped back through [`Out::original`].
 
 use crate::source::Span;
 
 #[derive(Default, Debug)]
 pub(crate) struct Out {
     pub text: String,
-    /// (start in `text`, original span), sorted by start.
-    map: Vec<(u32, Span)>,
+    /// (start in `text`, original span, copied verbatim), sorted by start.
+    map: Vec<(u32, Span, bool)>,
     /// The user's `main` (where errors naga gives no position for are shown).
     pub main_span: Option<Span>,
     /// The text does not end a line: the next token needs a space before it.
@@ -28,7 +29,17 @@ impl Out {
             self.text.push(' ');
         }
         self.mid_line = true;
-        self.map.push((self.text.len() as u32, span));
+        self.map.push((self.text.len() as u32, span, false));
+        self.text.push_str(s);
+    }
+
+    /// Writes the user's text `s`, which starts at byte `at` of the user's file.
+    pub fn verbatim(&mut self, s: &str, at: u32) {
+        if self.mid_line {
+            self.text.push(' ');
+        }
+        self.mid_line = true;
+        self.map.push((self.text.len() as u32, Span::new(at, at + s.len() as u32), true));
         self.text.push_str(s);
     }
 
@@ -52,7 +63,13 @@ impl Out {
             Err(0) => return self.map.first().map(|e| e.1),
             Err(i) => i - 1,
         };
-        self.map.get(i).map(|e| e.1)
+        let &(start, span, verbatim) = self.map.get(i)?;
+        if !verbatim {
+            return Some(span);
+        }
+        // The byte itself (a separator after the piece maps to its end).
+        let p = (span.start + (pos - start)).min(span.end.saturating_sub(1));
+        Some(Span::new(p, p + 1))
     }
 
     /// The user's span for a byte range of `text` (as naga reports it).
@@ -82,5 +99,21 @@ mod tests {
         assert_eq!(o.original(8, 13), Some(Span::new(18, 23)));
         assert_eq!(o.original(0, 13), Some(Span::new(10, 23)));
         assert_eq!(o.original(14, 15), Some(Span::new(40, 41)));
+    }
+
+    #[test]
+    fn verbatim_pieces_map_byte_for_byte() {
+        let mut o = Out::default();
+        o.t("x", Span::new(0, 1));
+        // "y = a+b" copied from byte 20 of the user's file.
+        o.verbatim("y = a+b", 20);
+        o.t(";", Span::new(40, 41));
+        assert_eq!(o.text, "x y = a+b ;");
+        // `a+b` is bytes 6..9 here and 24..27 there.
+        assert_eq!(o.original(6, 9), Some(Span::new(24, 27)));
+        assert_eq!(o.original(2, 3), Some(Span::new(20, 21)));
+        assert_eq!(o.original(10, 11), Some(Span::new(40, 41)));
+        // The whole piece and the token after it.
+        assert_eq!(o.original(2, 11), Some(Span::new(20, 41)));
     }
 }

@@ -26,6 +26,8 @@ use std::ops::Range;
 pub(crate) struct StageSrc<'a> {
     pub stage: Stage,
     pub file: FileId,
+    /// The user's text (runs of tokens written as they are are copied from it).
+    pub text: &'a str,
     pub version: Version,
     pub toks: Vec<Tok<'a>>,
     pub parsed: Parsed,
@@ -82,6 +84,7 @@ pub(crate) fn analyze<'a>(src: &'a SourceFile, file: FileId, stage: Stage, diags
     let mut s = StageSrc {
         stage,
         file,
+        text: &src.text,
         version: pre.version,
         toks: pre.toks,
         parsed,
@@ -861,14 +864,50 @@ impl Emitter<'_, '_, '_, '_> {
         let mut pending_suffix: Option<&'static str> = None;
         // `)` to write before token `.0` (closing a `bool(` opened by `bool_read`), innermost last.
         let mut closes: Vec<(usize, Span)> = Vec::new();
+        // Tokens written as they are, and touching (or one space apart) in the user's text, are
+        // copied from it in one piece: `run` is the pending piece.
+        let mut run: Option<(u32, u32)> = None;
         let mut i = r.start;
         while i < r.end {
+            if closes.last().is_some_and(|c| c.0 <= i) {
+                self.flush(&mut run);
+            }
             while closes.last().is_some_and(|c| c.0 <= i) {
                 if let Some((_, span)) = closes.pop() {
                     self.out.t(")", span);
                 }
             }
             let t = &toks[i];
+            if self.plain(i, r.end, &frames, sampler_params) {
+                match t.kind {
+                    Kind::Punct if t.is("(") => {
+                        let callee = (i > r.start && !src.fn_samplers.is_empty() && toks[i - 1].is_ident() && src.fn_samplers.contains_key(toks[i - 1].text.as_ref()))
+                            .then(|| toks[i - 1].text.to_string());
+                        frames.push(Frame { callee, arg: 0, suffix: pending_suffix.take().unwrap_or("") });
+                    }
+                    Kind::Punct if t.is(")") => {
+                        frames.pop();
+                    }
+                    Kind::Punct if t.is(",") => {
+                        if let Some(f) = frames.last_mut() {
+                            f.arg += 1;
+                        }
+                    }
+                    _ => {}
+                }
+                let (a, b) = (t.span.start, t.span.end);
+                run = match run {
+                    Some((ra, rb)) if a == rb || (a == rb + 1 && src.text.as_bytes().get(rb as usize) == Some(&b' ')) => Some((ra, b)),
+                    Some(_) => {
+                        self.flush(&mut run);
+                        Some((a, b))
+                    }
+                    None => Some((a, b)),
+                };
+                i += 1;
+                continue;
+            }
+            self.flush(&mut run);
             match t.kind {
                 Kind::Punct => {
                     match t.text.as_ref() {
@@ -923,8 +962,49 @@ impl Emitter<'_, '_, '_, '_> {
                 }
             }
         }
+        self.flush(&mut run);
         while let Some((_, span)) = closes.pop() {
             self.out.t(")", span);
+        }
+    }
+
+    /// Writes the pending run of user text.
+    fn flush(&mut self, run: &mut Option<(u32, u32)>) {
+        if let Some((a, b)) = run.take() {
+            self.out.verbatim(self.src.text.get(a as usize..b as usize).unwrap_or(""), a);
+        }
+    }
+
+    /// Whether token `i` is written exactly as the user wrote it (the rest of `range` then only
+    /// tracks calls): it is the user's own text, and nothing below rewrites it. Anything this
+    /// does not recognise takes the full path.
+    fn plain(&self, i: usize, end: usize, frames: &[Frame], sampler_params: Option<&HashMap<String, SamplerType>>) -> bool {
+        let src = self.src;
+        let t = &src.toks[i];
+        let own = match &t.text {
+            std::borrow::Cow::Borrowed(b) => b.len() == (t.span.end - t.span.start) as usize && std::ptr::eq(b.as_ptr(), src.text.as_ptr().wrapping_add(t.span.start as usize)),
+            std::borrow::Cow::Owned(_) => false,
+        };
+        if !own {
+            return false;
+        }
+        let text = t.text.as_ref();
+        match t.kind {
+            Kind::Punct => text != ")" || frames.last().is_none_or(|f| f.suffix.is_empty()),
+            Kind::Float => !text.ends_with(['f', 'F']),
+            Kind::Int => {
+                let digits = text.trim_end_matches(['u', 'U']);
+                !(digits.len() > 1 && digits.starts_with('0') && !digits.starts_with("0x") && !digits.starts_with("0X"))
+            }
+            Kind::Ident => {
+                let call = src.toks.get(i + 1).filter(|_| i + 1 < end).is_some_and(|n| n.is("("));
+                !src.maybe_bool_root(text)
+                    && !text.starts_with("gl_")
+                    && !(call && (legacy::texture_call(text).is_some() || text == "ftransform"))
+                    && src.sampler_roots.get(text).is_none()
+                    && sampler_params.is_none_or(|p| !p.contains_key(text))
+                    && !legacy::needs_rename(text, src.version.number)
+            }
         }
     }
 
