@@ -28,7 +28,6 @@ use naga::{
     Arena, Block, Expression, Function, Handle, Module, Range, ScalarKind, Span, Statement, StructMember, SwizzleComponent, Type,
     TypeInner, VectorSize,
 };
-use std::collections::HashMap;
 use std::num::NonZeroU32;
 
 /// How a value read from the mirror type turns into the shader's type.
@@ -257,8 +256,28 @@ pub(crate) fn block_layouts(fixes: &[BlockFix<'_>]) -> Vec<BlockLayout> {
 
 /// Gives each block of `fixes` (laid out as `layouts`, from [`block_layouts`]) its mirror type
 /// and converts the reads.
+/// The globals of the mirrored uniform blocks, with their mirrors. A stage has a few blocks: a
+/// list is cheaper to ask than a hash map, and it is asked once per global in every function.
+#[derive(Default)]
+struct Roots(Vec<(Handle<naga::GlobalVariable>, MirId)>);
+
+impl Roots {
+    fn get(&self, g: &Handle<naga::GlobalVariable>) -> Option<&MirId> {
+        self.0.iter().find(|r| r.0 == *g).map(|r| &r.1)
+    }
+    fn contains_key(&self, g: &Handle<naga::GlobalVariable>) -> bool {
+        self.get(g).is_some()
+    }
+    fn insert(&mut self, g: Handle<naga::GlobalVariable>, m: MirId) {
+        self.0.push((g, m));
+    }
+    fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+}
+
 pub(crate) fn fix_uniform_blocks(module: &mut Module, fixes: &[BlockFix<'_>], layouts: &[BlockLayout]) -> Result<(), String> {
-    let mut roots: HashMap<Handle<naga::GlobalVariable>, MirId> = HashMap::new();
+    let mut roots = Roots::default();
     let mut mirs = Mirs::new();
     for (fix, (lays, size)) in fixes.iter().zip(layouts) {
         let size = *size;
@@ -327,7 +346,7 @@ pub(crate) fn fix_uniform_blocks(module: &mut Module, fixes: &[BlockFix<'_>], la
 /// member indices past std140 padding change, in place. Returns false, changing nothing, when
 /// any use needs more (a whole struct or array used as a value, a widened element, a
 /// `matCx2`); [`rewrite_function`] handles those.
-fn patch_in_place(f: &mut Function, roots: &HashMap<Handle<naga::GlobalVariable>, MirId>, mirs: &Mirs) -> bool {
+fn patch_in_place(f: &mut Function, roots: &Roots, mirs: &Mirs) -> bool {
     if !uses_mirrored(f, roots) {
         return true;
     }
@@ -459,15 +478,15 @@ struct Rebuild<'a> {
     spans: Vec<(u32, u32)>,
     /// Pointer expressions into a mirrored block, with what they point at.
     ptr: Vec<Option<MirId>>,
-    roots: &'a HashMap<Handle<naga::GlobalVariable>, MirId>,
+    roots: &'a Roots,
     mirs: &'a Mirs,
 }
 
-fn uses_mirrored(f: &Function, roots: &HashMap<Handle<naga::GlobalVariable>, MirId>) -> bool {
+fn uses_mirrored(f: &Function, roots: &Roots) -> bool {
     f.expressions.iter().any(|(_, e)| matches!(e, Expression::GlobalVariable(g) if roots.contains_key(g)))
 }
 
-fn rewrite_function(f: &mut Function, roots: &HashMap<Handle<naga::GlobalVariable>, MirId>, mirs: &Mirs) -> Result<(), String> {
+fn rewrite_function(f: &mut Function, roots: &Roots, mirs: &Mirs) -> Result<(), String> {
     if !uses_mirrored(f, roots) {
         return Ok(());
     }
