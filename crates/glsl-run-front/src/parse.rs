@@ -213,7 +213,9 @@ impl<'a> Parser<'_, 'a, '_> {
                 self.diags.push(d);
                 return false;
             }
-            if t.kind == Kind::Punct && matches!(t.text.as_ref(), ";" | "{" | "}") {
+            // Punctuators that matter here are one byte.
+            let p = if t.kind == Kind::Punct && t.text.len() == 1 { t.text.as_bytes()[0] } else { 0 };
+            if matches!(p, b';' | b'{' | b'}') {
                 self.complexity.max_statement = self.complexity.max_statement.max(i - statement_start);
                 statement_start = i;
             }
@@ -249,16 +251,13 @@ impl<'a> Parser<'_, 'a, '_> {
                 }
                 continue;
             }
-            if t.kind != Kind::Punct {
-                continue;
-            }
-            match t.text.as_ref() {
-                ";" => controls = 0,
-                "{" => {
+            match p {
+                b';' => controls = 0,
+                b'{' => {
                     controls = 0;
                     else_ifs.push(0);
                 }
-                "}" => {
+                b'}' => {
                     controls = 0;
                     if else_ifs.len() > 1 {
                         else_ifs.pop();
@@ -266,8 +265,8 @@ impl<'a> Parser<'_, 'a, '_> {
                 }
                 _ => {}
             }
-            match t.text.as_ref() {
-                "(" | "[" | "{" => {
+            match p {
+                b'(' | b'[' | b'{' => {
                     depth += 1;
                     if depth > MAX_NESTING {
                         let d = Diagnostic::error("brackets nested too deeply")
@@ -276,7 +275,7 @@ impl<'a> Parser<'_, 'a, '_> {
                         return false;
                     }
                 }
-                ")" | "]" | "}" => depth = depth.saturating_sub(1),
+                b')' | b']' | b'}' => depth = depth.saturating_sub(1),
                 _ => {}
             }
         }
