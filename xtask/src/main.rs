@@ -10,13 +10,6 @@
 //!   own share (parse + validate + WGSL write of the GLSL glsl-run hands it, run here on its own),
 //!   and their ratio (target ≤ 1.2, and under 1 ms per program). Ratios are measured in one run.
 
-/// mimalloc as the global allocator: with glibc's malloc a translation spends much of its time
-/// in the allocator (the first allocations after a burst of frees sort the freed chunks into
-/// bins); with mimalloc a translation takes about a fifth less time (README, Speed).
-#[cfg(feature = "mimalloc")]
-#[global_allocator]
-static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
-
 use anyhow::{Context, Result, bail};
 use glsl_run_front::{SourceFile, Stage, translate};
 use std::path::{Path, PathBuf};

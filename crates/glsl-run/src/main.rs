@@ -4,13 +4,6 @@
 //! or I/O errors (and no graphics adapter). Outputs are written atomically: a failed run leaves
 //! no partial file behind.
 
-/// mimalloc as the global allocator: with glibc's malloc a translation spends much of its time
-/// in the allocator (the first allocations after a burst of frees sort the freed chunks into
-/// bins); with mimalloc a translation takes about a fifth less time (README, Speed).
-#[cfg(feature = "mimalloc")]
-#[global_allocator]
-static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
-
 mod bench;
 mod grade;
 mod render;
