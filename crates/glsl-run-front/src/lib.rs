@@ -694,6 +694,7 @@ struct BlockMembers<'p> {
 #[allow(clippy::too_many_arguments)]
 fn add_uniform(
     out: &mut Vec<Uniform>,
+    name: &mut String,
     first_stage_start: &mut Option<usize>,
     gl_name: &str,
     ty: &GlType,
@@ -706,12 +707,13 @@ fn add_uniform(
     structs: &types::Structs,
 ) {
     let mut comp = 0;
-    let mut name = String::with_capacity(gl_name.len() + 24);
+    // `name` is the caller's buffer, reused for every uniform.
+    name.clear();
     name.push_str(gl_name);
     if let Some(start) = *first_stage_start {
         // A later stage: its leaves come in the same order as the first stage's.
         let mut k = start;
-        leaves(&mut name, ty, lay, 0, structs, &mut comp, &mut |_, leaf| {
+        leaves(name, ty, lay, 0, structs, &mut comp, &mut |_, leaf| {
             if let Some(u) = out.get_mut(k) {
                 // At most one location per stage, and a program has at most two stages.
                 let _ = u.locations.try_push(UniformLocation { stage, group: 0, binding, offset: leaf.offset });
@@ -721,7 +723,7 @@ fn add_uniform(
         return;
     }
     *first_stage_start = Some(out.len());
-    leaves(&mut name, ty, lay, 0, structs, &mut comp, &mut |name, leaf| {
+    leaves(name, ty, lay, 0, structs, &mut comp, &mut |name, leaf| {
         let def = default.and_then(|v| v.data.get(leaf.comps.clone())).map(|d| default_json(leaf.ty, leaf.array_size, d));
         out.push(Uniform {
             gl_type: leaf.ty.name(),
@@ -746,6 +748,7 @@ fn build_reflection(srcs: &[rewrite::StageSrc<'_>], plan: &link::Plan, layouts: 
     let leaf_total: usize = plan.uniforms.iter().map(|u| srcs.get(u.structs_of).map_or(1, |s| leaf_count(&u.ty, &s.parsed.structs))).sum::<usize>()
         + plan.blocks.iter().map(|b| b.members.iter().map(|m| b.stages.first().and_then(|s| structs_of(*s)).map_or(1, |st| leaf_count(&m.ty, st))).sum::<usize>()).sum::<usize>();
     let mut uniforms: Vec<Uniform> = Vec::with_capacity(leaf_total);
+    let mut name_buf = String::with_capacity(64);
     // Per stage: the blocks in the order `block_fixes` gave them to the std140 pass.
     let per_stage: Vec<(Stage, Vec<BlockMembers<'_>>, &Vec<ir::BlockLayout>)> = layouts
         .iter()
@@ -788,7 +791,7 @@ fn build_reflection(srcs: &[rewrite::StageSrc<'_>], plan: &link::Plan, layouts: 
             pos[si] += 1;
             let (Some(structs), Some((lays, _))) = (structs_of(*stage), lay.first()) else { continue };
             let Some(l) = lays.get(k) else { continue };
-            add_uniform(&mut uniforms, &mut start, &u.name, &u.ty, l, u.default.as_ref(), u.builtin, None, *stage, blocks[0].binding, structs);
+            add_uniform(&mut uniforms, &mut name_buf, &mut start, &u.name, &u.ty, l, u.default.as_ref(), u.builtin, None, *stage, blocks[0].binding, structs);
         }
     }
     // Declared uniform blocks.
@@ -803,7 +806,7 @@ fn build_reflection(srcs: &[rewrite::StageSrc<'_>], plan: &link::Plan, layouts: 
                     Some(_) => format!("{}.{name}", b.name),
                     None => name.to_string(),
                 };
-                add_uniform(&mut uniforms, start, &gl, ty, l, None, false, Some(&b.name), *stage, bm.binding, structs);
+                add_uniform(&mut uniforms, &mut name_buf, start, &gl, ty, l, None, false, Some(&b.name), *stage, bm.binding, structs);
             }
         }
     }

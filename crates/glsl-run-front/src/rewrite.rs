@@ -168,10 +168,12 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
     // body identifiers are filtered by length and first byte before going into the set.
     let mut len_mask = 0u64;
     let mut first = [false; 256];
+    let mut noted = 0usize;
     let mut note = |n: &str| {
         if let Some(&b) = n.as_bytes().first() {
             len_mask |= 1u64 << n.len().min(63);
             first[b as usize] = true;
+            noted += 1;
         }
     };
     for item in &s.parsed.items {
@@ -186,6 +188,8 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
             _ => {}
         }
     }
+    // Mostly the globals used, and a few built-ins: sized once.
+    s.used.reserve(noted + 8);
     for b in bodies {
         let toks = &s.toks[b.clone()];
         for (k, t) in toks.iter().enumerate() {
