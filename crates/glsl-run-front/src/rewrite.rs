@@ -860,7 +860,9 @@ impl Emitter<'_, '_, '_, '_> {
         self.out.nl();
     }
 
-    /// Writes user tokens `r`, rewriting what naga needs rewritten.
+    /// Writes user tokens `r`, rewriting what naga needs rewritten. Every rewrite here (and in
+    /// `ident_in_body`, `bool_read`) must also make [`Emitter::plain`] answer false for its
+    /// tokens, or they would be copied unchanged.
     fn range(&mut self, r: Range<usize>, sampler_params: Option<&HashMap<String, SamplerType>>) {
         let src = self.src;
         let toks = &src.toks;
@@ -1066,6 +1068,7 @@ impl Emitter<'_, '_, '_, '_> {
     }
 
     /// Writes the identifier at `i` (and whatever it takes with it); returns the next index.
+    /// A new rewrite here needs its exclusion in [`Emitter::plain`].
     fn ident_in_body(
         &mut self,
         i: usize,
