@@ -274,6 +274,11 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
     }
 }
 
+/// An octal integer literal (`017`): naga's lexer would read it as decimal.
+fn is_octal(digits: &str) -> bool {
+    digits.len() > 1 && digits.starts_with('0') && !digits.starts_with("0x") && !digits.starts_with("0X")
+}
+
 /// The decimal text of a number, without allocating for small ones (locations, bindings).
 fn num_text(n: u32) -> std::borrow::Cow<'static, str> {
     const N: [&str; 32] = [
@@ -885,21 +890,8 @@ impl Emitter<'_, '_, '_, '_> {
             }
             let t = &toks[i];
             if self.plain(i, r.end, &frames, sampler_params) {
-                match t.kind {
-                    Kind::Punct if t.is("(") => {
-                        let callee = (i > r.start && !src.fn_samplers.is_empty() && toks[i - 1].is_ident() && src.fn_samplers.contains_key(toks[i - 1].text.as_ref()))
-                            .then(|| toks[i - 1].text.to_string());
-                        frames.push(Frame { callee, arg: 0, suffix: pending_suffix.take().unwrap_or("") });
-                    }
-                    Kind::Punct if t.is(")") => {
-                        frames.pop();
-                    }
-                    Kind::Punct if t.is(",") => {
-                        if let Some(f) = frames.last_mut() {
-                            f.arg += 1;
-                        }
-                    }
-                    _ => {}
+                if t.kind == Kind::Punct {
+                    self.track_call(i, r.start, &mut frames, &mut pending_suffix);
                 }
                 let (a, b) = (t.span.start, t.span.end);
                 run = match run {
@@ -918,21 +910,17 @@ impl Emitter<'_, '_, '_, '_> {
                 Kind::Punct => {
                     match t.text.as_ref() {
                         "(" => {
-                            let callee = (i > r.start && !src.fn_samplers.is_empty() && toks[i - 1].is_ident() && src.fn_samplers.contains_key(toks[i - 1].text.as_ref()))
-                                .then(|| toks[i - 1].text.to_string());
-                            frames.push(Frame { callee, arg: 0, suffix: pending_suffix.take().unwrap_or("") });
+                            self.track_call(i, r.start, &mut frames, &mut pending_suffix);
                             self.out.t("(", t.span);
                         }
                         ")" => {
                             self.out.t(")", t.span);
-                            if let Some(f) = frames.pop() {
+                            if let Some(f) = self.track_call(i, r.start, &mut frames, &mut pending_suffix) {
                                 self.out.ts(f.suffix, t.span);
                             }
                         }
                         "," => {
-                            if let Some(f) = frames.last_mut() {
-                                f.arg += 1;
-                            }
+                            self.track_call(i, r.start, &mut frames, &mut pending_suffix);
                             self.out.t(",", t.span);
                         }
                         other => self.out.t(other, t.span),
@@ -948,7 +936,7 @@ impl Emitter<'_, '_, '_, '_> {
                 Kind::Int => {
                     let s = t.text.as_ref();
                     let digits = s.trim_end_matches(['u', 'U']);
-                    if digits.len() > 1 && digits.starts_with('0') && !digits.starts_with("0x") && !digits.starts_with("0X") {
+                    if is_octal(digits) {
                         // Octal: naga's lexer reads it as decimal.
                         let v = u64::from_str_radix(&digits[1..], 8).unwrap_or(0);
                         let suffix = &s[digits.len()..];
@@ -971,6 +959,31 @@ impl Emitter<'_, '_, '_, '_> {
         self.flush(&mut run);
         while let Some((_, span)) = closes.pop() {
             self.out.t(")", span);
+        }
+    }
+
+    /// Follows calls through the punctuator at `i`: `(` opens a frame (with the callee when it
+    /// is a user function taking samplers, and the pending suffix), `,` moves to the next
+    /// argument, `)` closes the frame (the full path writes its suffix itself).
+    fn track_call(&self, i: usize, start: usize, frames: &mut Vec<Frame>, pending_suffix: &mut Option<&'static str>) -> Option<Frame> {
+        let toks = &self.src.toks;
+        match toks[i].text.as_ref() {
+            "(" => {
+                let prev = toks.get(i.wrapping_sub(1)).filter(|p| i > start && p.is_ident());
+                let callee = prev
+                    .filter(|p| !self.src.fn_samplers.is_empty() && self.src.fn_samplers.contains_key(p.text.as_ref()))
+                    .map(|p| p.text.to_string());
+                frames.push(Frame { callee, arg: 0, suffix: pending_suffix.take().unwrap_or("") });
+                None
+            }
+            ")" => frames.pop(),
+            "," => {
+                if let Some(f) = frames.last_mut() {
+                    f.arg += 1;
+                }
+                None
+            }
+            _ => None,
         }
     }
 
@@ -998,16 +1011,13 @@ impl Emitter<'_, '_, '_, '_> {
         match t.kind {
             Kind::Punct => text != ")" || frames.last().is_none_or(|f| f.suffix.is_empty()),
             Kind::Float => !text.ends_with(['f', 'F']),
-            Kind::Int => {
-                let digits = text.trim_end_matches(['u', 'U']);
-                !(digits.len() > 1 && digits.starts_with('0') && !digits.starts_with("0x") && !digits.starts_with("0X"))
-            }
+            Kind::Int => !is_octal(text.trim_end_matches(['u', 'U'])),
             Kind::Ident => {
                 let call = src.toks.get(i + 1).filter(|_| i + 1 < end).is_some_and(|n| n.is("("));
                 !src.maybe_bool_root(text)
                     && !text.starts_with("gl_")
                     && !(call && (legacy::texture_call(text).is_some() || text == "ftransform"))
-                    && src.sampler_roots.get(text).is_none()
+                    && !src.sampler_roots.contains_key(text)
                     && sampler_params.is_none_or(|p| !p.contains_key(text))
                     && !legacy::needs_rename(text, src.version.number)
             }
