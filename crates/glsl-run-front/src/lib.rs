@@ -728,7 +728,7 @@ fn add_uniform(
         out.push(Uniform {
             gl_type: leaf.ty.name(),
             storage: std::borrow::Cow::Borrowed(storage_of(leaf.ty)),
-            name: name.to_owned(),
+            name: compact_str::CompactString::new(name),
             array_size: leaf.array_size,
             array_stride: leaf.array_stride,
             matrix_stride: leaf.matrix_stride,

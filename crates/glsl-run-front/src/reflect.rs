@@ -45,8 +45,9 @@ pub struct UniformLocation {
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct Uniform {
     /// The GL name, as `glGetActiveUniform` reports it: `Shininess`, `Lights[2].color`, `w[0]`
-    /// (an array of a basic type is one entry of `array_size` elements).
-    pub name: String,
+    /// (an array of a basic type is one entry of `array_size` elements). Names of up to 24
+    /// bytes, nearly all of them, are stored inline (a program has one per struct-array leaf).
+    pub name: compact_str::CompactString,
     /// GL type of one element: `float`, `vec3`, `bool`, `mat2`...
     #[serde(rename = "type")]
     pub gl_type: Cow<'static, str>,

@@ -173,7 +173,7 @@ impl Uniforms {
         let n = value.len();
         let max_elems = (u.array_size - first) as usize;
         if n == 0 || n % per != 0 || n / per > max_elems {
-            return Err(SetError::Count { name: u.name.clone(), ty: u.gl_type.to_string(), want: per, got: n });
+            return Err(SetError::Count { name: u.name.to_string(), ty: u.gl_type.to_string(), want: per, got: n });
         }
         let shape = matrix_shape(u);
         let is_bool = u.gl_type.starts_with("bool") || u.gl_type.starts_with("bvec");

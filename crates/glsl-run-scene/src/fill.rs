@@ -302,7 +302,7 @@ pub fn fill(r: &Reflection, scene: &Scene, width: u32, height: u32) -> Result<Fi
     let (model, view, proj) = scene.matrices(width, height);
     let ctx = Ctx { scene, model, view, proj };
     let mut report = FillReport { modelview: ctx.mv().to_cols_array(), projection: proj.to_cols_array(), ..FillReport::default() };
-    let mut done: Vec<String> = Vec::new();
+    let mut done: Vec<&str> = Vec::new();
     // [uniforms] first: it overrides the conventions.
     for (key, v) in &scene.uniforms {
         let invalid = |m: String| SceneError::Invalid { path: scene.name(), message: format!("`uniforms.{key}`: {m}") };
@@ -335,16 +335,16 @@ pub fn fill(r: &Reflection, scene: &Scene, width: u32, height: u32) -> Result<Fi
             return Err(invalid(format!("`{}` has {} elements", u.name, u.array_size)));
         }
         let value = table_value(v, u, (u.array_size - first) as usize).map_err(invalid)?;
-        let name = if u.array_size > 1 { format!("{}[{first}]", u.name.trim_end_matches("[0]")) } else { u.name.clone() };
+        let name = if u.array_size > 1 { format!("{}[{first}]", u.name.trim_end_matches("[0]")) } else { u.name.to_string() };
         report.filled.push(Filled { name, value, source: format!("[uniforms] in {}", scene.name()) });
-        done.push(u.name.clone());
+        done.push(u.name.as_str());
     }
     for u in &r.uniforms {
-        if done.contains(&u.name) {
+        if done.contains(&u.name.as_str()) {
             continue;
         }
         match ctx.convention(u) {
-            Some((value, source)) => report.filled.push(Filled { name: u.name.clone(), value, source }),
+            Some((value, source)) => report.filled.push(Filled { name: u.name.to_string(), value, source }),
             None if u.default.is_some() => {}
             None => match light_element(&u.name) {
                 Some((array, i)) if squash(array).contains("light") && i >= scene.lights.len() => {
@@ -353,7 +353,7 @@ pub fn fill(r: &Reflection, scene: &Scene, width: u32, height: u32) -> Result<Fi
                         report.lights_off.push(e);
                     }
                 }
-                _ => report.unfilled.push(u.name.clone()),
+                _ => report.unfilled.push(u.name.to_string()),
             },
         }
     }
