@@ -166,7 +166,8 @@ pub(crate) fn lex_into(text: &str, file: FileId, diags: &mut Vec<Diagnostic>, si
             }
             b'0'..=b'9' | b'.' if c != b'.' || b.get(i + 1).is_some_and(u8::is_ascii_digit) => {
                 let start = i;
-                let kind = lex_number(b, &mut i);
+                let (kind, end) = number_at(b, start);
+                i = end;
                 let span = Span::new(start as u32, i as u32);
                 if !plain_float(&b[start..i], kind)
                     && let Err(why) = check_number(&text[start..i], kind)
@@ -195,6 +196,15 @@ pub(crate) fn lex_into(text: &str, file: FileId, diags: &mut Vec<Diagnostic>, si
             }
         }
     }
+}
+
+/// [`lex_number`] from `start`: its kind and where it ends. Not inlined, so that the lexer's
+/// cursor stays in a register instead of behind a reference.
+#[inline(never)]
+fn number_at(b: &[u8], start: usize) -> (Kind, usize) {
+    let mut i = start;
+    let kind = lex_number(b, &mut i);
+    (kind, i)
 }
 
 /// Consumes a number starting at `*i`: decimal, octal or hex integers with an optional `u`, and
