@@ -70,7 +70,7 @@ pub struct Value {
     pub data: Vec<Num>,
 }
 
-pub(crate) type Env = FxHashMap<String, Value>;
+pub(crate) type Env = FxHashMap<crate::types::Name, Value>;
 pub(crate) type EvalResult<T> = Result<T, (Span, String)>;
 
 /// Evaluates `toks` as one constant expression.
@@ -269,7 +269,7 @@ impl Eval<'_, '_, '_> {
                 Ok(Value { ty: GlType::Scalar(Scalar::Bool), data: vec![Num::B(text == "true")] })
             }
             Kind::Ident => {
-                let ty = GlType::from_keyword(&text).or_else(|| self.structs.contains_key(&text).then(|| GlType::Struct(text.clone())));
+                let ty = GlType::from_keyword(&text).or_else(|| self.structs.contains_key(&*text).then(|| GlType::Struct(crate::types::Name::from(&*text))));
                 if let Some(mut ty) = ty {
                     // Array constructor: T[N](...) or T[](...)
                     let mut sized: Option<Option<u32>> = None;
@@ -316,7 +316,7 @@ impl Eval<'_, '_, '_> {
                     }
                     return construct(&ty, &args, self.structs).map_err(|m| (span, m));
                 }
-                match self.env.get(&text) {
+                match self.env.get(&*text) {
                     Some(v) => Ok(v.clone()),
                     None => Err((span, format!("`{text}` is not a constant glsl-run can evaluate here"))),
                 }

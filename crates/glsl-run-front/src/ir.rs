@@ -179,7 +179,7 @@ impl Ctx<'_> {
                     parts.push((m.name.clone(), mt, lay.offset(), mir));
                 }
                 let (members, map) = self.padded_members(parts, *size)?;
-                let first = Type { name: Some(name.clone()), inner: TypeInner::Struct { members: members.clone(), span: *size } };
+                let first = Type { name: Some(name.to_string()), inner: TypeInner::Struct { members: members.clone(), span: *size } };
                 if self.module.types.get(&first) == Some(orig) {
                     (orig, SAME)
                 } else {
@@ -195,7 +195,7 @@ impl Ctx<'_> {
     /// Lays members at their std140 offsets, inserting `u32` padding so that WGSL's natural
     /// layout puts each one exactly there, and checks the result.
     #[allow(clippy::type_complexity)]
-    fn padded_members(&mut self, parts: Vec<(String, Handle<Type>, u32, MirId)>, size: u32) -> Result<(Vec<StructMember>, Vec<(u32, MirId)>), String> {
+    fn padded_members(&mut self, parts: Vec<(crate::types::Name, Handle<Type>, u32, MirId)>, size: u32) -> Result<(Vec<StructMember>, Vec<(u32, MirId)>), String> {
         let u32_ty = self.ty(TypeInner::Scalar(naga::Scalar::U32));
         let mut members = Vec::new();
         let mut map = Vec::new();
@@ -215,7 +215,7 @@ impl Ctx<'_> {
                 return Err(format!("member {name}: natural offset {at}, std140 offset {offset}"));
             }
             map.push((members.len() as u32, mir));
-            members.push(StructMember { name: Some(name), ty, binding: None, offset });
+            members.push(StructMember { name: Some(name.into_string()), ty, binding: None, offset });
             cursor = offset + sz;
         }
         while round_up(cursor, max_align) < size {
@@ -299,7 +299,7 @@ pub(crate) fn fix_uniform_blocks(module: &mut Module, fixes: &[BlockFix<'_>], la
         let mut parts = Vec::new();
         for (((name, gl), om), lay) in fix.members.iter().zip(&orig_members).zip(lays) {
             let (mt, mir) = ctx.mirror(gl, om.ty, lay)?;
-            parts.push((name.to_string(), mt, lay.offset(), mir));
+            parts.push((crate::types::Name::from(*name), mt, lay.offset(), mir));
         }
         let (members, map) = ctx.padded_members(parts, size)?;
         let all_same = members.len() == orig_members.len() && map.iter().all(|m| m.1 == SAME);
@@ -347,25 +347,50 @@ pub(crate) fn fix_uniform_blocks(module: &mut Module, fixes: &[BlockFix<'_>], la
 /// any use needs more (a whole struct or array used as a value, a widened element, a
 /// `matCx2`); [`rewrite_function`] handles those.
 fn patch_in_place(f: &mut Function, roots: &Roots, mirs: &Mirs) -> bool {
-    if !uses_mirrored(f, roots) {
+    // An expression's operands come before it in the arena (naga's validator checks this), so
+    // nothing before the first mention of a mirrored global can point into it, and one pass
+    // both follows the block's pointers and checks each expression's operands.
+    let Some(first) = f.expressions.iter().position(|(_, e)| matches!(e, Expression::GlobalVariable(g) if roots.contains_key(g))) else {
         return true;
-    }
-    let n = f.expressions.len();
-    // Per expression: what a pointer into a mirrored block points at, and what a value read
-    // from it holds (when not stored as the shader expects).
-    let mut ptr: Vec<Option<MirId>> = vec![None; n];
-    let mut val: Vec<Option<MirId>> = vec![None; n];
+    };
+    const NONE: MirId = MirId::MAX;
+    // Per expression from `first` on: what a pointer into a mirrored block points at, and what
+    // a value read from it holds (when not stored as the shader expects); NONE for neither.
+    let mut ptr_val: Vec<[MirId; 2]> = vec![[NONE; 2]; f.expressions.len() - first];
+    let at = |pv: &[[MirId; 2]], x: Handle<Expression>| x.index().checked_sub(first).and_then(|k| pv.get(k)).copied().unwrap_or([NONE; 2]);
     let mut new_index: Vec<(Handle<Expression>, u32)> = Vec::new();
     let simple = |m: MirId| matches!(mirs.get(m), Mir::Same | Mir::Bool | Mir::Struct { .. } | Mir::Array { .. });
-    for (h, e) in f.expressions.iter() {
-        let i = h.index();
-        match *e {
-            Expression::GlobalVariable(g) => ptr[i] = roots.get(&g).copied(),
+    for (h, e) in f.expressions.iter_mut().skip(first) {
+        // A pointer into the block may only be indexed or loaded; a mirrored value only indexed
+        // (a struct or array) or converted by `bool(...)` (a bool).
+        let (access_base, load_ptr, as_bool) = match e {
+            Expression::Access { base, .. } | Expression::AccessIndex { base, .. } => (Some(*base), None, false),
+            Expression::Load { pointer } => (None, Some(*pointer), false),
+            Expression::As { kind: ScalarKind::Bool, convert: Some(_), .. } => (None, None, true),
+            _ => (None, None, false),
+        };
+        let mut ok = true;
+        let visited = map_expr(e, &mut |x| {
+            let [p, v] = at(&ptr_val, x);
+            let fine_ptr = p == NONE || access_base == Some(x) || load_ptr == Some(x);
+            let fine_val = match v {
+                NONE => true,
+                BOOL => as_bool,
+                _ => access_base == Some(x),
+            };
+            ok &= fine_ptr && fine_val;
+            x
+        });
+        if visited.is_err() || !ok {
+            return false;
+        }
+        let here = match *e {
+            Expression::GlobalVariable(g) => [roots.get(&g).copied().unwrap_or(NONE), NONE],
             Expression::AccessIndex { base, index } => {
-                let (from, is_ptr) = match (ptr[base.index()], val[base.index()]) {
-                    (Some(m), _) => (m, true),
-                    (None, Some(m)) => (m, false),
-                    (None, None) => continue,
+                let (from, is_ptr) = match at(&ptr_val, base) {
+                    [NONE, NONE] => continue,
+                    [NONE, m] => (m, false),
+                    [m, _] => (m, true),
                 };
                 let Ok((idx, sub)) = sub_index(mirs, from, index) else { return false };
                 if !simple(sub) {
@@ -374,66 +399,41 @@ fn patch_in_place(f: &mut Function, roots: &Roots, mirs: &Mirs) -> bool {
                 if idx != index {
                     new_index.push((h, idx));
                 }
-                if is_ptr {
-                    ptr[i] = Some(sub);
-                } else if sub != SAME {
-                    val[i] = Some(sub);
+                match (is_ptr, sub) {
+                    (true, _) => [sub, NONE],
+                    (false, SAME) => continue,
+                    (false, _) => [NONE, sub],
                 }
             }
             Expression::Access { base, .. } => {
-                let (from, is_ptr) = match (ptr[base.index()], val[base.index()]) {
-                    (Some(m), _) => (m, true),
-                    (None, Some(m)) => (m, false),
-                    (None, None) => continue,
+                let (from, is_ptr) = match at(&ptr_val, base) {
+                    [NONE, NONE] => continue,
+                    [NONE, m] => (m, false),
+                    [m, _] => (m, true),
                 };
                 let Ok(sub) = sub_dynamic(mirs, from) else { return false };
                 if !simple(sub) {
                     return false;
                 }
-                if is_ptr {
-                    ptr[i] = Some(sub);
-                } else if sub != SAME {
-                    val[i] = Some(sub);
+                match (is_ptr, sub) {
+                    (true, _) => [sub, NONE],
+                    (false, SAME) => continue,
+                    (false, _) => [NONE, sub],
                 }
             }
-            Expression::Load { pointer } => {
-                if let Some(m) = ptr[pointer.index()].filter(|m| *m != SAME) {
-                    val[i] = Some(m);
-                }
-            }
-            _ => {}
-        }
-    }
-    // A pointer into the block may only be indexed or loaded; a mirrored value only indexed
-    // (a struct or array) or converted by `bool(...)` (a bool).
-    let mut ok = true;
-    for (_, e) in f.expressions.iter_mut() {
-        let (access_base, load_ptr, as_bool) = match e {
-            Expression::Access { base, .. } | Expression::AccessIndex { base, .. } => (Some(*base), None, false),
-            Expression::Load { pointer } => (None, Some(*pointer), false),
-            Expression::As { kind: ScalarKind::Bool, convert: Some(_), .. } => (None, None, true),
-            _ => (None, None, false),
+            Expression::Load { pointer } => match at(&ptr_val, pointer)[0] {
+                NONE | SAME => continue,
+                m => [NONE, m],
+            },
+            _ => continue,
         };
-        let visited = map_expr(e, &mut |x| {
-            let k = x.index();
-            let fine_ptr = ptr[k].is_none() || access_base == Some(x) || load_ptr == Some(x);
-            let fine_val = match val[k] {
-                None => true,
-                Some(BOOL) => as_bool,
-                Some(_) => access_base == Some(x),
-            };
-            ok &= fine_ptr && fine_val;
-            x
-        });
-        if visited.is_err() || !ok {
-            return false;
-        }
+        ptr_val[h.index() - first] = here;
     }
     // Statements may use neither directly.
-    if !block_operands(&f.body, &mut |x| ptr[x.index()].is_none() && val[x.index()].is_none()) {
+    if !block_operands(&f.body, &mut |x| at(&ptr_val, x) == [NONE; 2]) {
         return false;
     }
-    if f.local_variables.iter().any(|(_, l)| l.init.is_some_and(|x| ptr[x.index()].is_some() || val[x.index()].is_some())) {
+    if f.local_variables.iter().any(|(_, l)| l.init.is_some_and(|x| at(&ptr_val, x) != [NONE; 2])) {
         return false;
     }
     for (h, idx) in new_index {

@@ -274,7 +274,7 @@ fn naga_half(
     diags: &mut Vec<Diagnostic>,
     timings: &mut Timings,
 ) -> NagaHalf {
-    let mut stage_outs = Vec::new();
+    let mut stage_outs = Vec::with_capacity(srcs.len());
     let mut failed = false;
     for (((s, out), fixes), (_, lay)) in srcs.iter().zip(outs).zip(fixes).zip(layouts) {
         let t = Instant::now();
@@ -328,11 +328,11 @@ fn naga_half(
         let written = naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty());
         timings.naga_write += t.elapsed();
         let wgsl = match written {
-            Ok(w) if s.stage == Stage::Fragment => {
-                let mut wgsl = String::with_capacity(FRAGMENT_PRELUDE.len() + w.len());
-                wgsl.push_str(FRAGMENT_PRELUDE);
-                wgsl.push_str(&w);
-                wgsl
+            Ok(mut w) if s.stage == Stage::Fragment => {
+                // In place: the writer's string usually has the room, so this is one move of the
+                // text and no second buffer.
+                w.insert_str(0, FRAGMENT_PRELUDE);
+                w
             }
             Ok(w) => w,
             Err(e) => {
@@ -522,8 +522,8 @@ fn block_fixes<'p>(s: &'p rewrite::StageSrc<'_>, plan: &'p link::Plan) -> Vec<ir
             binding: b.binding,
             members: b.members.iter().map(|m| (m.name.as_str(), &m.ty)).collect(),
             structs: &s.parsed.structs,
-            type_name: b.name.clone(),
-            global_name: b.instance.clone().unwrap_or_else(|| format!("{}_block", b.name.to_lowercase())),
+            type_name: b.name.to_string(),
+            global_name: b.instance.as_ref().map_or_else(|| format!("{}_block", b.name.to_lowercase()), |i| i.to_string()),
         });
     }
     fixes
@@ -770,7 +770,7 @@ fn build_reflection(srcs: &[rewrite::StageSrc<'_>], plan: &link::Plan, layouts: 
                 continue;
             }
             let bname = match bm.block {
-                Some(b) => b.name.clone(),
+                Some(b) => b.name.to_string(),
                 None => format!("{} default block", stage.name()),
             };
             match buffers.iter_mut().find(|b| b.name == bname) {
@@ -814,13 +814,13 @@ fn build_reflection(srcs: &[rewrite::StageSrc<'_>], plan: &link::Plan, layouts: 
     let attributes = plan
         .attributes
         .iter()
-        .map(|a| Attribute { name: a.name.clone(), gl_type: a.ty.name().into_owned(), location: a.location, builtin: a.builtin })
+        .map(|a| Attribute { name: a.name.to_string(), gl_type: a.ty.name().into_owned(), location: a.location, builtin: a.builtin })
         .collect();
     let mut varyings: Vec<Varying> = plan
         .varyings
         .iter()
         .map(|v| Varying {
-            name: v.name.clone(),
+            name: v.name.to_string(),
             gl_type: v.ty.name().into_owned(),
             location: v.location,
             slots: v.slots,
@@ -830,14 +830,14 @@ fn build_reflection(srcs: &[rewrite::StageSrc<'_>], plan: &link::Plan, layouts: 
                 Interp::NoPerspective => "noperspective",
             }
             .into(),
-            sampling: v.sampling.clone(),
+            sampling: v.sampling.to_string(),
         })
         .collect();
     varyings.sort_by_key(|v| v.location);
     let fragment_outputs = plan
         .outputs
         .iter()
-        .map(|o| FragmentOutput { name: o.name.clone(), gl_type: o.ty.name().into_owned(), location: o.location })
+        .map(|o| FragmentOutput { name: o.name.to_string(), gl_type: o.ty.name().into_owned(), location: o.location })
         .collect();
     let textures = plan
         .samplers

@@ -11,7 +11,7 @@ use crate::legacy;
 use crate::parse::{Interp, Item, Storage};
 use crate::rewrite::StageSrc;
 use crate::source::{Span, Stage};
-use crate::types::{GlType, Member, SamplerType, Scalar, Structs};
+use crate::types::{GlType, Member, Name, SamplerType, Scalar, Structs};
 use std::ops::Range;
 
 /// Bindings (group 0) of the per-stage default uniform blocks, indexed by `Stage as usize`.
@@ -37,7 +37,7 @@ pub(crate) struct UDecl {
 /// A uniform of a default block (data part only; samplers are in [`PSampler`]).
 #[derive(Clone, Debug)]
 pub(crate) struct PUniform {
-    pub name: String,
+    pub name: Name,
     pub ty: GlType,
     pub builtin: bool,
     pub decls: Vec<UDecl>,
@@ -77,8 +77,8 @@ impl PSampler {
 /// A declared `uniform Block { ... }`.
 #[derive(Clone, Debug)]
 pub(crate) struct PBlock {
-    pub name: String,
-    pub instance: Option<String>,
+    pub name: Name,
+    pub instance: Option<Name>,
     pub members: Vec<Member>,
     pub binding: u32,
     pub stages: Vec<Stage>,
@@ -87,7 +87,7 @@ pub(crate) struct PBlock {
 
 #[derive(Clone, Debug)]
 pub(crate) struct PAttr {
-    pub name: String,
+    pub name: Name,
     pub ty: GlType,
     pub location: u32,
     pub builtin: bool,
@@ -95,7 +95,7 @@ pub(crate) struct PAttr {
 
 #[derive(Clone, Debug)]
 pub(crate) struct Side {
-    pub name: String,
+    pub name: Name,
     pub file: FileId,
     pub span: Span,
     pub interp: Option<Interp>,
@@ -107,14 +107,14 @@ pub(crate) struct Side {
 #[derive(Clone, Debug)]
 pub(crate) struct PVarying {
     /// Vertex-stage name (the key varyings are matched by).
-    pub name: String,
+    pub name: Name,
     /// Fragment-stage name (differs only for built-ins: `gl_FrontColor` is read as `gl_Color`).
-    pub fs_name: String,
+    pub fs_name: Name,
     pub ty: GlType,
     pub location: u32,
     pub slots: u32,
     pub interp: Interp,
-    pub sampling: String,
+    pub sampling: &'static str,
     pub builtin: bool,
     pub is_block: bool,
     pub vs: Option<Side>,
@@ -123,7 +123,7 @@ pub(crate) struct PVarying {
 
 #[derive(Clone, Debug)]
 pub(crate) struct POutput {
-    pub name: String,
+    pub name: Name,
     pub ty: GlType,
     pub location: u32,
     pub builtin: bool,
@@ -406,7 +406,7 @@ fn uniforms(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
             match plan.uniforms.iter_mut().find(|u| &u.name == name) {
                 Some(u) => u.decls.push(decl),
                 None => plan.uniforms.push(PUniform {
-                    name: name.clone(),
+                    name: Name::from(name.as_str()),
                     ty,
                     builtin: true,
                     decls: vec![decl],
@@ -423,7 +423,7 @@ fn uniforms(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
             let w = Diagnostic::warning(format!("uniform `{}` is declared but never used", u.name))
                 .at(d0.file, d0.span, "inactive: OpenGL drops it and reports no location for it");
             diags.push(w);
-            plan.inactive.push(u.name.clone());
+            plan.inactive.push(u.name.to_string());
         }
     }
     for sm in &plan.samplers {
@@ -492,7 +492,7 @@ fn reserve(used: &mut Vec<bool>, at: u32, slots: u32) -> bool {
 
 fn attributes(vs: &StageSrc<'_>, plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
     let structs = &vs.parsed.structs;
-    let mut pending: Vec<(String, GlType, Option<(u32, Span)>, Span)> = Vec::new();
+    let mut pending: Vec<(Name, GlType, Option<(u32, Span)>, Span)> = Vec::new();
     for item in &vs.parsed.items {
         let Item::Var { quals, decls, .. } = item else { continue };
         if !matches!(quals.storage(), Some(Storage::In | Storage::Attribute)) {
@@ -548,7 +548,7 @@ fn attributes(vs: &StageSrc<'_>, plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
                 && let Some(ty) = legacy::attribute_type(n)
             {
                 let location = allocate(&mut used, 1);
-                plan.attributes.push(PAttr { name: n.to_string(), ty, location, builtin: true });
+                plan.attributes.push(PAttr { name: n.into(), ty, location, builtin: true });
             }
         }
     }
@@ -557,7 +557,7 @@ fn attributes(vs: &StageSrc<'_>, plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
 
 fn side_of(s: &StageSrc<'_>, name: &str, span: Span, quals: &crate::parse::Quals) -> Side {
     Side {
-        name: name.to_string(),
+        name: name.into(),
         file: s.file,
         span,
         interp: quals.interp.map(|i| i.0),
@@ -572,8 +572,8 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
     let fs = stages.iter().find(|s| s.stage == Stage::Fragment);
     let mut list: Vec<PVarying> = Vec::new();
     let new = |name: &str, ty: GlType, slots: u32, is_block: bool| PVarying {
-        name: name.to_string(),
-        fs_name: name.to_string(),
+        name: name.into(),
+        fs_name: name.into(),
         ty,
         location: 0,
         slots,
@@ -585,7 +585,7 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
         fs: None,
     };
     // (stage, declared name, type, slots, is_block, side)
-    let mut decls: Vec<(Stage, String, GlType, u32, bool, Side, Option<Vec<Member>>)> = Vec::new();
+    let mut decls: Vec<(Stage, Name, GlType, u32, bool, Side, Option<Vec<Member>>)> = Vec::new();
     for s in stages {
         let dir_ok = |st: Option<Storage>| match s.stage {
             Stage::Vertex => matches!(st, Some(Storage::Out | Storage::Varying)),
@@ -623,7 +623,7 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
             }
         }
     }
-    let mut block_members: Vec<(String, Vec<Member>)> = Vec::new();
+    let mut block_members: Vec<(Name, Vec<Member>)> = Vec::new();
     for (stage, name, ty, slots, is_block, side, mems) in decls {
         match stage {
             Stage::Vertex => {
@@ -704,7 +704,7 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
         let Some(ty) = legacy::varying_type(vs_name, n) else { continue };
         let slots = ty.location_slots(&Structs::default());
         let mut v = new(vs_name, ty, slots, false);
-        v.fs_name = fs_name.to_string();
+        v.fs_name = fs_name.into();
         v.builtin = true;
         list.push(v);
     }

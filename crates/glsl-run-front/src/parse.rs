@@ -10,7 +10,7 @@ use crate::diag::{Diagnostic, FileId};
 use crate::lex::Kind;
 use crate::pp::Tok;
 use crate::source::Span;
-use crate::types::{GlType, Member, StructDef, Structs};
+use crate::types::{GlType, Member, Name, StructDef, Structs};
 use crate::hash::FxHashMap as HashMap;
 use std::ops::Range;
 
@@ -35,7 +35,7 @@ pub enum Interp {
 
 #[derive(Clone, Debug)]
 pub(crate) struct LayoutQ {
-    pub name: String,
+    pub name: Name,
     pub value: Option<i64>,
     pub span: Span,
 }
@@ -62,7 +62,7 @@ impl Quals {
 
 #[derive(Clone, Debug)]
 pub(crate) struct Declarator {
-    pub name: String,
+    pub name: Name,
     pub span: Span,
     /// The declared type, array dimensions included.
     pub ty: GlType,
@@ -74,7 +74,7 @@ pub(crate) struct Declarator {
 
 #[derive(Clone, Debug)]
 pub(crate) struct MemberDecl {
-    pub name: String,
+    pub name: Name,
     pub span: Span,
     pub ty: GlType,
     /// Type tokens, precision qualifiers left out.
@@ -88,7 +88,7 @@ pub(crate) struct Param {
     pub ty_range: Range<usize>,
     /// Parameter qualifier tokens (`in`, `out`, `inout`, `const`, precision).
     pub quals: Range<usize>,
-    pub name: Option<(String, Span)>,
+    pub name: Option<(Name, Span)>,
     pub arr: Range<usize>,
 }
 
@@ -96,10 +96,10 @@ pub(crate) struct Param {
 pub(crate) enum Item {
     /// Emitted as written (precision statements, plain globals, consts).
     Raw(Range<usize>),
-    Struct { name: String, span: Span, members: Vec<MemberDecl> },
+    Struct { name: Name, span: Span, members: Vec<MemberDecl> },
     Var { quals: Quals, ty_range: Range<usize>, decls: Vec<Declarator>, range: Range<usize> },
-    Block { quals: Quals, name: String, name_span: Span, members: Vec<MemberDecl>, instance: Option<Declarator>, span: Span },
-    Function { ret: Range<usize>, name: String, name_span: Span, params: Vec<Param>, body: Option<Range<usize>>, span: Span },
+    Block { quals: Quals, name: Name, name_span: Span, members: Vec<MemberDecl>, instance: Option<Declarator>, span: Span },
+    Function { ret: Range<usize>, name: Name, name_span: Span, params: Vec<Param>, body: Option<Range<usize>>, span: Span },
     /// `layout(...) in;`, `invariant gl_Position;` and other declarations with no effect here.
     Ignored,
 }
@@ -191,7 +191,7 @@ struct Parser<'t, 'a, 'd> {
     file: FileId,
     diags: &'d mut Vec<Diagnostic>,
     structs: Structs,
-    struct_spans: HashMap<String, Span>,
+    struct_spans: HashMap<Name, Span>,
     consts: Env,
     complexity: Complexity,
 }
@@ -309,11 +309,11 @@ impl<'a> Parser<'_, 'a, '_> {
             self.fail(format!("expected `{s}` {what}, found {found}"), format!("expected `{s}`"))
         }
     }
-    fn ident(&mut self, what: &str) -> PResult<(String, Span)> {
+    fn ident(&mut self, what: &str) -> PResult<(Name, Span)> {
         match self.toks.get(self.pos) {
             Some(t) if t.is_ident() => {
                 self.pos += 1;
-                Ok((t.text.to_string(), t.span))
+                Ok((Name::new(&t.text), t.span))
             }
             _ => {
                 let found = self.peek().map_or("end of file".to_string(), |t| format!("`{t}`"));
@@ -463,7 +463,7 @@ impl<'a> Parser<'_, 'a, '_> {
                 Err(why) => return Err((t.span, format!("`{text}` is not supported"), why.to_string())),
             }
         } else if self.structs.contains_key(text) {
-            GlType::Struct(text.to_string())
+            GlType::Struct(Name::from(text))
         } else if t.is_ident() {
             return Err((t.span, format!("unknown type `{text}`"), "not a GLSL type or a struct declared before".into()));
         } else {
@@ -592,7 +592,7 @@ impl<'a> Parser<'_, 'a, '_> {
             let members = self.members("block")?;
             let mut instance = None;
             if let Some(t) = self.toks.get(self.pos).filter(|t| t.is_ident()) {
-                let (iname, ispan) = (t.text.to_string(), t.span);
+                let (iname, ispan) = (Name::new(&t.text), t.span);
                 self.pos += 1;
                 let arr_start = self.pos;
                 let dims = self.array_dims()?;
@@ -612,7 +612,7 @@ impl<'a> Parser<'_, 'a, '_> {
             let (name, span) = match self.toks.get(self.pos) {
                 Some(t) if t.is_ident() => {
                     self.pos += 1;
-                    (t.text.to_string(), t.span)
+                    (Name::new(&t.text), t.span)
                 }
                 _ => return self.fail("anonymous structs are not supported", "give the struct a name"),
             };
@@ -745,7 +745,7 @@ impl<'a> Parser<'_, 'a, '_> {
             let arr_start;
             let mut pty = ty;
             if self.pos < to && self.toks[self.pos].is_ident() {
-                name = Some((self.toks[self.pos].text.to_string(), self.toks[self.pos].span));
+                name = Some((Name::new(&self.toks[self.pos].text), self.toks[self.pos].span));
                 self.pos += 1;
                 arr_start = self.pos;
                 let dims = self.array_dims()?;

@@ -17,7 +17,7 @@ use crate::link::{Plan, sampler_binding_names, DEFAULT_BLOCK_BINDING};
 use crate::parse::{self, Interp, Item, Parsed, Storage};
 use crate::pp::{self, Profile, Tok, Version};
 use crate::source::{SourceFile, Span, Stage};
-use crate::types::{GlType, SamplerType};
+use crate::types::{GlType, Name, SamplerType};
 use crate::hash::{FxHashMap as HashMap, FxHashSet as HashSet};
 use std::collections::BTreeMap;
 use std::ops::Range;
@@ -41,13 +41,13 @@ pub(crate) struct StageSrc<'a> {
     pub tex_coord_len: u32,
     pub frag_data_len: u32,
     /// For each user function that takes a sampler, which parameters are samplers.
-    pub fn_samplers: HashMap<String, Vec<bool>>,
+    pub fn_samplers: HashMap<Name, Vec<bool>>,
     /// Uniforms (by name) whose type holds samplers, with that type.
-    pub sampler_roots: HashMap<String, GlType>,
+    pub sampler_roots: HashMap<Name, GlType>,
     /// Uniforms (by name) whose type holds `bool`s (and no samplers), with that type, unless a
     /// declaration in a function body or a parameter may hide the name: reads of their bools are
     /// written as `bool(...)` (see `Emitter::bool_read`).
-    pub bool_roots: HashMap<String, GlType>,
+    pub bool_roots: HashMap<Name, GlType>,
     /// Lengths and first bytes (mod 64) of the `bool_roots` names: most identifiers are not one,
     /// and this says so without hashing them.
     pub bool_filter: (u64, u64),
@@ -118,7 +118,7 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
         }
     }
     let mut bodies: Vec<Range<usize>> = Vec::new();
-    let mut hidden: Vec<String> = Vec::new();
+    let mut hidden: Vec<Name> = Vec::new();
     for item in &s.parsed.items {
         match item {
             Item::Function { name, params, body, .. } => {
@@ -199,7 +199,7 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
             let name = t.text.as_ref();
             let candidate = (len_mask >> name.len().min(63)) & 1 == 1 && first[name.as_bytes()[0] as usize];
             if s.maybe_bool_root(name) && s.bool_roots.contains_key(name) && k > 0 && may_declare(toks, k) {
-                hidden.push(name.to_string());
+                hidden.push(Name::from(name));
             }
             if name == "discard" && s.stage != Stage::Fragment {
                 diags.push(Diagnostic::error("`discard` is only allowed in fragment shaders").at(file, t.span, "in a vertex shader"));
@@ -344,7 +344,7 @@ struct Lowered {
 /// An open parenthesis in a function body.
 struct Frame {
     /// The user function this `(` calls, if any.
-    callee: Option<String>,
+    callee: Option<Name>,
     /// Index of the argument being written.
     arg: usize,
     /// Written after the matching `)`.
@@ -570,7 +570,7 @@ impl Emitter<'_, '_, '_, '_> {
         for m in members {
             let private = match instance {
                 Some(i) => format!("{i} . {}", m.name),
-                None => m.name.clone(),
+                None => m.name.to_string(),
             };
             let stem = format!("{}_{}", instance.unwrap_or(name), m.name);
             match &m.ty {
@@ -625,7 +625,7 @@ impl Emitter<'_, '_, '_, '_> {
             self.out.ts("vec2 glsl_run_nf = vec2 ( 0.0 ) ;", span);
             for o in self.plan.outputs.iter().filter(|o| o.name != NONFINITE_OUTPUT) {
                 let Some((comps, elems)) = crate::output_components(&o.ty) else { continue };
-                let base = if o.builtin || !legacy::needs_rename(&o.name, self.src.version.number) { o.name.clone() } else { format!("{}_", o.name) };
+                let base = if o.builtin || !legacy::needs_rename(&o.name, self.src.version.number) { o.name.to_string() } else { format!("{}_", o.name) };
                 for e in 0..elems {
                     let var = if matches!(o.ty, GlType::Array(..)) { format!("{base} [ {e} ]") } else { base.clone() };
                     for c in 0..comps {
@@ -650,7 +650,7 @@ impl Emitter<'_, '_, '_, '_> {
         if v.interp != Interp::Smooth {
             self.out.t(interp_word(v.interp), span);
         }
-        match v.sampling.as_str() {
+        match v.sampling {
             "centroid" => self.out.t("centroid", span),
             "sample" => self.out.t("sample", span),
             _ => {}
@@ -681,7 +681,7 @@ impl Emitter<'_, '_, '_, '_> {
         self.out.nl();
         for u in members {
             if u.builtin {
-                let span = self.src.builtins_used.get(&u.name).copied().unwrap_or_default();
+                let span = self.src.builtins_used.get(u.name.as_str()).copied().unwrap_or_default();
                 self.out.t(&u.ty.name(), span);
                 self.out.t(&u.name, span);
                 self.out.t(";", span);
@@ -809,13 +809,13 @@ impl Emitter<'_, '_, '_, '_> {
             self.ident(name, name_span);
         }
         self.out.t("(", name_span);
-        let mut sampler_params: HashMap<String, SamplerType> = HashMap::default();
+        let mut sampler_params: HashMap<Name, SamplerType> = HashMap::default();
         for (k, p) in params.iter().enumerate() {
             if k > 0 {
                 self.out.t(",", name_span);
             }
             if let GlType::Sampler(st) = &p.ty {
-                let (pname, pspan) = p.name.clone().unwrap_or_else(|| (format!("glsl_run_unnamed{k}"), name_span));
+                let (pname, pspan) = p.name.clone().unwrap_or_else(|| (format!("glsl_run_unnamed{k}").into(), name_span));
                 let (tex, smp) = sampler_binding_names(&pname);
                 self.out.t(&st.texture_keyword(), pspan);
                 self.out.t(&tex, pspan);
@@ -868,7 +868,7 @@ impl Emitter<'_, '_, '_, '_> {
     /// Writes user tokens `r`, rewriting what naga needs rewritten. Every rewrite here (and in
     /// `ident_in_body`, `bool_read`) must also make [`Emitter::plain`] answer false for its
     /// tokens, or they would be copied unchanged.
-    fn range(&mut self, r: Range<usize>, sampler_params: Option<&HashMap<String, SamplerType>>) {
+    fn range(&mut self, r: Range<usize>, sampler_params: Option<&HashMap<Name, SamplerType>>) {
         let src = self.src;
         let toks = &src.toks;
         let mut frames: Vec<Frame> = Vec::new();
@@ -972,7 +972,7 @@ impl Emitter<'_, '_, '_, '_> {
                 let prev = toks.get(i.wrapping_sub(1)).filter(|p| i > start && p.is_ident());
                 let callee = prev
                     .filter(|p| !self.src.fn_samplers.is_empty() && self.src.fn_samplers.contains_key(p.text.as_ref()))
-                    .map(|p| p.text.to_string());
+                    .map(|p| Name::new(&p.text));
                 frames.push(Frame { callee, arg: 0, suffix: pending_suffix.take().unwrap_or("") });
                 None
             }
@@ -997,7 +997,7 @@ impl Emitter<'_, '_, '_, '_> {
     /// Whether token `i` is written exactly as the user wrote it (the rest of `range` then only
     /// tracks calls): it is the user's own text, and nothing below rewrites it. Anything this
     /// does not recognise takes the full path.
-    fn plain(&self, i: usize, end: usize, frames: &[Frame], sampler_params: Option<&HashMap<String, SamplerType>>) -> bool {
+    fn plain(&self, i: usize, end: usize, frames: &[Frame], sampler_params: Option<&HashMap<Name, SamplerType>>) -> bool {
         let src = self.src;
         let t = &src.toks[i];
         let own = match &t.text {
@@ -1085,7 +1085,7 @@ impl Emitter<'_, '_, '_, '_> {
         end: usize,
         frames: &mut [Frame],
         pending_suffix: &mut Option<&'static str>,
-        sampler_params: Option<&HashMap<String, SamplerType>>,
+        sampler_params: Option<&HashMap<Name, SamplerType>>,
     ) -> usize {
         let src = self.src;
         let toks = &src.toks;

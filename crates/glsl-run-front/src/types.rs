@@ -51,7 +51,7 @@ pub enum GlType {
     /// `cols` columns of `rows`-component vectors (`mat2x3` has 2 columns of vec3).
     Matrix { cols: u8, rows: u8, double: bool },
     Sampler(SamplerType),
-    Struct(String),
+    Struct(Name),
     Array(Box<GlType>, u32),
 }
 
@@ -339,18 +339,22 @@ impl SamplerType {
 /// A struct member (GL type, name).
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct Member {
-    pub name: String,
+    pub name: Name,
     pub ty: GlType,
 }
 
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct StructDef {
-    pub name: String,
+    pub name: Name,
     pub members: Vec<Member>,
 }
 
 /// The struct types one stage declares, by name.
-pub type Structs = FxHashMap<String, StructDef>;
+pub type Structs = FxHashMap<Name, StructDef>;
+
+/// A GLSL identifier as the front end keeps it: up to 24 bytes inline, which nearly every
+/// name is, so parsing and linking do not allocate per name.
+pub type Name = compact_str::CompactString;
 
 /// Where one value sits in a std140 buffer, recursively.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -432,12 +436,12 @@ pub fn std140_place(ty: &GlType, structs: &Structs, cursor: &mut u32) -> Layout 
 mod tests {
     use super::*;
 
-    fn s(name: &str, members: &[(&str, &str)]) -> (String, StructDef) {
+    fn s(name: &str, members: &[(&str, &str)]) -> (Name, StructDef) {
         let members = members
             .iter()
-            .map(|(n, t)| Member { name: n.to_string(), ty: GlType::from_keyword(t).unwrap_or(GlType::Struct(t.to_string())) })
+            .map(|(n, t)| Member { name: Name::from(*n), ty: GlType::from_keyword(t).unwrap_or(GlType::Struct(Name::from(*t))) })
             .collect();
-        (name.to_string(), StructDef { name: name.to_string(), members })
+        (Name::from(name), StructDef { name: Name::from(name), members })
     }
 
     #[test]
