@@ -45,6 +45,15 @@ impl Out {
 
     /// Writes several tokens (separated by spaces in `s`) for one span.
     pub fn ts(&mut self, s: &str, span: Span) {
+        let s = s.trim_matches(' ');
+        if !s.contains("  ") {
+            // Single spaces already: one piece and one map entry, which maps every byte to
+            // `span` as one entry per token would.
+            if !s.is_empty() {
+                self.t(s, span);
+            }
+            return;
+        }
         for part in s.split(' ').filter(|p| !p.is_empty()) {
             self.t(part, span);
         }

@@ -87,6 +87,33 @@ pub(crate) struct BlockFix<'p> {
 /// Layouts of one block's members, in order (from std140).
 pub(crate) type BlockLayout = (Vec<Layout>, u32);
 
+/// The member types of a struct type (its names are not needed, and not copied).
+fn member_types(t: &TypeInner) -> Option<Vec<Handle<Type>>> {
+    match t {
+        TypeInner::Struct { members, .. } => Some(members.iter().map(|m| m.ty).collect()),
+        _ => None,
+    }
+}
+
+/// `_pad<k>`, the name of a padding member (without core::fmt: a block may have dozens).
+fn pad_name(k: u32) -> String {
+    let mut s = String::with_capacity(8);
+    s.push_str("_pad");
+    let mut digits = [0u8; 10];
+    let mut i = digits.len();
+    let mut v = k;
+    loop {
+        i -= 1;
+        digits[i] = b'0' + (v % 10) as u8;
+        v /= 10;
+        if v == 0 {
+            break;
+        }
+    }
+    s.extend(digits[i..].iter().map(|&d| char::from(d)));
+    s
+}
+
 fn round_up(x: u32, a: u32) -> u32 {
     x.div_ceil(a) * a
 }
@@ -166,24 +193,22 @@ impl Ctx<'_> {
             GlType::Struct(name) => {
                 let def = self.structs.get(name).ok_or_else(|| format!("struct {name} is not known"))?;
                 let Layout::Struct { size, members: lays, .. } = layout else { return Err("struct without struct layout".into()) };
-                let TypeInner::Struct { members: orig_members, .. } = self.module.types[orig].inner.clone() else {
-                    return Err(format!("expected a struct type for {name}"));
-                };
+                let orig_tys = member_types(&self.module.types[orig].inner).ok_or_else(|| format!("expected a struct type for {name}"))?;
                 let data: Vec<_> = def.members.iter().filter(|m| m.ty.component_count(self.structs) > 0).collect();
-                if data.len() != orig_members.len() || data.len() != lays.len() {
-                    return Err(format!("struct {name}: {} members, naga has {}", data.len(), orig_members.len()));
+                if data.len() != orig_tys.len() || data.len() != lays.len() {
+                    return Err(format!("struct {name}: {} members, naga has {}", data.len(), orig_tys.len()));
                 }
-                let mut parts = Vec::new();
-                for ((m, om), lay) in data.iter().zip(&orig_members).zip(lays) {
-                    let (mt, mir) = self.mirror(&m.ty, om.ty, lay)?;
+                let mut parts = Vec::with_capacity(data.len());
+                for ((m, om), lay) in data.iter().zip(orig_tys).zip(lays) {
+                    let (mt, mir) = self.mirror(&m.ty, om, lay)?;
                     parts.push((m.name.clone(), mt, lay.offset(), mir));
                 }
                 let (members, map) = self.padded_members(parts, *size)?;
-                let first = Type { name: Some(name.to_string()), inner: TypeInner::Struct { members: members.clone(), span: *size } };
+                let first = Type { name: Some(name.to_string()), inner: TypeInner::Struct { members, span: *size } };
                 if self.module.types.get(&first) == Some(orig) {
                     (orig, SAME)
                 } else {
-                    let t = Type { name: Some(format!("{name}Std140")), inner: TypeInner::Struct { members, span: *size } };
+                    let t = Type { name: Some(format!("{name}Std140")), inner: first.inner };
                     let h = self.module.types.insert(t, Span::UNDEFINED);
                     (h, self.mirs.add(Mir::Struct { orig, members: map }))
                 }
@@ -206,7 +231,7 @@ impl Ctx<'_> {
             let (align, sz) = self.natural(ty);
             max_align = max_align.max(align);
             while round_up(cursor, align) < offset {
-                members.push(StructMember { name: Some(format!("_pad{pads}")), ty: u32_ty, binding: None, offset: cursor });
+                members.push(StructMember { name: Some(pad_name(pads)), ty: u32_ty, binding: None, offset: cursor });
                 pads += 1;
                 cursor += 4;
             }
@@ -219,7 +244,7 @@ impl Ctx<'_> {
             cursor = offset + sz;
         }
         while round_up(cursor, max_align) < size {
-            members.push(StructMember { name: Some(format!("_pad{pads}")), ty: u32_ty, binding: None, offset: cursor });
+            members.push(StructMember { name: Some(pad_name(pads)), ty: u32_ty, binding: None, offset: cursor });
             pads += 1;
             cursor += 4;
         }
@@ -289,20 +314,18 @@ pub(crate) fn fix_uniform_blocks(module: &mut Module, fixes: &[BlockFix<'_>], la
             continue;
         };
         let old_ty = g.ty;
-        let TypeInner::Struct { members: orig_members, .. } = module.types[old_ty].inner.clone() else {
-            return Err("uniform block is not a struct".into());
-        };
-        if orig_members.len() != fix.members.len() {
-            return Err(format!("block has {} members, expected {}", orig_members.len(), fix.members.len()));
+        let orig_tys = member_types(&module.types[old_ty].inner).ok_or("uniform block is not a struct")?;
+        if orig_tys.len() != fix.members.len() {
+            return Err(format!("block has {} members, expected {}", orig_tys.len(), fix.members.len()));
         }
         let mut ctx = Ctx { module, structs: fix.structs, mirs: &mut mirs };
-        let mut parts = Vec::new();
-        for (((name, gl), om), lay) in fix.members.iter().zip(&orig_members).zip(lays) {
-            let (mt, mir) = ctx.mirror(gl, om.ty, lay)?;
+        let mut parts = Vec::with_capacity(orig_tys.len());
+        for (((name, gl), om), lay) in fix.members.iter().zip(orig_tys).zip(lays) {
+            let (mt, mir) = ctx.mirror(gl, om, lay)?;
             parts.push((crate::types::Name::from(*name), mt, lay.offset(), mir));
         }
         let (members, map) = ctx.padded_members(parts, size)?;
-        let all_same = members.len() == orig_members.len() && map.iter().all(|m| m.1 == SAME);
+        let all_same = members.len() == fix.members.len() && map.iter().all(|m| m.1 == SAME);
         let new_inner = TypeInner::Struct { members, span: size };
         let new_ty = Type { name: Some(fix.type_name.clone()), inner: new_inner };
         if let Some(existing) = module.types.get(&new_ty) {

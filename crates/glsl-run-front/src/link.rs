@@ -40,7 +40,8 @@ pub(crate) struct PUniform {
     pub name: Name,
     pub ty: GlType,
     pub builtin: bool,
-    pub decls: Vec<UDecl>,
+    /// One per stage that declares it (inline: a program has two stages).
+    pub decls: smallvec::SmallVec<[UDecl; 2]>,
     pub default: Option<Value>,
     /// Index (in the stages given to `link`) of the stage whose structs the type names.
     pub structs_of: usize,
@@ -338,7 +339,7 @@ fn uniforms(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
                                 name: d.name.clone(),
                                 ty: d.ty.clone(),
                                 builtin: false,
-                                decls: vec![decl],
+                                decls: smallvec::smallvec![decl],
                                 default,
                                 structs_of: si,
                             }),
@@ -409,7 +410,7 @@ fn uniforms(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
                     name: Name::from(name.as_str()),
                     ty,
                     builtin: true,
-                    decls: vec![decl],
+                    decls: smallvec::smallvec![decl],
                     default: None,
                     structs_of: si,
                 }),

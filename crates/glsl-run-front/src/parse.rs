@@ -97,7 +97,8 @@ pub(crate) enum Item {
     /// Emitted as written (precision statements, plain globals, consts).
     Raw(Range<usize>),
     Struct { name: Name, span: Span, members: Vec<MemberDecl> },
-    Var { quals: Quals, ty_range: Range<usize>, decls: Vec<Declarator>, range: Range<usize> },
+    /// Most declarations declare one name: that one is held inline.
+    Var { quals: Quals, ty_range: Range<usize>, decls: smallvec::SmallVec<[Declarator; 1]>, range: Range<usize> },
     Block { quals: Quals, name: Name, name_span: Span, members: Vec<MemberDecl>, instance: Option<Declarator>, span: Span },
     Function { ret: Range<usize>, name: Name, name_span: Span, params: Vec<Param>, body: Option<Range<usize>>, span: Span },
     /// `layout(...) in;`, `invariant gl_Position;` and other declarations with no effect here.
@@ -675,7 +676,7 @@ impl<'a> Parser<'_, 'a, '_> {
             return Ok(());
         }
         // Variable declarations.
-        let mut decls = Vec::new();
+        let mut decls = smallvec::SmallVec::new();
         loop {
             let (name, span) = self.ident("a variable name")?;
             let arr_start = self.pos;
