@@ -150,7 +150,7 @@ impl Eval<'_, '_, '_> {
         self.toks.get(self.pos).or(self.toks.last()).map_or(Span::default(), |t| t.span)
     }
     fn peek(&self) -> Option<&str> {
-        self.toks.get(self.pos).map(|t| t.text.as_ref())
+        self.toks.get(self.pos).map(|t| t.text)
     }
     fn expect(&mut self, s: &str) -> EvalResult<()> {
         if self.peek() == Some(s) {
@@ -563,7 +563,8 @@ mod tests {
     fn ev(src: &str) -> EvalResult<Value> {
         let f = SourceFile::new("t", src);
         let mut d = Vec::new();
-        let p = crate::pp::preprocess(&f, 0, &mut d);
+        let arena = bumpalo::Bump::new();
+        let p = crate::pp::preprocess(&f, &arena, 0, &mut d);
         let mut env = Env::default();
         env.insert("MaxLights".into(), Value { ty: GlType::INT, data: vec![Num::I(10)] });
         eval(&p.toks, &env, &Structs::default())

@@ -163,7 +163,7 @@ fn suspects(srcs: &[rewrite::StageSrc<'_>]) -> Vec<Suspect> {
     let mut out = Vec::new();
     for s in srcs {
         for (i, t) in s.toks.iter().enumerate() {
-            let text: &str = t.text.as_ref();
+            let text: &str = t.text;
             let call = t.is_ident() && s.toks.get(i + 1).is_some_and(|n| n.is("("));
             let hit = match text {
                 "/" | "/=" => Some("/"),
@@ -202,7 +202,9 @@ fn translate_here(files: &[SourceFile], stages: &[(Stage, FileId)], options: Opt
     }
     let mut order: Vec<(Stage, FileId)> = stages.to_vec();
     order.sort_by_key(|s| s.0);
-    let srcs: Vec<rewrite::StageSrc<'_>> = order.iter().map(|(st, f)| rewrite::analyze(&files[*f], *f, *st, &mut diags)).collect();
+    // Texts of the tokens the preprocessor makes (`__LINE__`, `a ## b`); most programs have none.
+    let arena = bumpalo::Bump::new();
+    let srcs: Vec<rewrite::StageSrc<'_>> = order.iter().map(|(st, f)| rewrite::analyze(&files[*f], &arena, *f, *st, &mut diags)).collect();
     for s in &srcs {
         if !s.has_main() && !diags.iter().any(|d| d.is_error() && d.labels.iter().any(|l| l.file == s.file)) {
             let end = files[s.file].text.len() as u32;
@@ -922,12 +924,13 @@ mod phase_timings {
                 .collect();
             let n = 2000;
             let mut d = Vec::new();
+            let arena = bumpalo::Bump::new();
             let lex = time(n, || lex::lex(&files[1].text, 1, &mut d));
-            let pp = time(n, || pp::preprocess(&files[1], 1, &mut d));
-            let pre = pp::preprocess(&files[1], 1, &mut d);
+            let pp = time(n, || pp::preprocess(&files[1], &arena, 1, &mut d));
+            let pre = pp::preprocess(&files[1], &arena, 1, &mut d);
             let parse = time(n, || parse::parse(&pre.toks, 1, &mut d));
-            let analyze = time(n, || rewrite::analyze(&files[1], 1, Stage::Fragment, &mut d));
-            let srcs = vec![rewrite::analyze(&files[0], 0, Stage::Vertex, &mut d), rewrite::analyze(&files[1], 1, Stage::Fragment, &mut d)];
+            let analyze = time(n, || rewrite::analyze(&files[1], &arena, 1, Stage::Fragment, &mut d));
+            let srcs = vec![rewrite::analyze(&files[0], &arena, 0, Stage::Vertex, &mut d), rewrite::analyze(&files[1], &arena, 1, Stage::Fragment, &mut d)];
             let link = time(n, || link::link(&srcs, &mut d));
             let plan = link::link(&srcs, &mut d);
             let emit = time(n, || rewrite::emit(&srcs[1], &plan, &mut d));

@@ -407,7 +407,7 @@ fn uniforms(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
             match plan.uniforms.iter_mut().find(|u| &u.name == name) {
                 Some(u) => u.decls.push(decl),
                 None => plan.uniforms.push(PUniform {
-                    name: Name::from(name.as_str()),
+                    name: Name::from(*name),
                     ty,
                     builtin: true,
                     decls: smallvec::smallvec![decl],

@@ -226,7 +226,7 @@ impl<'a> Parser<'_, 'a, '_> {
                 if !matches!(t.text.as_bytes().first(), Some(b'i' | b'f' | b'w' | b'd' | b'e' | b's')) || t.text.len() > 6 {
                     continue;
                 }
-                match t.text.as_ref() {
+                match t.text {
                     "if" | "for" | "while" | "do" | "else" | "switch" => {
                         controls += 1;
                         if t.is("else") && self.toks.get(i + 1).is_some_and(|n| n.is("if")) {
@@ -284,10 +284,10 @@ impl<'a> Parser<'_, 'a, '_> {
     }
 
     fn peek(&self) -> Option<&str> {
-        self.toks.get(self.pos).map(|t| t.text.as_ref())
+        self.toks.get(self.pos).map(|t| t.text)
     }
     fn peek_at(&self, k: usize) -> Option<&str> {
-        self.toks.get(self.pos + k).map(|t| t.text.as_ref())
+        self.toks.get(self.pos + k).map(|t| t.text)
     }
     fn here(&self) -> Span {
         self.toks.get(self.pos).or(self.toks.last()).map_or(Span::default(), |t| t.span)
@@ -346,7 +346,7 @@ impl<'a> Parser<'_, 'a, '_> {
 
     /// Index of the token matching the bracket at `open`.
     fn matching(&self, open: usize) -> Option<usize> {
-        let (o, c) = match self.toks.get(open)?.text.as_ref() {
+        let (o, c) = match self.toks.get(open)?.text {
             "(" => (b'(', b')'),
             "[" => (b'[', b']'),
             "{" => (b'{', b'}'),
@@ -375,7 +375,7 @@ impl<'a> Parser<'_, 'a, '_> {
         let mut q = Quals::default();
         loop {
             let Some(t) = self.toks.get(self.pos) else { break };
-            let text = t.text.as_ref();
+            let text = t.text;
             let span = t.span;
             if let Some((_, s)) = STORAGE.iter().find(|(k, _)| *k == text) {
                 if q.storage.is_some() {
@@ -455,7 +455,7 @@ impl<'a> Parser<'_, 'a, '_> {
     fn type_spec(&mut self) -> PResult<(GlType, Range<usize>)> {
         let start = self.pos;
         let Some(t) = self.toks.get(self.pos) else { return self.fail("expected a type", "expected a type") };
-        let text: &str = t.text.as_ref();
+        let text: &str = t.text;
         let mut ty = if let Some(ty) = GlType::from_keyword(text) {
             ty
         } else if let Some(s) = GlType::sampler_from_keyword(text) {

@@ -9,15 +9,16 @@
 use crate::diag::{Diagnostic, FileId};
 use crate::lex::{self, Kind, RawTok};
 use crate::source::{SourceFile, Span};
-use std::borrow::Cow;
 use crate::hash::FxHashMap as HashMap;
 use std::collections::VecDeque;
 
-/// A token after preprocessing.
-#[derive(Clone, Debug)]
+/// A token after preprocessing. Its text is the user's (a slice of the file) or, for the few
+/// tokens the preprocessor makes (`__LINE__`, `a ## b`), held by the translation's arena: a
+/// token owns nothing, so a list of them is freed without visiting each.
+#[derive(Clone, Copy, Debug)]
 pub(crate) struct Tok<'a> {
     pub kind: Kind,
-    pub text: Cow<'a, str>,
+    pub text: &'a str,
     /// Where the user sees this token: its own place, or the macro use that produced it.
     pub span: Span,
     /// Hide set (index into the preprocessor's table): macros that must not expand this token.
@@ -92,6 +93,8 @@ struct Cond {
 
 struct Pp<'a, 'd> {
     src: &'a SourceFile,
+    /// Where the texts of tokens the preprocessor makes live.
+    arena: &'a bumpalo::Bump,
     file: FileId,
     diags: &'d mut Vec<Diagnostic>,
     macros: HashMap<&'a str, Macro<'a>>,
@@ -136,12 +139,12 @@ impl lex::Sink for Lexed<'_> {
         if t.kind == Kind::Ident && (s.starts_with('_') || s.starts_with("GL_")) {
             self.maybe_macro = true;
         }
-        self.toks.push(Tok { kind: t.kind, text: Cow::Borrowed(s), span: t.span, hs: 0 });
+        self.toks.push(Tok { kind: t.kind, text: s, span: t.span, hs: 0 });
     }
 }
 
 /// Preprocesses one file. Errors go to `diags`; the tokens of active text are returned even then.
-pub(crate) fn preprocess<'a>(src: &'a SourceFile, file: FileId, diags: &mut Vec<Diagnostic>) -> Preprocessed<'a> {
+pub(crate) fn preprocess<'a>(src: &'a SourceFile, arena: &'a bumpalo::Bump, file: FileId, diags: &mut Vec<Diagnostic>) -> Preprocessed<'a> {
     // The lexer's tokens go straight to the output when the file needs no preprocessing beyond
     // its first lines (`#version`, `#extension`, `#pragma`) and names no predefined macro: most
     // shaders. The directives' token ranges and that check come out of the same pass.
@@ -162,7 +165,7 @@ pub(crate) fn preprocess<'a>(src: &'a SourceFile, file: FileId, diags: &mut Vec<
     // Directives that define no macro and open no conditional (a `#` alone is a null directive).
     let plain = lines.iter().all(|d| d.1 == d.0 + 1 || matches!(src.slice(dirs[d.0 + 1].span), "version" | "extension" | "pragma" | "line"));
     if !late && plain && !maybe_macro {
-        let mut pp = Pp::new(src, file, diags);
+        let mut pp = Pp::new(src, arena, file, diags);
         let mut conds = Vec::new();
         let mut extensions = Vec::new();
         for (k, d) in lines.iter().enumerate() {
@@ -172,12 +175,12 @@ pub(crate) fn preprocess<'a>(src: &'a SourceFile, file: FileId, diags: &mut Vec<
     }
     drop(toks);
     // The lexer's errors are already reported.
-    general(src, file, diags, &lex::lex(&src.text, file, &mut Vec::new()))
+    general(src, arena, file, diags, &lex::lex(&src.text, file, &mut Vec::new()))
 }
 
 /// The general path: line by line over the raw tokens, with macros and conditionals.
-fn general<'a>(src: &'a SourceFile, file: FileId, diags: &mut Vec<Diagnostic>, raw: &[RawTok]) -> Preprocessed<'a> {
-    let mut pp = Pp::new(src, file, diags);
+fn general<'a>(src: &'a SourceFile, arena: &'a bumpalo::Bump, file: FileId, diags: &mut Vec<Diagnostic>, raw: &[RawTok]) -> Preprocessed<'a> {
+    let mut pp = Pp::new(src, arena, file, diags);
     let mut out = Vec::with_capacity(raw.len());
     let mut extensions = Vec::new();
     let mut conds: Vec<Cond> = Vec::new();
@@ -230,9 +233,10 @@ fn general<'a>(src: &'a SourceFile, file: FileId, diags: &mut Vec<Diagnostic>, r
 }
 
 impl<'a, 'd> Pp<'a, 'd> {
-    fn new(src: &'a SourceFile, file: FileId, diags: &'d mut Vec<Diagnostic>) -> Pp<'a, 'd> {
+    fn new(src: &'a SourceFile, arena: &'a bumpalo::Bump, file: FileId, diags: &'d mut Vec<Diagnostic>) -> Pp<'a, 'd> {
         Pp {
             src,
+            arena,
             file,
             diags,
             macros: HashMap::default(),
@@ -245,7 +249,7 @@ impl<'a, 'd> Pp<'a, 'd> {
     }
 
     fn tok(&self, t: &RawTok) -> Tok<'a> {
-        Tok { kind: t.kind, text: Cow::Borrowed(self.src.slice(t.span)), span: t.span, hs: 0 }
+        Tok { kind: t.kind, text: self.src.slice(t.span), span: t.span, hs: 0 }
     }
 
     fn err(&mut self, span: Span, msg: impl Into<String>, label: impl Into<String>) {
@@ -566,7 +570,7 @@ impl<'a, 'd> Pp<'a, 'd> {
 
     fn needs_expansion(&self, t: &Tok<'a>) -> bool {
         t.kind == Kind::Ident
-            && ((!self.macros.is_empty() && self.macros.contains_key(t.text.as_ref())) || t.text == "__LINE__" || self.builtin(&t.text).is_some())
+            && ((!self.macros.is_empty() && self.macros.contains_key(t.text)) || t.text == "__LINE__" || self.builtin(&t.text).is_some())
     }
 
     /// Macro-expands `input` (a run of text lines) into `out`.
@@ -587,14 +591,14 @@ impl<'a, 'd> Pp<'a, 'd> {
             }
             if t.is("__LINE__") {
                 let line = self.src.line_of(t.span.start);
-                out.push(Tok { kind: Kind::Int, text: Cow::Owned(line.to_string()), span: t.span, hs: t.hs });
+                out.push(Tok { kind: Kind::Int, text: self.arena.alloc_str(&line.to_string()), span: t.span, hs: t.hs });
                 continue;
             }
             if let Some(v) = self.builtin(&t.text) {
-                out.push(Tok { kind: Kind::Int, text: Cow::Borrowed(v), span: t.span, hs: t.hs });
+                out.push(Tok { kind: Kind::Int, text: v, span: t.span, hs: t.hs });
                 continue;
             }
-            let Some(m) = self.macros.get(t.text.as_ref()) else {
+            let Some(m) = self.macros.get(t.text) else {
                 out.push(t);
                 continue;
             };
@@ -626,7 +630,7 @@ impl<'a, 'd> Pp<'a, 'd> {
                         continue;
                     }
                     let Some((args, close)) = self.collect_args(&mut q, &t) else { return };
-                    let Some(m) = self.macros.get(t.text.as_ref()) else { return };
+                    let Some(m) = self.macros.get(t.text) else { return };
                     let params = m.params.clone().unwrap_or_default();
                     let body = m.body.clone();
                     let nargs = if args.len() == 1 && args[0].is_empty() && params.is_empty() { 0 } else { args.len() };
@@ -762,7 +766,7 @@ impl<'a, 'd> Pp<'a, 'd> {
                     out.push(right);
                     continue;
                 }
-                out.push(Tok { kind: re[0].kind, text: Cow::Owned(joined), span: left.span.to(right.span), hs: left.hs });
+                out.push(Tok { kind: re[0].kind, text: self.arena.alloc_str(&joined), span: left.span.to(right.span), hs: left.hs });
             } else {
                 out.push(t);
             }
@@ -794,7 +798,7 @@ impl<'a, 'd> Pp<'a, 'd> {
                     return false;
                 };
                 let v = if self.is_defined(self.src.slice(n.span)) { "1" } else { "0" };
-                toks.push(Tok { kind: Kind::Int, text: Cow::Borrowed(v), span: t.span, hs: 0 });
+                toks.push(Tok { kind: Kind::Int, text: v, span: t.span, hs: 0 });
                 k = next;
             } else {
                 toks.push(t);
@@ -831,7 +835,7 @@ struct CondEval<'t, 'a> {
 
 impl CondEval<'_, '_> {
     fn peek(&self) -> Option<&str> {
-        self.toks.get(self.pos).map(|t| t.text.as_ref())
+        self.toks.get(self.pos).map(|t| t.text)
     }
     fn fail(&mut self, msg: &str) -> i64 {
         if self.err.is_none() {
@@ -910,7 +914,7 @@ impl CondEval<'_, '_> {
             return self.fail("expression nested too deeply");
         }
         let Some(t) = self.toks.get(self.pos) else { return self.fail("expected a value") };
-        match t.text.as_ref() {
+        match t.text {
             "(" => {
                 self.pos += 1;
                 let v = self.ternary(depth + 1);
@@ -978,9 +982,10 @@ mod tests {
         for text in &texts {
             let f = SourceFile::new("t.glsl", text.as_str());
             let (mut d1, mut d2) = (Vec::new(), Vec::new());
-            let fast = preprocess(&f, 0, &mut d1);
+            let arena = bumpalo::Bump::new();
+            let fast = preprocess(&f, &arena, 0, &mut d1);
             let raw = lex::lex(&f.text, 0, &mut d2);
-            let slow = general(&f, 0, &mut d2, &raw);
+            let slow = general(&f, &arena, 0, &mut d2, &raw);
             let toks = |p: &Preprocessed<'_>| p.toks.iter().map(|t| (t.kind, t.text.to_string(), t.span)).collect::<Vec<_>>();
             assert_eq!(toks(&fast), toks(&slow), "{text}");
             assert_eq!((fast.version.number, fast.version.profile, fast.version.span), (slow.version.number, slow.version.profile, slow.version.span));
@@ -992,7 +997,8 @@ mod tests {
     fn run(src: &str) -> (String, Vec<Diagnostic>) {
         let f = SourceFile::new("t.glsl", src);
         let mut d = Vec::new();
-        let p = preprocess(&f, 0, &mut d);
+        let arena = bumpalo::Bump::new();
+        let p = preprocess(&f, &arena, 0, &mut d);
         let s: Vec<String> = p.toks.iter().map(|t| t.text.to_string()).collect();
         (s.join(" "), d)
     }

@@ -32,11 +32,10 @@ pub(crate) struct StageSrc<'a> {
     pub toks: Vec<Tok<'a>>,
     pub parsed: Parsed,
     /// Identifiers that occur in function bodies: what GL would call active, to a first
-    /// approximation (names a macro pasted together are in `used_pasted`).
+    /// approximation.
     pub used: HashSet<&'a str>,
-    pub used_pasted: HashSet<String>,
     /// `gl_*` names used in function bodies, with their first use.
-    pub builtins_used: BTreeMap<String, Span>,
+    pub builtins_used: BTreeMap<&'a str, Span>,
     /// Elements of `gl_TexCoord` / `gl_FragData` the stage indexes (8 for a dynamic index).
     pub tex_coord_len: u32,
     pub frag_data_len: u32,
@@ -55,7 +54,7 @@ pub(crate) struct StageSrc<'a> {
 
 impl StageSrc<'_> {
     pub fn is_used(&self, name: &str) -> bool {
-        self.used.contains(name) || self.used_pasted.contains(name)
+        self.used.contains(name)
     }
 
     /// False when `name` cannot be one of `bool_roots` (see `bool_filter`).
@@ -74,9 +73,9 @@ impl StageSrc<'_> {
 }
 
 /// Preprocesses, parses and scans one stage.
-pub(crate) fn analyze<'a>(src: &'a SourceFile, file: FileId, stage: Stage, diags: &mut Vec<Diagnostic>) -> StageSrc<'a> {
+pub(crate) fn analyze<'a>(src: &'a SourceFile, arena: &'a bumpalo::Bump, file: FileId, stage: Stage, diags: &mut Vec<Diagnostic>) -> StageSrc<'a> {
     let before = diags.iter().filter(|d| d.is_error()).count();
-    let pre = pp::preprocess(src, file, diags);
+    let pre = pp::preprocess(src, arena, file, diags);
     // After a preprocessor error the token stream is incomplete: parsing it would only add
     // errors that are consequences of the first.
     let pp_failed = diags.iter().filter(|d| d.is_error()).count() > before;
@@ -89,7 +88,6 @@ pub(crate) fn analyze<'a>(src: &'a SourceFile, file: FileId, stage: Stage, diags
         toks: pre.toks,
         parsed,
         used: HashSet::default(),
-        used_pasted: HashSet::default(),
         builtins_used: BTreeMap::new(),
         tex_coord_len: 0,
         frag_data_len: 0,
@@ -196,7 +194,7 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
             if t.kind != Kind::Ident {
                 continue;
             }
-            let name = t.text.as_ref();
+            let name = t.text;
             let candidate = (len_mask >> name.len().min(63)) & 1 == 1 && first[name.as_bytes()[0] as usize];
             if s.maybe_bool_root(name) && s.bool_roots.contains_key(name) && k > 0 && may_declare(toks, k) {
                 hidden.push(Name::from(name));
@@ -206,18 +204,11 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
             }
             let builtin = name.starts_with("gl_");
             if candidate || builtin {
-                match &t.text {
-                    std::borrow::Cow::Borrowed(b) => {
-                        s.used.insert(b);
-                    }
-                    std::borrow::Cow::Owned(o) => {
-                        s.used_pasted.insert(o.clone());
-                    }
-                }
+                s.used.insert(t.text);
             }
             if builtin {
                 if !s.builtins_used.contains_key(name) {
-                    s.builtins_used.insert(name.to_string(), t.span);
+                    s.builtins_used.insert(t.text, t.span);
                 }
                 if name == "gl_TexCoord" || name == "gl_FragData" {
                     let n = match (toks.get(k + 1), toks.get(k + 2), toks.get(k + 3)) {
@@ -231,8 +222,8 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
                 }
             } else if name == "ftransform" {
                 s.used.insert("gl_Vertex");
-                s.builtins_used.entry("gl_Vertex".into()).or_insert(t.span);
-                s.builtins_used.entry("gl_ModelViewProjectionMatrix".into()).or_insert(t.span);
+                s.builtins_used.entry("gl_Vertex").or_insert(t.span);
+                s.builtins_used.entry("gl_ModelViewProjectionMatrix").or_insert(t.span);
             }
         }
     }
@@ -248,7 +239,7 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
     }
     // Built-ins that need the compatibility profile, or that glsl-run does not model.
     let compat = s.compat();
-    for (name, span) in &s.builtins_used {
+    for (&name, span) in &s.builtins_used {
         if let Some(why) = legacy::unsupported(name) {
             diags.push(Diagnostic::error(format!("`{name}` is not supported")).at(file, *span, why));
             continue;
@@ -256,7 +247,7 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
         let is_legacy = legacy::matrix_type(name).is_some()
             || (s.stage == Stage::Vertex && legacy::attribute_type(name).is_some())
             || legacy::VARYINGS.iter().any(|v| (s.stage == Stage::Vertex && v.0 == name) || (s.stage == Stage::Fragment && v.1 == name))
-            || legacy::IGNORED_VS_OUTPUTS.contains(&name.as_str());
+            || legacy::IGNORED_VS_OUTPUTS.contains(&name);
         if is_legacy && !compat {
             let v = s.version.number;
             let d = Diagnostic::error(format!("`{name}` is not available in GLSL {v} core"))
@@ -300,10 +291,10 @@ fn may_declare(toks: &[Tok<'_>], k: usize) -> bool {
     }
     let start = toks[..k].iter().rposition(|t| t.is(";") || t.is("{") || t.is("}")).map_or(0, |p| p + 1);
     let mut j = start;
-    while toks.get(j).is_some_and(|t| matches!(t.text.as_ref(), "else" | "const" | "highp" | "mediump" | "lowp" | "precise")) {
+    while toks.get(j).is_some_and(|t| matches!(t.text, "else" | "const" | "highp" | "mediump" | "lowp" | "precise")) {
         j += 1;
     }
-    let keyword = |t: &Tok<'_>| matches!(t.text.as_ref(), "return" | "if" | "while" | "for" | "do" | "switch" | "case" | "default" | "discard");
+    let keyword = |t: &Tok<'_>| matches!(t.text, "return" | "if" | "while" | "for" | "do" | "switch" | "case" | "default" | "discard");
     matches!((toks.get(j), toks.get(j + 1)), (Some(a), Some(b)) if a.is_ident() && b.is_ident() && !keyword(a))
 }
 
@@ -908,7 +899,7 @@ impl Emitter<'_, '_, '_, '_> {
             self.flush(&mut run);
             match t.kind {
                 Kind::Punct => {
-                    match t.text.as_ref() {
+                    match t.text {
                         "(" => {
                             self.track_call(i, r.start, &mut frames, &mut pending_suffix);
                             self.out.t("(", t.span);
@@ -928,13 +919,13 @@ impl Emitter<'_, '_, '_, '_> {
                     i += 1;
                 }
                 Kind::Float => {
-                    let s = t.text.as_ref();
+                    let s = t.text;
                     let s = if s.ends_with(['f', 'F']) && !s.ends_with("lf") && !s.ends_with("LF") { &s[..s.len() - 1] } else { s };
                     self.out.t(s, t.span);
                     i += 1;
                 }
                 Kind::Int => {
-                    let s = t.text.as_ref();
+                    let s = t.text;
                     let digits = s.trim_end_matches(['u', 'U']);
                     if is_octal(digits) {
                         // Octal: naga's lexer reads it as decimal.
@@ -967,11 +958,11 @@ impl Emitter<'_, '_, '_, '_> {
     /// argument, `)` closes the frame (the full path writes its suffix itself).
     fn track_call(&self, i: usize, start: usize, frames: &mut Vec<Frame>, pending_suffix: &mut Option<&'static str>) -> Option<Frame> {
         let toks = &self.src.toks;
-        match toks[i].text.as_ref() {
+        match toks[i].text {
             "(" => {
                 let prev = toks.get(i.wrapping_sub(1)).filter(|p| i > start && p.is_ident());
                 let callee = prev
-                    .filter(|p| !self.src.fn_samplers.is_empty() && self.src.fn_samplers.contains_key(p.text.as_ref()))
+                    .filter(|p| !self.src.fn_samplers.is_empty() && self.src.fn_samplers.contains_key(p.text))
                     .map(|p| Name::new(&p.text));
                 frames.push(Frame { callee, arg: 0, suffix: pending_suffix.take().unwrap_or("") });
                 None
@@ -1000,14 +991,14 @@ impl Emitter<'_, '_, '_, '_> {
     fn plain(&self, i: usize, end: usize, frames: &[Frame], sampler_params: Option<&HashMap<Name, SamplerType>>) -> bool {
         let src = self.src;
         let t = &src.toks[i];
-        let own = match &t.text {
-            std::borrow::Cow::Borrowed(b) => b.len() == (t.span.end - t.span.start) as usize && std::ptr::eq(b.as_ptr(), src.text.as_ptr().wrapping_add(t.span.start as usize)),
-            std::borrow::Cow::Owned(_) => false,
-        };
+        // The user's own text: a slice of the file at the token's span (not a macro's, nor one
+        // the preprocessor made).
+        let b = t.text;
+        let own = b.len() == (t.span.end - t.span.start) as usize && std::ptr::eq(b.as_ptr(), src.text.as_ptr().wrapping_add(t.span.start as usize));
         if !own {
             return false;
         }
-        let text = t.text.as_ref();
+        let text = t.text;
         match t.kind {
             Kind::Punct => text != ")" || frames.last().is_none_or(|f| f.suffix.is_empty()),
             Kind::Float => !text.ends_with(['f', 'F']),
@@ -1030,22 +1021,22 @@ impl Emitter<'_, '_, '_, '_> {
     /// std140 pass store the bool as `u32` without rebuilding the function (`ir::patch_in_place`).
     fn bool_read(&self, i: usize, start: usize, end: usize) -> Option<(usize, &'static str)> {
         let src = self.src;
-        if !src.maybe_bool_root(src.toks[i].text.as_ref()) {
+        if !src.maybe_bool_root(src.toks[i].text) {
             return None;
         }
         let toks = &src.toks;
-        let mut ty = src.bool_roots.get(toks[i].text.as_ref())?;
-        if i > start && matches!(toks[i - 1].text.as_ref(), "." | "++" | "--") {
+        let mut ty = src.bool_roots.get(toks[i].text)?;
+        if i > start && matches!(toks[i - 1].text, "." | "++" | "--") {
             return None;
         }
         let structs = &src.parsed.structs;
         let mut j = i + 1;
         loop {
-            match (ty, toks.get(j).filter(|_| j < end).map(|t| t.text.as_ref())) {
+            match (ty, toks.get(j).filter(|_| j < end).map(|t| t.text)) {
                 (GlType::Array(e, _), Some("[")) => {
                     let mut depth = 0usize;
                     let close = (j..end).find(|&k| {
-                        match toks[k].text.as_ref() {
+                        match toks[k].text {
                             "[" => depth += 1,
                             "]" => depth -= 1,
                             _ => {}
@@ -1057,7 +1048,7 @@ impl Emitter<'_, '_, '_, '_> {
                 }
                 (GlType::Struct(sname), Some(".")) => {
                     let m = toks.get(j + 1).filter(|_| j + 1 < end)?;
-                    ty = &structs.get(sname)?.members.iter().find(|x| x.name == m.text.as_ref())?.ty;
+                    ty = &structs.get(sname)?.members.iter().find(|x| x.name == m.text)?.ty;
                     j += 2;
                 }
                 _ => break,
@@ -1070,7 +1061,7 @@ impl Emitter<'_, '_, '_, '_> {
             GlType::Vector(crate::types::Scalar::Bool, 4) => "bvec4",
             _ => return None,
         };
-        let next = toks.get(j).filter(|_| j < end).map(|t| t.text.as_ref());
+        let next = toks.get(j).filter(|_| j < end).map(|t| t.text);
         if matches!(next, Some("=" | "+=" | "-=" | "*=" | "/=" | "%=" | "<<=" | ">>=" | "&=" | "|=" | "^=" | "++" | "--" | "(")) {
             return None;
         }
@@ -1090,8 +1081,8 @@ impl Emitter<'_, '_, '_, '_> {
         let src = self.src;
         let toks = &src.toks;
         let t = &toks[i];
-        let name = t.text.as_ref();
-        let next = toks.get(i + 1).filter(|_| i + 1 < end).map(|t| t.text.as_ref());
+        let name = t.text;
+        let next = toks.get(i + 1).filter(|_| i + 1 < end).map(|t| t.text);
         // Samplers: function parameters, then uniforms (maybe inside structs or arrays).
         if let Some(st) = sampler_params.and_then(|p| p.get(name)) {
             let (tex, smp) = sampler_binding_names(name);
@@ -1133,8 +1124,8 @@ impl Emitter<'_, '_, '_, '_> {
     fn sampler_use(&mut self, i: usize, after: usize, end: usize, frames: &[Frame], st: &SamplerType, tex: &str, smp: &str) {
         let toks = &self.src.toks;
         let span = toks[i].span.to(toks[after - 1].span);
-        let prev = (i > 0).then(|| toks[i - 1].text.as_ref());
-        let next = toks.get(after).filter(|_| after < end).map(|t| t.text.as_ref());
+        let prev = (i > 0).then(|| toks[i - 1].text);
+        let next = toks.get(after).filter(|_| after < end).map(|t| t.text);
         let direct_arg = matches!(prev, Some("(" | ",")) && matches!(next, Some(")" | ","));
         let to_user_fn = direct_arg
             && frames.last().is_some_and(|f| {
@@ -1181,7 +1172,7 @@ impl Emitter<'_, '_, '_, '_> {
             if !ty.contains_sampler(structs) {
                 break;
             }
-            match (&ty, toks.get(j).filter(|_| j < end).map(|t| t.text.as_ref())) {
+            match (&ty, toks.get(j).filter(|_| j < end).map(|t| t.text)) {
                 (GlType::Array(e, _), Some("[")) => {
                     let close = (j..end).find(|&k| toks[k].is("]")).unwrap_or(end - 1);
                     let span = toks[j].span.to(toks[close].span);
@@ -1198,7 +1189,7 @@ impl Emitter<'_, '_, '_, '_> {
                 }
                 (GlType::Struct(sname), Some(".")) => {
                     let Some(m) = toks.get(j + 1) else { break };
-                    let member = structs.get(sname).and_then(|d| d.members.iter().find(|x| x.name == m.text.as_ref()));
+                    let member = structs.get(sname).and_then(|d| d.members.iter().find(|x| x.name == m.text));
                     let Some(member) = member else { break };
                     if !member.ty.contains_sampler(structs) {
                         break; // a data member: the struct in the uniform block has it
