@@ -151,6 +151,7 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, diags: &mut Vec<Diagnostic>)
         struct_spans: HashMap::default(),
         consts: Env::default(),
         complexity: Complexity::default(),
+        top_braces: Vec::new(),
     };
     let mut items = Vec::with_capacity(toks.len() / 24 + 4);
     if toks.len() > MAX_TOKENS {
@@ -195,6 +196,9 @@ struct Parser<'t, 'a, 'd> {
     struct_spans: HashMap<Name, Span>,
     consts: Env,
     complexity: Complexity,
+    /// `{` at brace depth 0 with their matching `}` (`usize::MAX`: unclosed), in order, from
+    /// the nesting pass: function bodies are skipped without scanning them again.
+    top_braces: Vec<(usize, usize)>,
 }
 
 impl<'a> Parser<'_, 'a, '_> {
@@ -206,6 +210,7 @@ impl<'a> Parser<'_, 'a, '_> {
         // `else if` pairs seen at each brace depth.
         let mut else_ifs: Vec<usize> = vec![0];
         let mut statement_start = 0usize;
+        let mut braces = 0usize;
         for (i, t) in self.toks.iter().enumerate() {
             if i - statement_start > MAX_STATEMENT_TOKENS {
                 let d = Diagnostic::error("statement too long")
@@ -257,11 +262,24 @@ impl<'a> Parser<'_, 'a, '_> {
                 b'{' => {
                     controls = 0;
                     else_ifs.push(0);
+                    if braces == 0 {
+                        self.top_braces.push((i, usize::MAX));
+                    }
+                    braces += 1;
                 }
                 b'}' => {
                     controls = 0;
                     if else_ifs.len() > 1 {
                         else_ifs.pop();
+                    }
+                    // A stray `}` at depth 0 closes nothing (as for `matching`).
+                    if braces > 0 {
+                        braces -= 1;
+                        if braces == 0
+                            && let Some(last) = self.top_braces.last_mut()
+                        {
+                            last.1 = i;
+                        }
                     }
                 }
                 _ => {}
@@ -346,6 +364,11 @@ impl<'a> Parser<'_, 'a, '_> {
 
     /// Index of the token matching the bracket at `open`.
     fn matching(&self, open: usize) -> Option<usize> {
+        if let Ok(k) = self.top_braces.binary_search_by_key(&open, |b| b.0) {
+            // Counting braces from a `{` at depth 0 finds the same `}` the nesting pass did.
+            let close = self.top_braces[k].1;
+            return (close != usize::MAX).then_some(close);
+        }
         let (o, c) = match self.toks.get(open)?.text {
             "(" => (b'(', b')'),
             "[" => (b'[', b']'),
