@@ -157,10 +157,8 @@ pub(crate) fn lex_into(text: &str, file: FileId, diags: &mut Vec<Diagnostic>, si
             }
             b'a'..=b'z' | b'A'..=b'Z' | b'_' => {
                 let start = i;
-                i += 1;
-                while i < b.len() && IDENT[b[i] as usize] {
-                    i += 1;
-                }
+                let rest = b.get(i + 1..).unwrap_or(&[]);
+                i += 1 + rest.iter().position(|&c| !IDENT[c as usize]).unwrap_or(rest.len());
                 sink.tok(RawTok { kind: Kind::Ident, span: Span::new(start as u32, i as u32), line_start });
                 line_start = false;
             }
