@@ -222,8 +222,8 @@ impl Ctx<'_> {
     #[allow(clippy::type_complexity)]
     fn padded_members(&mut self, parts: Vec<(crate::types::Name, Handle<Type>, u32, MirId)>, size: u32) -> Result<(Vec<StructMember>, Vec<(u32, MirId)>), String> {
         let u32_ty = self.ty(TypeInner::Scalar(naga::Scalar::U32));
-        let mut members = Vec::new();
-        let mut map = Vec::new();
+        let mut members = Vec::with_capacity(parts.len() * 2);
+        let mut map = Vec::with_capacity(parts.len());
         let mut cursor = 0u32;
         let mut pads = 0;
         let mut max_align = 4;
