@@ -99,18 +99,7 @@ fn member_types(t: &TypeInner) -> Option<Vec<Handle<Type>>> {
 fn pad_name(k: u32) -> String {
     let mut s = String::with_capacity(8);
     s.push_str("_pad");
-    let mut digits = [0u8; 10];
-    let mut i = digits.len();
-    let mut v = k;
-    loop {
-        i -= 1;
-        digits[i] = b'0' + (v % 10) as u8;
-        v /= 10;
-        if v == 0 {
-            break;
-        }
-    }
-    s.extend(digits[i..].iter().map(|&d| char::from(d)));
+    crate::push_decimal(&mut s, k);
     s
 }
 

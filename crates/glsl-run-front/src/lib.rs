@@ -595,21 +595,9 @@ fn leaves<'t>(
                 template.push((suffixes.len(), leaf));
             });
             let per = *comp - first;
-            let mut digits = [0u8; 10];
             for k in 0..*n {
                 name.push('[');
-                // Index digits without core::fmt (this runs once per array element).
-                let mut v = k;
-                let mut i = digits.len();
-                loop {
-                    i -= 1;
-                    digits[i] = b'0' + (v % 10) as u8;
-                    v /= 10;
-                    if v == 0 {
-                        break;
-                    }
-                }
-                name.push_str(std::str::from_utf8(&digits[i..]).unwrap_or("0"));
+                push_decimal(name, k);
                 name.push(']');
                 let indexed = name.len();
                 let shift = k as usize * per;
@@ -645,6 +633,23 @@ fn leaves<'t>(
         _ => {}
     }
     name.truncate(len);
+}
+
+/// Appends `v` in decimal without core::fmt (this runs once per array element of a reflected
+/// uniform, and once per padding member of a std140 type).
+pub(crate) fn push_decimal(s: &mut String, v: u32) {
+    let mut digits = [0u8; 10];
+    let mut i = digits.len();
+    let mut v = v;
+    loop {
+        i -= 1;
+        digits[i] = b'0' + (v % 10) as u8;
+        v /= 10;
+        if v == 0 {
+            break;
+        }
+    }
+    s.extend(digits[i..].iter().map(|&d| char::from(d)));
 }
 
 /// How many entries [`leaves`] gives for a type.

@@ -364,7 +364,7 @@ fn uniforms(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
                         Some(i) => s.is_used(&i.name),
                         None => members.iter().any(|m| s.is_used(&m.name)),
                     };
-                    match plan.blocks.iter_mut().find(|b| &b.name == name) {
+                    match plan.blocks.iter_mut().find(|b| b.name == *name) {
                         Some(b) => {
                             let same = b.members.len() == mems.len()
                                 && b.members.iter().zip(&mems).all(|(x, y)| x.name == y.name && same_type(&x.ty, &stages[b.structs_of].parsed.structs, &y.ty, structs));
@@ -404,7 +404,7 @@ fn uniforms(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
                 arr: 0..0,
                 active: true,
             };
-            match plan.uniforms.iter_mut().find(|u| &u.name == name) {
+            match plan.uniforms.iter_mut().find(|u| u.name == *name) {
                 Some(u) => u.decls.push(decl),
                 None => plan.uniforms.push(PUniform {
                     name: Name::from(*name),
@@ -579,7 +579,7 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
         location: 0,
         slots,
         interp: Interp::Smooth,
-        sampling: "center".into(),
+        sampling: "center",
         builtin: false,
         is_block,
         vs: None,
@@ -733,9 +733,9 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
         }
         let sides = [&v.vs, &v.fs];
         if sides.iter().any(|s| s.as_ref().is_some_and(|s| s.sample)) {
-            v.sampling = "sample".into();
+            v.sampling = "sample";
         } else if sides.iter().any(|s| s.as_ref().is_some_and(|s| s.centroid)) {
-            v.sampling = "centroid".into();
+            v.sampling = "centroid";
         }
     }
     // Locations: explicit ones first, then in declaration order.

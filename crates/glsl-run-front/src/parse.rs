@@ -332,7 +332,7 @@ impl<'a> Parser<'_, 'a, '_> {
         match self.toks.get(self.pos) {
             Some(t) if t.is_ident() => {
                 self.pos += 1;
-                Ok((Name::new(&t.text), t.span))
+                Ok((Name::new(t.text), t.span))
             }
             _ => {
                 let found = self.peek().map_or("end of file".to_string(), |t| format!("`{t}`"));
@@ -616,7 +616,7 @@ impl<'a> Parser<'_, 'a, '_> {
             let members = self.members("block")?;
             let mut instance = None;
             if let Some(t) = self.toks.get(self.pos).filter(|t| t.is_ident()) {
-                let (iname, ispan) = (Name::new(&t.text), t.span);
+                let (iname, ispan) = (Name::new(t.text), t.span);
                 self.pos += 1;
                 let arr_start = self.pos;
                 let dims = self.array_dims()?;
@@ -636,7 +636,7 @@ impl<'a> Parser<'_, 'a, '_> {
             let (name, span) = match self.toks.get(self.pos) {
                 Some(t) if t.is_ident() => {
                     self.pos += 1;
-                    (Name::new(&t.text), t.span)
+                    (Name::new(t.text), t.span)
                 }
                 _ => return self.fail("anonymous structs are not supported", "give the struct a name"),
             };
@@ -769,7 +769,7 @@ impl<'a> Parser<'_, 'a, '_> {
             let arr_start;
             let mut pty = ty;
             if self.pos < to && self.toks[self.pos].is_ident() {
-                name = Some((Name::new(&self.toks[self.pos].text), self.toks[self.pos].span));
+                name = Some((Name::new(self.toks[self.pos].text), self.toks[self.pos].span));
                 self.pos += 1;
                 arr_start = self.pos;
                 let dims = self.array_dims()?;

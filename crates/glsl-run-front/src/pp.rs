@@ -570,7 +570,7 @@ impl<'a, 'd> Pp<'a, 'd> {
 
     fn needs_expansion(&self, t: &Tok<'a>) -> bool {
         t.kind == Kind::Ident
-            && ((!self.macros.is_empty() && self.macros.contains_key(t.text)) || t.text == "__LINE__" || self.builtin(&t.text).is_some())
+            && ((!self.macros.is_empty() && self.macros.contains_key(t.text)) || t.text == "__LINE__" || self.builtin(t.text).is_some())
     }
 
     /// Macro-expands `input` (a run of text lines) into `out`.
@@ -594,7 +594,7 @@ impl<'a, 'd> Pp<'a, 'd> {
                 out.push(Tok { kind: Kind::Int, text: self.arena.alloc_str(&line.to_string()), span: t.span, hs: t.hs });
                 continue;
             }
-            if let Some(v) = self.builtin(&t.text) {
+            if let Some(v) = self.builtin(t.text) {
                 out.push(Tok { kind: Kind::Int, text: v, span: t.span, hs: t.hs });
                 continue;
             }
@@ -672,7 +672,7 @@ impl<'a, 'd> Pp<'a, 'd> {
                             }
                         } else {
                             let h = self.merge_hs(b.hs, hs);
-                            subst.push(Tok { span: call_span, hs: h, ..b.clone() });
+                            subst.push(Tok { span: call_span, hs: h, ..*b });
                         }
                     }
                     let subst = self.paste(subst);

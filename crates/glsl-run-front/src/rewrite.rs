@@ -232,7 +232,7 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
     }
     // Double precision anywhere: WebGPU has no f64.
     if let Some(t) = s.toks.iter().find(|t| {
-        t.is_ident() && t.text.starts_with('d') && GlType::from_keyword(&t.text).is_some_and(|ty| ty.scalar() == Some(crate::types::Scalar::Double))
+        t.is_ident() && t.text.starts_with('d') && GlType::from_keyword(t.text).is_some_and(|ty| ty.scalar() == Some(crate::types::Scalar::Double))
     }) {
         let d = Diagnostic::error(format!("`{}` is not supported", t.text)).at(file, t.span, "double precision").note("WebGPU has no 64-bit floats; use float types");
         diags.push(d);
@@ -458,7 +458,7 @@ impl Emitter<'_, '_, '_, '_> {
                     let span = *span;
                     match quals.storage() {
                         Some(Storage::Uniform) => {
-                            let Some(b) = self.plan.blocks.iter().find(|b| &b.name == name) else { continue };
+                            let Some(b) = self.plan.blocks.iter().find(|b| b.name == *name) else { continue };
                             if !b.stages.contains(&stage) {
                                 continue;
                             }
@@ -963,7 +963,7 @@ impl Emitter<'_, '_, '_, '_> {
                 let prev = toks.get(i.wrapping_sub(1)).filter(|p| i > start && p.is_ident());
                 let callee = prev
                     .filter(|p| !self.src.fn_samplers.is_empty() && self.src.fn_samplers.contains_key(p.text))
-                    .map(|p| Name::new(&p.text));
+                    .map(|p| Name::new(p.text));
                 frames.push(Frame { callee, arg: 0, suffix: pending_suffix.take().unwrap_or("") });
                 None
             }
@@ -1212,7 +1212,7 @@ impl Emitter<'_, '_, '_, '_> {
         // A data member of a struct that also holds samplers (or a data element): written as is.
         for k in i..j {
             let t = &toks[k];
-            if t.kind == Kind::Ident { self.ident(&t.text, t.span) } else { self.out.t(&t.text, t.span) }
+            if t.kind == Kind::Ident { self.ident(t.text, t.span) } else { self.out.t(t.text, t.span) }
         }
         j
     }
