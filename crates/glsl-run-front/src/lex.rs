@@ -164,7 +164,7 @@ pub(crate) fn lex_into(text: &str, file: FileId, diags: &mut Vec<Diagnostic>, si
             }
             b'0'..=b'9' | b'.' if c != b'.' || b.get(i + 1).is_some_and(u8::is_ascii_digit) => {
                 let start = i;
-                let (kind, end) = number_at(b, start);
+                let (kind, end) = lex_number(b, start);
                 i = end;
                 let span = Span::new(start as u32, i as u32);
                 if !plain_float(&b[start..i], kind)
@@ -196,18 +196,17 @@ pub(crate) fn lex_into(text: &str, file: FileId, diags: &mut Vec<Diagnostic>, si
     }
 }
 
-/// [`lex_number`] from `start`: its kind and where it ends. Not inlined, so that the lexer's
-/// cursor stays in a register instead of behind a reference.
+/// Scans a number starting at `start`: decimal, octal or hex integers with an optional `u`, and
+/// floats with a fraction and/or exponent and an optional `f`/`lf` suffix. Returns its kind and
+/// where it ends. Not inlined, so that the lexer's cursor stays in a register.
 #[inline(never)]
-fn number_at(b: &[u8], start: usize) -> (Kind, usize) {
-    let mut i = start;
-    let kind = lex_number(b, &mut i);
-    (kind, i)
+fn lex_number(b: &[u8], start: usize) -> (Kind, usize) {
+    let mut end = start;
+    let kind = number_kind(b, &mut end);
+    (kind, end)
 }
 
-/// Consumes a number starting at `*i`: decimal, octal or hex integers with an optional `u`, and
-/// floats with a fraction and/or exponent and an optional `f`/`lf` suffix.
-fn lex_number(b: &[u8], i: &mut usize) -> Kind {
+fn number_kind(b: &[u8], i: &mut usize) -> Kind {
     let start = *i;
     if b[*i] == b'0' && matches!(b.get(*i + 1), Some(b'x' | b'X')) {
         *i += 2;
@@ -333,8 +332,7 @@ mod tests {
     #[test]
     fn plain_floats_skip_only_valid_checks() {
         for t in ["1.0", ".5", "1.", "1e5", "1.5e-3f", "2E+10F", "0.0f", "1e", "1.5e", "1e+", "1.0lf", "1.0x", "1ef", "1.5.5"] {
-            let mut i = 0;
-            let kind = lex_number(t.as_bytes(), &mut i);
+            let (kind, i) = lex_number(t.as_bytes(), 0);
             if plain_float(&t.as_bytes()[..i], kind) {
                 assert!(check_number(&t[..i], kind).is_ok(), "{t} skipped the check but is invalid");
             }

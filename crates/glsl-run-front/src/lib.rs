@@ -732,11 +732,8 @@ fn add_uniform(
     *first_stage_start = Some(out.len());
     leaves(name, ty, lay, 0, structs, &mut comp, &mut |name, leaf| {
         let def = default.and_then(|v| v.data.get(leaf.comps.clone())).map(|d| default_json(leaf.ty, leaf.array_size, d));
-        // This runs once per GL-named leaf (every element of every struct array).
-        let mut locations = Locations::new();
-        let _ = locations.try_push(UniformLocation { stage, group: 0, binding, offset: leaf.offset });
         out.push(Uniform {
-            gl_type: leaf.ty.basic_name().map_or_else(|| leaf.ty.name(), std::borrow::Cow::Borrowed),
+            gl_type: leaf.ty.name(),
             storage: std::borrow::Cow::Borrowed(storage_of(leaf.ty)),
             name: compact_str::CompactString::new(name),
             array_size: leaf.array_size,
@@ -745,7 +742,7 @@ fn add_uniform(
             size: leaf.size,
             block: block.map(str::to_string),
             builtin,
-            locations,
+            locations: std::iter::once(UniformLocation { stage, group: 0, binding, offset: leaf.offset }).collect(),
             default: def,
         });
     });

@@ -366,12 +366,6 @@ pub enum Layout {
 }
 
 impl Layout {
-    fn set_offset(&mut self, o: u32) {
-        match self {
-            Layout::Leaf { offset, .. } | Layout::Array { offset, .. } | Layout::Struct { offset, .. } => *offset = o,
-        }
-    }
-
     pub fn offset(&self) -> u32 {
         match self {
             Layout::Leaf { offset, .. } | Layout::Array { offset, .. } | Layout::Struct { offset, .. } => *offset,
@@ -414,47 +408,28 @@ pub fn std140_align_size(ty: &GlType, structs: &Structs) -> (u32, u32) {
 
 /// Places `ty` at the next std140 position after `cursor` and returns its layout.
 pub fn std140_place(ty: &GlType, structs: &Structs, cursor: &mut u32) -> Layout {
-    let (mut layout, align, size) = std140_layout(ty, structs);
+    let (align, size) = std140_align_size(ty, structs);
     let offset = round_up(*cursor, align);
-    layout.set_offset(offset);
-    *cursor = offset.saturating_add(size);
-    layout
-}
-
-/// The layout of `ty` at offset 0 with its std140 alignment and size, in one walk of the type
-/// (the same rules as [`std140_align_size`]).
-fn std140_layout(ty: &GlType, structs: &Structs) -> (Layout, u32, u32) {
-    match ty {
+    let layout = match ty {
         GlType::Array(e, n) => {
-            let (elem, a, s) = std140_layout(e, structs);
+            let (a, s) = std140_align_size(e, structs);
             let stride = round_up(round_up(s, a), 16);
-            (Layout::Array { offset: 0, stride, len: *n, elem: Box::new(elem) }, 16, stride.saturating_mul(*n))
+            let mut c = 0;
+            let elem = std140_place(e, structs, &mut c);
+            Layout::Array { offset, stride, len: *n, elem: Box::new(elem) }
         }
         GlType::Struct(name) => {
-            let Some(def) = structs.get(name) else { return (Layout::Struct { offset: 0, size: 0, members: Vec::new() }, 16, 0) };
-            let mut off = 0u32;
-            let mut align = 16u32;
-            let mut members = Vec::with_capacity(def.members.len());
-            for m in &def.members {
-                let (mut ml, a, s) = std140_layout(&m.ty, structs);
-                align = align.max(a);
-                off = round_up(off, a);
-                // Samplers take no room and have no place in the buffer.
-                if !m.ty.is_sampler() {
-                    ml.set_offset(off);
-                    members.push(ml);
-                }
-                off = off.saturating_add(s);
-            }
-            let size = round_up(off, 16);
-            (Layout::Struct { offset: 0, size, members }, round_up(align, 16), size)
+            let mut c = 0;
+            let members = structs.get(name).map_or_else(Vec::new, |d| {
+                d.members.iter().filter(|m| !m.ty.is_sampler()).map(|m| std140_place(&m.ty, structs, &mut c)).collect()
+            });
+            Layout::Struct { offset, size, members }
         }
-        _ => {
-            let (a, s) = std140_align_size(ty, structs);
-            let matrix_stride = if matches!(ty, GlType::Matrix { .. }) { 16 } else { 0 };
-            (Layout::Leaf { offset: 0, size: s, matrix_stride }, a, s)
-        }
-    }
+        GlType::Matrix { .. } => Layout::Leaf { offset, size, matrix_stride: 16 },
+        _ => Layout::Leaf { offset, size, matrix_stride: 0 },
+    };
+    *cursor = offset.saturating_add(size);
+    layout
 }
 
 #[cfg(test)]
