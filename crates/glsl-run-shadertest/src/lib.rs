@@ -13,8 +13,11 @@
 //! coordinates are checked (with checked arithmetic) before anything is allocated or drawn, and
 //! no input line makes the runner panic.
 
+mod limits;
 mod parse;
+mod scan;
 
+pub use limits::{Limit, Limits};
 pub use parse::{ShaderTest, parse};
 
 use glsl_run_front::{SourceFile, Stage, render_text, translate};
@@ -22,12 +25,17 @@ use glsl_run_gpu::{
     DrawState, Gpu, Program, Target, TextureDesc, TextureDim, TextureUnits, Topology, UniformValue, Uniforms, VertexAttribute, VertexInput, VertexValues, Wrap,
 };
 use glsl_run_image::Image;
-use parse::{Line, after_words, float, int, numbers};
+use parse::{Line, after_words};
+use scan::{Scanned, parse_floats, parse_ints, parse_uints, scan};
 use std::path::Path;
 
 /// The largest window width or height, and texture width or height, glsl-run's runner makes:
 /// WebGPU's default `max_texture_dimension_2d`.
 pub const MAX_SIZE: u32 = 8192;
+
+/// The most vertices `draw arrays` draws without a `[vertex data]` section (first + count), so a
+/// file cannot make the runner build an index list of any size.
+const MAX_ATTRIBUTELESS_VERTICES: usize = 1 << 20;
 
 /// Texture units a `texture` command may name, 0..31 (as scenes and the OpenGL path use).
 const TEXTURE_UNITS: u32 = 32;
@@ -107,13 +115,15 @@ const EXTENSIONS: [&str; 5] = [
     "GL_ARB_fragment_coord_conventions",
 ];
 
-fn compare(op: &str, have: u32, want: u32) -> Option<bool> {
+/// `have OP want` for a `[require]` comparison operator (piglit's `< <= == != >= >`, and `=`).
+fn compare<T: PartialOrd>(op: &str, have: T, want: T) -> Option<bool> {
     Some(match op {
         ">=" => have >= want,
         ">" => have > want,
         "<=" => have <= want,
         "<" => have < want,
         "=" | "==" => have == want,
+        "!=" => have != want,
         _ => return None,
     })
 }
@@ -132,6 +142,9 @@ struct Requirements {
     depth: bool,
     /// `GLSL >= N`: the version shader_runner gives a shader section without `#version`.
     glsl: Option<u32>,
+    /// `ignore_missing_uniforms`: a `uniform` command naming no active uniform does nothing
+    /// (shader_runner's flag of that name) instead of failing the file.
+    ignore_missing_uniforms: bool,
 }
 
 /// A window or texture size, checked against [`MAX_SIZE`] before anything is allocated: the
@@ -144,10 +157,12 @@ fn rgba_bytes(width: u32, height: u32) -> Option<usize> {
     usize::try_from(pixels).ok()?.checked_mul(4)
 }
 
-/// `[require]`: a requirement glsl-run cannot meet skips the file; a `SIZE` it will not open
-/// fails it (a window that size is a broken file, not a missing feature).
-fn requirements(lines: &[Line]) -> Result<Requirements, Stop> {
-    let mut r = Requirements { size: (250, 250), depth: false, glsl: None };
+/// `[require]`: a requirement glsl-run cannot meet skips the file (naming it); a `SIZE` it will
+/// not open fails it (a window that size is a broken file, not a missing feature). Limits
+/// (`GL_MAX_VARYING_COMPONENTS >= 64`, `INT GL_MAX_DRAW_BUFFERS >= 4`) are checked against
+/// `limits`.
+fn requirements(lines: &[Line], limits: &Limits) -> Result<Requirements, Stop> {
+    let mut r = Requirements { size: (250, 250), depth: false, glsl: None, ignore_missing_uniforms: false };
     for l in lines {
         let w: Vec<&str> = l.text.split_whitespace().collect();
         let skip = |why: String| Stop::Skip(format!("line {}: {why}", l.number));
@@ -164,6 +179,15 @@ fn requirements(lines: &[Line]) -> Result<Requirements, Stop> {
             }
             ["SIZE", ..] => return Err(Stop::Fail(format!("line {}: `SIZE WIDTH HEIGHT` takes two numbers", l.number))),
             ["depthbuffer"] => r.depth = true,
+            ["ignore_missing_uniforms"] => r.ignore_missing_uniforms = true,
+            // shader_runner's address-space limit for its own process: nothing to do here.
+            ["rlimit", n] if n.parse::<u64>().is_ok() => {}
+            // A file with SPIR-V sections as well: glsl-run runs its GLSL ones.
+            ["SPIRV", "YES" | "NO"] => {}
+            ["SPIRV", ..] => return Err(skip(format!("requires SPIR-V shaders (`{}`)", l.text))),
+            ["SSO", "ENABLED"] | ["SEPARABLE", "PROGRAM", "ENABLED"] => {
+                return Err(skip(format!("separate shader objects (`{}`) are not supported", l.text)));
+            }
             ["GLSL", "ES", ..] | ["GL", "ES", ..] => return Err(skip(format!("requires OpenGL ES (`{}`)", l.text))),
             ["GLSL", op, v] => {
                 let v = version_number(v, 2).ok_or_else(|| skip(format!("bad version in `{}`", l.text)))?;
@@ -180,6 +204,11 @@ fn requirements(lines: &[Line]) -> Result<Requirements, Stop> {
                     return Err(skip(format!("requires `{}` (glsl-run provides OpenGL 4.1 semantics)", l.text)));
                 }
             }
+            // shader_runner's two forms: `GL_MAX_X >= N` for the limits it reads at start-up,
+            // `INT GL_X >= N` for any glGetIntegerv value.
+            ["INT", name, op, rest @ ..] | [name, op, rest @ ..] if name.starts_with("GL_") && compare(op, 0, 0).is_some() => {
+                limit_requirement(l, name, op, &rest.join(" "), limits)?;
+            }
             [ext] if ext.starts_with("GL_") || ext.starts_with("!GL_") => {
                 if let Some(neg) = ext.strip_prefix('!') {
                     if EXTENSIONS.contains(&neg) {
@@ -193,6 +222,23 @@ fn requirements(lines: &[Line]) -> Result<Requirements, Stop> {
         }
     }
     Ok(r)
+}
+
+/// `GL_MAX_X OP N` against `limits`: a SKIP that names the limit, the value glsl-run has and
+/// where it comes from when the comparison does not hold (or the limit is not one glsl-run
+/// knows).
+fn limit_requirement(l: &Line, name: &str, op: &str, value: &str, limits: &Limits) -> Result<(), Stop> {
+    let skip = |why: String| Stop::Skip(format!("line {}: {why}", l.number));
+    // shader_runner reads the number with atoi (strtol's digits, anything after ignored).
+    let Some((want, _)) = scan::strtoll(value, 10) else {
+        return Err(skip(format!("`{}`: {name} is compared with `{value}`, which is not a number", l.text)));
+    };
+    let want = i64::from(want as i32);
+    let Some(limit) = limits.get(name) else { return Err(skip(format!("requires `{}`: glsl-run does not know the limit {name}", l.text))) };
+    if compare(op, limit.value, want) != Some(true) {
+        return Err(skip(format!("requires {name} {op} {want}; glsl-run has {} ({})", limit.value, limit.source)));
+    }
+    Ok(())
 }
 
 /// GLSL version of a shader source (its `#version` line), 110 without one.
@@ -223,7 +269,8 @@ fn passthrough_vs(fs_version: u32, fs_compat: bool) -> String {
 
 /// Fixed-function vertex processing with GL's default state, for files with no vertex shader.
 fn fixed_function_vs(fs: &str) -> String {
-    let mut s = String::from("#version 110\nvoid main() {\n    gl_Position = gl_Vertex;\n");
+    // ftransform(): the model-view and projection matrices (`ortho` loads the projection).
+    let mut s = String::from("#version 110\nvoid main() {\n    gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex;\n");
     if fs.contains("gl_Color") {
         // Lighting is off: the colour is the current colour, (1, 1, 1, 1) by default.
         s.push_str("    gl_FrontColor = vec4(1.0);\n");
@@ -237,7 +284,9 @@ fn fixed_function_vs(fs: &str) -> String {
 
 struct Columns {
     names: Vec<(String, u32, char)>,
-    rows: Vec<Vec<String>>,
+    /// Each vertex's values as 32-bit patterns, read by the column's type (`f32` bits, or the
+    /// `i32`/`u32`).
+    rows: Vec<Vec<u32>>,
 }
 
 fn vertex_data(lines: &[Line]) -> Result<Option<Columns>, String> {
@@ -273,11 +322,38 @@ fn vertex_data(lines: &[Line]) -> Result<Option<Columns>, String> {
     let want: usize = names.iter().map(|c| c.1 as usize).sum();
     let mut rows = Vec::new();
     for l in lines.iter().skip(1) {
-        let v: Vec<String> = l.text.split_whitespace().map(str::to_string).collect();
-        if v.len() != want {
-            return Err(format!("line {}: a vertex has {} values; the header needs {want}", l.number, v.len()));
+        // As piglit's vertex data reader: each value by its column's type (strtod, or strtol /
+        // strtoul in base 0), one after the other.
+        let mut rest = l.text.as_str();
+        let mut row = Vec::with_capacity(want);
+        for (_, k, kind) in &names {
+            let k = *k as usize;
+            let (bits, after): (Vec<u32>, &str) = match kind {
+                'i' => {
+                    let (v, r) = parse_ints(rest, k);
+                    (v.into_iter().map(|x| x as u32).collect(), r)
+                }
+                'u' => parse_uints(rest, k),
+                _ => {
+                    let (v, r) = parse_floats(rest, k);
+                    (v.into_iter().map(f32::to_bits).collect(), r)
+                }
+            };
+            let short = bits.len() < k;
+            row.extend(bits);
+            rest = after;
+            if short {
+                break;
+            }
         }
-        rows.push(v);
+        if row.len() < want {
+            let at = rest.split_whitespace().next().map(|w| format!(" (`{w}` is not a number)")).unwrap_or_default();
+            return Err(format!("line {}: a vertex has {} values; the header needs {want}{at}", l.number, row.len()));
+        }
+        if !rest.trim().is_empty() {
+            return Err(format!("line {}: a vertex has more than the {want} values the header needs (`{}`)", l.number, rest.trim()));
+        }
+        rows.push(row);
     }
     Ok(Some(Columns { names, rows }))
 }
@@ -313,14 +389,19 @@ fn topology(name: &str) -> Option<Topology> {
 }
 
 /// Whether the runner knows a `[test]` command (checked before anything runs, so a file with an
-/// unsupported command skips instead of failing on the way to it).
+/// unsupported command skips instead of failing on the way to it). Commands are told apart by
+/// their words, as shader_runner's prefixes tell them; what follows is read when it runs.
 fn supported(t: &str) -> bool {
     let w: Vec<&str> = t.split_whitespace().collect();
     match w.as_slice() {
-        ["clear"] | ["clear", "color", ..] | ["clear", "depth", _] => true,
+        ["clear"] | ["clear", "color", ..] | ["clear", "depth", _, ..] => true,
+        // Patches are for tessellation shaders.
+        ["draw", "rect", "patch", ..] | ["draw", "rect", "ortho", "patch", ..] => false,
         ["draw", "rect", ..] => true,
-        ["draw", "arrays", mode, _, _] => topology(mode).is_some(),
+        ["draw", "arrays", "instanced", ..] => false,
+        ["draw", "arrays", mode, _, _, ..] => topology(mode).is_some(),
         ["enable" | "disable", "GL_DEPTH_TEST" | "GL_CULL_FACE"] => true,
+        ["ortho", ..] | ["frustum", _, ..] => true,
         ["uniform", ..] | ["tolerance", ..] => true,
         ["texture", "rgbw" | "checkerboard", ..] => true,
         ["probe", "all", "rgba" | "rgb", ..] => true,
@@ -346,6 +427,9 @@ pub trait Api {
     /// `Ok(false)`: there is no program (a file without shaders).
     fn draw(&mut self, input: &VertexInput, state: DrawState) -> Result<bool, String>;
     fn read(&mut self) -> Result<Image, String>;
+    /// The fixed-function projection matrix (column-major) from now on, as `ortho` and
+    /// `frustum` load it; the model-view matrix stays the identity, as shader_runner leaves it.
+    fn projection(&mut self, matrix: [f32; 16]) -> Result<(), String>;
 }
 
 /// glsl-run's own path: the translated program on wgpu.
@@ -367,8 +451,36 @@ impl Api for WgpuApi<'_> {
         match uniforms.set(name, value) {
             Ok(()) => Ok(true),
             Err(glsl_run_gpu::SetError::Inactive(_)) => Ok(false),
+            // shader_runner writes a uniform block member from the command's type whatever the
+            // member's (`uniform vec2 s[0].x 0.1` copies two floats to `x`'s offset, the second
+            // over the bytes after it, which the file's next commands write again): the member
+            // gets the leading values.
+            Err(glsl_run_gpu::SetError::Count { want, got, .. })
+                if got > want && uniforms.reflection().uniforms.iter().any(|u| u.name == name && u.block.is_some()) =>
+            {
+                uniforms.set(name, &leading(value, want)).map(|()| true).map_err(|e| e.to_string())
+            }
             Err(e) => Err(e.to_string()),
         }
+    }
+    fn projection(&mut self, matrix: [f32; 16]) -> Result<(), String> {
+        let Some((_, uniforms)) = self.program.as_mut() else { return Ok(()) };
+        let m = glam::Mat4::from_cols_array(&matrix);
+        let inverse = m.inverse();
+        // With the model-view matrix the identity, every matrix built-in made from the
+        // projection is the projection's.
+        let builtins: Vec<String> = uniforms.reflection().uniforms.iter().filter(|u| u.builtin && u.gl_type == "mat4").map(|u| u.name.to_string()).collect();
+        for name in builtins {
+            let value = match name.strip_prefix("gl_ModelView").unwrap_or(name.trim_start_matches("gl_")) {
+                "ProjectionMatrix" => m,
+                "ProjectionMatrixInverse" => inverse,
+                "ProjectionMatrixTranspose" => m.transpose(),
+                "ProjectionMatrixInverseTranspose" => inverse.transpose(),
+                _ => continue,
+            };
+            uniforms.set(&name, &UniformValue::Float(value.to_cols_array().to_vec())).map_err(|e| e.to_string())?;
+        }
+        Ok(())
     }
     fn texture(&mut self, unit: u32, desc: &TextureDesc) -> Result<(), String> {
         let t = self.gpu.create_texture(desc).map_err(|e| e.to_string())?;
@@ -424,6 +536,22 @@ impl Api for GlApi<'_> {
     fn read(&mut self) -> Result<Image, String> {
         self.gl.read(&self.target).map_err(|e| e.to_string())
     }
+    fn projection(&mut self, matrix: [f32; 16]) -> Result<(), String> {
+        // glsl-run-gl loads the fixed-function projection from this value.
+        self.values.retain(|(n, _)| n != "gl_ProjectionMatrix");
+        self.values.push(("gl_ProjectionMatrix".into(), UniformValue::Float(matrix.to_vec())));
+        Ok(())
+    }
+}
+
+/// The first `n` values of `value` (of its kind).
+fn leading(value: &UniformValue, n: usize) -> UniformValue {
+    match value {
+        UniformValue::Float(v) => UniformValue::Float(v.iter().copied().take(n).collect()),
+        UniformValue::Int(v) => UniformValue::Int(v.iter().copied().take(n).collect()),
+        UniformValue::Uint(v) => UniformValue::Uint(v.iter().copied().take(n).collect()),
+        UniformValue::Bool(v) => UniformValue::Bool(v.iter().copied().take(n).collect()),
+    }
 }
 
 struct Runner<'g> {
@@ -442,6 +570,8 @@ struct Runner<'g> {
     image: Option<Image>,
     /// Texel bytes of the texture bound to each unit.
     texture_bytes: Vec<(u32, usize)>,
+    /// `[require]`'s `ignore_missing_uniforms`.
+    ignore_missing_uniforms: bool,
     result: FileResult,
     path: String,
 }
@@ -523,29 +653,48 @@ impl Runner<'_> {
         Ok(())
     }
 
+    /// `uniform TYPE NAME VALUES`, read as shader_runner reads it: as many values as the type
+    /// has components, each as `strtod`/`strtol` reads it (`1.0;` is 1.0, a comma ends the
+    /// values), anything after them ignored. A line with fewer values than the type has: the
+    /// others are 0 here (shader_runner sends whatever its stack held; the files real GL passes
+    /// never read them, as `uniform vec4 v 0.1 0.9 0.9` for a shader reading `v.xyz`).
     fn uniform(&mut self, line: usize, rest: &str) -> Result<(), Stop> {
         let mut w = rest.split_whitespace();
         let (Some(ty), Some(name)) = (w.next(), w.next()) else { return Err(Stop::Fail(format!("line {line}: `uniform TYPE NAME VALUES`"))) };
-        let vals: Vec<&str> = w.collect();
-        let bad = |v: &str| Stop::Fail(format!("line {line}: `{v}` is not a number"));
-        let value = match ty {
+        if name.starts_with(|c: char| c.is_ascii_digit()) {
+            return Err(Stop::Skip(format!("line {line}: a uniform set by location (`{name}`) is not supported")));
+        }
+        let text = after_words(rest, 2);
+        let want = components_of(ty);
+        let (value, got) = match ty {
             "float" | "vec2" | "vec3" | "vec4" | "mat2" | "mat3" | "mat4" | "mat2x2" | "mat2x3" | "mat2x4" | "mat3x2" | "mat3x3" | "mat3x4" | "mat4x2"
-            | "mat4x3" | "mat4x4" => UniformValue::Float(vals.iter().map(|v| float(v).ok_or_else(|| bad(v))).collect::<Result<_, _>>()?),
+            | "mat4x3" | "mat4x4" => {
+                let (mut v, _) = parse_floats(text, want);
+                let got = v.len();
+                v.resize(want, 0.0);
+                (UniformValue::Float(v), got)
+            }
             "int" | "ivec2" | "ivec3" | "ivec4" => {
-                UniformValue::Int(vals.iter().map(|v| int(v).map(|i| i as i32).ok_or_else(|| bad(v))).collect::<Result<_, _>>()?)
+                let (mut v, _) = parse_ints(text, want);
+                let got = v.len();
+                v.resize(want, 0);
+                (UniformValue::Int(v), got)
             }
             "uint" | "uvec2" | "uvec3" | "uvec4" => {
-                UniformValue::Uint(vals.iter().map(|v| int(v).map(|i| i as u32).ok_or_else(|| bad(v))).collect::<Result<_, _>>()?)
+                let (mut v, _) = parse_uints(text, want);
+                let got = v.len();
+                v.resize(want, 0);
+                (UniformValue::Uint(v), got)
             }
             t if t.starts_with('d') => return Err(Stop::Skip(format!("line {line}: double-precision uniform ({t}): WebGPU has no f64"))),
             t => return Err(Stop::Skip(format!("line {line}: unsupported uniform type `{t}`"))),
         };
-        let want = components_of(ty);
-        if value.len() != want {
-            return Err(Stop::Fail(format!("line {line}: a {ty} takes {want} values, {} given", value.len())));
+        if got == 0 {
+            return Err(Stop::Fail(format!("line {line}: `uniform {ty} {name}` gives no value (a {ty} takes {want}; `{text}` does not start with a number)")));
         }
         match self.api.set_uniform(name, &value) {
             Ok(true) => Ok(()),
+            Ok(false) if self.ignore_missing_uniforms => Ok(()),
             // piglit fails a `uniform` command whose location is -1 (unknown or inactive).
             Ok(false) => {
                 self.result.inactive.push(name.to_string());
@@ -555,11 +704,38 @@ impl Runner<'_> {
         }
     }
 
+    /// `texture rgbw UNIT (W, H)` and `texture checkerboard UNIT LEVEL (W, H) (R, G, B, A)
+    /// (R, G, B, A)`, read with shader_runner's `sscanf` patterns.
     fn texture(&mut self, line: usize, rest: &str) -> Result<(), Stop> {
-        let w = numbers(rest);
-        let bad = || Stop::Fail(format!("line {line}: cannot read `texture {rest}`"));
-        let (kind, args) = w.split_first().ok_or_else(bad)?;
-        let u = |k: usize| args.get(k).and_then(|s| s.parse::<u32>().ok()).ok_or_else(bad);
+        let kind = rest.split_whitespace().next().unwrap_or_default();
+        let text = after_words(rest, 1);
+        let bad = |form: &str| Stop::Fail(format!("line {line}: cannot read `texture {rest}`: the command is `texture {kind} {form}`"));
+        let (form, pattern, needed) = match kind {
+            "rgbw" => {
+                if let Some(dim) = text.split_whitespace().next().filter(|w| matches!(*w, "1D" | "3D" | "1DArray" | "2DArray")) {
+                    return Err(Stop::Skip(format!("line {line}: `texture rgbw {dim}`: the runner makes 2D textures only")));
+                }
+                ("UNIT (WIDTH, HEIGHT)", "%d ( %d , %d ) %31s", 3)
+            }
+            "checkerboard" => ("UNIT LEVEL (WIDTH, HEIGHT) (R, G, B, A) (R, G, B, A)", "%d %d ( %d , %d ) ( %f , %f , %f , %f ) ( %f , %f , %f , %f )", 12),
+            other => return Err(Stop::Skip(format!("line {line}: unsupported texture kind `{other}`"))),
+        };
+        let v = scan(text, pattern);
+        if v.len() < needed {
+            return Err(bad(form));
+        }
+        // `texture rgbw 0 (8, 8) GL_RGBA8`: a format other than 8-bit RGBA is not made.
+        if let Some(format) = v.get(3).and_then(Scanned::word)
+            && kind == "rgbw"
+            && !matches!(format, "GL_RGBA" | "GL_RGBA8")
+        {
+            return Err(Stop::Skip(format!("line {line}: `texture rgbw` in format {format}: the runner makes GL_RGBA8 textures only")));
+        }
+        let u = |k: usize| -> Result<u32, Stop> {
+            let i = v.get(k).and_then(Scanned::int).ok_or_else(|| bad(form))?;
+            u32::try_from(i).map_err(|_| Stop::Fail(format!("line {line}: `texture {rest}`: {i} is negative; units, levels and sizes are not")))
+        };
+        let f = |k: usize| v.get(k).and_then(Scanned::float).ok_or_else(|| bad(form));
         // Unit and size are checked before a texel is made.
         let sized = |unit: u32, width: u32, height: u32| -> Result<usize, Stop> {
             if unit >= TEXTURE_UNITS {
@@ -571,7 +747,7 @@ impl Runner<'_> {
                 ))
             })
         };
-        let (unit, width, height, bytes, data) = match *kind {
+        let (unit, width, height, bytes, data) = match kind {
             "rgbw" => {
                 let (unit, width, height) = (u(0)?, u(1)?, u(2)?);
                 let bytes = sized(unit, width, height)?;
@@ -591,9 +767,6 @@ impl Runner<'_> {
                 (unit, width, height, bytes, d)
             }
             "checkerboard" => {
-                if args.len() < 12 {
-                    return Err(bad());
-                }
                 let (unit, level, width, height) = (u(0)?, u(1)?, u(2)?, u(3)?);
                 if level != 0 {
                     return Err(Stop::Skip(format!("line {line}: checkerboard at mip level {level}")));
@@ -602,8 +775,7 @@ impl Runner<'_> {
                 let c = |k: usize| -> Result<[u8; 4], Stop> {
                     let mut o = [0u8; 4];
                     for (i, v) in o.iter_mut().enumerate() {
-                        let f = args.get(k + i).and_then(|a| float(a)).ok_or_else(bad)?;
-                        *v = (f.clamp(0.0, 1.0) * 255.0).round() as u8;
+                        *v = (f(k + i)?.clamp(0.0, 1.0) * 255.0).round() as u8;
                     }
                     Ok(o)
                 };
@@ -640,13 +812,32 @@ impl Runner<'_> {
         Ok(())
     }
 
+    /// One `[test]` command. Its numbers are read as shader_runner reads them (see [`scan`]):
+    /// as many as the command needs, anything after them ignored; a command given fewer fails
+    /// the file, naming its form (shader_runner would use whatever its stack held).
     fn command(&mut self, l: &Line) -> Result<(), Stop> {
         let t = l.text.as_str();
         let n = l.number;
         let skip = || Stop::Skip(format!("line {n}: unsupported command `{t}`"));
         let w: Vec<&str> = t.split_whitespace().collect();
-        let nums = |from: &str| -> Result<Vec<f32>, Stop> {
-            numbers(from).iter().map(|v| float(v).ok_or_else(|| Stop::Fail(format!("line {n}: `{v}` is not a number")))).collect()
+        // `count` floats after the first `words` words, as parse_floats reads them.
+        let floats = |words: usize, count: usize, form: &str| -> Result<Vec<f32>, Stop> {
+            let text = after_words(t, words);
+            let (v, _) = parse_floats(text, count);
+            if v.len() < count {
+                return Err(Stop::Fail(format!("line {n}: `{form}` takes {count} numbers; {} could be read from `{text}`", v.len())));
+            }
+            Ok(v)
+        };
+        // A sscanf pattern after the first `words` words, with at least `count` conversions.
+        let scanned = |words: usize, pattern: &str, count: usize, form: &str| -> Result<Vec<f32>, Stop> {
+            let text = after_words(t, words);
+            let v = scan(text, pattern);
+            let values: Vec<f32> = v.iter().filter_map(Scanned::float).collect();
+            if values.len() < count {
+                return Err(Stop::Fail(format!("line {n}: cannot read `{text}`: the command is `{form}`")));
+            }
+            Ok(values)
         };
         match w.as_slice() {
             ["clear"] => {
@@ -656,23 +847,25 @@ impl Runner<'_> {
                 self.image = None;
             }
             ["clear", "color", ..] => {
-                let v = nums(after_words(t, 2))?;
-                let [r, g, b, a] = v[..] else { return Err(Stop::Fail(format!("line {n}: `clear color R G B A`"))) };
-                self.clear_color = [f64::from(r), f64::from(g), f64::from(b), f64::from(a)];
+                let v = floats(2, 4, "clear color R G B A")?;
+                self.clear_color = [f64::from(v[0]), f64::from(v[1]), f64::from(v[2]), f64::from(v[3])];
                 self.mask_color = true;
             }
-            ["clear", "depth", d] => {
-                self.clear_depth = float(d).ok_or_else(|| Stop::Fail(format!("line {n}: bad depth")))?;
+            ["clear", "depth", ..] => {
+                self.clear_depth = floats(2, 1, "clear depth D")?[0];
                 self.mask_depth = true;
             }
             ["draw", "rect", rest @ ..] => {
-                let (ortho, tex) = (rest.first() == Some(&"ortho"), rest.contains(&"tex"));
-                let at = rest.iter().position(|x| x.parse::<f32>().is_ok() || x.starts_with('-')).unwrap_or(rest.len());
-                let v = nums(&rest[at..].join(" "))?;
-                let want = if tex { 8 } else { 4 };
-                if v.len() != want {
-                    return Err(Stop::Fail(format!("line {n}: `draw rect` takes {want} numbers")));
-                }
+                // shader_runner's forms: `draw rect tex X Y W H TX TY TW TH`, `draw rect ortho X
+                // Y W H` (window pixels), `draw rect X Y W H` (NDC).
+                let (ortho, tex) = (rest.first() == Some(&"ortho"), rest.first() == Some(&"tex"));
+                let v = if tex {
+                    floats(3, 8, "draw rect tex X Y W H TX TY TW TH")?
+                } else if ortho {
+                    floats(3, 4, "draw rect ortho X Y W H")?
+                } else {
+                    floats(2, 4, "draw rect X Y W H")?
+                };
                 let (mut x, mut y, mut ww, mut hh) = (v[0], v[1], v[2], v[3]);
                 if ortho {
                     let (fw, fh) = (self.width as f32, self.height as f32);
@@ -681,47 +874,37 @@ impl Runner<'_> {
                 let tc = tex.then(|| [v[4], v[5], v[6], v[7]]);
                 self.rect(x, y, ww, hh, tc)?;
             }
-            ["draw", "arrays", mode, first_word, count_word] => {
+            ["draw", "arrays", mode, ..] => {
                 let topo = topology(mode).ok_or_else(|| Stop::Skip(format!("line {n}: primitive mode {mode}")))?;
-                let (Ok(first), Ok(count)) = (first_word.parse::<usize>(), count_word.parse::<usize>()) else {
-                    return Err(Stop::Fail(format!("line {n}: `draw arrays MODE FIRST COUNT` takes two whole numbers, found `{first_word} {count_word}`")));
-                };
-                let cols = self.columns.as_ref().ok_or_else(|| Stop::Fail(format!("line {n}: `draw arrays` without a [vertex data] section")))?;
-                // The [vertex data] rows bound the vertex count (piglit: count > 0, within the rows).
-                let rows = cols.rows.len();
-                let end = first.checked_add(count).filter(|e| *e <= rows && count > 0);
-                let (Some(end), Ok(vertices)) = (end, u32::try_from(count)) else {
-                    return Err(Stop::Fail(format!(
-                        "line {n}: `draw arrays` draws {count} vertices from vertex {first}; the [vertex data] section has {rows} (0..{rows})"
-                    )));
-                };
-                let drawn = cols.rows.get(first..end).unwrap_or_default();
-                let mut attributes = Vec::new();
-                let mut col = 0usize;
-                for (name, k, kind) in &cols.names {
-                    let k = *k as usize;
-                    // Every row has exactly the header's values (checked when read).
-                    let vals: Vec<&String> = drawn.iter().flat_map(|r| r.get(col..col + k).unwrap_or_default()).collect();
-                    let values = match kind {
-                        'i' => VertexValues::I32(vals.iter().map(|v| int(v).unwrap_or(0) as i32).collect()),
-                        'u' => VertexValues::U32(vals.iter().map(|v| int(v).unwrap_or(0) as u32).collect()),
-                        _ => VertexValues::F32(vals.iter().map(|v| float(v).unwrap_or(0.0)).collect()),
-                    };
-                    attributes.push(VertexAttribute { name: name.clone(), components: k as u32, values });
-                    col += k;
-                }
-                self.draw(VertexInput { topology: topo, count: vertices, attributes, indices: None, constant_missing: true })?;
+                self.draw_arrays(n, topo, after_words(t, 3))?;
             }
             ["enable", "GL_DEPTH_TEST"] => self.depth_test = true,
             ["disable", "GL_DEPTH_TEST"] => self.depth_test = false,
             ["enable", "GL_CULL_FACE"] => self.cull = true,
             ["disable", "GL_CULL_FACE"] => self.cull = false,
+            ["ortho", ..] => {
+                // shader_runner: `ortho L R B T` is glOrtho(L, R, B, T, -1, 1); a bare `ortho` (or
+                // one without four numbers) is glOrtho(0, W, 0, H, -1, 1), window pixels.
+                let v = scan(after_words(t, 1), "%f %f %f %f");
+                let [l, r, b, tp] = match v.iter().filter_map(Scanned::float).collect::<Vec<f32>>()[..] {
+                    [l, r, b, tp, ..] => [l, r, b, tp],
+                    _ => [0.0, self.width as f32, 0.0, self.height as f32],
+                };
+                let m = glam::Mat4::orthographic_rh_gl(l, r, b, tp, -1.0, 1.0);
+                self.api.projection(m.to_cols_array()).map_err(|e| Stop::Fail(format!("line {n}: {e}")))?;
+            }
+            ["frustum", ..] => {
+                let v = floats(1, 6, "frustum L R B T N F")?;
+                let m = glam::Mat4::frustum_rh_gl(v[0], v[1], v[2], v[3], v[4], v[5]);
+                self.api.projection(m.to_cols_array()).map_err(|e| Stop::Fail(format!("line {n}: {e}")))?;
+            }
             ["uniform", ..] => self.uniform(n, after_words(t, 1))?,
             ["texture", ..] => self.texture(n, after_words(t, 1))?,
             ["tolerance", ..] => {
-                let v = nums(after_words(t, 1))?;
-                // As piglit's parse_floats: the values given replace the first channels' tolerances.
-                if v.is_empty() || v.len() > 4 {
+                // As piglit's parse_floats: the values given (up to four) replace the first
+                // channels' tolerances.
+                let (v, _) = parse_floats(after_words(t, 1), 4);
+                if v.is_empty() {
                     return Err(Stop::Fail(format!("line {n}: `tolerance` takes 1 to 4 numbers")));
                 }
                 if let Some(x) = v.iter().find(|x| !x.is_finite()) {
@@ -730,55 +913,116 @@ impl Runner<'_> {
                 self.tolerance[..v.len()].copy_from_slice(&v);
             }
             ["probe", "all", fmt @ ("rgba" | "rgb"), ..] => {
-                let v = nums(after_words(t, 3))?;
                 let want = if *fmt == "rgba" { 4 } else { 3 };
-                if v.len() != want {
-                    return Err(Stop::Fail(format!("line {n}: `probe all {fmt}` takes {want} numbers")));
-                }
+                let v = floats(3, want, &format!("probe all {fmt} {}", channels(want)))?;
                 let (w, h) = (i64::from(self.width), i64::from(self.height));
                 self.probe(n, [0, 0, w, h], &v, true)?;
             }
-            ["probe", fmt @ ("rgba" | "rgb"), ..] | ["relative", "probe", fmt @ ("rgba" | "rgb"), ..] => {
-                let relative = w[0] == "relative";
-                let v = nums(after_words(t, if relative { 3 } else { 2 }))?;
+            ["probe", fmt @ ("rgba" | "rgb"), ..] => {
                 let want = if *fmt == "rgba" { 4 } else { 3 };
-                if v.len() != 2 + want {
-                    return Err(Stop::Fail(format!("line {n}: `probe {fmt}` takes x y and {want} numbers")));
-                }
-                let (x, y) = if relative {
-                    // piglit's relative probes: a fraction of the window size, where 1.0 (the
-                    // far edge) reads the last pixel. A fraction outside 0..=1 is outside the
-                    // window, never a pass.
-                    if !(0.0..=1.0).contains(&v[0]) || !(0.0..=1.0).contains(&v[1]) {
-                        return Err(Stop::Fail(format!(
-                            "line {n}: relative probe ({}, {}) is outside the {}×{} window (fractions are 0..=1)",
-                            v[0], v[1], self.width, self.height
-                        )));
-                    }
-                    let x = ((v[0] * self.width as f32) as i64).min(i64::from(self.width) - 1);
-                    let y = ((v[1] * self.height as f32) as i64).min(i64::from(self.height) - 1);
-                    (x, y)
-                } else {
-                    (window_coordinate(n, v[0])?, window_coordinate(n, v[1])?)
-                };
+                let v = floats(2, 2 + want, &format!("probe {fmt} X Y {}", channels(want)))?;
+                let (x, y) = (window_coordinate(n, v[0])?, window_coordinate(n, v[1])?);
                 self.probe(n, [x, y, 1, 1], &v[2..], false)?;
             }
-            ["probe", "rect", fmt @ ("rgba" | "rgb"), ..] | ["relative", "probe", "rect", fmt @ ("rgba" | "rgb"), ..] => {
-                let relative = w[0] == "relative";
-                let v = nums(after_words(t, if relative { 4 } else { 3 }))?;
+            ["relative", "probe", fmt @ ("rgba" | "rgb"), ..] => {
                 let want = if *fmt == "rgba" { 4 } else { 3 };
-                if v.len() != 4 + want {
-                    return Err(Stop::Fail(format!("line {n}: `probe rect {fmt}` takes (x, y, w, h) and {want} numbers")));
+                let pattern = if want == 4 { "( %f , %f ) ( %f , %f , %f , %f )" } else { "( %f , %f ) ( %f , %f , %f )" };
+                let v = scanned(3, pattern, 2 + want, &format!("relative probe {fmt} (X, Y) ({})", channels(want).replace(' ', ", ")))?;
+                // piglit's relative probes: a fraction of the window size, where 1.0 (the far
+                // edge) reads the last pixel. A fraction outside 0..=1 is outside the window,
+                // never a pass.
+                if !(0.0..=1.0).contains(&v[0]) || !(0.0..=1.0).contains(&v[1]) {
+                    return Err(Stop::Fail(format!(
+                        "line {n}: relative probe ({}, {}) is outside the {}×{} window (fractions are 0..=1)",
+                        v[0], v[1], self.width, self.height
+                    )));
                 }
+                let x = ((v[0] * self.width as f32) as i64).min(i64::from(self.width) - 1);
+                let y = ((v[1] * self.height as f32) as i64).min(i64::from(self.height) - 1);
+                self.probe(n, [x, y, 1, 1], &v[2..2 + want], false)?;
+            }
+            ["probe", "rect", fmt @ ("rgba" | "rgb"), ..] => {
+                let want = if *fmt == "rgba" { 4 } else { 3 };
+                // shader_runner reads the rectangle with `%d`: whole pixels.
+                let pattern = if want == 4 { "( %d , %d , %d , %d ) ( %f , %f , %f , %f )" } else { "( %d , %d , %d , %d ) ( %f , %f , %f )" };
+                let v = scan(after_words(t, 3), pattern);
+                if v.len() < 4 + want {
+                    let form = format!("probe rect {fmt} (X, Y, W, H) ({})", channels(want).replace(' ', ", "));
+                    return Err(Stop::Fail(format!("line {n}: cannot read `{}`: the command is `{form}` (X Y W H whole pixels)", after_words(t, 3))));
+                }
+                let area = [0, 1, 2, 3].map(|k| v[k].int().unwrap_or(0));
+                let expected: Vec<f32> = v[4..4 + want].iter().filter_map(Scanned::float).collect();
+                self.probe(n, area, &expected, true)?;
+            }
+            ["relative", "probe", "rect", fmt @ ("rgba" | "rgb"), ..] => {
+                let want = if *fmt == "rgba" { 4 } else { 3 };
+                let pattern = if want == 4 { "( %f , %f , %f , %f ) ( %f , %f , %f , %f )" } else { "( %f , %f , %f , %f ) ( %f , %f , %f )" };
+                let v = scanned(4, pattern, 4 + want, &format!("relative probe rect {fmt} (X, Y, W, H) ({})", channels(want).replace(' ', ", ")))?;
                 let (fw, fh) = (self.width as f32, self.height as f32);
-                let r = if relative { [v[0] * fw, v[1] * fh, v[2] * fw, v[3] * fh] } else { [v[0], v[1], v[2], v[3]] };
+                let r = [v[0] * fw, v[1] * fh, v[2] * fw, v[3] * fh];
                 let area = [window_coordinate(n, r[0])?, window_coordinate(n, r[1])?, window_coordinate(n, r[2])?, window_coordinate(n, r[3])?];
-                self.probe(n, area, &v[4..], true)?;
+                self.probe(n, area, &v[4..4 + want], true)?;
             }
             _ => return Err(skip()),
         }
         Ok(())
     }
+
+    /// `draw arrays MODE FIRST COUNT` (what follows is ignored, as shader_runner's `sscanf`
+    /// ignores it): the `[vertex data]` rows FIRST.. as glDrawArrays draws them, `gl_VertexID`
+    /// counting from FIRST; without a `[vertex data]` section, COUNT vertices with no attribute
+    /// data at all (a vertex shader making its positions from `gl_VertexID`; an attribute it
+    /// declares reads GL's current value, (0, 0, 0, 1)).
+    fn draw_arrays(&mut self, n: usize, topology: Topology, text: &str) -> Result<(), Stop> {
+        let first_count =
+            scan::strtoll(text, 10).and_then(|(first, used)| scan::strtoll(text.get(used..).unwrap_or_default(), 10).map(|(count, _)| (first, count)));
+        let Some((first, count)) = first_count else {
+            return Err(Stop::Fail(format!("line {n}: `draw arrays MODE FIRST COUNT` takes two whole numbers, found `{text}`")));
+        };
+        let bad_range = |have: String| Stop::Fail(format!("line {n}: `draw arrays` draws {count} vertices from vertex {first}; {have}"));
+        if first < 0 || count <= 0 {
+            return Err(bad_range("FIRST must be 0 or more and COUNT 1 or more".into()));
+        }
+        let end = first.checked_add(count);
+        let range = |limit: usize| end.and_then(|e| usize::try_from(e).ok()).filter(|e| *e <= limit).and_then(|e| Some((usize::try_from(first).ok()?, e)));
+        let (first, end, attributes) = match self.columns.as_ref() {
+            Some(cols) => {
+                // The [vertex data] rows bound the vertex count (piglit: count > 0, within the rows).
+                let rows = cols.rows.len();
+                let (first, end) = range(rows).ok_or_else(|| bad_range(format!("the [vertex data] section has {rows} (0..{rows})")))?;
+                let drawn = cols.rows.get(..end).unwrap_or_default();
+                let mut attributes = Vec::new();
+                let mut col = 0usize;
+                for (name, k, kind) in &cols.names {
+                    let k = *k as usize;
+                    // Every row has exactly the header's values (checked when read).
+                    let vals = drawn.iter().flat_map(|r| r.get(col..col + k).unwrap_or_default().iter().copied());
+                    let values = match kind {
+                        'i' => VertexValues::I32(vals.map(|v| v as i32).collect()),
+                        'u' => VertexValues::U32(vals.collect()),
+                        _ => VertexValues::F32(vals.map(f32::from_bits).collect()),
+                    };
+                    attributes.push(VertexAttribute { name: name.clone(), components: k as u32, values });
+                    col += k;
+                }
+                (first, end, attributes)
+            }
+            None => {
+                let (first, end) = range(MAX_ATTRIBUTELESS_VERTICES)
+                    .ok_or_else(|| bad_range(format!("without [vertex data] glsl-run's runner draws vertices 0..{MAX_ATTRIBUTELESS_VERTICES} at most")))?;
+                (first, end, Vec::new())
+            }
+        };
+        // Both ends are within a u32 (bounded by the rows or the limit above).
+        let vertices = u32::try_from(end - first).map_err(|_| bad_range("too many vertices".into()))?;
+        let indices = (first > 0).then(|| (first as u32..end as u32).collect());
+        self.draw(VertexInput { topology, count: vertices, attributes, indices, constant_missing: true })
+    }
+}
+
+/// `R G B` or `R G B A`, for messages.
+fn channels(n: usize) -> &'static str {
+    if n == 4 { "R G B A" } else { "R G B" }
 }
 
 /// Whether `bytes` more on `unit` keep the bound textures within [`MAX_TEXTURE_BYTES`] (the
@@ -859,12 +1103,12 @@ struct Checked {
     columns: Option<Columns>,
 }
 
-fn check(name: &str, text: &str, shaders: &Shaders) -> Result<Checked, Box<FileResult>> {
+fn check(name: &str, text: &str, shaders: &Shaders, limits: &Limits) -> Result<Checked, Box<FileResult>> {
     let t = parse(text);
     if let Some((s, line)) = t.unsupported.first() {
         return Err(Box::new(result(name, Outcome::Skip(format!("line {line}: unsupported section [{s}]")))));
     }
-    let req = requirements(&t.requires).map_err(|stop| {
+    let req = requirements(&t.requires, limits).map_err(|stop| {
         Box::new(result(
             name,
             match stop {
@@ -937,7 +1181,7 @@ pub fn run_text(gpu: &Gpu, name: &str, text: &str) -> FileResult {
 /// Runs a file's text on glsl-run with `shaders` in place of its shader sections (see
 /// [`Shaders`]): a lab's `.shader_test` on a student's program, without splicing text.
 pub fn run_text_with(gpu: &Gpu, name: &str, text: &str, shaders: &Shaders) -> FileResult {
-    let c = match check(name, text, shaders) {
+    let c = match check(name, text, shaders, &Limits::of_gpu(gpu)) {
         Ok(c) => c,
         Err(r) => return *r,
     };
@@ -956,10 +1200,11 @@ pub fn run_text_with(gpu: &Gpu, name: &str, text: &str, shaders: &Shaders) -> Fi
     execute(Box::new(api), name, c)
 }
 
-/// Runs a file's original GLSL on the platform's OpenGL (for `--compare-gl`).
+/// Runs a file's original GLSL on the platform's OpenGL (for `--compare-gl`). `[require]`
+/// limits are answered with OpenGL 3.3's minimums (the driver's own are not queried).
 pub fn run_text_gl(gl: &mut glsl_run_gl::Gl, name: &str, text: &str) -> FileResult {
     let shaders = Shaders::default();
-    let c = match check(name, text, &shaders) {
+    let c = match check(name, text, &shaders, &Limits::gl_3_3_minimums()) {
         Ok(c) => c,
         Err(r) => return *r,
     };
@@ -995,6 +1240,7 @@ fn execute(api: Box<dyn Api + '_>, name: &str, c: Checked) -> FileResult {
         columns,
         image: None,
         texture_bytes: Vec::new(),
+        ignore_missing_uniforms: req.ignore_missing_uniforms,
         result: result(name, Outcome::Pass),
         path: name.to_string(),
     };
@@ -1032,28 +1278,46 @@ fn execute(api: Box<dyn Api + '_>, name: &str, c: Checked) -> FileResult {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::cell::Cell;
+    use std::cell::{Cell, RefCell};
     use std::rc::Rc;
 
-    /// An API that draws nothing: every read gives a black framebuffer of the window's size.
+    /// What a [`Mock`] was asked to do, in order.
+    #[derive(Clone, Debug, PartialEq)]
+    enum Call {
+        Uniform(String, UniformValue),
+        /// Topology, count, attribute names, indices.
+        Draw(Topology, u32, Vec<String>, Option<Vec<u32>>),
+        Projection([f32; 16]),
+    }
+
+    /// An API that draws nothing: every read gives a black framebuffer of the window's size;
+    /// uniforms, draws and projections are recorded. A uniform named `inactive` is not active.
     struct Mock {
         width: u32,
         height: u32,
         reads: Rc<Cell<usize>>,
+        calls: Rc<RefCell<Vec<Call>>>,
     }
 
     impl Api for Mock {
         fn clear(&mut self, _: Option<[f64; 4]>, _: Option<f32>) -> Result<(), String> {
             Ok(())
         }
-        fn set_uniform(&mut self, _: &str, _: &UniformValue) -> Result<bool, String> {
-            Ok(true)
+        fn set_uniform(&mut self, name: &str, value: &UniformValue) -> Result<bool, String> {
+            self.calls.borrow_mut().push(Call::Uniform(name.to_string(), value.clone()));
+            Ok(name != "inactive")
         }
         fn texture(&mut self, _: u32, _: &TextureDesc) -> Result<(), String> {
             Ok(())
         }
-        fn draw(&mut self, _: &VertexInput, _: DrawState) -> Result<bool, String> {
+        fn draw(&mut self, input: &VertexInput, _: DrawState) -> Result<bool, String> {
+            let names = input.attributes.iter().map(|a| a.name.clone()).collect();
+            self.calls.borrow_mut().push(Call::Draw(input.topology, input.count, names, input.indices.clone()));
             Ok(true)
+        }
+        fn projection(&mut self, m: [f32; 16]) -> Result<(), String> {
+            self.calls.borrow_mut().push(Call::Projection(m));
+            Ok(())
         }
         fn read(&mut self) -> Result<Image, String> {
             self.reads.set(self.reads.get() + 1);
@@ -1065,14 +1329,35 @@ mod tests {
 
     /// Runs a file's text against [`Mock`]; also gives how many times it read the framebuffer.
     fn run_mock(text: &str) -> (FileResult, usize) {
-        let c = match check("t.shader_test", text, &Shaders::default()) {
+        let (r, reads, _) = run_mock_with(text, &Limits::gl_3_3_minimums());
+        (r, reads)
+    }
+
+    /// [`run_mock`] with these limits, also giving the calls the file made.
+    fn run_mock_with(text: &str, limits: &Limits) -> (FileResult, usize, Vec<Call>) {
+        let c = match check("t.shader_test", text, &Shaders::default(), limits) {
             Ok(c) => c,
-            Err(r) => return (*r, 0),
+            Err(r) => return (*r, 0, Vec::new()),
         };
         let reads = Rc::new(Cell::new(0));
-        let api = Mock { width: c.req.size.0, height: c.req.size.1, reads: reads.clone() };
+        let calls = Rc::new(RefCell::new(Vec::new()));
+        let api = Mock { width: c.req.size.0, height: c.req.size.1, reads: reads.clone(), calls: calls.clone() };
         let r = execute(Box::new(api), "t.shader_test", c);
-        (r, reads.get())
+        let calls = calls.borrow().clone();
+        (r, reads.get(), calls)
+    }
+
+    /// The uniform values a file's text set, in order.
+    fn uniforms_set(text: &str) -> (Outcome, Vec<(String, UniformValue)>) {
+        let (r, _, calls) = run_mock_with(text, &Limits::gl_3_3_minimums());
+        let set = calls
+            .into_iter()
+            .filter_map(|c| match c {
+                Call::Uniform(n, v) => Some((n, v)),
+                _ => None,
+            })
+            .collect();
+        (r.outcome, set)
     }
 
     const VERTICES: &str = "[vertex data]\npiglit_vertex/float/vec2\n-1 -1\n1 -1\n1 1\n";
@@ -1172,7 +1457,8 @@ mod tests {
             ("probe all rgba 1 1 1 1", "FAIL"),
             ("tolerance nan", "FAIL"),
             ("tolerance inf 0 0 0", "FAIL"),
-            ("tolerance 1 2 3 4 5", "FAIL"),
+            // shader_runner reads the four it needs and ignores the fifth.
+            ("tolerance 1 2 3 4 5", "PASS"),
             ("tolerance", "FAIL"),
             ("clear color", "FAIL"),
             ("clear color 1 2 3", "FAIL"),
@@ -1184,10 +1470,24 @@ mod tests {
             ("uniform", "FAIL"),
             ("uniform float", "FAIL"),
             ("uniform float x", "FAIL"),
-            ("uniform float x 1 2", "FAIL"),
-            ("uniform float x 1e999 zz", "FAIL"),
-            ("uniform int i 99999999999999999999", "FAIL"),
-            ("uniform mat4 m 1", "FAIL"),
+            // Read as shader_runner reads them: the values the type takes, what follows ignored
+            // (1e999 is strtod's infinity; strtoll saturates, and a C int keeps the low 32 bits:
+            // -1), missing ones 0.
+            ("uniform float x 1 2", "PASS"),
+            ("uniform float x 1e999 zz", "PASS"),
+            ("uniform int i 99999999999999999999", "PASS"),
+            ("uniform mat4 m 1", "PASS"),
+            ("uniform float x ;1", "FAIL"),
+            ("uniform vec4 0 1 0 0 1", "SKIP"),
+            ("uniform float inactive 1", "FAIL"),
+            ("draw arrays GL_TRIANGLES 0 x", "FAIL"),
+            ("ortho 0 64 0", "PASS"),
+            ("frustum 1 2 3", "FAIL"),
+            ("draw rect patch -1 -1 2 2", "SKIP"),
+            ("draw arrays instanced GL_TRIANGLES 0 3 2", "SKIP"),
+            ("texture rgbw 1D 0", "SKIP"),
+            ("texture rgbw 0 (8, 8) GL_RGBA16F", "SKIP"),
+            ("texture rgbw 0 (8, 8) GL_RGBA8", "PASS"),
             ("uniform dvec2 d 1 2", "SKIP"),
             ("uniform bool b 1", "SKIP"),
             ("draw rect", "FAIL"),
@@ -1285,5 +1585,119 @@ mod tests {
             "{VERTICES}[test]\nprobe rgba 0 0 0 0 0 0\nprobe rgba 1 1 0 0 0 0\ndraw arrays GL_TRIANGLES 0 3\nprobe rgba 0 0 0 0 0 0\nprobe rgba 1 1 0 0 0 0\nclear\nprobe all rgba 0 0 0 0\n"
         ));
         assert_eq!(reads, 3);
+    }
+
+    #[test]
+    fn numbers_are_read_as_shader_runner_reads_them() {
+        let file = |test: &str| format!("[require]\nSIZE 64 64\n[test]\n{test}\n");
+        // Punctuation after a number, a comma that ends the values, fewer values than the type
+        // has (0 here), C's integer forms, a wider type than a block member.
+        let (outcome, set) = uniforms_set(&file(
+            "uniform float i 1.0;\nuniform vec4 arg0 0.5 -1.5 1.5, 0.0\nuniform vec4 v1 0.1 0.9 0.9\nuniform ivec2 n 0x10 -3 7\nuniform uint u -1\nuniform vec2 s[0].x 0.1\nuniform float f 0x3f800000",
+        ));
+        assert_eq!(outcome, Outcome::Pass);
+        let want: Vec<(String, UniformValue)> = vec![
+            ("i".into(), UniformValue::Float(vec![1.0])),
+            ("arg0".into(), UniformValue::Float(vec![0.5, -1.5, 1.5, 0.0])),
+            ("v1".into(), UniformValue::Float(vec![0.1, 0.9, 0.9, 0.0])),
+            ("n".into(), UniformValue::Int(vec![16, -3])),
+            ("u".into(), UniformValue::Uint(vec![u32::MAX])),
+            ("s[0].x".into(), UniformValue::Float(vec![0.1, 0.0])),
+            ("f".into(), UniformValue::Float(vec![1.0])),
+        ];
+        assert_eq!(set, want);
+        // Probes and clears read the components they need (the black mock window passes these).
+        let (r, _) = run_mock(&file(
+            "clear color 0 0 0 1 junk\nclear\nprobe all rgb 0.0 0.0 0.0 1.0\nprobe rgb 1 1 0 0 0 0.5\nprobe rgba 1 1 0 0 0 0 9\nrelative probe rgb (0.5, 0.5) (0, 0, 0, 1)\nrelative probe rgba (0.5, 0.5) (0, 0, 0, 0) (1, 1)\nprobe all rgba 0 0 0 0;\nprobe rect rgb (0, 0, 8, 8) (0, 0, 0) extra\nrelative probe rect rgb (0.0, 0.0, 0.5, 0.5) (0, 0, 0, 0.5)\ntolerance 0.5 0.5 0.5 0.5 0.5",
+        ));
+        assert_eq!((r.outcome.clone(), r.probes_passed), (Outcome::Pass, 8), "{:?}", r.outcome);
+        // Fewer numbers than a probe needs fails the file, naming the form.
+        for (line, want) in [
+            ("probe all rgb 0.0 1.0", "`probe all rgb R G B` takes 3 numbers; 2 could be read from `0.0 1.0`"),
+            ("probe rgba 1 1 0, 0, 0, 1", "`probe rgba X Y R G B A` takes 6 numbers; 3 could be read"),
+            ("relative probe rgb (0.5, 0.5) (0, 0)", "the command is `relative probe rgb (X, Y) (R, G, B)`"),
+            ("probe rect rgba (0.5, 0, 1, 1) (0, 0, 0, 0)", "X Y W H whole pixels"),
+        ] {
+            let (r, _) = run_mock(&file(line));
+            assert!(r.outcome.word() == "FAIL" && r.outcome.reason().contains(want), "{line}: {:?}", r.outcome);
+        }
+    }
+
+    #[test]
+    fn comments_are_left_out_anywhere_but_shaders() {
+        let text = "[require]\nGLSL >= 1.10 /* trailing */\n/* over\n * lines # not a second comment\n */ SIZE 64 64 # size\n[test]\n/* block */ clear color 0 0 0 1 # done\nclear\nprobe all rgba 0 0 0 0 /* x */\n";
+        let (r, _) = run_mock(text);
+        assert_eq!((r.outcome, r.probes_passed), (Outcome::Pass, 1));
+    }
+
+    #[test]
+    fn draw_arrays_without_vertex_data_draws_no_attributes() {
+        let limits = Limits::gl_3_3_minimums();
+        let (r, _, calls) = run_mock_with("[test]\ndraw arrays GL_TRIANGLE_FAN 0 4\ndraw arrays GL_POINTS 2 3 junk\n", &limits);
+        assert_eq!(r.outcome, Outcome::Pass);
+        // gl_VertexID counts from FIRST: vertices 2, 3, 4 as indices.
+        assert_eq!(calls, [Call::Draw(Topology::TriangleFan, 4, vec![], None), Call::Draw(Topology::Points, 3, vec![], Some(vec![2, 3, 4]))]);
+        // With vertex data too: the rows up to the last one drawn, drawn from FIRST.
+        let (r, _, calls) = run_mock_with(&format!("{VERTICES}[test]\ndraw arrays GL_POINTS 1 2\n"), &limits);
+        assert_eq!(r.outcome, Outcome::Pass);
+        assert_eq!(calls, [Call::Draw(Topology::Points, 2, vec!["piglit_vertex".into()], Some(vec![1, 2]))]);
+        let (r, _) = run_mock("[test]\ndraw arrays GL_POINTS 0 99999999\n");
+        assert!(r.outcome.reason().starts_with("line 2:") && r.outcome.reason().contains("0..1048576"), "{:?}", r.outcome);
+    }
+
+    #[test]
+    fn ortho_and_frustum_load_the_projection() {
+        let (r, _, calls) = run_mock_with("[require]\nSIZE 64 32\n[test]\northo\northo -2 2 -1 1\nfrustum -1 1 -1 1 1 10\n", &Limits::gl_3_3_minimums());
+        assert_eq!(r.outcome, Outcome::Pass);
+        let m: Vec<glam::Mat4> = calls
+            .iter()
+            .filter_map(|c| match c {
+                Call::Projection(m) => Some(glam::Mat4::from_cols_array(m)),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(m.len(), 3);
+        // A bare `ortho` takes window pixels: the top-right corner is NDC (1, 1).
+        assert_eq!(m[0] * glam::Vec4::new(64.0, 32.0, 0.0, 1.0), glam::Vec4::new(1.0, 1.0, 0.0, 1.0));
+        assert_eq!(m[1] * glam::Vec4::new(2.0, -1.0, 0.0, 1.0), glam::Vec4::new(1.0, -1.0, 0.0, 1.0));
+        assert_eq!(m[2], glam::Mat4::frustum_rh_gl(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0));
+    }
+
+    #[test]
+    fn requirement_limits_are_answered_and_named() {
+        let limits = Limits::gl_3_3_minimums().with("GL_MAX_VARYING_COMPONENTS", 128, "the test's device");
+        let run = |text: &str| run_mock_with(text, &limits).0.outcome;
+        let req = |line: &str| run(&format!("[require]\n{line}\n"));
+        for line in [
+            "GL_MAX_VARYING_COMPONENTS >= 128",
+            "GL_MAX_FRAGMENT_UNIFORM_COMPONENTS >= 1024",
+            "GL_MAX_VERTEX_UNIFORM_COMPONENTS > 512 # a comment",
+            "INT GL_MAX_DRAW_BUFFERS >= 4",
+            "GL_MAX_VARYING_COMPONENTS != 60",
+            "rlimit 1024",
+            "SPIRV NO",
+            "/* a comment */ GL >= 3.0",
+        ] {
+            assert_eq!(req(line), Outcome::Pass, "{line}");
+        }
+        assert_eq!(
+            req("GL_MAX_VARYING_COMPONENTS >= 129"),
+            Outcome::Skip("line 2: requires GL_MAX_VARYING_COMPONENTS >= 129; glsl-run has 128 (the test's device)".into())
+        );
+        assert_eq!(
+            req("GL_MAX_FRAGMENT_UNIFORM_COMPONENTS >= 4097"),
+            Outcome::Skip("line 2: requires GL_MAX_FRAGMENT_UNIFORM_COMPONENTS >= 4097; glsl-run has 1024 (OpenGL 3.3's minimum)".into())
+        );
+        for (line, why) in [
+            ("GL_MAX_GEOMETRY_OUTPUT_VERTICES >= 4", "does not know the limit GL_MAX_GEOMETRY_OUTPUT_VERTICES"),
+            ("GL_MAX_VARYING_COMPONENTS >= lots", "not a number"),
+            ("SPIRV ONLY", "SPIR-V"),
+            ("SSO ENABLED", "separate shader objects"),
+        ] {
+            assert!(matches!(req(line), Outcome::Skip(ref r) if r.starts_with("line 2:") && r.contains(why)), "{line}: {:?}", req(line));
+        }
+        // `ignore_missing_uniforms`: a uniform the program lacks is passed over, as shader_runner does.
+        assert_eq!(run("[require]\nignore_missing_uniforms\n[test]\nuniform float inactive 1\n"), Outcome::Pass);
+        assert_eq!(run("[test]\nuniform float inactive 1\n").word(), "FAIL");
     }
 }

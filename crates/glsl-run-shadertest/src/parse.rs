@@ -29,16 +29,53 @@ pub struct ShaderTest {
     pub unsupported: Vec<(String, usize)>,
 }
 
-fn lines_of(text: &str, body: &Range<usize>, first_line: usize, comments: bool) -> Vec<Line> {
-    text[body.clone()]
+/// The non-blank lines of a section body with their file line numbers, comments removed.
+fn lines_of(text: &str, body: &Range<usize>, first_line: usize) -> Vec<Line> {
+    without_comments(text.get(body.clone()).unwrap_or_default())
         .lines()
         .enumerate()
         .filter_map(|(i, l)| {
-            let l = if comments { l.split('#').next().unwrap_or("") } else { l };
             let t = l.trim();
             (!t.is_empty()).then(|| Line { number: first_line + i, text: t.to_string() })
         })
         .collect()
+}
+
+/// `text` with its comments blanked: `#` to the end of the line (piglit's comments in
+/// `[require]`, `[test]` and `[vertex data]`) and `/* ... */`, which may span lines (piglit's
+/// files put them in `[require]`, where shader_runner passes over any line it does not know).
+/// Newlines are kept, so every line keeps its number.
+pub fn without_comments(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut chars = text.chars().peekable();
+    let mut in_block = false;
+    let mut in_line = false;
+    while let Some(c) = chars.next() {
+        if c == '\n' {
+            in_line = false;
+            out.push('\n');
+            continue;
+        }
+        if in_block {
+            if c == '*' && chars.peek() == Some(&'/') {
+                chars.next();
+                in_block = false;
+            }
+            out.push(' ');
+        } else if in_line {
+            out.push(' ');
+        } else if c == '#' {
+            in_line = true;
+            out.push(' ');
+        } else if c == '/' && chars.peek() == Some(&'*') {
+            chars.next();
+            in_block = true;
+            out.push(' ');
+        } else {
+            out.push(c);
+        }
+    }
+    out
 }
 
 impl ShaderTest {
@@ -87,12 +124,12 @@ pub fn parse(text: &str) -> ShaderTest {
         let body = *body_start..end.max(*body_start);
         let first = line + 1;
         match name.as_str() {
-            "require" => t.requires = lines_of(text, &body, first, true),
+            "require" => t.requires = lines_of(text, &body, first),
             "vertex shader" => t.vertex = Some(Section { header_line: *line, body }),
             "vertex shader passthrough" => t.vertex_passthrough = true,
             "fragment shader" => t.fragment = Some(Section { header_line: *line, body }),
-            "vertex data" => t.vertex_data = lines_of(text, &body, first, true),
-            "test" => t.test = lines_of(text, &body, first, true),
+            "vertex data" => t.vertex_data = lines_of(text, &body, first),
+            "test" => t.test = lines_of(text, &body, first),
             other => t.unsupported.push((other.to_string(), *line)),
         }
     }
@@ -113,29 +150,6 @@ pub fn isolate(text: &str, section: &Section) -> String {
         }
     }
     out
-}
-
-/// Numbers in a command, ignoring the punctuation piglit puts around them: `(0.5, 0.25)`.
-pub fn numbers(s: &str) -> Vec<&str> {
-    s.split(|c: char| c.is_whitespace() || c == ',' || c == '(' || c == ')').filter(|w| !w.is_empty()).collect()
-}
-
-/// A float as `.shader_test` writes it: decimal, or `0x…` giving the IEEE-754 bits.
-pub fn float(w: &str) -> Option<f32> {
-    if let Some(h) = w.strip_prefix("0x").or_else(|| w.strip_prefix("0X")) {
-        return u32::from_str_radix(h, 16).ok().map(f32::from_bits);
-    }
-    w.parse::<f32>().ok()
-}
-
-pub fn int(w: &str) -> Option<i64> {
-    if let Some(h) = w.strip_prefix("0x").or_else(|| w.strip_prefix("0X")) {
-        return u32::from_str_radix(h, 16).ok().map(|v| i64::from(v as i32));
-    }
-    if let Some(h) = w.strip_prefix("-0x") {
-        return u32::from_str_radix(h, 16).ok().map(|v| -i64::from(v));
-    }
-    w.parse::<i64>().ok()
 }
 
 #[cfg(test)]
@@ -159,8 +173,6 @@ mod tests {
         let iso = isolate(text, &fs);
         assert_eq!(iso.lines().nth(5), Some("void main() {}"));
         assert_eq!(iso.lines().count(), text.lines().count());
-        assert_eq!(numbers("(0.5, 0.25) (1, 0, 0)"), ["0.5", "0.25", "1", "0", "0"]);
-        assert_eq!(float("0x3f800000"), Some(1.0));
     }
 
     #[test]
@@ -169,6 +181,17 @@ mod tests {
         assert_eq!(parse(text).probe_count(), 3);
         assert_eq!(parse("[test]\ndraw rect -1 -1 2 2\n").probe_count(), 0);
         assert_eq!(parse("").probe_count(), 0);
+    }
+
+    #[test]
+    fn comments_keep_line_numbers() {
+        let text = "[require]\nGLSL >= 1.10 /* trailing */\n/* a comment\n * over lines\n */\n# hash /* not a block\nSIZE 64 64 # size\n[test]\n/* a */ clear /* b */ # c\n";
+        let t = parse(text);
+        let req: Vec<(usize, &str)> = t.requires.iter().map(|l| (l.number, l.text.as_str())).collect();
+        assert_eq!(req, [(2, "GLSL >= 1.10"), (7, "SIZE 64 64")]);
+        assert_eq!(t.test.iter().map(|l| (l.number, l.text.as_str())).collect::<Vec<_>>(), [(9, "clear")]);
+        // An unclosed comment runs to the end of the section.
+        assert_eq!(without_comments("a /* b\nc"), "a    \n ");
     }
 
     #[test]

@@ -139,7 +139,10 @@ fn hostile_lines_on_the_device_fail_or_skip() {
         "uniform int tex -2147483648\ndraw rect -1 -1 2 2\nprobe all rgba 0 0 0 0",
         "texture rgbw 31 (1, 1)\nuniform int tex 31\ndraw rect 1e30 -1e30 inf nan\nprobe all rgba 1 1 1 1",
         "draw rect tex -1 -1 2 2 0 0 1e38 1e38\nprobe rgba 0 0 0.5 0.5 0.5 0.5",
-        "draw arrays GL_TRIANGLES 0 3",
+        // Without [vertex data] a draw has no attributes (piglit_vertex reads (0, 0, 0, 1)):
+        // nothing is drawn, and no vertex count beyond the runner's bound is.
+        "draw arrays GL_TRIANGLES 0 3\nprobe all rgba 1 1 1 1",
+        "draw arrays GL_TRIANGLE_FAN 0 2000000",
         "draw rect ortho 0 0 1e9 1e9\nprobe rgba 0 0 0.5 0.5 0.5 0.5",
     ];
     let mut problems = Vec::new();
