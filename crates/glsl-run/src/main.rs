@@ -83,7 +83,41 @@ fn info(backend: render::BackendArg) -> u8 {
     }
 }
 
+/// Mesa's Wayland probing (libwayland) prints `error: XDG_RUNTIME_DIR is invalid or not set in
+/// the environment.` twice when the variable is unset or not an absolute path, which reads like
+/// glsl-run's own error. Before any graphics code runs, glsl-run then runs itself again (exec:
+/// the same process, arguments, standard streams and exit code) with the variable naming a
+/// private directory: `glsl-run-runtime-<uid>` in the temporary folder, mode 0700, made if
+/// missing and used only if it is a real directory of this user's that no one else can enter.
+/// Anything that goes wrong leaves the environment as it was (the message is harmless).
+#[cfg(unix)]
+fn private_runtime_dir() {
+    use std::os::unix::fs::{DirBuilderExt, MetadataExt, PermissionsExt};
+    use std::os::unix::process::CommandExt;
+    let valid = std::env::var_os("XDG_RUNTIME_DIR").is_some_and(|v| v.as_encoded_bytes().first() == Some(&b'/'));
+    if valid {
+        return;
+    }
+    // The owner of /proc/self is this process's user.
+    let Ok(uid) = std::fs::metadata("/proc/self").map(|m| m.uid()) else { return };
+    let dir = std::env::temp_dir().join(format!("glsl-run-runtime-{uid}"));
+    let _ = std::fs::DirBuilder::new().mode(0o700).create(&dir);
+    let private = std::fs::symlink_metadata(&dir).is_ok_and(|m| m.is_dir() && m.uid() == uid && m.permissions().mode() & 0o777 == 0o700);
+    let (Ok(exe), true) = (std::env::current_exe(), private && dir.is_absolute()) else { return };
+    let mut args = std::env::args_os();
+    let mut again = std::process::Command::new(exe);
+    if let Some(arg0) = args.next() {
+        again.arg0(arg0);
+    }
+    // Returns only if the exec failed: carry on as we are.
+    let _ = again.args(args).env("XDG_RUNTIME_DIR", &dir).exec();
+}
+
+#[cfg(not(unix))]
+fn private_runtime_dir() {}
+
 fn main() -> ExitCode {
+    private_runtime_dir();
     let cli = Cli::parse();
     let code = match cli.command {
         Command::Translate(args) => translate::run(args),
