@@ -95,8 +95,10 @@ pub struct SourceFile {
 pub const MAX_SOURCE_BYTES: usize = 16 << 20;
 
 impl SourceFile {
-    /// Builds a file from raw bytes: a UTF-8 BOM is dropped, invalid UTF-8 is an error naming the
-    /// first bad byte's line and column.
+    /// Builds a file from raw bytes: a UTF-8 BOM is dropped. Bytes that are not UTF-8 (a
+    /// Latin-1 `é` in a comment, which GL drivers accept) are read as `@`, one for one, so every
+    /// offset stays the file's; the error side names the first of them (callers warn: in a
+    /// comment they are harmless, elsewhere the lexer reports the `@` at that very byte).
     pub fn from_bytes(name: impl Into<String>, bytes: Vec<u8>) -> Result<SourceFile, (SourceFile, Span)> {
         let name = name.into();
         let bytes = match bytes.strip_prefix(b"\xEF\xBB\xBF") {
@@ -106,14 +108,26 @@ impl SourceFile {
         match String::from_utf8(bytes) {
             Ok(text) => Ok(SourceFile::new(name, text)),
             Err(e) => {
-                let valid = e.utf8_error().valid_up_to();
+                let first = e.utf8_error().valid_up_to() as u32;
                 let bytes = e.into_bytes();
-                let text = String::from_utf8_lossy(&bytes).into_owned();
-                // Lossy decoding keeps the valid prefix byte-for-byte, so `valid` is still a
-                // character boundary in `text`.
-                let file = SourceFile::new(name, text);
-                let at = valid as u32;
-                Err((file, Span::new(at, at + 1)))
+                let mut text = String::with_capacity(bytes.len());
+                let mut rest = &bytes[..];
+                while !rest.is_empty() {
+                    match std::str::from_utf8(rest) {
+                        Ok(s) => {
+                            text.push_str(s);
+                            break;
+                        }
+                        Err(e) => {
+                            let (good, bad) = rest.split_at(e.valid_up_to());
+                            text.push_str(std::str::from_utf8(good).unwrap_or_default());
+                            let n = e.error_len().unwrap_or(bad.len());
+                            text.extend(std::iter::repeat_n('@', n));
+                            rest = &bad[n..];
+                        }
+                    }
+                }
+                Err((SourceFile::new(name, text), Span::new(first, first + 1)))
             }
         }
     }

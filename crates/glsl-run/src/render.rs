@@ -97,7 +97,7 @@ fn run_inner(args: Args) -> Result<u8> {
     let mut steps: Vec<(&str, Duration)> = Vec::new();
     let t0 = Instant::now();
     let (files, stages, pre) = load_program(&args.files, None)?;
-    if !pre.is_empty() {
+    if pre.iter().any(glsl_run_front::Diagnostic::is_error) {
         print_diags(&pre, &files, args.format, None);
         return Ok(1);
     }
@@ -118,8 +118,12 @@ fn run_inner(args: Args) -> Result<u8> {
     let output = args.output.clone().unwrap_or_else(|| PathBuf::from(format!("{}.png", program_stem(&args.files[0]))));
     let t = Instant::now();
     let translation = match translate(&files, &stages) {
-        Ok(t) => t,
-        Err(f) => {
+        Ok(mut t) => {
+            t.warnings.splice(0..0, pre);
+            t
+        }
+        Err(mut f) => {
+            f.diagnostics.splice(0..0, pre);
             print_diags(&f.diagnostics, &files, args.format, None);
             return Ok(1);
         }

@@ -136,7 +136,12 @@ pub fn load_program(paths: &[String], stage: Option<StageArg>) -> Result<Loaded>
         let f = match read_source(p)? {
             Ok(f) => f,
             Err((f, span)) => {
-                diags.push(glsl_run_front::Diagnostic::error("the file is not valid UTF-8 text").at(files.len(), span, "invalid byte"));
+                // GL drivers take such bytes in comments (Latin-1 files); outside one the
+                // lexer reports the `@` they are read as.
+                let d = glsl_run_front::Diagnostic::warning("the file is not UTF-8 text: bytes that are not are read as `@`")
+                    .at(files.len(), span, "first such byte")
+                    .note("save the file as UTF-8 to keep its characters");
+                diags.push(d);
                 f
             }
         };
@@ -152,13 +157,18 @@ pub fn run(args: Args) -> u8 {
 
 fn run_inner(args: Args) -> Result<u8> {
     let (files, stages, pre) = load_program(&args.files, args.stage)?;
-    if !pre.is_empty() {
+    if pre.iter().any(glsl_run_front::Diagnostic::is_error) {
         print_diags(&pre, &files, args.format, None);
         return Ok(1);
     }
     let t = match translate(&files, &stages) {
-        Ok(t) => t,
-        Err(f) => {
+        Ok(mut t) => {
+            // Warnings about the reading (bytes that are not UTF-8) come first.
+            t.warnings.splice(0..0, pre);
+            t
+        }
+        Err(mut f) => {
+            f.diagnostics.splice(0..0, pre);
             print_diags(&f.diagnostics, &files, args.format, None);
             // What naga refused, to look at (and to report: such an error is glsl-run's bug).
             if args.emit_glsl && args.format == Format::Text {

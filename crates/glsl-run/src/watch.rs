@@ -66,14 +66,18 @@ fn once(gpu: &Gpu, args: &Args, output: &std::path::Path) {
             return;
         }
     };
-    if !pre.is_empty() {
+    if pre.iter().any(glsl_run_front::Diagnostic::is_error) {
         print_diags(&pre, &files, Format::Text, None);
         eprintln!("[{stamp}] not rendered: fix the errors above (keeping the last picture)");
         return;
     }
     let t = match glsl_run_front::translate(&files, &stages) {
-        Ok(t) => t,
-        Err(f) => {
+        Ok(mut t) => {
+            t.warnings.splice(0..0, pre);
+            t
+        }
+        Err(mut f) => {
+            f.diagnostics.splice(0..0, pre);
             print_diags(&f.diagnostics, &files, Format::Text, None);
             eprintln!("[{stamp}] not rendered: fix the errors above (keeping the last picture)");
             return;

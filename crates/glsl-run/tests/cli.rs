@@ -117,14 +117,21 @@ fn json_diagnostics() {
 }
 
 #[test]
-fn invalid_utf8_is_a_positioned_shader_error() {
+fn bytes_that_are_not_utf8_warn_in_comments_and_fail_outside() {
+    // A Latin-1 comment (GL drivers accept it): a warning at the byte, and the program runs.
     let d = tmpdir("utf8");
     let src = d.join("bytes.frag");
-    std::fs::write(&src, b"#version 330 core\nout vec4 c; // \xff\xfe\nvoid main() { c = vec4(1.0); }\n").expect("write");
+    std::fs::write(&src, b"#version 330 core\nout vec4 c; // caf\xe9 \xff\xfe\nvoid main() { c = vec4(1.0); }\n").expect("write");
+    let o = run(&["translate", &src.to_string_lossy()]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let err = text(&o.stderr);
+    assert!(err.contains("bytes.frag:2:19") && err.contains("warning") && err.contains("UTF-8"), "{err}");
+    // Outside a comment the byte is a positioned error.
+    std::fs::write(&src, b"#version 330 core\nout vec4 c; \xe9\nvoid main() { c = vec4(1.0); }\n").expect("write");
     let o = run(&["translate", &src.to_string_lossy()]);
     assert_eq!(o.status.code(), Some(1));
     let err = text(&o.stderr);
-    assert!(err.contains("bytes.frag:2:16") && err.contains("UTF-8"), "{err}");
+    assert!(err.contains("bytes.frag:2:13") && err.contains("error"), "{err}");
 }
 
 #[test]
