@@ -507,7 +507,7 @@ fn attributes(vs: &StageSrc<'_>, plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
         }
         for d in decls {
             let bad = match &d.ty {
-                GlType::Matrix { .. } => Some("matrix attributes are not supported; pass the columns as vec4 attributes"),
+                GlType::Matrix { double: true, .. } => Some("double-precision attributes are not supported"),
                 GlType::Array(..) => Some("array attributes are not supported"),
                 GlType::Struct(_) => Some("vertex inputs cannot be structs"),
                 GlType::Scalar(Scalar::Bool) | GlType::Vector(Scalar::Bool, _) => Some("vertex inputs cannot be bool"),
@@ -532,10 +532,15 @@ fn attributes(vs: &StageSrc<'_>, plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
         }
     }
     let _ = structs;
+    // A matrix takes one location per column (GL 3.3 section 2.8.1).
+    let slots = |t: &GlType| match t {
+        GlType::Matrix { cols, .. } => u32::from(*cols),
+        _ => 1,
+    };
     let mut used = Vec::new();
-    for (name, _, ex, span) in &pending {
+    for (name, ty, ex, span) in &pending {
         if let Some((loc, lspan)) = ex
-            && !reserve(&mut used, *loc, 1)
+            && !reserve(&mut used, *loc, slots(ty))
         {
             let e = Diagnostic::error(format!("attribute `{name}` shares location {loc} with another attribute"))
                 .at(vs.file, *lspan, "location used twice")
@@ -546,7 +551,7 @@ fn attributes(vs: &StageSrc<'_>, plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
     for (name, ty, ex, _) in pending {
         let location = match ex {
             Some((l, _)) => l,
-            None => allocate(&mut used, 1),
+            None => allocate(&mut used, slots(&ty)),
         };
         plan.attributes.push(PAttr { name, ty, location, builtin: false });
     }

@@ -29,7 +29,7 @@ fn num_text(n: u32) -> std::borrow::Cow<'static, str> {
 
 /// Writes the stage for naga.
 pub(crate) fn emit(src: &StageSrc<'_>, plan: &Plan, diags: &mut Vec<Diagnostic>) -> Out {
-    let mut e = Emitter { p: Printer::new(src, plan, diags), lowered: Vec::new() };
+    let mut e = Emitter { p: Printer::new(src, plan, diags), lowered: Vec::new(), matrix_inputs: Vec::new() };
     e.p.out.main_span = src.parsed.items.iter().find_map(|i| match i {
         Item::Function { name, name_span, body: Some(_), .. } if name == "main" => Some(*name_span),
         _ => None,
@@ -44,6 +44,8 @@ struct Emitter<'s, 'a, 'p, 'd> {
     /// Varyings WGSL cannot pass as declared (matrices, blocks holding them): a private copy the
     /// shader uses, and interface variables the stage wrapper copies to or from.
     lowered: Vec<Lowered>,
+    /// Matrix vertex inputs, assembled from their columns before the user's `main`.
+    matrix_inputs: Vec<(String, Span)>,
 }
 
 /// One interface variable standing for (part of) a lowered varying.
@@ -103,6 +105,29 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                     (Some(Storage::In | Storage::Attribute), Stage::Vertex) => {
                         for d in decls {
                             if let Some(a) = self.p.plan.attributes.iter().find(|a| a.name == d.name && !a.builtin) {
+                                if let GlType::Matrix { cols, rows, .. } = d.ty {
+                                    // WGSL takes no matrix as a vertex input: one vector per
+                                    // column, at consecutive locations, assembled before `main`.
+                                    self.p.range(ty_range.clone());
+                                    self.p.ident(&d.name, d.span);
+                                    self.p.out.t(";", d.span);
+                                    self.p.out.nl();
+                                    let private =
+                                        if legacy::needs_rename(&d.name, self.p.src.version.number) { format!("{}_", d.name) } else { d.name.to_string() };
+                                    let mut columns = Vec::new();
+                                    for c in 0..cols {
+                                        let io = format!("{}_glsl_run_col{c}", d.name);
+                                        self.layout_location(a.location + u32::from(c), d.span);
+                                        self.p.out.t("in", d.span);
+                                        self.p.out.t(&format!("vec{rows}"), d.span);
+                                        self.p.out.t(&io, d.span);
+                                        self.p.out.t(";", d.span);
+                                        self.p.out.nl();
+                                        columns.push(io);
+                                    }
+                                    self.matrix_inputs.push((format!("{private} = {} ( {} ) ;", d.ty, columns.join(" , ")), d.span));
+                                    continue;
+                                }
                                 self.layout_location(a.location, d.span);
                                 self.p.out.t("in", d.span);
                                 self.p.range(ty_range.clone());
@@ -565,7 +590,11 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
         let Some(span) = span else { return };
         // GL clip space to WebGPU's: y negated (framebuffer row 0 is GL's bottom row; the
         // pipeline's front face is Cw to compensate) and z from [-w, w] to [0, w].
-        self.p.out.ts("void main ( ) { glsl_run_main ( ) ;", span);
+        self.p.out.ts("void main ( ) {", span);
+        for (assign, aspan) in &self.matrix_inputs {
+            self.p.out.ts(assign, *aspan);
+        }
+        self.p.out.ts("glsl_run_main ( ) ;", span);
         for l in &self.lowered {
             self.p.out.t(&l.io, l.span);
             self.p.out.t("=", l.span);

@@ -1,6 +1,6 @@
 //! Framebuffers, vertex input and drawing with OpenGL's state.
 
-use crate::program::{PipelineKey, Program, vertex_format, view_dimension};
+use crate::program::{PipelineKey, Program, vertex_columns, view_dimension};
 use crate::texture::TextureUnits;
 use crate::uniforms::Uniforms;
 use crate::{Gpu, GpuError};
@@ -228,7 +228,10 @@ impl Gpu {
         };
         let mut buffers = Vec::with_capacity(r.attributes.len());
         for a in &r.attributes {
-            let (_, n) = vertex_format(&a.gl_type).ok_or_else(|| GpuError::Input(format!("attribute `{}` cannot be fed", a.name)))?;
+            let (_, rows, cols) = vertex_columns(&a.gl_type).ok_or_else(|| GpuError::Input(format!("attribute `{}` cannot be fed", a.name)))?;
+            // All components of a vertex, column after column for a matrix; each column's
+            // missing components come from (0, 0, 0, 1), as for any generic attribute.
+            let n = rows * cols;
             let src = input.attributes.iter().find(|x| x.name == a.name);
             let int = a.gl_type.starts_with('i');
             let uint = a.gl_type.starts_with('u');
@@ -240,7 +243,7 @@ impl Gpu {
                 None => {
                     for _ in 0..vertices.max(1) {
                         for c in 0..n {
-                            let v = if c == 3 { 1.0f32 } else { 0.0 };
+                            let v = if c % rows == 3 { 1.0f32 } else { 0.0 };
                             bytes.extend_from_slice(
                                 &(if int {
                                     (v as i32).to_le_bytes()
@@ -265,7 +268,7 @@ impl Gpu {
                     }
                     for v in 0..vertices as usize {
                         for c in 0..n as usize {
-                            let default = if c == 3 { 1.0f64 } else { 0.0 };
+                            let default = if c % rows as usize == 3 { 1.0f64 } else { 0.0 };
                             let val: f64 = if c < k {
                                 match &x.values {
                                     VertexValues::F32(d) => f64::from(d[v * k + c]),

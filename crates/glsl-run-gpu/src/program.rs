@@ -63,6 +63,28 @@ pub(crate) fn vertex_format(gl_type: &str) -> Option<(wgpu::VertexFormat, u32)> 
     })
 }
 
+/// A vertex input as WebGPU reads it: the format of one column, its components, and the
+/// columns (a `matCxR` attribute is C inputs of R floats at consecutive locations; anything
+/// else is one).
+pub(crate) fn vertex_columns(gl_type: &str) -> Option<(wgpu::VertexFormat, u32, u32)> {
+    if let Some((f, n)) = vertex_format(gl_type) {
+        return Some((f, n, 1));
+    }
+    let dims = gl_type.strip_prefix("mat")?;
+    let (cols, rows) = match dims.split_once('x') {
+        Some((c, r)) => (c.parse::<u32>().ok()?, r.parse::<u32>().ok()?),
+        None => {
+            let n = dims.parse::<u32>().ok()?;
+            (n, n)
+        }
+    };
+    if !(2..=4).contains(&cols) || !(2..=4).contains(&rows) {
+        return None;
+    }
+    let (f, _) = vertex_format(&format!("vec{rows}"))?;
+    Some((f, rows, cols))
+}
+
 pub(crate) fn view_dimension(dim: &str) -> wgpu::TextureViewDimension {
     match dim {
         "1d" => wgpu::TextureViewDimension::D1,
@@ -138,7 +160,7 @@ impl Program {
             immediate_size: 0,
         });
         for a in &reflection.attributes {
-            if vertex_format(&a.gl_type).is_none() {
+            if vertex_columns(&a.gl_type).is_none() {
                 return Err(GpuError::Input(format!("attribute `{}` has type {}, which cannot be a vertex input", a.name, a.gl_type)));
             }
         }
@@ -159,14 +181,20 @@ impl Program {
         if let Some(p) = self.pipelines.lock().ok().and_then(|m| m.get(&key).cloned()) {
             return Ok(p);
         }
-        let attrs: Vec<(wgpu::VertexFormat, u32, u32)> =
-            self.reflection.attributes.iter().filter_map(|a| vertex_format(&a.gl_type).map(|(f, n)| (f, n, a.location))).collect();
-        let attr_descs: Vec<[wgpu::VertexAttribute; 1]> =
-            attrs.iter().map(|(f, _, loc)| [wgpu::VertexAttribute { format: *f, offset: 0, shader_location: *loc }]).collect();
+        // One buffer per attribute; a matrix's columns are attributes at consecutive locations
+        // in its buffer.
+        let attrs: Vec<(wgpu::VertexFormat, u32, u32, u32)> =
+            self.reflection.attributes.iter().filter_map(|a| vertex_columns(&a.gl_type).map(|(f, n, cols)| (f, n, cols, a.location))).collect();
+        let attr_descs: Vec<Vec<wgpu::VertexAttribute>> = attrs
+            .iter()
+            .map(|(f, n, cols, loc)| (0..*cols).map(|c| wgpu::VertexAttribute { format: *f, offset: u64::from(c * n * 4), shader_location: loc + c }).collect())
+            .collect();
         let buffers: Vec<Option<wgpu::VertexBufferLayout<'_>>> = attrs
             .iter()
             .zip(&attr_descs)
-            .map(|((_, n, _), d)| Some(wgpu::VertexBufferLayout { array_stride: u64::from(*n) * 4, step_mode: wgpu::VertexStepMode::Vertex, attributes: d }))
+            .map(|((_, n, cols, _), d)| {
+                Some(wgpu::VertexBufferLayout { array_stride: u64::from(*n * *cols) * 4, step_mode: wgpu::VertexStepMode::Vertex, attributes: d })
+            })
             .collect();
         let topology = match key.topology {
             Topology::Points => wgpu::PrimitiveTopology::PointList,
