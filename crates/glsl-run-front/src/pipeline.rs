@@ -300,7 +300,7 @@ fn naga_half(
         };
         timings.fixup += t.elapsed();
         let t = Instant::now();
-        let caps = naga::valid::Capabilities::MULTISAMPLED_SHADING;
+        let caps = naga::valid::Capabilities::MULTISAMPLED_SHADING | naga::valid::Capabilities::PRIMITIVE_INDEX;
         let validated = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), caps).validate(&module);
         let info = match validated {
             Ok(i) => i,

@@ -130,9 +130,12 @@ impl Gpu {
         };
         let info = info_of(&adapter);
         let limits = adapter.limits();
+        // gl_PrimitiveID in a fragment shader (WGSL's `primitive_index`) where the adapter has it
+        // (Vulkan: the geometry-shader feature); elsewhere wgpu refuses such a shader by name.
+        let optional_features = wgpu::Features::PRIMITIVE_INDEX;
         let desc = wgpu::DeviceDescriptor {
             label: Some("glsl-run"),
-            required_features: wgpu::Features::empty(),
+            required_features: adapter.features() & optional_features,
             required_limits: limits,
             experimental_features: wgpu::ExperimentalFeatures::disabled(),
             memory_hints: wgpu::MemoryHints::Performance,
