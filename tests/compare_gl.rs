@@ -35,12 +35,8 @@ const KNOWN: &[(&str, &str)] = &[
         "glsl-run FAILs, OpenGL PASSes: `==`/`!=` on arrays works, but a struct with an array member cannot be constructed from an array value, `P(float[2](...), 3)`: naga lays the member out with std140's 16-byte stride (\"Composing 0's component type is not expected\")",
     ),
     (
-        "fixme-sem-frag-output-vec3",
-        "glsl-run FAILs, OpenGL PASSes: an `out vec3` colour output is not widened: wgpu rejects the render pipeline (\"Output format Float32x4 is incompatible with the shader Float32x3\")",
-    ),
-    (
-        "fixme-sem-primitive-id-no-gs",
-        "glsl-run FAILs, OpenGL PASSes: gl_PrimitiveID in the fragment shader does not compile: naga: \"Capability Capabilities(PRIMITIVE_INDEX) is not supported\"",
+        "sem-clip-distance-vertex-only",
+        "OpenGL FAILs, glsl-run PASSes: GL clips by gl_ClipDistance[i] only while GL_CLIP_DISTANCEi is enabled (GL 3.0 section 2.17) and the file enables none; Mesa 22.3's llvmpipe clips by every distance the vertex shader writes",
     ),
     (
         "fixme-sem-uniform-struct-mat2",

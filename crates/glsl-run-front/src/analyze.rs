@@ -38,9 +38,11 @@ pub(crate) struct StageSrc<'a> {
     pub used: HashSet<&'a str>,
     /// `gl_*` names used in function bodies, with their first use.
     pub builtins_used: BTreeMap<&'a str, Span>,
-    /// Elements of `gl_TexCoord` / `gl_FragData` the stage indexes (8 for a dynamic index).
+    /// Elements of `gl_TexCoord` / `gl_FragData` / `gl_ClipDistance` the stage indexes (8 for
+    /// a dynamic index).
     pub tex_coord_len: u32,
     pub frag_data_len: u32,
+    pub clip_distance_len: u32,
     /// For each user function that takes a sampler, which parameters are samplers.
     pub fn_samplers: HashMap<Name, Vec<bool>>,
     /// Uniforms (by name) whose type holds samplers, with that type.
@@ -96,6 +98,7 @@ pub(crate) fn analyze<'a>(src: &'a SourceFile, arena: &'a bumpalo::Bump, file: F
         builtins_used: BTreeMap::new(),
         tex_coord_len: 0,
         frag_data_len: 0,
+        clip_distance_len: 0,
         fn_samplers: HashMap::default(),
         sampler_roots: HashMap::default(),
         bool_roots: HashMap::default(),
@@ -231,14 +234,18 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
                 if !s.builtins_used.contains_key(name) {
                     s.builtins_used.insert(t.text, t.span);
                 }
-                if name == "gl_TexCoord" || name == "gl_FragData" {
+                if name == "gl_TexCoord" || name == "gl_FragData" || name == "gl_ClipDistance" {
                     let n = match (toks.get(k + 1), toks.get(k + 2), toks.get(k + 3)) {
                         (Some(o), Some(i), Some(c)) if o.is("[") && i.kind == Kind::Int && c.is("]") => {
                             i.text.trim_end_matches(['u', 'U']).parse::<u32>().map_or(8, |v| v + 1)
                         }
                         _ => 8,
                     };
-                    let slot = if name == "gl_TexCoord" { &mut s.tex_coord_len } else { &mut s.frag_data_len };
+                    let slot = match name {
+                        "gl_TexCoord" => &mut s.tex_coord_len,
+                        "gl_FragData" => &mut s.frag_data_len,
+                        _ => &mut s.clip_distance_len,
+                    };
                     *slot = (*slot).max(n.min(8));
                 }
             } else if name == "ftransform" {
@@ -283,6 +290,15 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
         if s.stage == Stage::Fragment && name == "gl_FragData" && name == "gl_FragColor" {
             continue;
         }
+    }
+    if s.stage == Stage::Fragment
+        && let Some(span) = s.builtins_used.get("gl_ClipDistance")
+        && !s.parsed.items.iter().any(|i| matches!(i, parse::Item::Var { decls, .. } if decls.iter().any(|d| d.name == "gl_ClipDistance")))
+    {
+        let d = Diagnostic::error("`gl_ClipDistance` is read in the fragment shader without a declaration")
+            .at(file, *span, "implicitly sized here")
+            .note("glsl-run passes gl_ClipDistance between the stages when both shaders redeclare it with a size: `out float gl_ClipDistance[N];` in the vertex shader, `in float gl_ClipDistance[N];` here");
+        diags.push(d);
     }
     if s.builtins_used.contains_key("gl_FragColor") && s.builtins_used.contains_key("gl_FragData") {
         let span = s.builtins_used["gl_FragData"];

@@ -81,7 +81,7 @@ pub(crate) fn unsupported(name: &str) -> Option<&'static str> {
         "gl_TextureMatrix" | "gl_TextureMatrixInverse" | "gl_TextureMatrixTranspose" | "gl_TextureMatrixInverseTranspose" => {
             "texture matrices are not modelled; declare a mat4 uniform"
         }
-        "gl_ClipVertex" | "gl_ClipPlane" | "gl_ClipDistance" | "gl_CullDistance" => "user clip planes are not supported",
+        "gl_ClipVertex" | "gl_ClipPlane" | "gl_CullDistance" => "user clip planes are not supported",
         "gl_Point" => "point parameters are not modelled (WebGPU points are one pixel)",
         "gl_NormalScale" | "gl_TextureEnvColor" | "gl_EyePlaneS" | "gl_EyePlaneT" | "gl_EyePlaneR" | "gl_EyePlaneQ" | "gl_ObjectPlaneS" | "gl_ObjectPlaneT"
         | "gl_ObjectPlaneR" | "gl_ObjectPlaneQ" => "this fixed-function state is not modelled; declare your own uniform",

@@ -29,7 +29,7 @@ fn num_text(n: u32) -> std::borrow::Cow<'static, str> {
 
 /// Writes the stage for naga.
 pub(crate) fn emit(src: &StageSrc<'_>, plan: &Plan, diags: &mut Vec<Diagnostic>) -> Out {
-    let mut e = Emitter { p: Printer::new(src, plan, diags), lowered: Vec::new(), matrix_inputs: Vec::new() };
+    let mut e = Emitter { p: Printer::new(src, plan, diags), lowered: Vec::new(), matrix_inputs: Vec::new(), wide_outputs: Vec::new() };
     e.p.out.main_span = src.parsed.items.iter().find_map(|i| match i {
         Item::Function { name, name_span, body: Some(_), .. } if name == "main" => Some(*name_span),
         _ => None,
@@ -46,6 +46,8 @@ struct Emitter<'s, 'a, 'p, 'd> {
     lowered: Vec<Lowered>,
     /// Matrix vertex inputs, assembled from their columns before the user's `main`.
     matrix_inputs: Vec<(String, Span)>,
+    /// Narrow colour outputs written to their `vec4` outputs after `main` (see `narrow_output`).
+    wide_outputs: Vec<(String, Span)>,
 }
 
 /// One interface variable standing for (part of) a lowered varying.
@@ -141,6 +143,10 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                     (Some(Storage::Out), Stage::Fragment) => {
                         for d in decls {
                             if let Some(o) = self.p.plan.outputs.iter().find(|o| o.name == d.name) {
+                                if let Some((comps @ 1..=3, elems)) = crate::types::output_components(&d.ty) {
+                                    self.narrow_output(d, o.location, comps, elems, ty_range.clone());
+                                    continue;
+                                }
                                 self.layout_location(o.location, d.span);
                                 self.p.out.t("out", d.span);
                                 self.p.range(ty_range.clone());
@@ -261,12 +267,43 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
         self.legacy_decls();
         let main_span = self.p.out.main_span.unwrap_or_default();
         self.p.helpers(main_span);
-        let wrapped_main = stage == Stage::Vertex || !self.lowered.is_empty() || self.p.plan.nonfinite.is_some();
+        let wrapped_main = stage == Stage::Vertex || !self.lowered.is_empty() || !self.wide_outputs.is_empty() || self.p.plan.nonfinite.is_some();
         self.p.functions(wrapped_main);
         match stage {
             Stage::Vertex => self.vertex_wrapper(),
-            Stage::Fragment if !self.lowered.is_empty() || self.p.plan.nonfinite.is_some() => self.fragment_wrapper(),
+            Stage::Fragment if wrapped_main => self.fragment_wrapper(),
             Stage::Fragment => {}
+        }
+    }
+
+    /// A colour output narrower than the RGBA colour buffer (`out vec3 color;`): WebGPU wants
+    /// the output as wide as the target's format, GL writes the components there are to the
+    /// buffer's first ones (GLSL 1.30 section 4.3.4) and leaves the rest undefined; Mesa
+    /// stores 0 in them (measured on llvmpipe: an `out vec3` gives alpha 0). The user's name
+    /// stays a private variable of its own type; a `vec4` output at its location is written
+    /// from it, the rest 0, after `main`.
+    fn narrow_output(&mut self, d: &parse::Declarator, location: u32, comps: u8, elems: u32, ty_range: std::ops::Range<usize>) {
+        self.p.range(ty_range);
+        self.p.ident(&d.name, d.span);
+        self.decl_dims(d);
+        self.p.out.t(";", d.span);
+        self.p.out.nl();
+        let private = if legacy::needs_rename(&d.name, self.p.src.version.number) { format!("{}_", d.name) } else { d.name.to_string() };
+        let wide = format!("{}_glsl_run_wide", d.name);
+        let array = matches!(d.ty, GlType::Array(..));
+        self.layout_location(location, d.span);
+        self.p.out.t("out", d.span);
+        self.p.out.t("vec4", d.span);
+        self.p.out.t(&wide, d.span);
+        if array {
+            self.p.out.ts(&format!("[ {elems} ]"), d.span);
+        }
+        self.p.out.t(";", d.span);
+        self.p.out.nl();
+        let zeros = vec!["0.0"; usize::from(4 - comps)].join(" , ");
+        for e in 0..elems {
+            let index = if array { format!(" [ {e} ]") } else { String::new() };
+            self.wide_outputs.push((format!("{wide}{index} = vec4 ( {private}{index} , {zeros} ) ;"), d.span));
         }
     }
 
@@ -378,6 +415,9 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
             self.p.out.t(";", l.span);
         }
         self.p.out.ts("glsl_run_main ( ) ;", span);
+        for (assign, aspan) in &self.wide_outputs {
+            self.p.out.ts(assign, *aspan);
+        }
         if self.p.plan.nonfinite.is_some() {
             self.p.out.ts("vec2 glsl_run_nf = vec2 ( 0.0 ) ;", span);
             for o in self.p.plan.outputs.iter().filter(|o| o.name != NONFINITE_OUTPUT) {
@@ -571,6 +611,16 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                 self.p.out.t(";", span);
                 self.p.out.nl();
             }
+        }
+        let declares = |name: &str| src.parsed.items.iter().any(|i| matches!(i, Item::Var { decls, .. } if decls.iter().any(|d| d.name == name)));
+        if src.builtins_used.contains_key("gl_ClipDistance") && !declares("gl_ClipDistance") {
+            // GL clips by gl_ClipDistance[i] only while GL_CLIP_DISTANCEi is enabled, which the
+            // renderer never does: the vertex stage's writes go to a private array. (Passed to
+            // the fragment stage, it is a varying both shaders declare with its size.)
+            let span = use_span("gl_ClipDistance");
+            let n = src.clip_distance_len.clamp(1, 8);
+            self.p.out.ts(&format!("float gl_ClipDistance [ {n} ] ;"), span);
+            self.p.out.nl();
         }
         if src.builtins_used.contains_key("gl_PointSize") {
             // GL ignores gl_PointSize unless GL_PROGRAM_POINT_SIZE is enabled; WebGPU points are
