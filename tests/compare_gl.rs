@@ -29,7 +29,6 @@ const SIZE: u32 = 128;
 /// Programs and test files whose pictures differ from OpenGL's, and why.
 const KNOWN: &[(&str, &str)] = &[
     ("corpus/point-sprite-particles", "gl_PointCoord on a triangle is undefined in GL; Mesa gives (0, 0), glsl-run the value of a one-pixel point, (0.5, 0.5)"),
-    ("fixme-inactive-uniform", "Mesa drops a uniform the optimiser finds unused; glsl-run's activity is token-level, so the uniform command succeeds"),
     (
         "fixme-sem-array-equality",
         "glsl-run FAILs, OpenGL PASSes: `==`/`!=` on arrays works, but a struct with an array member cannot be constructed from an array value, `P(float[2](...), 3)`: naga lays the member out with std140's 16-byte stride (\"Composing 0's component type is not expected\")",

@@ -9,6 +9,7 @@
 pub(crate) mod builtins;
 pub(crate) mod check;
 mod fold;
+pub(crate) mod live;
 pub(crate) mod ops;
 
 use crate::diag::{Diagnostic, FileId};

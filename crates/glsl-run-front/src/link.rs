@@ -6,9 +6,11 @@
 //! bindings. The result is a [`Plan`]; errors name both declarations involved.
 
 use crate::analyze::StageSrc;
+use crate::analyze::live::{self, Outputs};
 use crate::consteval::{self, Value};
 use crate::conventions::FIRST_BLOCK_BINDING;
 use crate::diag::{Diagnostic, FileId};
+use crate::hash::FxHashSet as HashSet;
 use crate::legacy;
 use crate::parse::{Interp, Item, Storage};
 use crate::source::{Span, Stage};
@@ -26,6 +28,9 @@ pub(crate) struct UDecl {
     pub span: Span,
     pub ty_range: Range<usize>,
     pub arr: Range<usize>,
+    /// Named in the stage's code: declared in the generated shader.
+    pub referenced: bool,
+    /// Active as GL decides: read by code that reaches an output (see `analyze/live.rs`).
     pub active: bool,
 }
 
@@ -48,6 +53,9 @@ impl PUniform {
     }
     pub fn active_in(&self, stage: Stage) -> bool {
         self.decl(stage).is_some_and(|d| d.active)
+    }
+    pub fn referenced_in(&self, stage: Stage) -> bool {
+        self.decl(stage).is_some_and(|d| d.referenced)
     }
 }
 
@@ -150,9 +158,11 @@ impl Plan {
         })
     }
 
-    /// Members of a stage's default uniform block, in order.
+    /// Members of a stage's default uniform block, in order: every uniform its code names,
+    /// active or not (an inactive one is read only by code whose result no output uses; it
+    /// keeps its initializer or zero, and is not in the reflection).
     pub fn stage_uniforms(&self, stage: Stage) -> impl Iterator<Item = &PUniform> {
-        self.uniforms.iter().filter(move |u| u.active_in(stage))
+        self.uniforms.iter().filter(move |u| u.referenced_in(stage))
     }
 }
 
@@ -235,8 +245,31 @@ fn stage_word(s: Stage) -> &'static str {
     }
 }
 
+/// Per stage (in the order given), the globals its outputs depend on, as GL's linker finds
+/// them: the fragment stage first, whose live inputs decide which vertex outputs count.
+/// `None` for a stage that could not be analysed (nothing is then dropped).
+fn live_per_stage<'s>(stages: &'s [StageSrc<'_>]) -> Vec<Option<HashSet<&'s str>>> {
+    let fs = stages.iter().position(|s| s.stage == Stage::Fragment);
+    let fs_live = fs.and_then(|i| live::live_globals(&stages[i], &Outputs::All));
+    stages
+        .iter()
+        .enumerate()
+        .map(|(i, s)| match s.stage {
+            Stage::Fragment if Some(i) == fs => fs_live.clone(),
+            Stage::Fragment => live::live_globals(s, &Outputs::All),
+            Stage::Vertex => match (fs, &fs_live) {
+                (None, _) => live::live_globals(s, &Outputs::All),
+                (Some(_), Some(read)) => live::live_globals(s, &Outputs::ReadByFragment(read)),
+                (Some(_), None) => None,
+            },
+        })
+        .collect()
+}
+
 fn uniforms(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
+    let live = live_per_stage(stages);
     for (si, s) in stages.iter().enumerate() {
+        let live_here = live.get(si).and_then(Option::as_ref);
         let structs = &s.parsed.structs;
         for item in &s.parsed.items {
             match item {
@@ -250,6 +283,7 @@ fn uniforms(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
                             continue;
                         }
                         let active = s.is_used(&d.name);
+                        let data_active = active && live_here.is_none_or(|l| l.contains(d.name.as_str()));
                         // The sampler part.
                         let mut leaves = Vec::new();
                         sampler_leaves(&d.name, &d.name, &d.ty, structs, &mut leaves);
@@ -314,7 +348,15 @@ fn uniforms(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
                             },
                             None => None,
                         };
-                        let decl = UDecl { stage: s.stage, file: s.file, span: d.span, ty_range: ty_range.clone(), arr: d.arr.clone(), active };
+                        let decl = UDecl {
+                            stage: s.stage,
+                            file: s.file,
+                            span: d.span,
+                            ty_range: ty_range.clone(),
+                            arr: d.arr.clone(),
+                            referenced: active,
+                            active: data_active,
+                        };
                         match plan.uniforms.iter_mut().find(|u| u.name == d.name) {
                             Some(u) => {
                                 let prev = u.decls[0].clone();
@@ -407,7 +449,7 @@ fn uniforms(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
             if !s.compat() {
                 continue;
             }
-            let decl = UDecl { stage: s.stage, file: s.file, span: s.builtins_used[name], ty_range: 0..0, arr: 0..0, active: true };
+            let decl = UDecl { stage: s.stage, file: s.file, span: s.builtins_used[name], ty_range: 0..0, arr: 0..0, referenced: true, active: true };
             match plan.uniforms.iter_mut().find(|u| u.name == *name) {
                 Some(u) => u.decls.push(decl),
                 None => {
@@ -420,11 +462,19 @@ fn uniforms(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
     for u in &plan.uniforms {
         if !u.decls.iter().any(|d| d.active) {
             let d0 = &u.decls[0];
-            let w = Diagnostic::warning(format!("uniform `{}` is declared but never used", u.name)).at(
-                d0.file,
-                d0.span,
-                "inactive: OpenGL drops it and reports no location for it",
-            );
+            let w = if u.decls.iter().any(|d| d.referenced) {
+                Diagnostic::warning(format!("uniform `{}` is read only by code whose result no output uses", u.name)).at(
+                    d0.file,
+                    d0.span,
+                    "inactive: OpenGL's linker removes that code, drops the uniform and reports no location for it",
+                )
+            } else {
+                Diagnostic::warning(format!("uniform `{}` is declared but never used", u.name)).at(
+                    d0.file,
+                    d0.span,
+                    "inactive: OpenGL drops it and reports no location for it",
+                )
+            };
             diags.push(w);
             plan.inactive.push(u.name.to_string());
         }

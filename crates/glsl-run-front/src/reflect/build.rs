@@ -279,11 +279,14 @@ pub(crate) fn build_reflection(srcs: &[StageSrc<'_>], plan: &link::Plan, layouts
     for u in &plan.uniforms {
         let mut start = None;
         for (si, (stage, blocks, lay)) in per_stage.iter().enumerate() {
-            if !u.active_in(*stage) {
+            if !u.referenced_in(*stage) {
                 continue;
             }
             let k = pos[si];
             pos[si] += 1;
+            if !u.active_in(*stage) {
+                continue;
+            }
             let (Some(structs), Some((lays, _))) = (structs_of(*stage), lay.first()) else { continue };
             let Some(l) = lays.get(k) else { continue };
             add_uniform(&mut uniforms, &mut name_buf, &mut start, &u.name, &u.ty, l, u.default.as_ref(), u.builtin, None, *stage, blocks[0].binding, structs);

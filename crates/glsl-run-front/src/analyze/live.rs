@@ -1,0 +1,436 @@
+//! Which globals a stage's outputs depend on: the activity OpenGL gives uniforms.
+//!
+//! A GL linker reports a uniform as active only when, after its optimiser has removed what
+//! cannot reach an output, some code still reads it (GL 4.6 section 7.3.1: "a uniform is
+//! considered active if it is determined by the compiler and linker that the uniform will
+//! actually be accessed when the executable code is executed"). Mesa removes a vertex output
+//! that the fragment shader never reads, then everything that only computed it; a uniform that
+//! only that computation read is inactive: `glGetUniformLocation` returns -1 and piglit's
+//! `uniform` command fails.
+//!
+//! This is a dependence analysis on the checked AST: every write (an assignment, `++`, a
+//! declaration's initializer, an `out` argument, a `return`) records which values it read,
+//! including the conditions it is under; from the stage's outputs (and every `discard`),
+//! everything they depend on is live. It is flow-insensitive and, where unsure, keeps more
+//! alive than Mesa would (a condition around a `break`/`return` is live with its function),
+//! never less: a uniform it calls inactive cannot change the picture.
+
+use super::StageSrc;
+use super::builtins::Sig;
+use super::check::{Dir, Ref};
+use crate::ast::{Callee, Cond, ExprId, ExprKind, StmtId, StmtKind, UnOp};
+use crate::hash::{FxHashMap as HashMap, FxHashSet as HashSet};
+use crate::parse::{Item, Storage};
+use crate::source::Stage;
+
+/// A value the analysis follows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+enum Value<'a> {
+    /// A global variable or a built-in, by name.
+    Global(&'a str),
+    Local(u32),
+    /// Parameter `k` of the function at item `i`.
+    Param(u32, u16),
+    /// What the function at item `i` returns.
+    Returned(u32),
+    /// Whether the function at item `i` runs at all (the conditions around its calls).
+    Called(u32),
+    /// Whether the statements under a condition run: the condition, and its enclosing one.
+    Control(u32),
+    /// What always counts: `discard`, stores the analysis cannot follow.
+    Effect,
+}
+
+/// What the stage's outputs are.
+pub(crate) enum Outputs<'x> {
+    /// Every output counts (the fragment stage; a vertex stage translated alone).
+    All,
+    /// A vertex stage whose fragment stage reads these inputs (user names and `gl_*`
+    /// built-in varyings by their fragment-stage names): other outputs are dropped, as GL
+    /// drops them. Outputs in blocks or with a `location` always count.
+    ReadByFragment(&'x HashSet<&'x str>),
+}
+
+/// The globals and built-ins (by name) the stage's outputs depend on; `None` when the stage
+/// was not fully checked (an error elsewhere), where nothing can be dropped.
+pub(crate) fn live_globals<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>) -> Option<HashSet<&'s str>> {
+    let ast = &src.parsed.ast;
+    if src.checked.refs.len() < ast.exprs.len() {
+        return None;
+    }
+    let main = src.parsed.items.iter().position(|i| matches!(i, Item::Function { name, block: Some(_), .. } if name == "main"))? as u32;
+    let mut graph = Graph { src, deps: HashMap::default(), function: main, control: Value::Called(main), controls: 0 };
+    // Functions `main` reaches, each once (a call of a prototype is a call of its definition).
+    let mut reached = vec![main];
+    let mut k = 0;
+    while let Some(&f) = reached.get(k) {
+        k += 1;
+        for &(caller, callee) in &src.checked.calls {
+            let callee = definition(src, callee);
+            if caller == f && !reached.contains(&callee) {
+                reached.push(callee);
+            }
+        }
+    }
+    for &f in &reached {
+        if let Some(Item::Function { block: Some(body), .. }) = src.parsed.items.get(f as usize) {
+            graph.function = f;
+            graph.control = Value::Called(f);
+            graph.stmt(*body);
+        }
+    }
+    // Global initializers that are not constant run before `main`.
+    graph.control = Value::Called(main);
+    for item in &src.parsed.items {
+        if let Item::Var { quals, decls, .. } = item
+            && quals.storage() != Some(Storage::Uniform)
+        {
+            for d in decls {
+                if let Some(init) = d.init_expr {
+                    let read = graph.read(init);
+                    graph.depend(Value::Global(d.name.as_str()), read);
+                }
+            }
+        }
+    }
+    let mut live: HashSet<Value<'s>> = HashSet::default();
+    let mut work = vec![Value::Effect];
+    for name in roots(src, outputs) {
+        work.push(Value::Global(name));
+    }
+    while let Some(v) = work.pop() {
+        if !live.insert(v) {
+            continue;
+        }
+        if let Some(deps) = graph.deps.get(&v) {
+            work.extend(deps.iter().copied().filter(|d| !live.contains(d)));
+        }
+    }
+    Some(live.into_iter().filter_map(|v| if let Value::Global(n) = v { Some(n) } else { None }).collect())
+}
+
+/// The item that defines the function at item `f`: `f` itself, or for a prototype the
+/// definition with the same name and parameter types.
+fn definition(src: &StageSrc<'_>, f: u32) -> u32 {
+    let items = &src.parsed.items;
+    let Some(Item::Function { name, params, block: None, .. }) = items.get(f as usize) else { return f };
+    items
+        .iter()
+        .position(|i| {
+            matches!(i, Item::Function { name: n, params: p, block: Some(_), .. }
+                if n == name && p.len() == params.len() && p.iter().zip(params).all(|(a, b)| a.ty == b.ty))
+        })
+        .map_or(f, |d| d as u32)
+}
+
+/// The names of the stage's outputs that count.
+fn roots<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>) -> Vec<&'s str> {
+    let mut out: Vec<&'s str> = Vec::new();
+    let builtin = |n: &'static str| -> Option<&'s str> { src.builtins_used.get_key_value(n).map(|(k, _)| *k) };
+    let fixed: &[&'static str] = match src.stage {
+        Stage::Fragment => &["gl_FragColor", "gl_FragData", "gl_FragDepth", "gl_SampleMask"],
+        Stage::Vertex => &["gl_Position", "gl_PointSize", "gl_ClipDistance", "gl_ClipVertex"],
+    };
+    out.extend(fixed.iter().filter_map(|n| builtin(n)));
+    if src.stage == Stage::Vertex {
+        for (vs_name, fs_name, _) in crate::legacy::VARYINGS {
+            let wanted = match outputs {
+                Outputs::All => true,
+                Outputs::ReadByFragment(read) => read.contains(fs_name),
+            };
+            if wanted && let Some(n) = builtin(vs_name) {
+                out.push(n);
+            }
+        }
+    }
+    let is_output = |storage: Option<Storage>| match src.stage {
+        Stage::Fragment => storage == Some(Storage::Out),
+        Stage::Vertex => matches!(storage, Some(Storage::Out | Storage::Varying)),
+    };
+    for item in &src.parsed.items {
+        match item {
+            Item::Var { quals, decls, .. } if is_output(quals.storage()) => {
+                for d in decls {
+                    let counts = match outputs {
+                        Outputs::All => true,
+                        Outputs::ReadByFragment(read) => read.contains(d.name.as_str()) || quals.layout("location").is_some(),
+                    };
+                    if counts {
+                        out.push(d.name.as_str());
+                    }
+                }
+            }
+            Item::Block { quals, members, instance, .. } if is_output(quals.storage()) => match instance {
+                Some(i) => out.push(i.name.as_str()),
+                None => out.extend(members.iter().map(|m| m.name.as_str())),
+            },
+            _ => {}
+        }
+    }
+    out
+}
+
+struct Graph<'s, 'a> {
+    src: &'s StageSrc<'a>,
+    /// What each value was computed from (each write adds what it read and its control).
+    deps: HashMap<Value<'s>, Vec<Value<'s>>>,
+    function: u32,
+    /// The condition the statements being walked run under.
+    control: Value<'s>,
+    controls: u32,
+}
+
+impl<'s, 'a> Graph<'s, 'a> {
+    fn text(&self, t: u32) -> &'s str {
+        self.src.toks.get(t as usize).map_or("", |t| t.text)
+    }
+
+    fn depend(&mut self, target: Value<'s>, mut read: Vec<Value<'s>>) {
+        read.push(self.control);
+        self.deps.entry(target).or_default().extend(read);
+    }
+
+    /// Runs `f` under a new condition computed from `read` (and the current condition).
+    fn under(&mut self, read: Vec<Value<'s>>, f: impl FnOnce(&mut Self)) {
+        let control = Value::Control(self.controls);
+        self.controls += 1;
+        self.depend(control, read);
+        let outer = std::mem::replace(&mut self.control, control);
+        f(self);
+        self.control = outer;
+    }
+
+    fn stmt(&mut self, s: StmtId) {
+        let ast = &self.src.parsed.ast;
+        let checked = &self.src.checked;
+        let stmt = *ast.stmt(s);
+        match stmt.kind {
+            StmtKind::Expr(e) => {
+                self.read(e);
+            }
+            StmtKind::Decl(d) => {
+                let first = checked.decl_locals.get(d as usize).copied().unwrap_or(0);
+                let Some(decl) = ast.decls.get(d as usize) else { return };
+                for (k, v) in decl.vars.iter().enumerate() {
+                    if let Some(init) = v.init {
+                        let read = self.read(init);
+                        self.depend(Value::Local(first + k as u32), read);
+                    }
+                }
+            }
+            StmtKind::Block(list) => {
+                for &child in ast.list(list) {
+                    self.stmt(child);
+                }
+            }
+            StmtKind::If { cond, then, els } => {
+                let read = self.read(cond);
+                self.under(read, |g| {
+                    g.stmt(then);
+                    if let Some(e) = els {
+                        g.stmt(e);
+                    }
+                });
+            }
+            StmtKind::Switch { selector, body } => {
+                let read = self.read(selector);
+                self.under(read, |g| {
+                    for &child in ast.list(body) {
+                        g.stmt(child);
+                    }
+                });
+            }
+            StmtKind::Case(_) | StmtKind::Default | StmtKind::Empty => {}
+            StmtKind::While { cond, body } => {
+                let read = self.cond(s, cond);
+                self.under(read, |g| g.stmt(body));
+            }
+            StmtKind::DoWhile { body, cond } => {
+                let read = self.read(cond);
+                self.under(read, |g| g.stmt(body));
+            }
+            StmtKind::For { init, cond, step, body } => {
+                if let Some(i) = init {
+                    self.stmt(i);
+                }
+                let read = cond.map(|c| self.cond(s, c)).unwrap_or_default();
+                self.under(read, |g| {
+                    if let Some(st) = step {
+                        g.read(st);
+                    }
+                    g.stmt(body);
+                });
+            }
+            StmtKind::Break | StmtKind::Continue => {
+                // Whether the rest of the loop runs depends on the conditions around it.
+                let control = self.control;
+                self.depend(Value::Called(self.function), vec![control]);
+            }
+            StmtKind::Discard => {
+                let control = self.control;
+                self.depend(Value::Effect, vec![control]);
+            }
+            StmtKind::Return(value) => {
+                let read = value.map(|e| self.read(e)).unwrap_or_default();
+                self.depend(Value::Returned(self.function), read);
+                let control = self.control;
+                self.depend(Value::Called(self.function), vec![control]);
+            }
+        }
+    }
+
+    /// A loop condition: an expression, or a declaration whose value is the condition.
+    fn cond(&mut self, s: StmtId, cond: Cond) -> Vec<Value<'s>> {
+        match cond {
+            Cond::Expr(e) => self.read(e),
+            Cond::Decl { init, .. } => {
+                let read = self.read(init);
+                match self.src.checked.cond_locals.get(&s) {
+                    Some(&local) => {
+                        self.depend(Value::Local(local), read);
+                        vec![Value::Local(local)]
+                    }
+                    None => read,
+                }
+            }
+        }
+    }
+
+    fn ident(&self, e: ExprId, t: u32) -> Option<Value<'s>> {
+        match self.src.checked.reference(e) {
+            Ref::Local(i) => Some(Value::Local(i)),
+            Ref::Param(k) => Some(Value::Param(self.function, k)),
+            Ref::Global | Ref::Builtin => Some(Value::Global(self.text(t))),
+            _ => None,
+        }
+    }
+
+    /// The variable an l-value stores to, and what its indices read.
+    fn place(&mut self, e: ExprId) -> (Value<'s>, Vec<Value<'s>>) {
+        let kind = self.src.parsed.ast.expr(e).kind;
+        match kind {
+            ExprKind::Ident(t) => (self.ident(e, t).unwrap_or(Value::Effect), Vec::new()),
+            ExprKind::Index(base, index) => {
+                let (target, mut read) = self.place(base);
+                read.extend(self.read(index));
+                (target, read)
+            }
+            ExprKind::Field { base, .. } => self.place(base),
+            // Not an l-value the checker allowed: whatever it is, it counts.
+            _ => {
+                let read = self.read(e);
+                (Value::Effect, read)
+            }
+        }
+    }
+
+    fn store(&mut self, lhs: ExprId, mut read: Vec<Value<'s>>, reads_itself: bool) -> Value<'s> {
+        let (target, index_read) = self.place(lhs);
+        read.extend(index_read);
+        if reads_itself {
+            read.push(target);
+        }
+        self.depend(target, read);
+        target
+    }
+
+    /// What the value of `e` is computed from; the writes inside it are recorded.
+    fn read(&mut self, e: ExprId) -> Vec<Value<'s>> {
+        let ast = &self.src.parsed.ast;
+        let kind = ast.expr(e).kind;
+        match kind {
+            ExprKind::Ident(t) => self.ident(e, t).into_iter().collect(),
+            ExprKind::Int { .. } | ExprKind::Float { .. } | ExprKind::Bool(_) | ExprKind::Length(_) => Vec::new(),
+            ExprKind::Unary(op, x) if op.is_step() => {
+                let target = self.store(x, Vec::new(), true);
+                vec![target]
+            }
+            ExprKind::Unary(UnOp::Neg | UnOp::Plus | UnOp::Not | UnOp::BitNot | _, x) => self.read(x),
+            ExprKind::Binary(op, a, b) => {
+                let mut read = self.read(a);
+                if matches!(op, crate::ast::BinOp::And | crate::ast::BinOp::Or) {
+                    // The right side runs only for some values of the left.
+                    let mut right = Vec::new();
+                    self.under(read.clone(), |g| right = g.read(b));
+                    read.extend(right);
+                } else {
+                    read.extend(self.read(b));
+                }
+                read
+            }
+            ExprKind::Assign { op, lhs, rhs } => {
+                let read = self.read(rhs);
+                let target = self.store(lhs, read, op.is_some());
+                vec![target]
+            }
+            ExprKind::Ternary(c, a, b) => {
+                let mut read = self.read(c);
+                let mut arms = Vec::new();
+                self.under(read.clone(), |g| {
+                    arms = g.read(a);
+                    arms.extend(g.read(b));
+                });
+                read.extend(arms);
+                read
+            }
+            ExprKind::Comma(a, b) => {
+                self.read(a);
+                self.read(b)
+            }
+            ExprKind::Index(base, index) => {
+                let mut read = self.read(base);
+                read.extend(self.read(index));
+                read
+            }
+            ExprKind::Field { base, .. } => self.read(base),
+            ExprKind::Call { callee, args } => {
+                let args: Vec<ExprId> = ast.list(args).to_vec();
+                match (callee, self.src.checked.reference(e)) {
+                    (Callee::Name(_), Ref::UserCall(f)) => self.user_call(f, &args),
+                    (Callee::Name(_), Ref::BuiltinCall(sig)) => self.builtin_call(sig, &args),
+                    _ => args.iter().flat_map(|&a| self.read(a)).collect(),
+                }
+            }
+        }
+    }
+
+    fn user_call(&mut self, f: u32, args: &[ExprId]) -> Vec<Value<'s>> {
+        let dirs = self.src.checked.param_dirs.get(&f).cloned().unwrap_or_default();
+        let f = definition(self.src, f);
+        let control = self.control;
+        self.deps.entry(Value::Called(f)).or_default().push(control);
+        for (k, &arg) in args.iter().enumerate() {
+            let param = Value::Param(f, k as u16);
+            match dirs.get(k).copied().unwrap_or(Dir::In) {
+                Dir::In | Dir::ConstIn => {
+                    let read = self.read(arg);
+                    self.depend(param, read);
+                }
+                Dir::Out => {
+                    self.store(arg, vec![param], false);
+                }
+                Dir::InOut => {
+                    let read = self.read(arg);
+                    self.depend(param, read);
+                    self.store(arg, vec![param], false);
+                }
+            }
+        }
+        vec![Value::Returned(f)]
+    }
+
+    fn builtin_call(&mut self, sig: &Sig, args: &[ExprId]) -> Vec<Value<'s>> {
+        let mut read = Vec::new();
+        for (k, &arg) in args.iter().enumerate() {
+            if sig.outs & (1 << k) == 0 {
+                read.extend(self.read(arg));
+            }
+        }
+        for (k, &arg) in args.iter().enumerate() {
+            if sig.outs & (1 << k) != 0 {
+                self.store(arg, read.clone(), false);
+            }
+        }
+        read
+    }
+}
