@@ -1,10 +1,12 @@
 //! Every program in `shaders-glsl/` translates; its WGSL, the GLSL handed to naga and its
 //! reflection are pinned as insta snapshots in `snapshots/wgsl/`, `snapshots/naga/` and
 //! `snapshots/reflect/`; no snapshot there lacks a program;
-//! and every emitted WGSL file passes the `naga` and `tint` command-line validators.
+//! and every emitted WGSL file passes naga's own WGSL front end and validator in this process,
+//! and the `naga` and `tint` command-line validators where they are installed (a missing one is
+//! skipped with a note, or is a failure when `CI` is set: `glsl_run_tests::installed_tools`).
 
 use glsl_run_front::{Stage, render_text, translate};
-use glsl_run_tests::{load, programs, root, run_tool};
+use glsl_run_tests::{EXTERNAL_WGSL_VALIDATORS, installed_tools, load, programs, root, run_tool};
 use std::collections::BTreeSet;
 
 const BASE: &str = "shaders-glsl";
@@ -96,11 +98,21 @@ fn no_unreferenced_snapshots() {
     assert!(stale.is_empty(), "snapshots without a program (delete them): {stale:?}");
 }
 
+/// What the WGSL is held to in this process: naga's WGSL front end, then its validator with the
+/// capabilities the front end validates its own module with
+/// (`crates/glsl-run-front/src/pipeline.rs`), so the text round-trips to a module as valid.
+fn naga_crate_accepts(wgsl: &str, path: &str) -> Result<(), String> {
+    let module = naga::front::wgsl::parse_str(wgsl).map_err(|e| e.emit_to_string_with_path(wgsl, path))?;
+    let capabilities = naga::valid::Capabilities::MULTISAMPLED_SHADING;
+    naga::valid::Validator::new(naga::valid::ValidationFlags::all(), capabilities).validate(&module).map_err(|e| e.emit_to_string_with_path(wgsl, path))?;
+    Ok(())
+}
+
 #[test]
 fn naga_and_tint_accept_every_emitted_wgsl() {
     let out = root().join("target").join("wgsl-check");
     std::fs::create_dir_all(&out).expect("create target/wgsl-check");
-    let mut failures = Vec::new();
+    let (validators, mut failures) = installed_tools(&EXTERNAL_WGSL_VALIDATORS, "naga_and_tint_accept_every_emitted_wgsl");
     let mut checked = 0;
     for p in programs(BASE) {
         let (files, stages) = load(&p);
@@ -109,15 +121,27 @@ fn naga_and_tint_accept_every_emitted_wgsl() {
             let path = out.join(format!("{}.{}.wgsl", p.snapshot_name(BASE), ext(s.stage)));
             std::fs::write(&path, &s.wgsl).expect("write wgsl");
             let ps = path.to_string_lossy().into_owned();
-            if let Err(e) = run_tool("naga", &[&ps]) {
-                failures.push(format!("naga {ps}:\n{e}"));
+            if let Err(e) = naga_crate_accepts(&s.wgsl, &ps) {
+                failures.push(format!("the naga crate's WGSL front end and validator {ps}:\n{e}"));
             }
-            if let Err(e) = run_tool("tint", &[&ps, "--format", "wgsl", "-o", "/dev/null"]) {
-                failures.push(format!("tint {ps}:\n{e}"));
+            for (tool, args_after_file) in &validators {
+                let mut args = vec![ps.as_str()];
+                args.extend_from_slice(args_after_file);
+                if let Err(e) = run_tool(tool.command, &args) {
+                    failures.push(format!("{} {ps}:\n{e}", tool.command));
+                }
             }
             checked += 1;
         }
     }
     assert!(checked > 50, "only {checked} WGSL files were checked");
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn the_in_process_validator_refuses_wrong_wgsl() {
+    for wrong in ["fn f( {", "fn f() -> f32 { return 1u; }", "@fragment fn main() -> @location(0) vec4<f32> { return undefined_name; }"] {
+        assert!(naga_crate_accepts(wrong, "wrong.wgsl").is_err(), "naga accepted {wrong:?}");
+    }
+    assert_eq!(naga_crate_accepts("@fragment fn main() -> @location(0) vec4<f32> { return vec4<f32>(1.0); }", "right.wgsl"), Ok(()));
 }
