@@ -8,6 +8,7 @@ mod bench;
 mod grade;
 mod lab;
 mod render;
+mod shaders;
 mod test;
 mod translate;
 mod watch;

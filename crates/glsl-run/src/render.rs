@@ -1,7 +1,8 @@
 //! `glsl-run render`: a program drawn on a scene (or the built-in lit sphere) to a PNG, with a
 //! report of which uniforms were filled from where.
 
-use crate::translate::{Format, load_program, print_diags, program_stem};
+use crate::shaders::{LoadedProgram, ShaderArgs, load_program, resolve};
+use crate::translate::{Format, print_diags};
 use anyhow::{Context, Result, bail};
 use glsl_run_front::translate;
 use glsl_run_gpu::{BackendChoice, Gpu};
@@ -11,10 +12,8 @@ use std::time::{Duration, Instant};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// The program: a vertex and a fragment shader, or a path without extension naming both
-    /// (`shaders-glsl/lecture/directional-light`).
-    #[arg(required = true, num_args = 1..=2, value_name = "SHADER")]
-    files: Vec<String>,
+    #[command(flatten)]
+    shaders: ShaderArgs,
     /// Scene file (TOML); without it, a lit sphere with one directional light.
     #[arg(long, value_name = "SCENE")]
     scene: Option<PathBuf>,
@@ -96,7 +95,13 @@ pub fn run(args: Args) -> u8 {
 fn run_inner(args: Args) -> Result<u8> {
     let mut steps: Vec<(&str, Duration)> = Vec::new();
     let t0 = Instant::now();
-    let (files, stages, pre) = load_program(&args.files, None)?;
+    let resolved = resolve(&args.shaders)?;
+    let LoadedProgram { files, stages, reading: pre, notes } = load_program(&resolved)?;
+    if !args.quiet {
+        for n in &notes {
+            eprintln!("{n}");
+        }
+    }
     if pre.iter().any(glsl_run_front::Diagnostic::is_error) {
         print_diags(&pre, &files, args.format, None);
         return Ok(1);
@@ -115,7 +120,7 @@ fn run_inner(args: Args) -> Result<u8> {
         }
         scene.window.samples = Some(n);
     }
-    let output = args.output.clone().unwrap_or_else(|| PathBuf::from(format!("{}.png", program_stem(&args.files[0]))));
+    let output = args.output.clone().unwrap_or_else(|| PathBuf::from(format!("{}.png", resolved.program)));
     let t = Instant::now();
     let translation = match translate(&files, &stages) {
         Ok(mut t) => {

@@ -1,5 +1,6 @@
 //! `glsl-run translate`: shaders in, WGSL and a reflection out, diagnostics at the user's lines.
 
+use crate::shaders::{LoadedProgram, ShaderArgs, load_program, resolve};
 use anyhow::{Context, Result, bail};
 use glsl_run_front::{SourceFile, Stage, render_json, render_text, translate};
 use std::io::{Read, Write};
@@ -7,14 +8,11 @@ use std::path::{Path, PathBuf};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Shader files: a vertex and a fragment shader, or one of them. The stage comes from the
-    /// extension (.vert .vs .vsh .vertexshader .glslv / .frag .fs .fsh .fragmentshader .glslf)
-    /// or from --stage. `-` reads standard input. A path without extension names a program:
-    /// `lecture/phong` is `lecture/phong.vert` and `lecture/phong.frag`.
-    #[arg(required = true, num_args = 1..=2, value_name = "FILE")]
-    files: Vec<String>,
-    /// Stage of a single file whose extension does not tell (or of standard input).
-    #[arg(long, value_enum)]
+    #[command(flatten)]
+    shaders: ShaderArgs,
+    /// The stage of the one file named: --vertex FILE and --fragment FILE say it for any file;
+    /// this is kept for scripts written before them.
+    #[arg(long, value_enum, hide = true)]
     stage: Option<StageArg>,
     /// Write <name>.vert.wgsl, <name>.frag.wgsl and <name>.reflect.json into DIR instead of
     /// printing the WGSL.
@@ -78,77 +76,21 @@ pub fn write_atomic(path: &Path, data: &[u8]) -> Result<()> {
     result
 }
 
-fn stage_of(path: &str, arg: Option<StageArg>, count: usize) -> Result<Stage> {
-    if let Some(s) = Stage::from_path(path) {
-        if let Some(a) = arg
-            && count == 1
-        {
-            return Ok(match a {
-                StageArg::Vertex => Stage::Vertex,
-                StageArg::Fragment => Stage::Fragment,
-            });
-        }
-        return Ok(s);
-    }
-    match (arg, count) {
-        (Some(StageArg::Vertex), 1) => Ok(Stage::Vertex),
-        (Some(StageArg::Fragment), 1) => Ok(Stage::Fragment),
-        (Some(_), _) => bail!("--stage applies to a single file; name the stages of {path} by extension (.vert/.frag)"),
-        (None, _) => {
-            bail!("cannot tell the stage of {path}: use an extension (.vert .vs .vsh .vertexshader .glslv / .frag .fs .fsh .fragmentshader .glslf) or --stage")
-        }
-    }
-}
-
-/// Loads the files of a program: the sources and each one's stage. Invalid UTF-8 is reported as
-/// a diagnostic at its position (exit 1); missing files are usage errors (exit 2).
-/// A program named by its stem (`shaders-glsl/lecture/phong` for `phong.vert` + `phong.frag`).
-pub fn expand_stem(paths: &[String], stage: Option<StageArg>) -> Vec<String> {
-    if let [p] = paths
-        && p != "-"
-        && stage.is_none()
-        && Stage::from_path(p).is_none()
-        && !Path::new(p).is_file()
-    {
-        let found: Vec<String> =
-            ["vert", "vs", "vsh", "glslv", "frag", "fs", "fsh", "glslf"].iter().map(|e| format!("{p}.{e}")).filter(|c| Path::new(c).is_file()).collect();
-        if !found.is_empty() {
-            return found;
-        }
-    }
-    paths.to_vec()
-}
-
-/// A program as read: its files, each stage's file, and diagnostics about the reading itself
-/// (bytes that are not UTF-8).
-pub type Loaded = (Vec<SourceFile>, Vec<(Stage, usize)>, Vec<glsl_run_front::Diagnostic>);
-
-pub fn load_program(paths: &[String], stage: Option<StageArg>) -> Result<Loaded> {
-    let paths = &expand_stem(paths, stage)[..];
-    let mut files = Vec::new();
-    let mut stages = Vec::new();
-    let mut diags = Vec::new();
-    if paths.iter().filter(|p| p.as_str() == "-").count() > 1 {
-        bail!("standard input can be read only once");
-    }
-    for p in paths {
-        let st = stage_of(p, stage, paths.len())?;
-        let f = match read_source(p)? {
-            Ok(f) => f,
-            Err((f, span)) => {
-                // GL drivers take such bytes in comments (Latin-1 files); outside one the
-                // lexer reports the `@` they are read as.
-                let d = glsl_run_front::Diagnostic::warning("the file is not UTF-8 text: bytes that are not are read as `@`")
-                    .at(files.len(), span, "first such byte")
-                    .note("save the file as UTF-8 to keep its characters");
-                diags.push(d);
-                f
-            }
+/// The shaders of `translate`: its hidden `--stage S FILE` is `--S FILE`.
+fn shader_args(args: &Args) -> Result<ShaderArgs> {
+    let mut shaders = args.shaders.clone();
+    if let Some(stage) = args.stage {
+        let ([file], None, None) = (&shaders.files[..], &shaders.vertex, &shaders.fragment) else {
+            bail!("--stage applies to a single file; say each file's stage with --vertex FILE and --fragment FILE")
         };
-        stages.push((st, files.len()));
-        files.push(f);
+        let file = Some(file.clone());
+        match stage {
+            StageArg::Vertex => shaders.vertex = file,
+            StageArg::Fragment => shaders.fragment = file,
+        }
+        shaders.files.clear();
     }
-    Ok((files, stages, diags))
+    Ok(shaders)
 }
 
 pub fn run(args: Args) -> u8 {
@@ -156,7 +98,11 @@ pub fn run(args: Args) -> u8 {
 }
 
 fn run_inner(args: Args) -> Result<u8> {
-    let (files, stages, pre) = load_program(&args.files, args.stage)?;
+    let resolved = resolve(&shader_args(&args)?)?;
+    let LoadedProgram { files, stages, reading: pre, notes } = load_program(&resolved)?;
+    for n in &notes {
+        eprintln!("{n}");
+    }
     if pre.iter().any(glsl_run_front::Diagnostic::is_error) {
         print_diags(&pre, &files, args.format, None);
         return Ok(1);
@@ -183,7 +129,7 @@ fn run_inner(args: Args) -> Result<u8> {
     };
     if let Some(dir) = &args.out_dir {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-        let stem = program_stem(&args.files[0]);
+        let stem = &resolved.program;
         let mut outputs: Vec<(PathBuf, Vec<u8>)> = Vec::new();
         for s in &t.stages {
             let ext = match s.stage {
@@ -222,14 +168,6 @@ fn run_inner(args: Args) -> Result<u8> {
         }
     }
     Ok(0)
-}
-
-/// `shaders/phong.vert` → `phong`.
-pub fn program_stem(path: &str) -> String {
-    if path == "-" {
-        return "stdin".into();
-    }
-    Path::new(path).file_stem().map_or("program".into(), |s| s.to_string_lossy().into_owned())
 }
 
 pub fn print_diags(diags: &[glsl_run_front::Diagnostic], files: &[SourceFile], format: Format, extra: Option<serde_json::Value>) {

@@ -3,7 +3,8 @@
 //! shader error. The files are polled (every 200 ms) for a new modification time or size.
 
 use crate::render::BackendArg;
-use crate::translate::{Format, load_program, print_diags, program_stem};
+use crate::shaders::{LoadedProgram, ShaderArgs, load_program, resolve};
+use crate::translate::{Format, print_diags};
 use anyhow::Result;
 use glsl_run_gpu::Gpu;
 use glsl_run_scene::Scene;
@@ -12,9 +13,8 @@ use std::time::{Duration, SystemTime};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// The program: a vertex and a fragment shader, or a path without extension naming both.
-    #[arg(required = true, num_args = 1..=2, value_name = "SHADER")]
-    files: Vec<String>,
+    #[command(flatten)]
+    shaders: ShaderArgs,
     /// Scene file (TOML), watched too; without it, the built-in lit sphere.
     #[arg(long, value_name = "SCENE")]
     scene: Option<PathBuf>,
@@ -35,8 +35,9 @@ pub fn run(args: Args) -> u8 {
 
 fn run_inner(args: Args) -> Result<u8> {
     let gpu = Gpu::new(args.backend.choice())?;
-    let output = args.output.clone().unwrap_or_else(|| PathBuf::from(format!("{}.png", program_stem(&args.files[0]))));
-    let mut watched: Vec<PathBuf> = crate::translate::expand_stem(&args.files, None).iter().map(PathBuf::from).collect();
+    let resolved = resolve(&args.shaders)?;
+    let output = args.output.clone().unwrap_or_else(|| PathBuf::from(format!("{}.png", resolved.program)));
+    let mut watched: Vec<PathBuf> = resolved.shaders.iter().filter(|n| n.path != "-").map(|n| PathBuf::from(&n.path)).collect();
     if let Some(s) = &args.scene {
         watched.push(s.clone());
     }
@@ -59,13 +60,17 @@ fn run_inner(args: Args) -> Result<u8> {
 /// One translate and render; every failure is printed, none ends the watch.
 fn once(gpu: &Gpu, args: &Args, output: &std::path::Path) {
     let stamp = chrono_free_time();
-    let (files, stages, pre) = match load_program(&args.files, None) {
+    let loaded = resolve(&args.shaders).and_then(|r| load_program(&r));
+    let LoadedProgram { files, stages, reading: pre, notes } = match loaded {
         Ok(x) => x,
         Err(e) => {
             eprintln!("[{stamp}] error: {e:#} (keeping the last picture)");
             return;
         }
     };
+    for n in &notes {
+        eprintln!("{n}");
+    }
     if pre.iter().any(glsl_run_front::Diagnostic::is_error) {
         print_diags(&pre, &files, Format::Text, None);
         eprintln!("[{stamp}] not rendered: fix the errors above (keeping the last picture)");
