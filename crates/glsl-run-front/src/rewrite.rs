@@ -568,6 +568,26 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                 self.p.out.t(";", span);
                 self.p.out.nl();
             }
+            // Fragment inputs no vertex output writes (see `link::varyings`): an output at the
+            // same location that nothing writes, so the stages' interfaces match.
+            for v in self.p.plan.varyings.iter().filter(|v| !v.builtin && v.vs.is_none()) {
+                let Some(fs_side) = &v.fs else { continue };
+                let span = fs_side.span;
+                self.layout_location(v.location, span);
+                self.varying_quals(v, span);
+                self.p.out.t("out", span);
+                let name = format!("glsl_run_unwritten_{}", v.name);
+                if let GlType::Array(e, n) = &v.ty {
+                    self.p.out.t(&e.to_string(), span);
+                    self.p.out.t(&name, span);
+                    self.p.out.ts(&format!("[ {n} ]"), span);
+                } else {
+                    self.p.out.t(&v.ty.name(), span);
+                    self.p.out.t(&name, span);
+                }
+                self.p.out.t(";", span);
+                self.p.out.nl();
+            }
             for name in legacy::IGNORED_VS_OUTPUTS {
                 if src.builtins_used.contains_key(name) {
                     let span = use_span(name);

@@ -135,6 +135,25 @@ fn bytes_that_are_not_utf8_warn_in_comments_and_fail_outside() {
 }
 
 #[test]
+fn a_fragment_input_no_vertex_output_writes_is_a_warning() {
+    // A typo (`TexCoord` for the vertex shader's `TexCoord0`): OpenGL links the program with
+    // the input undefined, so glsl-run warns at the input, says what it reads, and runs.
+    let d = tmpdir("unwritten");
+    let (vs, fs) = (d.join("t.vert"), d.join("t.frag"));
+    std::fs::write(
+        &vs,
+        "#version 330 core\nin vec4 VertexPosition;\nout vec2 TexCoord0;\nvoid main() { TexCoord0 = vec2(1); gl_Position = VertexPosition; }\n",
+    )
+    .expect("write");
+    std::fs::write(&fs, "#version 330 core\nin vec2 TexCoord;\nout vec4 c;\nvoid main() { c = vec4(TexCoord, 0.0, 1.0); }\n").expect("write");
+    let o = run(&["translate", &vs.to_string_lossy(), &fs.to_string_lossy()]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let err = text(&o.stderr);
+    assert!(err.contains("warning: fragment shader input `TexCoord` is not written by the vertex shader") && err.contains("t.frag:2:9"), "{err}");
+    assert!(err.contains("reads 0") && err.contains("geometry"), "{err}");
+}
+
+#[test]
 fn warnings_for_inactive_uniforms_do_not_fail() {
     let d = tmpdir("warn");
     let src = d.join("w.frag");

@@ -1,0 +1,6 @@
+#version 330 core
+in vec4 VertexPosition;
+out VertexData {
+    vec4 color;
+} outputs;
+void main() { outputs.color = vec4(1); gl_Position = VertexPosition; }
