@@ -278,7 +278,16 @@ impl<'a> Planner<'_, 'a> {
                 let first = self.checked.decl_locals.get(d as usize).copied().unwrap_or(0);
                 let vars: Vec<u32> = ast.decls[d as usize].vars.iter().map(|v| v.name).collect();
                 for (k, tok) in vars.into_iter().enumerate() {
-                    self.declare_local(first + k as u32, tok, scope, type_or_fn);
+                    let id = first + k as u32;
+                    // A redeclaration that sizes an earlier local is that local.
+                    if let Some(&earlier) = self.checked.redeclared.get(&id) {
+                        if let Some(name) = self.out.renames.get(&earlier).cloned() {
+                            self.out.tok_renames.insert(tok, name.clone());
+                            self.out.renames.insert(id, name);
+                        }
+                        continue;
+                    }
+                    self.declare_local(id, tok, scope, type_or_fn);
                 }
                 return; // declared into the enclosing scope
             }
@@ -347,6 +356,9 @@ impl<'a> Planner<'_, 'a> {
                     // Sizes that are not literals (a local `const`): written as numbers.
                     needs |= ast.dims(v.dims).iter().chain(ast.dims(decl.ty.dims)).any(|d| d.is_none_or(|x| !matches!(ast.expr(x).kind, ExprKind::Int { .. })));
                 }
+                // A redeclaration that sizes an earlier local is written as an assignment.
+                let first = self.checked.decl_locals.get(d as usize).copied().unwrap_or(0);
+                needs |= (0..decl.vars.len() as u32).any(|k| self.checked.redeclared.contains_key(&(first + k)));
             }
             StmtKind::Block(list) => {
                 for &c in ast.list(list) {

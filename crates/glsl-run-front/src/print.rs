@@ -624,6 +624,10 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
         let ast = self.ast();
         let decl = &ast.decls[d as usize];
         let first = self.src.checked.decl_locals.get(d as usize).copied().unwrap_or(0);
+        if (0..decl.vars.len() as u32).any(|k| self.src.checked.redeclared.contains_key(&(first + k))) {
+            self.decl_with_redeclarations(d);
+            return;
+        }
         let inline_struct = matches!(decl.ty.base, TypeBase::Struct(_));
         let span = decl.span;
         let separate = !inline_struct && decl.vars.iter().any(|v| v.init.is_some_and(|i| self.low.expr_has(i, HAS_HOIST)));
@@ -775,6 +779,40 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             self.continue_stmt(end_of(span));
         }
         self.out.t("}", end_of(span));
+    }
+
+    /// A declaration that redeclares an implicitly sized local (`float a[] = float[](0, 1);`,
+    /// GLSL 1.20 section 4.1.9): that name's initializer is an assignment to the local
+    /// declared before (whose declaration has the size); other names are declared one by one.
+    fn decl_with_redeclarations(&mut self, d: u32) {
+        let ast = self.ast();
+        let decl = &ast.decls[d as usize];
+        let first = self.src.checked.decl_locals.get(d as usize).copied().unwrap_or(0);
+        for (k, v) in decl.vars.iter().enumerate() {
+            let id = first + k as u32;
+            if let Some(i) = v.init {
+                self.pre(i);
+            }
+            let n = self.name_of(v.name);
+            if !self.src.checked.redeclared.contains_key(&id) {
+                let Some(l) = self.src.checked.locals.get(id as usize) else { continue };
+                let (base, dims) = split_array(&l.ty);
+                self.out.t(&self.type_text(&base), v.span);
+                self.out.t(&n, v.span);
+                if !dims.is_empty() {
+                    self.out.ts(&dims, v.span);
+                }
+            } else if v.init.is_some() {
+                self.out.t(&n, v.span);
+            }
+            if let Some(i) = v.init {
+                self.out.t("=", v.span);
+                self.expr_top(i);
+            }
+            if v.init.is_some() || !self.src.checked.redeclared.contains_key(&id) {
+                self.out.t(";", v.span);
+            }
+        }
     }
 
     /// `T name[N];` for each name of a declaration (its initializers written by `assign_only`).

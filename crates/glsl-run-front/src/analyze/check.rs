@@ -90,6 +90,12 @@ pub(crate) struct Checked<'a> {
     pub param_dirs: HashMap<u32, Vec<Dir>>,
     /// The values of global initializers that are constant expressions.
     pub init_values: HashMap<ExprId, Value>,
+    /// Locals declared `T a[];` (sized by the largest constant index used, or by a later
+    /// redeclaration): their type holds the size found.
+    pub implicit_locals: HashSet<u32>,
+    /// Redeclarations of such a local in its scope (`float a[] = float[](0, 1);`): the
+    /// redeclaring local's id, and the local it sizes (its uses refer to that one).
+    pub redeclared: HashMap<u32, u32>,
     /// Constant expressions whose value holds an infinity or a NaN (`inversesqrt(0.0)`,
     /// `1.0 / 0.0`, the initializers of such constants): GL folds them to that value, naga
     /// refuses to, so they are written as their bits.
@@ -389,7 +395,16 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         self.scope.clear();
         self.marks.clear();
         self.returns = 0;
+        let first_local = self.out.locals.len();
         self.stmt(body);
+        // Implicitly sized locals that nothing sized.
+        let unsized_locals: Vec<(String, Span)> = (first_local..self.out.locals.len())
+            .filter(|&i| self.out.implicit_locals.contains(&(i as u32)))
+            .filter_map(|i| self.out.locals.get(i).filter(|l| matches!(l.ty, GlType::Array(_, 0))).map(|l| (l.name.to_string(), l.span)))
+            .collect();
+        for (name, span) in unsized_locals {
+            self.error(span, format!("`{name}` needs an array size (or an initializer that gives one)"), "unsized array, never indexed with a constant");
+        }
         if *ret != GlType::Void && self.returns == 0 {
             let (name, span) = match &self.parsed.items[item] {
                 Item::Function { name, name_span, .. } => (name.to_string(), *name_span),
@@ -719,9 +734,16 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 _ => None,
             };
             let ty = self.apply_dims(base.clone(), &v.dims, init_len);
+            let mut implicit = false;
             let ty = match ty {
                 Some(GlType::Array(e, 0)) => match init_len {
                     Some(k) => Some(GlType::Array(e, k)),
+                    // GLSL 1.10 section 4.1.9: an array declared without a size is sized by
+                    // the constant indices it is used with, or by a redeclaration.
+                    None if !decl.is_const && !matches!(*e, GlType::Array(..)) => {
+                        implicit = true;
+                        Some(GlType::Array(e, 0))
+                    }
                     None => {
                         self.error(v.span, format!("`{n}` needs an array size (or an initializer that gives one)"), "unsized array");
                         Some(GlType::Array(e, 1))
@@ -750,7 +772,30 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 self.error(v.span, format!("`{n}` cannot have type `void`"), "void variable");
             }
             let id = self.out.locals.len() as u32;
-            self.out.locals.push(Local { name: n, ty: ty.unwrap_or(GlType::Void), is_const: decl.is_const, value, span: v.span });
+            let ty = ty.unwrap_or(GlType::Void);
+            // A redeclaration of an implicitly sized local in its own scope gives its size.
+            let start = self.marks.last().copied().unwrap_or(0);
+            let earlier = self.scope[start..].iter().rev().find(|(name, _)| *name == n).map(|(_, sym)| *sym);
+            if let Some(Sym::Local(prev)) = earlier
+                && self.out.implicit_locals.contains(&prev)
+                && let (GlType::Array(new_elem, size), Some(GlType::Array(old_elem, used))) = (&ty, self.out.locals.get(prev as usize).map(|l| &l.ty))
+                && new_elem == old_elem
+                && *size > 0
+            {
+                if *size < *used {
+                    self.error(v.span, format!("`{n}` is redeclared with {size} elements, but element {} is used", used - 1), "too small");
+                }
+                let sized = ty.clone();
+                self.out.locals.push(Local { name: n, ty, is_const: decl.is_const, value, span: v.span });
+                self.out.locals[prev as usize].ty = sized;
+                self.out.implicit_locals.remove(&prev);
+                self.out.redeclared.insert(id, prev);
+                continue;
+            }
+            if implicit {
+                self.out.implicit_locals.insert(id);
+            }
+            self.out.locals.push(Local { name: n, ty, is_const: decl.is_const, value, span: v.span });
             self.declare(n, Sym::Local(id), self.tok_span(v.name));
         }
     }
@@ -894,6 +939,11 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 let t = self.expr(base)?;
                 if self.version < 120 {
                     self.error(ex.span, "`.length()` needs GLSL 1.20", "length");
+                }
+                if let Ref::Local(id) = self.out.reference(base)
+                    && self.out.implicit_locals.contains(&id)
+                {
+                    self.error(ex.span, "`.length()` of an array declared without a size", "its size is not known here: declare it with one");
                 }
                 match t {
                     GlType::Array(..) => self.set(e, Some(GlType::INT), Ref::None),
@@ -1080,6 +1130,26 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 let slot = if name == "gl_TexCoord" { &mut self.out.tex_coord_len } else { &mut self.out.frag_data_len };
                 *slot = (*slot).max(n);
             }
+        }
+        // An implicitly sized local grows to the largest constant index used on it.
+        if let Ref::Local(id) = self.out.reference(base)
+            && self.out.implicit_locals.contains(&id)
+        {
+            match constant {
+                Some(k) if (0..65536).contains(&k) => {
+                    if let Some(GlType::Array(el, n)) = self.out.locals.get_mut(id as usize).map(|l| &mut l.ty) {
+                        let _ = el;
+                        *n = (*n).max(k as u32 + 1);
+                    }
+                }
+                Some(k) => self.error(self.span(index), format!("index {k} is out of bounds"), "out of bounds"),
+                None => self.error(
+                    self.span(index),
+                    "an array declared without a size can be indexed only with a constant integral expression",
+                    "not constant: give the array a size",
+                ),
+            }
+            return self.set(e, Some(elem), Ref::None);
         }
         if let Some(k) = constant
             && (k < 0 || (len > 0 && k >= i64::from(len)))
