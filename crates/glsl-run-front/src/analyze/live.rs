@@ -59,28 +59,18 @@ pub(crate) fn live_globals<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>) -> 
         return None;
     }
     let main = src.parsed.items.iter().position(|i| matches!(i, Item::Function { name, block: Some(_), .. } if name == "main"))? as u32;
-    let mut graph = Graph { src, deps: HashMap::default(), function: main, control: Value::Called(main), controls: 0 };
-    // Functions `main` reaches, each once (a call of a prototype is a call of its definition).
-    let mut reached = vec![main];
-    let mut k = 0;
-    while let Some(&f) = reached.get(k) {
-        k += 1;
-        for &(caller, callee) in &src.checked.calls {
-            let callee = definition(src, callee);
-            if caller == f && !reached.contains(&callee) {
-                reached.push(callee);
-            }
-        }
-    }
-    for &f in &reached {
-        if let Some(Item::Function { block: Some(body), .. }) = src.parsed.items.get(f as usize) {
-            graph.function = f;
-            graph.control = Value::Called(f);
-            graph.stmt(*body);
-        }
-    }
+    let mut graph = Graph {
+        src,
+        deps: HashMap::default(),
+        function: main,
+        control: Value::Called(main),
+        controls: 0,
+        called: vec![main],
+        called_set: HashSet::default(),
+        definitions: HashMap::default(),
+    };
+    graph.called_set.insert(main);
     // Global initializers that are not constant run before `main`.
-    graph.control = Value::Called(main);
     for item in &src.parsed.items {
         if let Item::Var { quals, decls, .. } = item
             && quals.storage() != Some(Storage::Uniform)
@@ -91,6 +81,17 @@ pub(crate) fn live_globals<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>) -> 
                     graph.depend(Value::Global(d.name.as_str()), read);
                 }
             }
+        }
+    }
+    // The functions `main` and those initializers reach, each once (`called` grows as their
+    // bodies are walked; a call of a prototype is a call of its definition).
+    let mut k = 0;
+    while let Some(&f) = graph.called.get(k) {
+        k += 1;
+        if let Some(Item::Function { block: Some(body), .. }) = src.parsed.items.get(f as usize) {
+            graph.function = f;
+            graph.control = Value::Called(f);
+            graph.stmt(*body);
         }
     }
     let mut live: HashSet<Value<'s>> = HashSet::default();
@@ -178,6 +179,11 @@ struct Graph<'s, 'a> {
     /// The condition the statements being walked run under.
     control: Value<'s>,
     controls: u32,
+    /// Function items called so far (definitions), `main` first.
+    called: Vec<u32>,
+    called_set: HashSet<u32>,
+    /// `definition` of each function item called, found once.
+    definitions: HashMap<u32, u32>,
 }
 
 impl<'s, 'a> Graph<'s, 'a> {
@@ -396,7 +402,11 @@ impl<'s, 'a> Graph<'s, 'a> {
 
     fn user_call(&mut self, f: u32, args: &[ExprId]) -> Vec<Value<'s>> {
         let dirs = self.src.checked.param_dirs.get(&f).cloned().unwrap_or_default();
-        let f = definition(self.src, f);
+        let src = self.src;
+        let f = *self.definitions.entry(f).or_insert_with(|| definition(src, f));
+        if self.called_set.insert(f) {
+            self.called.push(f);
+        }
         let control = self.control;
         self.deps.entry(Value::Called(f)).or_default().push(control);
         for (k, &arg) in args.iter().enumerate() {
