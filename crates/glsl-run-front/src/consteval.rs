@@ -666,6 +666,10 @@ pub(crate) fn builtin(name: &str, ty: &GlType, args: &[Value]) -> Option<Value> 
     };
     let unary = |g: fn(f64) -> f64| -> Option<Vec<f64>> { Some(f(0)?.into_iter().map(|x| g(x as f32 as f64)).collect()) };
     let out: Vec<f64> = match name {
+        // A constant does not vary across the primitive: its derivatives are 0 (Mesa folds
+        // them; GLSL 1.20 section 4.3.3 makes every built-in call on constants but the
+        // texture functions a constant expression).
+        "dFdx" | "dFdy" | "fwidth" if f(0).is_some() => vec![0.0; n],
         "radians" => unary(f64::to_radians)?,
         "degrees" => unary(f64::to_degrees)?,
         "sin" => unary(f64::sin)?,

@@ -337,6 +337,11 @@ impl<'a> Planner<'_, 'a> {
     fn stmt(&mut self, s: StmtId) -> bool {
         let ast = self.ast;
         let st = *ast.stmt(s);
+        if self.checked.dead_branches.contains(&s) {
+            // Written as `{ }` (see `Checked::dead_branches`).
+            self.out.stmt[s as usize] |= NEEDS;
+            return true;
+        }
         let mut flags = 0u8;
         let mut needs = false;
         let mut hoists = false;
@@ -356,6 +361,8 @@ impl<'a> Planner<'_, 'a> {
                     // Sizes that are not literals (a local `const`): written as numbers.
                     needs |= ast.dims(v.dims).iter().chain(ast.dims(decl.ty.dims)).any(|d| d.is_none_or(|x| !matches!(ast.expr(x).kind, ExprKind::Int { .. })));
                 }
+                // Several names with array dimensions: one declaration each (see `print::decl`).
+                needs |= decl.vars.len() > 1 && decl.vars.iter().any(|v| !ast.dims(v.dims).is_empty());
                 // A redeclaration that sizes an earlier local is written as an assignment.
                 let first = self.checked.decl_locals.get(d as usize).copied().unwrap_or(0);
                 needs |= (0..decl.vars.len() as u32).any(|k| self.checked.redeclared.contains_key(&(first + k)));
@@ -598,6 +605,12 @@ impl<'a> Planner<'_, 'a> {
                             && s != a
                         {
                             needs = true;
+                        }
+                        // A vector from a matrix, or from pieces of another scalar kind: naga
+                        // composes neither (each piece is converted, a matrix taken apart).
+                        if let Some(GlType::Vector(s, _)) = self.ty(e) {
+                            needs |= args_l.len() > 1 && args_l.iter().any(|&a| matches!(self.ty(a), Some(GlType::Vector(k, _)) if k != s));
+                            needs |= args_l.iter().any(|&a| matches!(self.ty(a), Some(GlType::Matrix { .. })));
                         }
                     }
                     _ => {}

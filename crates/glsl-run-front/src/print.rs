@@ -393,6 +393,10 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             return;
         }
         let span = st.span;
+        if self.src.checked.dead_branches.contains(&s) {
+            self.out.ts("{ }", span);
+            return;
+        }
         let braced = self.low.stmt_has(s, STMT_HOISTS) && !matches!(st.kind, StmtKind::Decl(_));
         if braced {
             self.out.t("{", span);
@@ -630,7 +634,10 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
         }
         let inline_struct = matches!(decl.ty.base, TypeBase::Struct(_));
         let span = decl.span;
-        let separate = !inline_struct && decl.vars.iter().any(|v| v.init.is_some_and(|i| self.low.expr_has(i, HAS_HOIST)));
+        // One declaration per name also when several are arrays: naga gives the dimensions
+        // of one to the next (`vec4 a[5], b[5];` declares `b` as `vec4[5][5]`).
+        let several_arrays = decl.vars.len() > 1 && decl.vars.iter().any(|v| !ast.dims(v.dims).is_empty());
+        let separate = !inline_struct && (several_arrays || decl.vars.iter().any(|v| v.init.is_some_and(|i| self.low.expr_has(i, HAS_HOIST))));
         let mut started = false;
         for (k, v) in decl.vars.iter().enumerate() {
             if let Some(i) = v.init {
@@ -1229,6 +1236,67 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
         }
     }
 
+    /// The arguments of a vector constructor `svecN(...)` naga cannot compose as written: each
+    /// piece converted to scalar kind `s`, a matrix's components in column-major order, as
+    /// many as the vector still needs (GLSL 1.10 section 5.4.2).
+    fn vector_pieces(&mut self, args: &[ExprId], s: Scalar, n: u8, span: Span) {
+        let mut left = u32::from(n);
+        let mut first = true;
+        for &a in args {
+            if left == 0 {
+                break;
+            }
+            let ty = self.ty(a).cloned();
+            let mut comma = |p: &mut Self| {
+                if !first {
+                    p.out.t(",", span);
+                }
+                first = false;
+            };
+            match ty {
+                Some(GlType::Matrix { cols, rows, .. }) => {
+                    'columns: for c in 0..cols {
+                        for r in 0..rows {
+                            if left == 0 {
+                                break 'columns;
+                            }
+                            comma(self);
+                            self.out.t(&GlType::Scalar(s).to_string(), span);
+                            self.out.ts("( (", span);
+                            self.expr_top(a);
+                            self.out.ts(&format!(") [ {c} ] [ {r} ] )"), span);
+                            left -= 1;
+                        }
+                    }
+                }
+                Some(t) => {
+                    let count = match &t {
+                        GlType::Vector(_, k) => u32::from(*k),
+                        _ => 1,
+                    };
+                    comma(self);
+                    let conv = match &t {
+                        GlType::Vector(_, k) => GlType::Vector(s, *k),
+                        _ => GlType::Scalar(s),
+                    };
+                    self.out.t(&conv.to_string(), span);
+                    self.out.t("(", span);
+                    self.expr_top(a);
+                    self.out.t(")", span);
+                    if count > left {
+                        // The last piece's extra components are dropped.
+                        self.out.ts(&format!(". {}", &"xyzw"[..left as usize]), span);
+                    }
+                    left = left.saturating_sub(count);
+                }
+                None => {
+                    comma(self);
+                    self.expr_top(a);
+                }
+            }
+        }
+    }
+
     /// A call written node by node: a constructor, a user function, a built-in (maybe
     /// rewritten).
     fn call(&mut self, e: ExprId) {
@@ -1256,6 +1324,11 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                     self.out.t("(", span);
                     self.expr_top(args_l[0]);
                     self.out.t(")", span);
+                } else if let Some(GlType::Vector(s, n)) = self.ty(e).cloned()
+                    && (args_l.iter().any(|&a| matches!(self.ty(a), Some(GlType::Matrix { .. })))
+                        || (args_l.len() > 1 && args_l.iter().any(|&a| matches!(self.ty(a), Some(GlType::Vector(k, _)) if *k != s))))
+                {
+                    self.vector_pieces(&args_l, s, n, span);
                 } else {
                     self.args(&args_l, None, span);
                 }

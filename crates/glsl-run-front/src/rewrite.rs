@@ -194,7 +194,11 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                         }
                     }
                     (Some(Storage::Attribute), Stage::Fragment) => {}
-                    (None | Some(Storage::Const), _) if decls.iter().any(|d| self.declarator_rewritten(d)) => {
+                    // Several names with array dimensions are written one by one too: naga
+                    // gives the dimensions of one to the next (`vec4 a[5], b[3];`).
+                    (None | Some(Storage::Const), _)
+                        if decls.iter().any(|d| self.declarator_rewritten(d)) || (decls.len() > 1 && decls.iter().any(|d| !d.arr.is_empty())) =>
+                    {
                         // Written declarator by declarator: initializers that are not constant
                         // run at the start of `main` (and constants naga cannot hold, infinities
                         // and NaNs, become variables); sizes taken from uses or initializers

@@ -96,6 +96,9 @@ pub(crate) struct Checked<'a> {
     /// Redeclarations of such a local in its scope (`float a[] = float[](0, 1);`): the
     /// redeclaring local's id, and the local it sizes (its uses refer to that one).
     pub redeclared: HashMap<u32, u32>,
+    /// Branches a constant condition skips that call a function never defined: written as
+    /// `{ }` (GL folds them away before linking).
+    pub dead_branches: HashSet<StmtId>,
     /// Constant expressions whose value holds an infinity or a NaN (`inversesqrt(0.0)`,
     /// `1.0 / 0.0`, the initializers of such constants): GL folds them to that value, naga
     /// refuses to, so they are written as their bits.
@@ -168,7 +171,9 @@ pub(crate) struct Checker<'s, 'a, 'd> {
     /// `return` statements seen in the function being checked.
     returns: u32,
     /// Calls of functions only declared so far (item, span): an error unless defined later.
-    prototype_calls: Vec<(usize, Span)>,
+    prototype_calls: Vec<(usize, Span, Option<StmtId>)>,
+    /// The outermost branch being checked that a constant condition skips (`if (false)`).
+    dead_branch: Option<StmtId>,
 }
 
 fn dir_of(toks: &[Tok<'_>], quals: &std::ops::Range<usize>) -> Dir {
@@ -238,6 +243,7 @@ pub(crate) fn check<'a>(toks: &[Tok<'a>], parsed: &Parsed, dialect: &Dialect<'_>
         reported: HashSet::default(),
         returns: 0,
         prototype_calls: Vec::new(),
+        dead_branch: None,
     };
     c.blocks.insert(
         Name::new("gl_DepthRangeParameters"),
@@ -362,7 +368,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
     fn undefined_functions(&mut self) {
         let items = &self.parsed.items;
         let calls = std::mem::take(&mut self.prototype_calls);
-        for (callee, span) in calls {
+        for (callee, span, dead) in calls {
             let Some(Item::Function { name, params, .. }) = items.get(callee) else { continue };
             let defined = items.iter().any(|i| match i {
                 Item::Function { name: n, params: p, block: Some(_), .. } => {
@@ -370,7 +376,11 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 }
                 _ => false,
             });
-            if !defined {
+            if !defined && let Some(branch) = dead {
+                // Code a constant condition skips is folded away before GL links (Mesa
+                // measured): the call is no error, and the branch is written empty.
+                self.out.dead_branches.insert(branch);
+            } else if !defined {
                 self.error(span, format!("`{name}` is declared but never defined"), "called here");
             }
         }
@@ -448,13 +458,26 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             }
             StmtKind::If { cond, then, els } => {
                 self.condition_expr(cond, "`if`");
+                let constant = match self.const_value(cond).and_then(|v| v.data.first().copied()) {
+                    Some(Num::B(b)) => Some(b),
+                    _ => None,
+                };
+                let outer = self.dead_branch;
+                if constant == Some(false) && outer.is_none() {
+                    self.dead_branch = Some(then);
+                }
                 self.open();
                 self.stmt(then);
                 self.close();
+                self.dead_branch = outer;
                 if let Some(e) = els {
+                    if constant == Some(true) && outer.is_none() {
+                        self.dead_branch = Some(e);
+                    }
                     self.open();
                     self.stmt(e);
                     self.close();
+                    self.dead_branch = outer;
                 }
             }
             StmtKind::Switch { selector, body } => {
@@ -1424,7 +1447,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         if let Ref::UserCall(callee) = r
             && matches!(self.parsed.items.get(callee as usize), Some(Item::Function { block: None, .. }))
         {
-            self.prototype_calls.push((callee as usize, span));
+            self.prototype_calls.push((callee as usize, span, self.dead_branch));
         }
         self.set(e, Some(ret), r)
     }
@@ -1459,7 +1482,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                         self.version >= 120
                             && !n.starts_with("texture")
                             && !n.starts_with("shadow")
-                            && !matches!(n, "dFdx" | "dFdy" | "fwidth" | "noise1" | "noise2" | "noise3" | "noise4" | "ftransform")
+                            && !matches!(n, "noise1" | "noise2" | "noise3" | "noise4" | "ftransform")
                     }
                     _ => false,
                 };
