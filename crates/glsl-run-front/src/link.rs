@@ -742,35 +742,24 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
                         continue;
                     }
                     if vs.is_some() {
-                        // GL links the program (Mesa measured): the input's value is undefined.
-                        // It is given a vertex output no one writes (zero); a block or a matrix
-                        // is refused, as the vertex stage cannot declare one for it here.
-                        let link_rule = if side.location.is_some() {
-                            "OpenGL links varyings by name, or by `layout(location)` when both shaders give one: no vertex output has either"
-                        } else {
-                            "OpenGL links varyings by name: a vertex shader `out` with the same name and type writes it"
-                        };
-                        let missing_stage =
-                            "glsl-run runs the vertex and fragment stages only: if a geometry or tessellation shader writes it, that stage is missing here";
+                        // GL links a program whose fragment stage reads an input no vertex
+                        // output writes (Mesa, GLSL 1.30-4.10: the value is undefined), but
+                        // that is a typo or a missing geometry or tessellation stage, whose
+                        // values glsl-run cannot know: refused. One that is never read is
+                        // accepted (an output nothing writes stands for it).
                         let read = fs.is_some_and(|f| f.is_used(&name));
-                        // Mesa (measured) refuses a read one under GLSL 1.10/1.20 (a `varying`
-                        // the vertex shader must write) and from 4.20 on.
-                        let version = fs.map_or(330, |f| f.version.number);
-                        let refused = read && !(130..420).contains(&version);
-                        if refused || is_block || matches!(ty.base(), GlType::Matrix { .. }) {
+                        if read || is_block || matches!(ty.base(), GlType::Matrix { .. }) {
+                            let link_rule = if side.location.is_some() {
+                                "OpenGL links varyings by name, or by `layout(location)` when both shaders give one: no vertex output has either"
+                            } else {
+                                "OpenGL links varyings by name: a vertex shader `out` with the same name and type writes it"
+                            };
                             let e = Diagnostic::error(format!("fragment shader input `{name}` is not written by the vertex shader"))
                                 .at(side.file, side.span, "no vertex shader output has this name")
                                 .note(link_rule)
-                                .note(missing_stage);
+                                .note("glsl-run runs the vertex and fragment stages only: if a geometry or tessellation shader writes it, that stage is missing here");
                             diags.push(e);
                             continue;
-                        }
-                        if read {
-                            let w = Diagnostic::warning(format!("fragment shader input `{name}` is not written by the vertex shader"))
-                                .at(side.file, side.span, "its value is undefined in OpenGL; glsl-run reads 0")
-                                .note(link_rule)
-                                .note(missing_stage);
-                            diags.push(w);
                         }
                     }
                     let mut v = new(&name, ty, slots, is_block);

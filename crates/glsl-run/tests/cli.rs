@@ -135,9 +135,9 @@ fn bytes_that_are_not_utf8_warn_in_comments_and_fail_outside() {
 }
 
 #[test]
-fn a_fragment_input_no_vertex_output_writes_is_a_warning() {
-    // A typo (`TexCoord` for the vertex shader's `TexCoord0`): OpenGL links the program with
-    // the input undefined, so glsl-run warns at the input, says what it reads, and runs.
+fn a_fragment_input_no_vertex_output_writes_is_an_error_only_when_read() {
+    // Read (a typo, `TexCoord` for the vertex shader's `TexCoord0`, or a missing geometry
+    // stage): an error at the input that says both; declared and never read: accepted, as GL.
     let d = tmpdir("unwritten");
     let (vs, fs) = (d.join("t.vert"), d.join("t.frag"));
     std::fs::write(
@@ -147,10 +147,13 @@ fn a_fragment_input_no_vertex_output_writes_is_a_warning() {
     .expect("write");
     std::fs::write(&fs, "#version 330 core\nin vec2 TexCoord;\nout vec4 c;\nvoid main() { c = vec4(TexCoord, 0.0, 1.0); }\n").expect("write");
     let o = run(&["translate", &vs.to_string_lossy(), &fs.to_string_lossy()]);
-    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o.stderr));
     let err = text(&o.stderr);
-    assert!(err.contains("warning: fragment shader input `TexCoord` is not written by the vertex shader") && err.contains("t.frag:2:9"), "{err}");
-    assert!(err.contains("reads 0") && err.contains("geometry"), "{err}");
+    assert!(err.contains("error: fragment shader input `TexCoord` is not written by the vertex shader") && err.contains("t.frag:2:9"), "{err}");
+    assert!(err.contains("geometry"), "{err}");
+    std::fs::write(&fs, "#version 330 core\nin vec2 TexCoord;\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n").expect("write");
+    let o = run(&["translate", &vs.to_string_lossy(), &fs.to_string_lossy()]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
 }
 
 #[test]
