@@ -6,11 +6,10 @@
 //! bindings. The result is a [`Plan`]; errors name both declarations involved.
 
 use crate::analyze::StageSrc;
-use crate::analyze::live::{self, Outputs};
+use crate::analyze::live::{self, Liveness, Outputs};
 use crate::consteval::{self, Value};
 use crate::conventions::FIRST_BLOCK_BINDING;
 use crate::diag::{Diagnostic, FileId};
-use crate::hash::FxHashSet as HashSet;
 use crate::legacy;
 use crate::parse::{Interp, Item, Storage};
 use crate::source::{Span, Stage};
@@ -226,7 +225,8 @@ fn sampler_leaves(gl: &str, flat: &str, ty: &GlType, structs: &Structs, out: &mu
 
 pub(crate) fn link(stages: &[StageSrc<'_>], diags: &mut Vec<Diagnostic>) -> Plan {
     let mut plan = Plan::default();
-    uniforms(stages, &mut plan, diags);
+    let live = live_per_stage(stages);
+    uniforms(stages, &live, &mut plan, diags);
     bindings(&mut plan, stages, diags);
     if let Some(vs) = stages.iter().find(|s| s.stage == Stage::Vertex) {
         attributes(vs, &mut plan, diags);
@@ -235,7 +235,56 @@ pub(crate) fn link(stages: &[StageSrc<'_>], diags: &mut Vec<Diagnostic>) -> Plan
     if let Some(fs) = stages.iter().find(|s| s.stage == Stage::Fragment) {
         outputs(fs, &mut plan, diags);
     }
+    unwritten(stages, &live, &plan, diags);
     plan
+}
+
+/// Warnings, as GL compilers give them, for outputs no code writes: `gl_Position` (nothing
+/// may be drawn), vertex outputs the fragment stage reads, fragment outputs. Their values
+/// are undefined in GL (glsl-run's are 0).
+fn unwritten(stages: &[StageSrc<'_>], live: &[Option<Liveness<'_>>], plan: &Plan, diags: &mut Vec<Diagnostic>) {
+    for (s, l) in stages.iter().zip(live) {
+        let Some(l) = l else { continue };
+        let main_span = s.parsed.items.iter().find_map(|i| match i {
+            Item::Function { name, name_span, block: Some(_), .. } if name == "main" => Some(*name_span),
+            _ => None,
+        });
+        match s.stage {
+            Stage::Vertex => {
+                if let Some(span) = main_span
+                    && !l.written.contains("gl_Position")
+                {
+                    let w = Diagnostic::warning("the vertex shader never writes `gl_Position`")
+                        .at(s.file, span, "no path through `main` writes it")
+                        .note("OpenGL leaves the position undefined: the draw may show nothing");
+                    diags.push(w);
+                }
+                for v in plan.varyings.iter().filter(|v| !v.builtin && !v.is_block && v.fs.is_some()) {
+                    let Some(side) = &v.vs else { continue };
+                    if !l.written.contains(side.name.as_str()) {
+                        let w = Diagnostic::warning(format!("vertex shader output `{}` is read by the fragment shader but never written", side.name))
+                            .at(side.file, side.span, "no code writes it")
+                            .note("its value is undefined in OpenGL (glsl-run gives 0)");
+                        diags.push(w);
+                    }
+                }
+            }
+            Stage::Fragment => {
+                for item in &s.parsed.items {
+                    let Item::Var { quals, decls, .. } = item else { continue };
+                    if quals.storage() != Some(Storage::Out) {
+                        continue;
+                    }
+                    for d in decls.iter().filter(|d| !l.written.contains(d.name.as_str())) {
+                        let w = Diagnostic::warning(format!("fragment shader output `{}` is never written", d.name))
+                            .at(s.file, d.span, "no code writes it")
+                            .note("its value is undefined in OpenGL (glsl-run gives 0)");
+                        diags.push(w);
+                    }
+                }
+            }
+        }
+    }
 }
 
 fn stage_word(s: Stage) -> &'static str {
@@ -246,30 +295,36 @@ fn stage_word(s: Stage) -> &'static str {
 }
 
 /// Per stage (in the order given), the globals its outputs depend on, as GL's linker finds
-/// them: the fragment stage first, whose live inputs decide which vertex outputs count.
-/// `None` for a stage that could not be analysed (nothing is then dropped).
-fn live_per_stage<'s>(stages: &'s [StageSrc<'_>]) -> Vec<Option<HashSet<&'s str>>> {
+/// them, and those it writes: the fragment stage first, whose live inputs decide which vertex
+/// outputs count. `None` for a stage that could not be analysed (nothing is then dropped).
+fn live_per_stage<'s>(stages: &'s [StageSrc<'_>]) -> Vec<Option<Liveness<'s>>> {
     let fs = stages.iter().position(|s| s.stage == Stage::Fragment);
-    let fs_live = fs.and_then(|i| live::live_globals(&stages[i], &Outputs::All));
-    stages
-        .iter()
-        .enumerate()
-        .map(|(i, s)| match s.stage {
-            Stage::Fragment if Some(i) == fs => fs_live.clone(),
-            Stage::Fragment => live::live_globals(s, &Outputs::All),
-            Stage::Vertex => match (fs, &fs_live) {
-                (None, _) => live::live_globals(s, &Outputs::All),
-                (Some(_), Some(read)) => live::live_globals(s, &Outputs::ReadByFragment(read)),
-                (Some(_), None) => None,
+    let mut fs_live = fs.and_then(|i| live::liveness(&stages[i], &Outputs::All));
+    let mut out: Vec<Option<Liveness<'s>>> = Vec::with_capacity(stages.len());
+    for (i, s) in stages.iter().enumerate() {
+        let l = match s.stage {
+            Stage::Fragment if Some(i) == fs => fs_live.take(),
+            Stage::Fragment => live::liveness(s, &Outputs::All),
+            Stage::Vertex => match fs {
+                None => live::liveness(s, &Outputs::All),
+                Some(f) => {
+                    // The fragment stage's analysis, in its place in `out` or still to come.
+                    let read = if f < i { out[f].as_ref().map(|l| &l.live) } else { fs_live.as_ref().map(|l| &l.live) };
+                    match read {
+                        Some(read) => live::liveness(s, &Outputs::ReadByFragment(read)),
+                        None => None,
+                    }
+                }
             },
-        })
-        .collect()
+        };
+        out.push(l);
+    }
+    out
 }
 
-fn uniforms(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
-    let live = live_per_stage(stages);
+fn uniforms(stages: &[StageSrc<'_>], live: &[Option<Liveness<'_>>], plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
     for (si, s) in stages.iter().enumerate() {
-        let live_here = live.get(si).and_then(Option::as_ref);
+        let live_here = live.get(si).and_then(Option::as_ref).map(|l| &l.live);
         let structs = &s.parsed.structs;
         for item in &s.parsed.items {
             match item {

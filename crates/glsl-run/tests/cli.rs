@@ -157,6 +157,29 @@ fn a_fragment_input_no_vertex_output_writes_is_an_error_only_when_read() {
 }
 
 #[test]
+fn outputs_no_code_writes_are_warnings_at_their_declarations() {
+    let d = tmpdir("never-written");
+    let (vs, fs) = (d.join("n.vert"), d.join("n.frag"));
+    std::fs::write(&vs, "#version 330 core\nin vec4 P;\nout vec3 Normal;\nout vec4 Color;\nvoid main() { Color = P; }\n").expect("write");
+    std::fs::write(
+        &fs,
+        "#version 330 core\nin vec3 Normal;\nin vec4 Color;\nout vec4 FragColor;\nout vec4 Second;\nvoid main() { FragColor = Color + vec4(Normal, 0.0); }\n",
+    )
+    .expect("write");
+    let o = run(&["translate", &vs.to_string_lossy(), &fs.to_string_lossy()]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let err = text(&o.stderr);
+    for (want, at) in [
+        ("the vertex shader never writes `gl_Position`", "n.vert:5:6"),
+        ("vertex shader output `Normal` is read by the fragment shader but never written", "n.vert:3:10"),
+        ("fragment shader output `Second` is never written", "n.frag:5:10"),
+    ] {
+        assert!(err.contains(want) && err.contains(at), "{want} at {at}:\n{err}");
+    }
+    assert!(!err.contains("`Color` is read by the fragment shader but never written"), "{err}");
+}
+
+#[test]
 fn warnings_for_inactive_uniforms_do_not_fail() {
     let d = tmpdir("warn");
     let src = d.join("w.frag");

@@ -51,9 +51,17 @@ pub(crate) enum Outputs<'x> {
     ReadByFragment(&'x HashSet<&'x str>),
 }
 
-/// The globals and built-ins (by name) the stage's outputs depend on; `None` when the stage
-/// was not fully checked (an error elsewhere), where nothing can be dropped.
-pub(crate) fn live_globals<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>) -> Option<HashSet<&'s str>> {
+/// What the analysis finds in a stage.
+pub(crate) struct Liveness<'s> {
+    /// The globals and built-ins (by name) the stage's outputs depend on.
+    pub live: HashSet<&'s str>,
+    /// The globals and built-ins some reachable code (or an initializer) writes.
+    pub written: HashSet<&'s str>,
+}
+
+/// The liveness of the stage's globals; `None` when the stage was not fully checked (an
+/// error elsewhere), where nothing can be dropped.
+pub(crate) fn liveness<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>) -> Option<Liveness<'s>> {
     let ast = &src.parsed.ast;
     if src.checked.refs.len() < ast.exprs.len() {
         return None;
@@ -107,7 +115,8 @@ pub(crate) fn live_globals<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>) -> 
             work.extend(deps.iter().copied().filter(|d| !live.contains(d)));
         }
     }
-    Some(live.into_iter().filter_map(|v| if let Value::Global(n) = v { Some(n) } else { None }).collect())
+    let written = graph.deps.keys().filter_map(|v| if let Value::Global(n) = v { Some(*n) } else { None }).collect();
+    Some(Liveness { live: live.into_iter().filter_map(|v| if let Value::Global(n) = v { Some(n) } else { None }).collect(), written })
 }
 
 /// The item that defines the function at item `f`: `f` itself, or for a prototype the
