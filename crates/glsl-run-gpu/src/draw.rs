@@ -1,12 +1,12 @@
 //! Framebuffers, vertex input and drawing with OpenGL's state.
 
 use crate::program::{PipelineKey, Program, vertex_columns, view_dimension};
+use crate::serial::{Held, OnDevice};
 use crate::texture::TextureUnits;
 use crate::uniforms::Uniforms;
 use crate::{Gpu, GpuError};
 use glsl_run_image::Image;
 use glsl_run_inputs::{DrawState, Topology, VertexInput, VertexValues};
-use std::sync::Arc;
 use wgpu::util::DeviceExt;
 
 /// A framebuffer: RGBA8 linear colour (GL's default framebuffer), optionally multisampled,
@@ -15,10 +15,10 @@ pub struct Target {
     pub width: u32,
     pub height: u32,
     pub samples: u32,
-    color: wgpu::Texture,
-    msaa: Option<wgpu::Texture>,
-    depth: Option<wgpu::Texture>,
-    extra: Vec<wgpu::Texture>,
+    color: OnDevice<wgpu::Texture>,
+    msaa: Option<OnDevice<wgpu::Texture>>,
+    depth: Option<OnDevice<wgpu::Texture>>,
+    extra: Vec<OnDevice<wgpu::Texture>>,
     /// A clear not yet done: the next draw does it as its pass's load operation (one pass and
     /// one submission per frame); a read does it first.
     pending: std::cell::Cell<Option<Clear>>,
@@ -33,15 +33,16 @@ struct Clear {
 
 impl Target {
     pub fn new(gpu: &Gpu, width: u32, height: u32, samples: u32, depth: bool) -> Result<Target, GpuError> {
-        let max = gpu.device.limits().max_texture_dimension_2d;
+        let max = gpu.limits().max_texture_dimension_2d;
         if width == 0 || height == 0 || width > max || height > max {
             return Err(GpuError::Input(format!("window size {width}×{height} is outside 1..={max}")));
         }
         if ![1, 4].contains(&samples) {
             return Err(GpuError::Input(format!("{samples} samples: WebGPU offers 1 or 4")));
         }
+        let held = gpu.device.hold();
         let tex = |label: &str, format: wgpu::TextureFormat, count: u32, usage: wgpu::TextureUsages| {
-            gpu.device.create_texture(&wgpu::TextureDescriptor {
+            held.device().create_texture(&wgpu::TextureDescriptor {
                 label: Some(label),
                 size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
                 mip_level_count: 1,
@@ -53,13 +54,14 @@ impl Target {
             })
         };
         let rt = wgpu::TextureUsages::RENDER_ATTACHMENT;
-        let (color, msaa, depth) = gpu.checked("framebuffer", || {
+        let (color, msaa, depth) = held.checked("framebuffer", || {
             (
                 tex("glsl-run colour", wgpu::TextureFormat::Rgba8Unorm, 1, rt | wgpu::TextureUsages::COPY_SRC),
                 (samples > 1).then(|| tex("glsl-run msaa colour", wgpu::TextureFormat::Rgba8Unorm, samples, rt)),
                 depth.then(|| tex("glsl-run depth", wgpu::TextureFormat::Depth32Float, samples, rt)),
             )
         })?;
+        let (color, msaa, depth) = (held.keep(color), msaa.map(|t| held.keep(t)), depth.map(|t| held.keep(t)));
         Ok(Target { width, height, samples, color, msaa, depth, extra: Vec::new(), pending: std::cell::Cell::new(None) })
     }
 
@@ -67,10 +69,10 @@ impl Target {
         self.depth.is_some()
     }
 
-    fn extra_views(&mut self, gpu: &Gpu, n: u32) -> Result<Vec<wgpu::TextureView>, GpuError> {
+    fn extra_views(&mut self, held: &Held<'_>, n: u32) -> Result<Vec<wgpu::TextureView>, GpuError> {
         while (self.extra.len() as u32) < n {
-            let texture = gpu.checked("framebuffer", || {
-                gpu.device.create_texture(&wgpu::TextureDescriptor {
+            let texture = held.checked("framebuffer", || {
+                held.device().create_texture(&wgpu::TextureDescriptor {
                     label: Some("glsl-run extra colour"),
                     size: wgpu::Extent3d { width: self.width, height: self.height, depth_or_array_layers: 1 },
                     mip_level_count: 1,
@@ -85,7 +87,7 @@ impl Target {
                     view_formats: &[],
                 })
             })?;
-            self.extra.push(texture);
+            self.extra.push(held.keep(texture));
         }
         Ok(self.extra.iter().take(n as usize).map(|t| t.create_view(&Default::default())).collect())
     }
@@ -93,8 +95,9 @@ impl Target {
     /// Reads the colour buffer back as an upright image (the one place GL's bottom-up rows are
     /// turned into top-down ones).
     pub fn read(&self, gpu: &Gpu) -> Result<Image, GpuError> {
-        gpu.flush_clear(self);
-        self.read_texture(gpu, &self.color)
+        let held = gpu.device.hold();
+        flush_clear(&held, self);
+        self.read_texture(&held, &self.color)
     }
 
     /// Reads the colour attachment of fragment output `location` (1.., written by programs with
@@ -108,21 +111,22 @@ impl Target {
         }
         let t =
             self.extra.get(location as usize - 1).ok_or_else(|| GpuError::Input(format!("no draw has written fragment output {location} to this target")))?;
-        gpu.flush_clear(self);
-        self.read_texture(gpu, t)
+        let held = gpu.device.hold();
+        flush_clear(&held, self);
+        self.read_texture(&held, t)
     }
 
-    fn read_texture(&self, gpu: &Gpu, texture: &wgpu::Texture) -> Result<Image, GpuError> {
+    fn read_texture(&self, held: &Held<'_>, texture: &wgpu::Texture) -> Result<Image, GpuError> {
         let bpr = (self.width * 4).div_ceil(256) * 256;
-        let buf = gpu.checked("read-back", || {
-            gpu.device.create_buffer(&wgpu::BufferDescriptor {
+        let buf = held.checked("read-back", || {
+            held.device().create_buffer(&wgpu::BufferDescriptor {
                 label: Some("glsl-run readback"),
                 size: u64::from(bpr) * u64::from(self.height),
                 usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
                 mapped_at_creation: false,
             })
         })?;
-        let mut enc = gpu.device.create_command_encoder(&Default::default());
+        let mut enc = held.device().create_command_encoder(&Default::default());
         enc.copy_texture_to_buffer(
             wgpu::TexelCopyTextureInfo { texture, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
             wgpu::TexelCopyBufferInfo {
@@ -131,14 +135,14 @@ impl Target {
             },
             wgpu::Extent3d { width: self.width, height: self.height, depth_or_array_layers: 1 },
         );
-        gpu.queue.submit([enc.finish()]);
+        held.queue().submit([enc.finish()]);
         let slice = buf.slice(..);
         let (tx, rx) = std::sync::mpsc::channel();
         slice.map_async(wgpu::MapMode::Read, move |r| {
             let _ = tx.send(r);
         });
-        gpu.wait();
-        match rx.recv() {
+        held.wait_idle().map_err(|e| GpuError::Rejected { what: "read-back".into(), why: e.to_string() })?;
+        match rx.try_recv() {
             Ok(Ok(())) => {}
             Ok(Err(e)) => return Err(GpuError::Rejected { what: "read-back".into(), why: e.to_string() }),
             Err(_) => return Err(GpuError::Rejected { what: "read-back".into(), why: "the map callback never ran".into() }),
@@ -157,8 +161,8 @@ impl Target {
 
 /// Vertex data on the device, ready to draw with one program (see [`Gpu::upload`]).
 pub struct Uploaded {
-    buffers: Vec<wgpu::Buffer>,
-    indices: Option<(wgpu::Buffer, u32)>,
+    buffers: OnDevice<Vec<wgpu::Buffer>>,
+    indices: Option<(OnDevice<wgpu::Buffer>, u32)>,
     count: u32,
     topology: Topology,
 }
@@ -221,6 +225,7 @@ impl Gpu {
     /// Uploads vertex data for `program`: one buffer per active attribute, matched by name,
     /// missing components filled from (0, 0, 0, 1) as GL does.
     pub fn upload(&self, program: &Program, input: &VertexInput) -> Result<Uploaded, GpuError> {
+        let held = self.device.hold();
         let r = &program.reflection;
         let vertices = match &input.indices {
             Some(ix) => ix.iter().copied().max().map_or(0, |m| m + 1),
@@ -296,8 +301,12 @@ impl Gpu {
             if bytes.is_empty() {
                 bytes.resize(16, 0);
             }
-            buffers.push(self.checked("vertex data", || {
-                self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(&a.name), contents: &bytes, usage: wgpu::BufferUsages::VERTEX })
+            buffers.push(held.checked("vertex data", || {
+                held.device().create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    label: Some(&a.name),
+                    contents: &bytes,
+                    usage: wgpu::BufferUsages::VERTEX,
+                })
             })?);
         }
         let base: Vec<u32> = match &input.indices {
@@ -318,18 +327,18 @@ impl Gpu {
         let count = indices.as_ref().map_or(input.count, |i| i.len() as u32);
         let indices = match indices {
             Some(ix) if !ix.is_empty() => Some((
-                self.checked("vertex data", || {
-                    self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                held.keep(held.checked("vertex data", || {
+                    held.device().create_buffer_init(&wgpu::util::BufferInitDescriptor {
                         label: Some("glsl-run indices"),
                         contents: &ix.iter().flat_map(|i| i.to_le_bytes()).collect::<Vec<u8>>(),
                         usage: wgpu::BufferUsages::INDEX,
                     })
-                })?,
+                })?),
                 ix.len() as u32,
             )),
             _ => None,
         };
-        Ok(Uploaded { buffers, indices, count, topology })
+        Ok(Uploaded { buffers: held.keep(buffers), indices, count, topology })
     }
 
     /// Clears the colour and/or depth buffer (GL's `glClear` with the current clear values).
@@ -338,55 +347,57 @@ impl Gpu {
         let depth = if target.depth.is_some() { depth } else { None };
         target.pending.set(Some(Clear { color: color.or(old.and_then(|c| c.color)), depth: depth.or(old.and_then(|c| c.depth)) }));
     }
+}
 
-    /// Does a pending clear now (before a read).
-    fn flush_clear(&self, target: &Target) {
-        if let Some(c) = target.pending.take() {
-            self.clear_now(target, c.color, c.depth);
-        }
+/// Does a pending clear now (before a read).
+fn flush_clear(held: &Held<'_>, target: &Target) {
+    if let Some(c) = target.pending.take() {
+        clear_now(held, target, c.color, c.depth);
     }
+}
 
-    fn clear_now(&self, target: &Target, color: Option<[f64; 4]>, depth: Option<f32>) {
-        let view = target.color.create_view(&Default::default());
-        let msaa_view = target.msaa.as_ref().map(|t| t.create_view(&Default::default()));
-        let depth_view = target.depth.as_ref().map(|t| t.create_view(&Default::default()));
-        let mut enc = self.device.create_command_encoder(&Default::default());
-        {
-            let load = match color {
-                Some(c) => wgpu::LoadOp::Clear(wgpu::Color { r: c[0], g: c[1], b: c[2], a: c[3] }),
-                None => wgpu::LoadOp::Load,
-            };
-            let (v, resolve) = match &msaa_view {
-                Some(m) => (m, Some(&view)),
-                None => (&view, None),
-            };
-            let _pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("glsl-run clear"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: v,
-                    depth_slice: None,
-                    resolve_target: resolve,
-                    ops: wgpu::Operations { load, store: wgpu::StoreOp::Store },
-                })],
-                depth_stencil_attachment: depth_view.as_ref().map(|d| wgpu::RenderPassDepthStencilAttachment {
-                    view: d,
-                    depth_ops: Some(wgpu::Operations {
-                        load: match depth {
-                            Some(z) => wgpu::LoadOp::Clear(z),
-                            None => wgpu::LoadOp::Load,
-                        },
-                        store: wgpu::StoreOp::Store,
-                    }),
-                    stencil_ops: None,
+fn clear_now(held: &Held<'_>, target: &Target, color: Option<[f64; 4]>, depth: Option<f32>) {
+    let view = target.color.create_view(&Default::default());
+    let msaa_view = target.msaa.as_ref().map(|t| t.create_view(&Default::default()));
+    let depth_view = target.depth.as_ref().map(|t| t.create_view(&Default::default()));
+    let mut enc = held.device().create_command_encoder(&Default::default());
+    {
+        let load = match color {
+            Some(c) => wgpu::LoadOp::Clear(wgpu::Color { r: c[0], g: c[1], b: c[2], a: c[3] }),
+            None => wgpu::LoadOp::Load,
+        };
+        let (v, resolve) = match &msaa_view {
+            Some(m) => (m, Some(&view)),
+            None => (&view, None),
+        };
+        let _pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("glsl-run clear"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: v,
+                depth_slice: None,
+                resolve_target: resolve,
+                ops: wgpu::Operations { load, store: wgpu::StoreOp::Store },
+            })],
+            depth_stencil_attachment: depth_view.as_ref().map(|d| wgpu::RenderPassDepthStencilAttachment {
+                view: d,
+                depth_ops: Some(wgpu::Operations {
+                    load: match depth {
+                        Some(z) => wgpu::LoadOp::Clear(z),
+                        None => wgpu::LoadOp::Load,
+                    },
+                    store: wgpu::StoreOp::Store,
                 }),
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
-        }
-        self.queue.submit([enc.finish()]);
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
     }
+    held.queue().submit([enc.finish()]);
+}
 
+impl Gpu {
     /// Draws `mesh` with `program` into `target` (GL's `glDrawArrays`/`glDrawElements` with the
     /// current uniforms and texture units).
     pub fn draw(
@@ -398,14 +409,15 @@ impl Gpu {
         units: &TextureUnits,
         state: DrawState,
     ) -> Result<(), GpuError> {
+        let held = self.device.hold();
         let key = PipelineKey { topology: mesh.topology, depth: target.depth.as_ref().map(|_| state.depth_test), samples: target.samples, cull: state.cull };
-        let pipeline = program.pipeline(self, key)?;
-        let bind = self.bind_group(program, uniforms, units)?;
-        let extra = target.extra_views(self, program.extra_targets())?;
+        let pipeline = program.pipeline(&held, key)?;
+        let bind = self.bind_group(&held, program, uniforms, units)?;
+        let extra = target.extra_views(&held, program.extra_targets())?;
         let view = target.color.create_view(&Default::default());
         let msaa_view = target.msaa.as_ref().map(|t| t.create_view(&Default::default()));
         let depth_view = target.depth.as_ref().map(|t| t.create_view(&Default::default()));
-        let mut enc = self.device.create_command_encoder(&Default::default());
+        let mut enc = held.device().create_command_encoder(&Default::default());
         let clear = target.pending.take();
         let color_load = match clear.and_then(|c| c.color) {
             Some(c) => wgpu::LoadOp::Clear(wgpu::Color { r: c[0], g: c[1], b: c[2], a: c[3] }),
@@ -458,7 +470,7 @@ impl Gpu {
                 multiview_mask: None,
             });
             pass.set_pipeline(&pipeline);
-            pass.set_bind_group(0, &bind, &[]);
+            pass.set_bind_group(0, &*bind, &[]);
             for (i, b) in mesh.buffers.iter().enumerate() {
                 pass.set_vertex_buffer(i as u32, b.slice(..));
             }
@@ -470,12 +482,12 @@ impl Gpu {
                 None => pass.draw(0..mesh.count, 0..1),
             }
         }
-        let cmd = self.checked("draw", || enc.finish())?;
-        self.queue.submit([cmd]);
+        let cmd = held.checked("draw", || enc.finish())?;
+        held.queue().submit([cmd]);
         Ok(())
     }
 
-    fn bind_group(&self, program: &Program, uniforms: &mut Uniforms, units: &TextureUnits) -> Result<wgpu::BindGroup, GpuError> {
+    fn bind_group(&self, held: &Held<'_>, program: &Program, uniforms: &mut Uniforms, units: &TextureUnits) -> Result<OnDevice<wgpu::BindGroup>, GpuError> {
         let r = &program.reflection;
         // Device buffers are made once and rewritten only when a value changed.
         let fresh = uniforms.cache.as_ref().is_none_or(|c| c.buffers.len() != uniforms.buffers.len());
@@ -484,27 +496,27 @@ impl Gpu {
                 .buffers
                 .iter()
                 .map(|b| {
-                    self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    held.device().create_buffer_init(&wgpu::util::BufferInitDescriptor {
                         label: Some("glsl-run uniforms"),
                         contents: &b.bytes,
                         usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
                     })
                 })
                 .collect();
-            uniforms.cache = Some(crate::uniforms::GpuCache { buffers: bufs, bind: None });
+            uniforms.cache = Some(crate::uniforms::GpuCache { buffers: held.keep(bufs), bind: None });
             for b in &mut uniforms.buffers {
                 b.dirty = false;
             }
         } else if let Some(c) = &uniforms.cache {
-            for (b, buf) in uniforms.buffers.iter_mut().zip(&c.buffers) {
+            for (b, buf) in uniforms.buffers.iter_mut().zip(c.buffers.iter()) {
                 if b.dirty {
-                    self.queue.write_buffer(buf, 0, &b.bytes);
+                    held.queue().write_buffer(buf, 0, &b.bytes);
                     b.dirty = false;
                 }
             }
         }
         // (texture binding, view, sampler binding, sampler, a depth comparison sampler)
-        type Bound = (u32, Arc<wgpu::TextureView>, u32, Arc<wgpu::Sampler>, bool);
+        type Bound = (u32, OnDevice<wgpu::TextureView>, u32, OnDevice<wgpu::Sampler>, bool);
         let mut views: Vec<Bound> = Vec::new();
         for (i, t) in r.textures.iter().enumerate() {
             let unit = uniforms.units.get(i).copied().unwrap_or(0);
@@ -543,18 +555,18 @@ impl Gpu {
         }
         // The key holds the views and samplers themselves, so none can be freed and another
         // made at its address while the cached bind group refers to it.
-        let key: Vec<(Arc<wgpu::TextureView>, Arc<wgpu::Sampler>)> = views.iter().map(|(_, v, _, s, _)| (v.clone(), s.clone())).collect();
+        let key: Vec<(OnDevice<wgpu::TextureView>, OnDevice<wgpu::Sampler>)> = views.iter().map(|(_, v, _, s, _)| (v.clone(), s.clone())).collect();
         let Some(cache) = uniforms.cache.as_mut() else { return Err(GpuError::Input("internal error: no uniform buffers".into())) };
         if let Some((id, k, bg)) = &cache.bind
             && *id == program.id
             && k.len() == key.len()
-            && k.iter().zip(&key).all(|(a, b)| Arc::ptr_eq(&a.0, &b.0) && Arc::ptr_eq(&a.1, &b.1))
+            && k.iter().zip(&key).all(|(a, b)| OnDevice::same(&a.0, &b.0) && OnDevice::same(&a.1, &b.1))
         {
             return Ok(bg.clone());
         }
         let bufs = &cache.buffers;
         let mut entries: Vec<wgpu::BindGroupEntry<'_>> = Vec::new();
-        for (b, buf) in uniforms.buffers.iter().zip(bufs) {
+        for (b, buf) in uniforms.buffers.iter().zip(bufs.iter()) {
             entries.push(wgpu::BindGroupEntry { binding: b.binding, resource: buf.as_entire_binding() });
         }
         for (tb, view, sb, sampler, ms) in &views {
@@ -563,9 +575,9 @@ impl Gpu {
                 entries.push(wgpu::BindGroupEntry { binding: *sb, resource: wgpu::BindingResource::Sampler(sampler) });
             }
         }
-        let bg = self.checked("bind group", || {
-            self.device.create_bind_group(&wgpu::BindGroupDescriptor { label: Some("glsl-run"), layout: &program.bind_layout, entries: &entries })
-        })?;
+        let bg = held.keep(held.checked("bind group", || {
+            held.device().create_bind_group(&wgpu::BindGroupDescriptor { label: Some("glsl-run"), layout: &program.on_device.bind_layout, entries: &entries })
+        })?);
         cache.bind = Some((program.id, key, bg.clone()));
         Ok(bg)
     }

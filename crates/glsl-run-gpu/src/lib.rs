@@ -10,9 +10,14 @@
 //! the front face is `Cw` because the vertex stage flips y; depth test off until enabled, `LESS`,
 //! clear depth 1.0; culling off; flat varyings take the *last* vertex of a primitive (vertices are
 //! rotated, keeping the winding); triangle fans are expanded to lists.
+//!
+//! A `Gpu` may be shared by threads. On wgpu's GL backend their calls are serialised inside
+//! this crate (see `serial.rs`): every method that reaches wgpu, and every drop of a type that
+//! holds wgpu objects, takes the device's lock itself, so no caller can get it wrong.
 
 mod draw;
 mod program;
+mod serial;
 mod texture;
 mod uniforms;
 
@@ -22,6 +27,7 @@ pub use program::Program;
 pub use texture::{Texture, TextureUnits};
 pub use uniforms::{SetError, Uniforms};
 
+use serial::{Held, Serialised};
 use std::sync::Arc;
 
 /// Which wgpu backend to use.
@@ -93,10 +99,23 @@ pub fn adapters() -> Vec<AdapterInfo> {
     pollster::block_on(inst.enumerate_adapters(wgpu::Backends::VULKAN | wgpu::Backends::GL)).iter().map(info_of).collect()
 }
 
-/// A device and its queue, shared by every program and target drawn with it.
+/// The limits of a device that glsl-run's callers ask about (wgpu's names).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DeviceLimits {
+    pub max_inter_stage_shader_variables: u32,
+    pub max_uniform_buffer_binding_size: u64,
+    pub max_sampled_textures_per_shader_stage: u32,
+    pub max_samplers_per_shader_stage: u32,
+    pub max_texture_dimension_2d: u32,
+    pub max_color_attachments: u32,
+    pub max_vertex_attributes: u32,
+}
+
+/// A device and its queue, shared by every program and target drawn with it, and by threads
+/// (on GL, one at a time: see `serial.rs`).
 pub struct Gpu {
-    pub device: wgpu::Device,
-    pub queue: wgpu::Queue,
+    /// The device and queue, reached only through `device.hold()`.
+    device: Serialised,
     pub info: AdapterInfo,
     /// 1×1 (0, 0, 0, 1) textures for units with nothing bound (GL samples an incomplete texture
     /// as black with alpha 1); one per dimension.
@@ -143,16 +162,47 @@ impl Gpu {
         // Errors are caught with error scopes where they can occur; anything else is reported,
         // never a panic.
         device.on_uncaptured_error(Arc::new(|e| eprintln!("glsl-run: unexpected wgpu error: {e}")));
-        let fallbacks = texture::Fallbacks::new(&device, &queue);
-        Ok(Gpu { device, queue, info, fallbacks })
+        let device = Serialised::new(device, queue, info.backend == "gl");
+        let fallbacks = texture::Fallbacks::new(&device.hold());
+        Ok(Gpu { device, info, fallbacks })
     }
 
+    /// The device's limits.
+    pub fn limits(&self) -> DeviceLimits {
+        let l = self.device.limits();
+        DeviceLimits {
+            max_inter_stage_shader_variables: l.max_inter_stage_shader_variables,
+            max_uniform_buffer_binding_size: l.max_uniform_buffer_binding_size,
+            max_sampled_textures_per_shader_stage: l.max_sampled_textures_per_shader_stage,
+            max_samplers_per_shader_stage: l.max_samplers_per_shader_stage,
+            max_texture_dimension_2d: l.max_texture_dimension_2d,
+            max_color_attachments: l.max_color_attachments,
+            max_vertex_attributes: l.max_vertex_attributes,
+        }
+    }
+
+    /// Waits until the device is idle.
+    pub fn wait(&self) {
+        let _ = self.device.hold().wait_idle();
+    }
+}
+
+/// Frees, under the device's lock, what dropped resources left on the release list; the device,
+/// queue and incomplete textures go after it. Nothing else can reach the device then: every
+/// call needs `&Gpu`, and a resource that outlives it only adds to the list when dropped.
+impl Drop for Gpu {
+    fn drop(&mut self) {
+        let _held = self.device.hold();
+    }
+}
+
+impl Held<'_> {
     /// Runs `f` inside an out-of-memory and a validation error scope: running out of memory
     /// becomes `GpuError::OutOfMemory` (what a validation error that follows from it is
     /// reported as too), any other wgpu error `GpuError::Rejected`.
     pub(crate) fn checked<T>(&self, what: &str, f: impl FnOnce() -> T) -> Result<T, GpuError> {
-        let memory = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
-        let validation = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let memory = self.device().push_error_scope(wgpu::ErrorFilter::OutOfMemory);
+        let validation = self.device().push_error_scope(wgpu::ErrorFilter::Validation);
         let v = f();
         let invalid = pollster::block_on(validation.pop());
         if pollster::block_on(memory.pop()).is_some() {
@@ -162,11 +212,6 @@ impl Gpu {
             None => Ok(v),
             Some(e) => Err(GpuError::Rejected { what: what.to_string(), why: error_text(&e) }),
         }
-    }
-
-    /// Waits until the device is idle.
-    pub fn wait(&self) {
-        let _ = self.device.poll(wgpu::PollType::wait_indefinitely());
     }
 }
 

@@ -1,6 +1,7 @@
 //! A translated program on the device: shader modules, the bind group layout the reflection
 //! describes, and render pipelines made on demand for each combination of render state.
 
+use crate::serial::{Held, OnDevice};
 use crate::{Gpu, GpuError};
 use glsl_run_front::{Reflection, Stage, Translation};
 use glsl_run_inputs::{Cull, Topology};
@@ -20,15 +21,20 @@ pub(crate) struct PipelineKey {
 
 pub struct Program {
     pub reflection: Arc<Reflection>,
+    pub(crate) on_device: OnDevice<ProgramObjects>,
+    /// Flat varyings take GL's last vertex: draws rotate primitives when this is set.
+    pub(crate) has_flat: bool,
+    /// Distinguishes programs in the bind-group cache of [`crate::Uniforms`].
+    pub(crate) id: u64,
+}
+
+/// A program's wgpu objects.
+pub(crate) struct ProgramObjects {
     vs: wgpu::ShaderModule,
     fs: Option<wgpu::ShaderModule>,
     pub(crate) bind_layout: wgpu::BindGroupLayout,
     layout: wgpu::PipelineLayout,
     pipelines: Mutex<HashMap<PipelineKey, Arc<wgpu::RenderPipeline>>>,
-    /// Flat varyings take GL's last vertex: draws rotate primitives when this is set.
-    pub(crate) has_flat: bool,
-    /// Distinguishes programs in the bind-group cache of [`crate::Uniforms`].
-    pub(crate) id: u64,
 }
 
 static NEXT_PROGRAM_ID: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
@@ -108,10 +114,11 @@ impl Program {
     /// A program from WGSL written elsewhere (entry points `main`) that follows `reflection`'s
     /// bindings and locations, e.g. a hand-written baseline for benchmarks.
     pub fn from_wgsl(gpu: &Gpu, vs_wgsl: &str, fs_wgsl: Option<&str>, reflection: Reflection) -> Result<Program, GpuError> {
+        let held = gpu.device.hold();
         let reflection = Arc::new(reflection);
         let module = |label: &str, src: &str| {
-            gpu.checked(&format!("{label} shader"), || {
-                gpu.device.create_shader_module(wgpu::ShaderModuleDescriptor { label: Some(label), source: wgpu::ShaderSource::Wgsl(src.into()) })
+            held.checked(&format!("{label} shader"), || {
+                held.device().create_shader_module(wgpu::ShaderModuleDescriptor { label: Some(label), source: wgpu::ShaderSource::Wgsl(src.into()) })
             })
         };
         let vs = module("vertex", vs_wgsl)?;
@@ -151,10 +158,10 @@ impl Program {
                 entries.push(wgpu::BindGroupLayoutEntry { binding: tx.sampler_binding, visibility, ty: wgpu::BindingType::Sampler(st), count: None });
             }
         }
-        let bind_layout = gpu.checked("bind group layout", || {
-            gpu.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: Some("glsl-run group 0"), entries: &entries })
+        let bind_layout = held.checked("bind group layout", || {
+            held.device().create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: Some("glsl-run group 0"), entries: &entries })
         })?;
-        let layout = gpu.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        let layout = held.device().create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("glsl-run"),
             bind_group_layouts: &[Some(&bind_layout)],
             immediate_size: 0,
@@ -167,18 +174,15 @@ impl Program {
         let has_flat = reflection.varyings.iter().any(|v| v.interpolation == "flat");
         Ok(Program {
             reflection,
-            vs,
-            fs,
-            bind_layout,
-            layout,
-            pipelines: Mutex::new(HashMap::new()),
+            on_device: held.keep(ProgramObjects { vs, fs, bind_layout, layout, pipelines: Mutex::new(HashMap::new()) }),
             has_flat,
             id: NEXT_PROGRAM_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
         })
     }
 
-    pub(crate) fn pipeline(&self, gpu: &Gpu, key: PipelineKey) -> Result<Arc<wgpu::RenderPipeline>, GpuError> {
-        if let Some(p) = self.pipelines.lock().ok().and_then(|m| m.get(&key).cloned()) {
+    pub(crate) fn pipeline(&self, held: &Held<'_>, key: PipelineKey) -> Result<Arc<wgpu::RenderPipeline>, GpuError> {
+        let objects = &*self.on_device;
+        if let Some(p) = objects.pipelines.lock().ok().and_then(|m| m.get(&key).cloned()) {
             return Ok(p);
         }
         // One buffer per attribute; a matrix's columns are attributes at consecutive locations
@@ -231,9 +235,9 @@ impl Program {
         };
         let desc = wgpu::RenderPipelineDescriptor {
             label: Some("glsl-run"),
-            layout: Some(&self.layout),
+            layout: Some(&objects.layout),
             vertex: wgpu::VertexState {
-                module: &self.vs,
+                module: &objects.vs,
                 entry_point: Some("main"),
                 compilation_options: wgpu::PipelineCompilationOptions::default(),
                 buffers: &buffers,
@@ -251,7 +255,7 @@ impl Program {
             },
             depth_stencil,
             multisample: wgpu::MultisampleState { count: key.samples, mask: !0, alpha_to_coverage_enabled: false },
-            fragment: self.fs.as_ref().map(|fs| wgpu::FragmentState {
+            fragment: objects.fs.as_ref().map(|fs| wgpu::FragmentState {
                 module: fs,
                 entry_point: Some("main"),
                 compilation_options: wgpu::PipelineCompilationOptions::default(),
@@ -260,8 +264,8 @@ impl Program {
             multiview_mask: None,
             cache: None,
         };
-        let p = Arc::new(gpu.checked("render pipeline", || gpu.device.create_render_pipeline(&desc))?);
-        if let Ok(mut m) = self.pipelines.lock() {
+        let p = Arc::new(held.checked("render pipeline", || held.device().create_render_pipeline(&desc))?);
+        if let Ok(mut m) = objects.pipelines.lock() {
             m.insert(key, p.clone());
         }
         Ok(p)

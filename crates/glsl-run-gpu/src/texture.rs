@@ -1,15 +1,15 @@
 //! Textures and texture units: what a sampler uniform's unit points at.
 
+use crate::serial::{Held, OnDevice};
 use crate::{Gpu, GpuError};
 use glsl_run_inputs::{Filter, TextureDesc, TextureDim, Wrap};
 use std::collections::HashMap;
-use std::sync::Arc;
 
-/// An uploaded texture with its sampler.
+/// An uploaded texture with its sampler (clones share them).
 #[derive(Clone)]
 pub struct Texture {
-    pub(crate) view: Arc<wgpu::TextureView>,
-    pub(crate) sampler: Arc<wgpu::Sampler>,
+    pub(crate) view: OnDevice<wgpu::TextureView>,
+    pub(crate) sampler: OnDevice<wgpu::Sampler>,
     pub dim: TextureDim,
 }
 
@@ -28,13 +28,14 @@ impl TextureUnits {
 /// What an unbound sampler reads: OpenGL's incomplete texture, (0, 0, 0, 1), of each view
 /// dimension and sample type (`float`, `int`, `uint`; `depth` reads 0).
 pub(crate) struct Fallbacks {
-    pub by_kind: Vec<((wgpu::TextureViewDimension, &'static str), Arc<wgpu::TextureView>)>,
-    pub sampler: Arc<wgpu::Sampler>,
-    pub comparison: Arc<wgpu::Sampler>,
+    pub by_kind: Vec<((wgpu::TextureViewDimension, &'static str), OnDevice<wgpu::TextureView>)>,
+    pub sampler: OnDevice<wgpu::Sampler>,
+    pub comparison: OnDevice<wgpu::Sampler>,
 }
 
 impl Fallbacks {
-    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> Fallbacks {
+    pub fn new(held: &Held<'_>) -> Fallbacks {
+        let (device, queue) = (held.device(), held.queue());
         let mut by_kind = Vec::new();
         let kinds: [(&'static str, wgpu::TextureFormat, [u8; 4]); 4] = [
             ("float", wgpu::TextureFormat::Rgba8Unorm, [0, 0, 0, 255]),
@@ -79,18 +80,18 @@ impl Fallbacks {
                     );
                 }
                 let view = t.create_view(&wgpu::TextureViewDescriptor { dimension: Some(vd), ..Default::default() });
-                by_kind.push(((vd, kind), Arc::new(view)));
+                by_kind.push(((vd, kind), held.keep(view)));
             }
         }
-        let sampler = Arc::new(device.create_sampler(&wgpu::SamplerDescriptor::default()));
+        let sampler = held.keep(device.create_sampler(&wgpu::SamplerDescriptor::default()));
         // GL's default comparison function.
-        let comparison = Arc::new(device.create_sampler(&wgpu::SamplerDescriptor { compare: Some(wgpu::CompareFunction::LessEqual), ..Default::default() }));
+        let comparison = held.keep(device.create_sampler(&wgpu::SamplerDescriptor { compare: Some(wgpu::CompareFunction::LessEqual), ..Default::default() }));
         Fallbacks { by_kind, sampler, comparison }
     }
 
     /// The incomplete texture for a view dimension and sample type, with a sampler of the
     /// binding type the program declares.
-    pub fn get(&self, d: wgpu::TextureViewDimension, sample_type: &str) -> (Arc<wgpu::TextureView>, Arc<wgpu::Sampler>) {
+    pub fn get(&self, d: wgpu::TextureViewDimension, sample_type: &str) -> (OnDevice<wgpu::TextureView>, OnDevice<wgpu::Sampler>) {
         let kind = match sample_type {
             "int" => "sint",
             "uint" => "uint",
@@ -118,6 +119,7 @@ fn address(w: Wrap) -> wgpu::AddressMode {
 
 impl Gpu {
     pub fn create_texture(&self, d: &TextureDesc) -> Result<Texture, GpuError> {
+        let held = self.device.hold();
         let layers = match d.dim {
             TextureDim::Cube => 6,
             TextureDim::D2Array | TextureDim::D3 => d.layers.max(1),
@@ -133,8 +135,8 @@ impl Gpu {
             _ => wgpu::TextureDimension::D2,
         };
         let levels = if d.mipmaps && d.dim != TextureDim::D1 && d.dim != TextureDim::D3 { 32 - d.width.max(d.height).leading_zeros() } else { 1 };
-        let tex = self.checked("texture", || {
-            self.device.create_texture(&wgpu::TextureDescriptor {
+        let tex = held.checked("texture", || {
+            held.device().create_texture(&wgpu::TextureDescriptor {
                 label: Some("glsl-run texture"),
                 size: wgpu::Extent3d { width: d.width, height: d.height, depth_or_array_layers: layers },
                 mip_level_count: levels,
@@ -147,7 +149,7 @@ impl Gpu {
         })?;
         let (mut data, mut w, mut h) = (d.data.clone(), d.width, d.height);
         for level in 0..levels {
-            self.queue.write_texture(
+            held.queue().write_texture(
                 wgpu::TexelCopyTextureInfo { texture: &tex, mip_level: level, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
                 &data,
                 wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(w * 4), rows_per_image: Some(h) },
@@ -173,7 +175,7 @@ impl Gpu {
             Filter::Nearest => wgpu::MipmapFilterMode::Nearest,
             Filter::Linear => wgpu::MipmapFilterMode::Linear,
         };
-        let sampler = self.device.create_sampler(&wgpu::SamplerDescriptor {
+        let sampler = held.device().create_sampler(&wgpu::SamplerDescriptor {
             label: Some("glsl-run sampler"),
             address_mode_u: address(d.wrap),
             address_mode_v: address(d.wrap),
@@ -183,6 +185,6 @@ impl Gpu {
             mipmap_filter: mip,
             ..Default::default()
         });
-        Ok(Texture { view: Arc::new(view), sampler: Arc::new(sampler), dim: d.dim })
+        Ok(Texture { view: held.keep(view), sampler: held.keep(sampler), dim: d.dim })
     }
 }

@@ -5,6 +5,7 @@
 //! A sampler's value is its texture unit. A uniform declared in both stages is written to both
 //! buffers. Unset uniforms keep their declared initializer, or zero (GL's defaults).
 
+use crate::serial::OnDevice;
 use glsl_run_front::{Reflection, Uniform};
 use glsl_run_inputs::UniformValue;
 
@@ -52,10 +53,10 @@ impl Clone for Uniforms {
 /// What [`Uniforms`] keeps on the device between draws.
 #[derive(Clone, Debug)]
 pub(crate) struct GpuCache {
-    pub buffers: Vec<wgpu::Buffer>,
+    pub buffers: OnDevice<Vec<wgpu::Buffer>>,
     /// (program id, texture views and samplers bound) → bind group.
     #[allow(clippy::type_complexity)]
-    pub bind: Option<(u64, Vec<(std::sync::Arc<wgpu::TextureView>, std::sync::Arc<wgpu::Sampler>)>, wgpu::BindGroup)>,
+    pub bind: Option<(u64, Vec<(OnDevice<wgpu::TextureView>, OnDevice<wgpu::Sampler>)>, OnDevice<wgpu::BindGroup>)>,
 }
 
 fn element_components(u: &Uniform) -> usize {

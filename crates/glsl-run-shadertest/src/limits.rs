@@ -60,7 +60,7 @@ impl Limits {
     /// The limits of glsl-run on this device: the device's own where wgpu reports one, OpenGL
     /// 3.3's minimum elsewhere.
     pub fn of_gpu(gpu: &Gpu) -> Limits {
-        let d = gpu.device.limits();
+        let d = gpu.limits();
         let vectors = i64::from(d.max_inter_stage_shader_variables);
         let varyings = (vectors * 4, format!("the device's {vectors} inter-stage variables (wgpu's max_inter_stage_shader_variables) × 4"));
         let binding = i64::try_from(d.max_uniform_buffer_binding_size).unwrap_or(i64::MAX);

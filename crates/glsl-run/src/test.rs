@@ -154,6 +154,9 @@ fn run_inner(args: Args) -> Result<u8> {
                 loop {
                     let i = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
                     let Some(f) = files.get(i) else { break };
+                    // The workers share one device; on wgpu's GL backend `glsl-run-gpu`
+                    // serialises their GPU calls itself, so a loaded machine slows a batch down
+                    // and nothing more. The catch is a last resort for a bug, reported per file.
                     let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| run_file(gpu, f))).unwrap_or_else(|_| {
                         FileResult::new(&f.display().to_string(), Outcome::Fail("internal error: the runner panicked; please report this file".into()))
                     });
