@@ -142,7 +142,9 @@ impl Target {
             let _ = tx.send(r);
         });
         held.wait_idle().map_err(|e| GpuError::Rejected { what: "read-back".into(), why: e.to_string() })?;
-        match rx.try_recv() {
+        // Blocking: on a backend that is not serialised another thread's poll may be the one that
+        // runs this callback, a moment after our own wait returns.
+        match rx.recv() {
             Ok(Ok(())) => {}
             Ok(Err(e)) => return Err(GpuError::Rejected { what: "read-back".into(), why: e.to_string() }),
             Err(_) => return Err(GpuError::Rejected { what: "read-back".into(), why: "the map callback never ran".into() }),
