@@ -3,7 +3,8 @@
 //! user's own lines.
 //!
 //! [`translate`] runs the whole path for a program (one or two stages, `pipeline.rs`), the
-//! modules in one direction: `lex` → `pp` → `parse` → `analyze` → `link` → `rewrite` (with its
+//! modules in one direction: `lex` → `pp` → `parse` (globals and the AST of bodies) →
+//! `analyze` (scan, check, fold, live) → `link` → `lower` → `print` and `rewrite` (with the
 //! offset map in `emit`) → naga, then `ir` (std140 types on naga's module), validation, WGSL,
 //! and `reflect` (the program by GL names). It is the only crate that depends on naga's GLSL
 //! frontend. This file declares the modules and the public surface only.
