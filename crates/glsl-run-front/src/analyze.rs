@@ -80,7 +80,14 @@ impl StageSrc<'_> {
 }
 
 /// Preprocesses, parses and scans one stage.
-pub(crate) fn analyze<'a>(src: &'a SourceFile, arena: &'a bumpalo::Bump, file: FileId, stage: Stage, diags: &mut Vec<Diagnostic>) -> StageSrc<'a> {
+pub(crate) fn analyze<'a>(
+    src: &'a SourceFile,
+    arena: &'a bumpalo::Bump,
+    file: FileId,
+    stage: Stage,
+    subroutines: &[(String, String)],
+    diags: &mut Vec<Diagnostic>,
+) -> StageSrc<'a> {
     let before = diags.iter().filter(|d| d.is_error()).count();
     let pre = pp::preprocess(src, arena, file, diags);
     // After a preprocessor error the token stream is incomplete: parsing it would only add
@@ -110,7 +117,7 @@ pub(crate) fn analyze<'a>(src: &'a SourceFile, arena: &'a bumpalo::Bump, file: F
     let syntax_failed = diags.iter().filter(|d| d.is_error()).count() > before;
     if !syntax_failed {
         let compat = s.compat();
-        let dialect = check::Dialect { stage, version: s.version.number, compat, extensions: &s.extensions };
+        let dialect = check::Dialect { stage, version: s.version.number, compat, extensions: &s.extensions, subroutines };
         s.checked = check::check(&s.toks, &s.parsed, &dialect, file, diags);
     }
     scan(&mut s, diags);

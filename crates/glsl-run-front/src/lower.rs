@@ -594,7 +594,12 @@ impl<'a> Planner<'_, 'a> {
                         }
                         effects |= sig.outs != 0;
                     }
-                    (Callee::Name(_), Ref::UserCall(_)) => effects = true,
+                    (Callee::Name(tok), Ref::UserCall(item)) => {
+                        effects = true;
+                        // A subroutine uniform's call is written as a call of the chosen function.
+                        needs |=
+                            matches!(self.src.parsed.items.get(item as usize), Some(Item::Function { name, .. }) if name != self.src.toks[tok as usize].text);
+                    }
                     (Callee::Type(t), _) => {
                         // `float[](...)` gets its size; `vec4(b)` from one bool converts it first.
                         let spec = ast.types[t as usize];

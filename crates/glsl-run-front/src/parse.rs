@@ -52,6 +52,9 @@ pub(crate) struct Quals {
     pub invariant: bool,
     pub layout: Vec<LayoutQ>,
     pub span: Option<Span>,
+    /// `subroutine` (a subroutine type, or with `uniform` a subroutine uniform), or
+    /// `subroutine(T1, T2)` (a function of those subroutine types), GLSL 4.00 section 6.1.2.
+    pub subroutine: Option<(Vec<Name>, Span)>,
 }
 
 impl Quals {
@@ -146,8 +149,28 @@ pub(crate) struct Complexity {
     pub max_nesting: usize,
 }
 
+/// A subroutine uniform (`subroutine uniform shadeModelType shadeModel;`).
+#[derive(Clone, Debug)]
+pub(crate) struct SubroutineUniform {
+    pub name: Name,
+    pub span: Span,
+    /// Its subroutine type's name.
+    pub ty: Name,
+}
+
+/// GLSL 4.00's subroutines in a stage (section 6.1.2).
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Subroutines {
+    /// Subroutine types: name, and the item of the function prototype that gives its signature.
+    pub types: Vec<(Name, usize)>,
+    /// Function items declared `subroutine(T, ...)`, with their types, in declaration order.
+    pub functions: Vec<(usize, Vec<Name>)>,
+    pub uniforms: Vec<SubroutineUniform>,
+}
+
 pub(crate) struct Parsed {
     pub items: Vec<Item>,
+    pub subroutines: Subroutines,
     /// The syntax of the function bodies.
     pub ast: Ast,
     pub complexity: Complexity,
@@ -191,6 +214,7 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, version: u32, diags: &mut Ve
         version,
         ast: Ast::default(),
         implicit: HashMap::default(),
+        subroutines: Subroutines::default(),
     };
     let mut items = Vec::with_capacity(toks.len() / 24 + 4);
     if toks.len() > MAX_TOKENS {
@@ -201,10 +225,10 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, version: u32, diags: &mut Ve
             "the limit is reached here",
         );
         p.diags.push(d);
-        return Parsed { items, ast: p.ast, complexity: p.complexity, structs: p.structs, consts: p.consts };
+        return Parsed { items, subroutines: std::mem::take(&mut p.subroutines), ast: p.ast, complexity: p.complexity, structs: p.structs, consts: p.consts };
     }
     if !p.check_nesting() {
-        return Parsed { items, ast: p.ast, complexity: p.complexity, structs: p.structs, consts: p.consts };
+        return Parsed { items, subroutines: std::mem::take(&mut p.subroutines), ast: p.ast, complexity: p.complexity, structs: p.structs, consts: p.consts };
     }
     while p.pos < toks.len() {
         let start = p.pos;
@@ -224,7 +248,7 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, version: u32, diags: &mut Ve
             p.pos += 1;
         }
     }
-    Parsed { items, ast: p.ast, complexity: p.complexity, structs: p.structs, consts: p.consts }
+    Parsed { items, subroutines: std::mem::take(&mut p.subroutines), ast: p.ast, complexity: p.complexity, structs: p.structs, consts: p.consts }
 }
 
 type PResult<T> = Result<T, (Span, String, String)>;
@@ -246,6 +270,7 @@ struct Parser<'t, 'a, 'd> {
     ast: Ast,
     /// Globals declared `[]` and sized from their uses: size, declaration.
     implicit: HashMap<Name, (u32, Span)>,
+    subroutines: Subroutines,
 }
 
 impl<'a> Parser<'_, 'a, '_> {
@@ -552,9 +577,26 @@ impl<'a> Parser<'_, 'a, '_> {
                     self.expect(")", "to close `layout(`")?;
                     break;
                 }
+            } else if text == "subroutine" && self.version >= 400 {
+                self.pos += 1;
+                let mut types = Vec::new();
+                if self.peek() == Some("(") {
+                    self.pos += 1;
+                    loop {
+                        let (name, _) = self.ident("a subroutine type")?;
+                        types.push(name);
+                        if self.peek() == Some(",") {
+                            self.pos += 1;
+                            continue;
+                        }
+                        self.expect(")", "to close `subroutine(`")?;
+                        break;
+                    }
+                }
+                q.subroutine = Some((types, span));
             } else if matches!(text, "subroutine" | "patch" | "buffer" | "shared" | "coherent" | "volatile" | "restrict" | "readonly" | "writeonly") {
                 let why = match text {
-                    "subroutine" => "subroutines have no WebGPU equivalent",
+                    "subroutine" => "subroutines need GLSL 4.00",
                     "patch" => "tessellation shaders are not supported",
                     _ => "storage buffers and images need GLSL 4.20+, which glsl-run does not run",
                 };
@@ -721,6 +763,21 @@ impl<'a> Parser<'_, 'a, '_> {
             _ => {}
         }
         let quals = self.quals()?;
+        // `subroutine uniform T name;`: the uniform's type is a subroutine type's name.
+        if quals.subroutine.is_some() && quals.storage() == Some(Storage::Uniform) {
+            let (ty, ty_span) = self.ident("a subroutine type")?;
+            if !self.subroutines.types.iter().any(|(n, _)| *n == ty) {
+                return Err((ty_span, format!("`{ty}` is not a subroutine type declared before"), "declare it with `subroutine`".into()));
+            }
+            let (name, span) = self.ident("a subroutine uniform's name")?;
+            if self.peek() == Some("[") {
+                return self.fail("arrays of subroutine uniforms are not supported", "declare one subroutine uniform per choice");
+            }
+            self.expect(";", "after a subroutine uniform")?;
+            self.subroutines.uniforms.push(SubroutineUniform { name, span, ty });
+            out.push(Item::Ignored);
+            return Ok(());
+        }
         // Default declarations: `layout(std140) uniform;`, `layout(early_fragment_tests) in;`.
         if matches!(quals.storage(), Some(Storage::Uniform | Storage::In | Storage::Out)) && self.peek() == Some(";") {
             self.pos += 1;
@@ -830,6 +887,17 @@ impl<'a> Parser<'_, 'a, '_> {
                 }
                 _ => return self.fail(format!("expected `{{` or `;` after the parameters of `{name}`"), "expected a body"),
             };
+            match &quals.subroutine {
+                // `subroutine vec3 shadeModelType(...);`: a subroutine type, with this signature.
+                Some((types, sspan)) if types.is_empty() => {
+                    if body.is_some() {
+                        return Err((*sspan, format!("subroutine type `{name}` cannot have a body"), "a subroutine type is declared like a prototype".into()));
+                    }
+                    self.subroutines.types.push((name.clone(), out.len()));
+                }
+                Some((types, _)) => self.subroutines.functions.push((out.len(), types.clone())),
+                None => {}
+            }
             out.push(Item::Function { ret: ty_range, name, name_span, params, body, block, ret_ty: ty });
             return Ok(());
         }

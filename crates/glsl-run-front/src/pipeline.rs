@@ -88,12 +88,15 @@ const SMALL_NESTING: usize = 24;
 const BIG_STACK_BYTES: usize = 1 << 30;
 
 /// What a translation adds to the user's program.
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Debug, Default)]
 pub struct Options {
     /// Add a fragment output (at the location after the program's last) that records whether
     /// the colour outputs held a NaN or an infinity before being written; see
     /// [`Reflection::nonfinite_output`] and [`Translation::suspects`].
     pub check_nonfinite: bool,
+    /// The function each subroutine uniform calls, by names (`shadeModel` → `phongModel`);
+    /// one not named here calls the first function of its type, with a warning.
+    pub subroutines: Vec<(String, String)>,
 }
 
 /// Translates a program: `stages` names each stage's file in `files` (at most one per stage).
@@ -155,7 +158,13 @@ fn translate_here(files: &[SourceFile], stages: &[(Stage, FileId)], options: Opt
     order.sort_by_key(|s| s.0);
     // Texts of the tokens the preprocessor makes (`__LINE__`, `a ## b`); most programs have none.
     let arena = bumpalo::Bump::new();
-    let srcs: Vec<StageSrc<'_>> = order.iter().map(|(st, f)| analyze::analyze(&files[*f], &arena, *f, *st, &mut diags)).collect();
+    let srcs: Vec<StageSrc<'_>> = order.iter().map(|(st, f)| analyze::analyze(&files[*f], &arena, *f, *st, &options.subroutines, &mut diags)).collect();
+    // A chosen subroutine for a uniform no stage declares is a mistake in the choice.
+    for (uniform, _) in &options.subroutines {
+        if !srcs.iter().any(|s| s.parsed.subroutines.uniforms.iter().any(|u| u.name == uniform.as_str())) {
+            diags.push(Diagnostic::error(format!("a function is chosen for subroutine uniform `{uniform}`, which the program does not declare")));
+        }
+    }
     for s in &srcs {
         limits::check_globals(&s.parsed.items, &s.parsed.structs, s.file, &mut diags);
         let bodies = s.parsed.items.iter().filter_map(|i| match i {
@@ -381,8 +390,9 @@ mod phase_timings {
             let pp = time(n, || pp::preprocess(&files[1], &arena, 1, &mut d));
             let pre = pp::preprocess(&files[1], &arena, 1, &mut d);
             let parse = time(n, || parse::parse(&pre.toks, 1, pre.version.number, &mut d));
-            let analyze = time(n, || analyze::analyze(&files[1], &arena, 1, Stage::Fragment, &mut d));
-            let srcs = vec![analyze::analyze(&files[0], &arena, 0, Stage::Vertex, &mut d), analyze::analyze(&files[1], &arena, 1, Stage::Fragment, &mut d)];
+            let analyze = time(n, || analyze::analyze(&files[1], &arena, 1, Stage::Fragment, &[], &mut d));
+            let srcs =
+                vec![analyze::analyze(&files[0], &arena, 0, Stage::Vertex, &[], &mut d), analyze::analyze(&files[1], &arena, 1, Stage::Fragment, &[], &mut d)];
             let link = time(n, || link::link(&srcs, &mut d));
             let plan = link::link(&srcs, &mut d);
             let emit = time(n, || rewrite::emit(&srcs[1], &plan, &mut d));

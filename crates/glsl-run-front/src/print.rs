@@ -1359,7 +1359,11 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                         }
                         self.out.t(name, name_span);
                     }
-                    Ref::UserCall(_) => self.ident(name, name_span),
+                    // The function called (for a subroutine uniform, the one chosen for it).
+                    Ref::UserCall(item) => match self.src.parsed.items.get(item as usize) {
+                        Some(crate::parse::Item::Function { name: callee, .. }) => self.ident(callee, name_span),
+                        _ => self.ident(name, name_span),
+                    },
                     _ => self.range(tok as usize..tok as usize + 1),
                 }
                 self.out.t("(", span);

@@ -136,7 +136,7 @@ fn picture_warning(img: &Image) -> Option<String> {
 
 fn grade_mutant(gpu: &Gpu, lab: &Lab, references: &[Image], files: &[SourceFile], stages: &[(Stage, usize)]) -> Vec<Option<f64>> {
     let Ok(t) = translate(files, stages) else { return vec![None; lab.scenes.len()] };
-    let checked = glsl_run_front::translate_with(files, stages, glsl_run_front::Options { check_nonfinite: true }).ok();
+    let checked = glsl_run_front::translate_with(files, stages, glsl_run_front::Options { check_nonfinite: true, ..Default::default() }).ok();
     lab.scenes
         .iter()
         .zip(references)

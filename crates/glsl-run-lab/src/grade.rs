@@ -61,7 +61,7 @@ pub fn grade(gpu: &Gpu, lab: &Lab, references: &[Image], entry: &Entry, images: 
     let mut timings: Vec<(String, f64)> = Vec::new();
     let t0 = Instant::now();
     let translated = translate(&files, &stages);
-    let checked = translate_with(&files, &stages, glsl_run_front::Options { check_nonfinite: true });
+    let checked = translate_with(&files, &stages, glsl_run_front::Options { check_nonfinite: true, ..Default::default() });
     timings.push(("translate".into(), t0.elapsed().as_secs_f64()));
     let (t, checked) = match (translated, checked) {
         (Ok(t), Ok(c)) => (t, c),

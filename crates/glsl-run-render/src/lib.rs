@@ -258,7 +258,7 @@ pub struct NonFinite {
 }
 
 /// Draws the program again with every float colour output checked before it is written
-/// (`translate_with(.., Options { check_nonfinite: true })`, single-sampled), and reads where
+/// (`translate_with(.., Options { check_nonfinite: true, ..Default::default() })`, single-sampled), and reads where
 /// the outputs were NaN or infinite. `picture` (the normal render) is dimmed under the mask.
 /// `Ok(None)`: the program has no float colour output to check.
 pub fn check_nonfinite(gpu: &Gpu, checked: &glsl_run_front::Translation, scene: &Scene, picture: Option<&Image>) -> Result<Option<NonFinite>, RenderError> {

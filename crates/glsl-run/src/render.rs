@@ -4,7 +4,7 @@
 use crate::shaders::{LoadedProgram, ShaderArgs, load_program, resolve};
 use crate::translate::{Format, print_diags};
 use anyhow::{Context, Result, bail};
-use glsl_run_front::translate;
+
 use glsl_run_gpu::{BackendChoice, Gpu};
 use glsl_run_scene::Scene;
 use std::path::PathBuf;
@@ -122,7 +122,8 @@ fn run_inner(args: Args) -> Result<u8> {
     }
     let output = args.output.clone().unwrap_or_else(|| PathBuf::from(format!("{}.png", resolved.program)));
     let t = Instant::now();
-    let translation = match translate(&files, &stages) {
+    let options = glsl_run_front::Options { subroutines: args.shaders.subroutines.clone(), ..Default::default() };
+    let translation = match glsl_run_front::translate_with(&files, &stages, options) {
         Ok(mut t) => {
             t.warnings.splice(0..0, pre);
             t
@@ -166,8 +167,9 @@ fn run_inner(args: Args) -> Result<u8> {
     let mut code = 0;
     if args.check_nonfinite {
         let t = Instant::now();
-        let checked = glsl_run_front::translate_with(&files, &stages, glsl_run_front::Options { check_nonfinite: true })
-            .map_err(|f| anyhow::anyhow!("the checked program does not translate:\n{}", glsl_run_front::render_text(&f.diagnostics, &files)))?;
+        let checked =
+            glsl_run_front::translate_with(&files, &stages, glsl_run_front::Options { check_nonfinite: true, subroutines: args.shaders.subroutines.clone() })
+                .map_err(|f| anyhow::anyhow!("the checked program does not translate:\n{}", glsl_run_front::render_text(&f.diagnostics, &files)))?;
         let found = glsl_run_render::check_nonfinite(&gpu, &checked, &scene, Some(&img))?;
         steps.push(("non-finite check", t.elapsed()));
         match found {

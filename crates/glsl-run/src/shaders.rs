@@ -367,6 +367,19 @@ pub struct ShaderArgs {
     /// The fragment shader, whatever its name says (`-`: standard input).
     #[arg(long, value_name = "FILE")]
     pub fragment: Option<String>,
+    /// The function a subroutine uniform calls (GLSL 4.00), e.g. `shadeModel=phongModel`;
+    /// repeatable. One not given calls the first function of its type, with a warning.
+    #[arg(long = "subroutine", value_name = "UNIFORM=FUNCTION", value_parser = subroutine_choice)]
+    pub subroutines: Vec<(String, String)>,
+}
+
+/// `UNIFORM=FUNCTION`, both GLSL identifiers.
+fn subroutine_choice(text: &str) -> Result<(String, String), String> {
+    let ident = |s: &str| s.chars().next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_') && s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+    match text.split_once('=') {
+        Some((u, f)) if ident(u.trim()) && ident(f.trim()) => Ok((u.trim().to_string(), f.trim().to_string())),
+        _ => Err(format!("`{text}`: give UNIFORM=FUNCTION, e.g. shadeModel=phongModel")),
+    }
 }
 
 /// How a file of the program got (or will get) its stage.

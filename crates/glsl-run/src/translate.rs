@@ -2,7 +2,7 @@
 
 use crate::shaders::{LoadedProgram, ShaderArgs, load_program, resolve};
 use anyhow::{Context, Result, bail};
-use glsl_run_front::{SourceFile, Stage, render_json, render_text, translate};
+use glsl_run_front::{SourceFile, Stage, render_json, render_text};
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
@@ -107,7 +107,8 @@ fn run_inner(args: Args) -> Result<u8> {
         print_diags(&pre, &files, args.format, None);
         return Ok(1);
     }
-    let t = match translate(&files, &stages) {
+    let options = glsl_run_front::Options { subroutines: args.shaders.subroutines.clone(), ..Default::default() };
+    let t = match glsl_run_front::translate_with(&files, &stages, options) {
         Ok(mut t) => {
             // Warnings about the reading (bytes that are not UTF-8) come first.
             t.warnings.splice(0..0, pre);

@@ -76,7 +76,8 @@ fn once(gpu: &Gpu, args: &Args, output: &std::path::Path) {
         eprintln!("[{stamp}] not rendered: fix the errors above (keeping the last picture)");
         return;
     }
-    let t = match glsl_run_front::translate(&files, &stages) {
+    let options = glsl_run_front::Options { subroutines: args.shaders.subroutines.clone(), ..Default::default() };
+    let t = match glsl_run_front::translate_with(&files, &stages, options) {
         Ok(mut t) => {
             t.warnings.splice(0..0, pre);
             t

@@ -180,6 +180,43 @@ fn outputs_no_code_writes_are_warnings_at_their_declarations() {
 }
 
 #[test]
+fn subroutine_uniforms_call_the_function_chosen_for_them() {
+    let d = tmpdir("subroutine");
+    let fs = d.join("s.frag");
+    std::fs::write(
+        &fs,
+        "#version 400\nsubroutine vec4 colorType(float k);\nsubroutine uniform colorType pickColor;\nout vec4 c;\n\
+         subroutine(colorType) vec4 green(float k) { return vec4(0.0, k, 0.0, 1.0); }\n\
+         subroutine(colorType) vec4 red(float k) { return vec4(k, 0.0, 0.0, 1.0); }\n\
+         void main() { c = pickColor(1.0); }\n",
+    )
+    .expect("write");
+    let f = fs.to_string_lossy();
+    // Not chosen: the first function of the type, with a warning at the uniform.
+    let o = run(&["translate", &f]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains("green("), "{}", text(&o.stdout));
+    assert!(text(&o.stderr).contains("subroutine uniform `pickColor` is not set") && text(&o.stderr).contains("s.frag:3:30"), "{}", text(&o.stderr));
+    // Chosen on the command line.
+    let o = run(&["translate", "--subroutine", "pickColor=red", &f]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains("red(") && !text(&o.stderr).contains("not set"), "{}", text(&o.stderr));
+    // A function of another type, or a uniform the program lacks: errors.
+    let o = run(&["translate", "--subroutine", "pickColor=blue", &f]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        text(&o.stderr).contains("`blue` is not a function of subroutine type `colorType`") && text(&o.stderr).contains("`green`, `red`"),
+        "{}",
+        text(&o.stderr)
+    );
+    let o = run(&["translate", "--subroutine", "pick=red", &f]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(text(&o.stderr).contains("subroutine uniform `pick`"), "{}", text(&o.stderr));
+    let o = run(&["translate", "--subroutine", "pick", &f]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
 fn warnings_for_inactive_uniforms_do_not_fail() {
     let d = tmpdir("warn");
     let src = d.join("w.frag");

@@ -174,6 +174,8 @@ pub(crate) struct Checker<'s, 'a, 'd> {
     prototype_calls: Vec<(usize, Span, Option<StmtId>)>,
     /// The outermost branch being checked that a constant condition skips (`if (false)`).
     dead_branch: Option<StmtId>,
+    /// Each subroutine uniform, and the function item its calls call.
+    subroutine_choice: HashMap<&'a str, usize>,
 }
 
 fn dir_of(toks: &[Tok<'_>], quals: &std::ops::Range<usize>) -> Dir {
@@ -207,11 +209,13 @@ pub(crate) struct Dialect<'e> {
     /// The compatibility profile (or GLSL 1.10–1.30).
     pub compat: bool,
     pub extensions: &'e [&'static str],
+    /// The function each subroutine uniform calls (by names), as the scene chose them.
+    pub subroutines: &'e [(String, String)],
 }
 
 /// Runs the analysis of one stage.
 pub(crate) fn check<'a>(toks: &[Tok<'a>], parsed: &Parsed, dialect: &Dialect<'_>, file: FileId, diags: &mut Vec<Diagnostic>) -> Checked<'a> {
-    let Dialect { stage, version, compat, extensions } = *dialect;
+    let Dialect { stage, version, compat, extensions, subroutines } = *dialect;
     let ast = &parsed.ast;
     let mut c = Checker {
         toks,
@@ -244,6 +248,7 @@ pub(crate) fn check<'a>(toks: &[Tok<'a>], parsed: &Parsed, dialect: &Dialect<'_>
         returns: 0,
         prototype_calls: Vec::new(),
         dead_branch: None,
+        subroutine_choice: HashMap::default(),
     };
     c.blocks.insert(
         Name::new("gl_DepthRangeParameters"),
@@ -253,6 +258,7 @@ pub(crate) fn check<'a>(toks: &[Tok<'a>], parsed: &Parsed, dialect: &Dialect<'_>
             &Structs::default(),
         ),
     );
+    c.subroutine_choices(subroutines);
     c.items();
     c.undefined_functions();
     c.out
@@ -388,6 +394,77 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
 
     /// A name from the parsed program as a token's text (the same bytes, with the stage's
     /// lifetime): the first identifier token spelled so.
+    /// GLSL 4.00's subroutines, lowered as the program will run them: each subroutine uniform
+    /// calls one function of its type, the one the scene names (`choices`), or the first of
+    /// that type the program declares (with a warning: GL leaves an unset one undefined).
+    /// Functions declared with a subroutine type must have its signature.
+    fn subroutine_choices(&mut self, choices: &[(String, String)]) {
+        let subs = &self.parsed.subroutines;
+        let items = &self.parsed.items;
+        let signature = |item: usize| match items.get(item) {
+            Some(Item::Function { params, ret_ty, .. }) => Some((params.iter().map(|p| p.ty.clone()).collect::<Vec<_>>(), ret_ty.clone())),
+            _ => None,
+        };
+        let fn_name = |item: usize| match items.get(item) {
+            Some(Item::Function { name, name_span, .. }) => Some((name.clone(), *name_span)),
+            _ => None,
+        };
+        for (item, types) in &subs.functions {
+            for t in types {
+                let Some(&(_, type_item)) = subs.types.iter().find(|(n, _)| n == t) else {
+                    if let Some((_, span)) = fn_name(*item) {
+                        self.error(span, format!("`{t}` is not a subroutine type declared before"), "unknown subroutine type");
+                    }
+                    continue;
+                };
+                if signature(*item) != signature(type_item)
+                    && let Some((name, span)) = fn_name(*item)
+                {
+                    self.error(span, format!("`{name}` does not have the signature of subroutine type `{t}`"), "parameters and return type must match");
+                }
+            }
+        }
+        for u in &subs.uniforms {
+            let of_type: Vec<usize> = subs.functions.iter().filter(|(_, ts)| ts.contains(&u.ty)).map(|(i, _)| *i).collect();
+            let wanted = choices.iter().find(|(un, _)| *un == u.name.as_str()).map(|(_, f)| f.as_str());
+            let chosen = match wanted {
+                Some(f) => match of_type.iter().find(|&&i| fn_name(i).is_some_and(|(n, _)| n == f)) {
+                    Some(&i) => Some(i),
+                    None => {
+                        let names: Vec<String> = of_type.iter().filter_map(|&i| fn_name(i).map(|(n, _)| format!("`{n}`"))).collect();
+                        self.error(
+                            u.span,
+                            format!("`{f}` is not a function of subroutine type `{}`, which `{}` has", u.ty, u.name),
+                            format!("choose one of {}", if names.is_empty() { "none: no function has that type".to_string() } else { names.join(", ") }),
+                        );
+                        // Calls still resolve (to the first), so nothing else is reported.
+                        of_type.first().copied()
+                    }
+                },
+                None => {
+                    let first = of_type.first().copied();
+                    match first.and_then(fn_name) {
+                        Some((n, _)) => {
+                            let w = Diagnostic::warning(format!(
+                                "subroutine uniform `{}` is not set: it calls `{n}`, the first function of type `{}`",
+                                u.name, u.ty
+                            ))
+                            .at(self.file, u.span, "no function chosen")
+                            .note("GL leaves an unset subroutine uniform undefined; choose one in the scene's [subroutines] table");
+                            self.diags.push(w);
+                        }
+                        None => self.error(u.span, format!("no function has subroutine type `{}`", u.ty), "declare one with `subroutine(T)`"),
+                    }
+                    first
+                }
+            };
+            if let Some(i) = chosen {
+                let n: &'a str = self.intern(&u.name);
+                self.subroutine_choice.insert(n, i);
+            }
+        }
+    }
+
     fn intern(&self, name: &str) -> &'a str {
         self.toks.iter().find(|t| t.text == name).map_or("", |t| t.text)
     }
@@ -1353,6 +1430,22 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         let mut candidates: Vec<(usize, GlType, Ref, Vec<Dir>)> = Vec::new();
         let mut arity_ok = false;
         let visible = self.visible_items;
+        // A subroutine uniform calls the function chosen for it (wherever it is declared).
+        if let Some(&item) = self.subroutine_choice.get(name)
+            && let Some(Item::Function { params, ret_ty, .. }) = self.parsed.items.get(item)
+        {
+            let dirs: Vec<Dir> = params.iter().map(|p| dir_of(self.toks, &p.quals)).collect();
+            if params.len() == tys.len()
+                && let Some(c) = cost(tys, params.iter().map(|p| &p.ty).zip(dirs.iter().copied()), self.version)
+            {
+                candidates.push((c, ret_ty.clone(), Ref::UserCall(item as u32), dirs));
+                arity_ok = true;
+            } else {
+                let want: Vec<String> = params.iter().map(|p| p.ty.to_string()).collect();
+                self.error(span, format!("subroutine `{name}` takes ({}), and is called with other arguments", want.join(", ")), "wrong arguments");
+                return self.set(e, None, Ref::None);
+            }
+        }
         if let Some(list) = self.functions.get(name) {
             for f in list.iter().filter(|f| f.item < visible) {
                 if f.params.len() != tys.len() {
