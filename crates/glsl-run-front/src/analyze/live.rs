@@ -41,6 +41,9 @@ enum Value<'a> {
     Effect,
 }
 
+/// What an expression's value is computed from: most have a few sources.
+type Values<'s> = smallvec::SmallVec<[Value<'s>; 4]>;
+
 /// What the stage's outputs are.
 pub(crate) enum Outputs<'x> {
     /// Every output counts (the fragment stage; a vertex stage translated alone).
@@ -200,13 +203,13 @@ impl<'s, 'a> Graph<'s, 'a> {
         self.src.toks.get(t as usize).map_or("", |t| t.text)
     }
 
-    fn depend(&mut self, target: Value<'s>, mut read: Vec<Value<'s>>) {
+    fn depend(&mut self, target: Value<'s>, mut read: Values<'s>) {
         read.push(self.control);
         self.deps.entry(target).or_default().extend(read);
     }
 
     /// Runs `f` under a new condition computed from `read` (and the current condition).
-    fn under(&mut self, read: Vec<Value<'s>>, f: impl FnOnce(&mut Self)) {
+    fn under(&mut self, read: Values<'s>, f: impl FnOnce(&mut Self)) {
         let control = Value::Control(self.controls);
         self.controls += 1;
         self.depend(control, read);
@@ -279,23 +282,23 @@ impl<'s, 'a> Graph<'s, 'a> {
             StmtKind::Break | StmtKind::Continue => {
                 // Whether the rest of the loop runs depends on the conditions around it.
                 let control = self.control;
-                self.depend(Value::Called(self.function), vec![control]);
+                self.depend(Value::Called(self.function), smallvec::smallvec![control]);
             }
             StmtKind::Discard => {
                 let control = self.control;
-                self.depend(Value::Effect, vec![control]);
+                self.depend(Value::Effect, smallvec::smallvec![control]);
             }
             StmtKind::Return(value) => {
                 let read = value.map(|e| self.read(e)).unwrap_or_default();
                 self.depend(Value::Returned(self.function), read);
                 let control = self.control;
-                self.depend(Value::Called(self.function), vec![control]);
+                self.depend(Value::Called(self.function), smallvec::smallvec![control]);
             }
         }
     }
 
     /// A loop condition: an expression, or a declaration whose value is the condition.
-    fn cond(&mut self, s: StmtId, cond: Cond) -> Vec<Value<'s>> {
+    fn cond(&mut self, s: StmtId, cond: Cond) -> Values<'s> {
         match cond {
             Cond::Expr(e) => self.read(e),
             Cond::Decl { init, .. } => {
@@ -303,7 +306,7 @@ impl<'s, 'a> Graph<'s, 'a> {
                 match self.src.checked.cond_locals.get(&s) {
                     Some(&local) => {
                         self.depend(Value::Local(local), read);
-                        vec![Value::Local(local)]
+                        smallvec::smallvec![Value::Local(local)]
                     }
                     None => read,
                 }
@@ -321,10 +324,10 @@ impl<'s, 'a> Graph<'s, 'a> {
     }
 
     /// The variable an l-value stores to, and what its indices read.
-    fn place(&mut self, e: ExprId) -> (Value<'s>, Vec<Value<'s>>) {
+    fn place(&mut self, e: ExprId) -> (Value<'s>, Values<'s>) {
         let kind = self.src.parsed.ast.expr(e).kind;
         match kind {
-            ExprKind::Ident(t) => (self.ident(e, t).unwrap_or(Value::Effect), Vec::new()),
+            ExprKind::Ident(t) => (self.ident(e, t).unwrap_or(Value::Effect), Values::new()),
             ExprKind::Index(base, index) => {
                 let (target, mut read) = self.place(base);
                 read.extend(self.read(index));
@@ -339,7 +342,7 @@ impl<'s, 'a> Graph<'s, 'a> {
         }
     }
 
-    fn store(&mut self, lhs: ExprId, mut read: Vec<Value<'s>>, reads_itself: bool) -> Value<'s> {
+    fn store(&mut self, lhs: ExprId, mut read: Values<'s>, reads_itself: bool) -> Value<'s> {
         let (target, index_read) = self.place(lhs);
         read.extend(index_read);
         if reads_itself {
@@ -350,22 +353,22 @@ impl<'s, 'a> Graph<'s, 'a> {
     }
 
     /// What the value of `e` is computed from; the writes inside it are recorded.
-    fn read(&mut self, e: ExprId) -> Vec<Value<'s>> {
+    fn read(&mut self, e: ExprId) -> Values<'s> {
         let ast = &self.src.parsed.ast;
         let kind = ast.expr(e).kind;
         match kind {
             ExprKind::Ident(t) => self.ident(e, t).into_iter().collect(),
-            ExprKind::Int { .. } | ExprKind::Float { .. } | ExprKind::Bool(_) | ExprKind::Length(_) => Vec::new(),
+            ExprKind::Int { .. } | ExprKind::Float { .. } | ExprKind::Bool(_) | ExprKind::Length(_) => Values::new(),
             ExprKind::Unary(op, x) if op.is_step() => {
-                let target = self.store(x, Vec::new(), true);
-                vec![target]
+                let target = self.store(x, Values::new(), true);
+                smallvec::smallvec![target]
             }
             ExprKind::Unary(UnOp::Neg | UnOp::Plus | UnOp::Not | UnOp::BitNot | _, x) => self.read(x),
             ExprKind::Binary(op, a, b) => {
                 let mut read = self.read(a);
                 if matches!(op, crate::ast::BinOp::And | crate::ast::BinOp::Or) {
                     // The right side runs only for some values of the left.
-                    let mut right = Vec::new();
+                    let mut right = Values::new();
                     self.under(read.clone(), |g| right = g.read(b));
                     read.extend(right);
                 } else {
@@ -376,11 +379,11 @@ impl<'s, 'a> Graph<'s, 'a> {
             ExprKind::Assign { op, lhs, rhs } => {
                 let read = self.read(rhs);
                 let target = self.store(lhs, read, op.is_some());
-                vec![target]
+                smallvec::smallvec![target]
             }
             ExprKind::Ternary(c, a, b) => {
                 let mut read = self.read(c);
-                let mut arms = Vec::new();
+                let mut arms = Values::new();
                 self.under(read.clone(), |g| {
                     arms = g.read(a);
                     arms.extend(g.read(b));
@@ -409,7 +412,7 @@ impl<'s, 'a> Graph<'s, 'a> {
         }
     }
 
-    fn user_call(&mut self, f: u32, args: &[ExprId]) -> Vec<Value<'s>> {
+    fn user_call(&mut self, f: u32, args: &[ExprId]) -> Values<'s> {
         let dirs = self.src.checked.param_dirs.get(&f).cloned().unwrap_or_default();
         let src = self.src;
         let f = *self.definitions.entry(f).or_insert_with(|| definition(src, f));
@@ -426,20 +429,20 @@ impl<'s, 'a> Graph<'s, 'a> {
                     self.depend(param, read);
                 }
                 Dir::Out => {
-                    self.store(arg, vec![param], false);
+                    self.store(arg, smallvec::smallvec![param], false);
                 }
                 Dir::InOut => {
                     let read = self.read(arg);
                     self.depend(param, read);
-                    self.store(arg, vec![param], false);
+                    self.store(arg, smallvec::smallvec![param], false);
                 }
             }
         }
-        vec![Value::Returned(f)]
+        smallvec::smallvec![Value::Returned(f)]
     }
 
-    fn builtin_call(&mut self, sig: &Sig, args: &[ExprId]) -> Vec<Value<'s>> {
-        let mut read = Vec::new();
+    fn builtin_call(&mut self, sig: &Sig, args: &[ExprId]) -> Values<'s> {
+        let mut read = Values::new();
         for (k, &arg) in args.iter().enumerate() {
             if sig.outs & (1 << k) == 0 {
                 read.extend(self.read(arg));
