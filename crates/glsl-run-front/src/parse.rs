@@ -85,6 +85,8 @@ pub(crate) struct Declarator {
 
 #[derive(Clone, Debug)]
 pub(crate) struct MemberDecl {
+    /// An interface block member's own interpolation qualifier (`flat float f;`).
+    pub interp: Option<Interp>,
     pub name: Name,
     pub span: Span,
     pub ty: GlType,
@@ -721,16 +723,20 @@ impl<'a> Parser<'_, 'a, '_> {
                 None => return self.fail(format!("unterminated {what}"), "expected `}`"),
                 _ => {}
             }
+            // Members' precision qualifiers are dropped; a block member's interpolation is kept.
             let q = self.quals()?;
-            let _ = q; // members' qualifiers (precision, interpolation in blocks) are dropped
+            let interp = q.interp.map(|i| i.0);
             let (ty, ty_range) = self.type_spec()?;
             loop {
                 let (name, span) = self.ident("a member name")?;
                 let arr_start = self.pos;
                 let dims = self.array_dims()?;
-                let mty =
-                    Self::apply_dims(&ty, &dims, None).ok_or_else(|| (span, format!("member `{name}` needs an array size"), "unsized array".to_string()))?;
-                members.push(MemberDecl { name, span, ty: mty, ty_range: ty_range.clone(), arr: arr_start..self.pos });
+                // An interface block's member declared `[]` is sized by the largest constant
+                // index the stage uses on it (GLSL 1.50 section 4.3.7).
+                let implicit = (what != "struct" && matches!(dims.as_slice(), [None])).then(|| self.implicit_array_size(&name)).flatten();
+                let mty = Self::apply_dims(&ty, &dims, implicit)
+                    .ok_or_else(|| (span, format!("member `{name}` needs an array size"), "unsized array, and no constant index sizes it".to_string()))?;
+                members.push(MemberDecl { interp, name, span, ty: mty, ty_range: ty_range.clone(), arr: arr_start..self.pos });
                 if self.peek() == Some(",") {
                     self.pos += 1;
                     continue;

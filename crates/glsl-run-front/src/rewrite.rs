@@ -243,7 +243,17 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                         }
                         _ => {
                             let Some(v) = self.p.plan.varying(stage, name) else { continue };
-                            if members.iter().any(|m| matches!(m.ty.base(), GlType::Matrix { .. })) {
+                            if let Some(inst) = instance.as_ref().filter(|i| !i.arr.is_empty()) {
+                                let e =
+                                    Diagnostic::error(format!("`{}` is an array of interface blocks, which glsl-run does not pass between stages", inst.name))
+                                        .at(self.p.src.file, inst.span, "array of blocks")
+                                        .note("declare one block per element, or the members as arrays");
+                                self.p.diags.push(e);
+                                continue;
+                            }
+                            // Matrices and arrays: naga gives each block member one location, so
+                            // members that take several are declared one by one.
+                            if members.iter().any(|m| matches!(m.ty.base(), GlType::Matrix { .. }) || matches!(m.ty, GlType::Array(..)) || m.interp.is_some()) {
                                 self.lowered_block(v, name, members, instance.as_ref().map(|i| i.name.as_str()), span);
                                 continue;
                             }
@@ -334,8 +344,19 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
         for m in members {
             self.p.range(m.ty_range.clone());
             self.p.ident(&m.name, m.span);
-            self.p.range(m.arr.clone());
+            self.member_dims(m);
             self.p.out.t(";", m.span);
+        }
+    }
+
+    /// A member's array dimensions as written, or its size where it was declared `[]`.
+    fn member_dims(&mut self, m: &parse::MemberDecl) {
+        let toks = &self.p.src.toks;
+        let written_unsized = m.arr.clone().any(|k| toks[k].is("[") && toks.get(k + 1).is_some_and(|t| t.is("]")));
+        if written_unsized && let GlType::Array(_, n) = &m.ty {
+            self.p.out.ts(&format!("[ {n} ]"), m.span);
+        } else {
+            self.p.range(m.arr.clone());
         }
     }
 
@@ -356,7 +377,7 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
             for m in members {
                 self.p.range(m.ty_range.clone());
                 self.p.ident(&m.name, m.span);
-                self.p.range(m.arr.clone());
+                self.member_dims(m);
                 self.p.out.t(";", m.span);
                 self.p.out.nl();
             }
@@ -384,14 +405,26 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                 t => {
                     let slots = t.location_slots(&self.p.src.parsed.structs);
                     self.layout_location(loc, m.span);
-                    self.varying_quals(v, m.span);
+                    match m.interp {
+                        // The member's own qualifier (the other stage's must be the same).
+                        Some(i) if i != Interp::Smooth => self.p.out.t(interp_word(i), m.span),
+                        Some(_) => {}
+                        None => self.varying_quals(v, m.span),
+                    }
                     self.p.out.t(dir, m.span);
                     self.p.range(m.ty_range.clone());
                     self.p.out.t(&stem, m.span);
-                    self.p.range(m.arr.clone());
+                    self.member_dims(m);
                     self.p.out.t(";", m.span);
                     self.p.out.nl();
-                    self.lowered.push(Lowered { private, io: stem, span: m.span });
+                    if let GlType::Array(_, n) = t {
+                        // naga copies an interface array element by element only.
+                        for k in 0..*n {
+                            self.lowered.push(Lowered { private: format!("{private} [ {k} ]"), io: format!("{stem} [ {k} ]"), span: m.span });
+                        }
+                    } else {
+                        self.lowered.push(Lowered { private, io: stem, span: m.span });
+                    }
                     loc += slots;
                 }
             }
