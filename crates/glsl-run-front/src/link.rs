@@ -733,8 +733,13 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
                         decls.push((s.stage, d.name.clone(), d.ty.clone(), slots, false, side_of(s, &d.name, d.span, quals), None));
                     }
                 }
-                Item::Block { quals, name, name_span, members, .. } if dir_ok(quals.storage()) && name != "gl_PerVertex" => {
-                    let slots = members.iter().map(|m| m.ty.location_slots(&s.parsed.structs)).sum();
+                Item::Block { quals, name, name_span, members, instance, .. } if dir_ok(quals.storage()) && name != "gl_PerVertex" => {
+                    // An array of blocks (`} ifc[2];`) takes the block's locations per element.
+                    let elements = match instance.as_ref().map(|i| &i.ty) {
+                        Some(GlType::Array(_, n)) => *n,
+                        _ => 1,
+                    };
+                    let slots = members.iter().map(|m| m.ty.location_slots(&s.parsed.structs)).sum::<u32>() * elements;
                     let mems: Vec<Member> = members.iter().map(|m| Member { name: m.name.clone(), ty: m.ty.clone() }).collect();
                     let needs_flat = members.iter().any(|m| m.ty.needs_flat());
                     let mut side = side_of(s, name, *name_span, quals);

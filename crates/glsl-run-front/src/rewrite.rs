@@ -243,18 +243,15 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                         }
                         _ => {
                             let Some(v) = self.p.plan.varying(stage, name) else { continue };
-                            if let Some(inst) = instance.as_ref().filter(|i| !i.arr.is_empty()) {
-                                let e =
-                                    Diagnostic::error(format!("`{}` is an array of interface blocks, which glsl-run does not pass between stages", inst.name))
-                                        .at(self.p.src.file, inst.span, "array of blocks")
-                                        .note("declare one block per element, or the members as arrays");
-                                self.p.diags.push(e);
-                                continue;
-                            }
                             // Matrices and arrays: naga gives each block member one location, so
                             // members that take several are declared one by one.
-                            if members.iter().any(|m| matches!(m.ty.base(), GlType::Matrix { .. }) || matches!(m.ty, GlType::Array(..)) || m.interp.is_some()) {
-                                self.lowered_block(v, name, members, instance.as_ref().map(|i| i.name.as_str()), span);
+                            let array_of_blocks = instance.as_ref().is_some_and(|i| !i.arr.is_empty());
+                            if array_of_blocks
+                                || members.iter().any(|m| {
+                                    matches!(m.ty.base(), GlType::Matrix { .. } | GlType::Struct(_)) || matches!(m.ty, GlType::Array(..)) || m.interp.is_some()
+                                })
+                            {
+                                self.lowered_block(v, name, members, instance.as_ref(), span);
                                 continue;
                             }
                             self.layout_location(v.location, span);
@@ -360,9 +357,14 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
         }
     }
 
-    fn lowered_block(&mut self, v: &crate::link::PVarying, name: &str, members: &[parse::MemberDecl], instance: Option<&str>, span: Span) {
+    fn lowered_block(&mut self, v: &crate::link::PVarying, name: &str, members: &[parse::MemberDecl], instance: Option<&parse::Declarator>, span: Span) {
         let stage = self.p.src.stage;
         let dir = if stage == Stage::Vertex { "out" } else { "in" };
+        // An array of blocks: its elements one after another.
+        let elements = match instance.map(|i| &i.ty) {
+            Some(GlType::Array(_, n)) => Some(*n),
+            _ => None,
+        };
         if let Some(inst) = instance {
             self.p.out.t("struct", span);
             self.p.out.t(name, span);
@@ -370,7 +372,10 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
             self.member_decls(members);
             self.p.out.ts("} ;", span);
             self.p.out.t(name, span);
-            self.p.ident(inst, span);
+            self.p.ident(&inst.name, span);
+            if let Some(n) = elements {
+                self.p.out.ts(&format!("[ {n} ]"), span);
+            }
             self.p.out.t(";", span);
             self.p.out.nl();
         } else {
@@ -383,50 +388,74 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
             }
         }
         let mut loc = v.location;
+        let element_paths: Vec<(String, String)> = match (instance, elements) {
+            (Some(i), Some(n)) => (0..n).map(|k| (format!("{} [ {k} ]", i.name), format!("{}_{k}", i.name))).collect(),
+            (Some(i), None) => vec![(i.name.to_string(), i.name.to_string())],
+            (None, _) => vec![(String::new(), name.to_string())],
+        };
+        for (path, stem_base) in &element_paths {
+            self.lowered_members(v, members, path, stem_base, &mut loc, dir);
+        }
+    }
+
+    /// The interface variables of one block (or one element of an array of blocks) whose
+    /// members are at `path` (`inst`, `inst [ 1 ]`; empty for an unnamed block).
+    fn lowered_members(&mut self, v: &crate::link::PVarying, members: &[parse::MemberDecl], path: &str, stem_base: &str, loc: &mut u32, dir: &str) {
         for m in members {
-            let private = match instance {
-                Some(i) => format!("{i} . {}", m.name),
-                None => m.name.to_string(),
-            };
-            let stem = format!("{}_{}", instance.unwrap_or(name), m.name);
-            match &m.ty {
-                GlType::Matrix { cols, rows, .. } => {
-                    self.lowered_columns(v, loc, &private, &stem, *cols, *rows, dir, m.span);
-                    loc += u32::from(*cols);
+            let private = if path.is_empty() { m.name.to_string() } else { format!("{path} . {}", m.name) };
+            let stem = format!("{stem_base}_{}", m.name);
+            self.leaf_varyings(v, m.interp, &private, &stem, &m.ty, loc, dir, m.span);
+        }
+    }
+
+    /// One interface variable per leaf of a lowered block member (scalars and vectors; matrix
+    /// columns; array elements and struct members one by one), each at the next location, and
+    /// the copies between it and the member's private value.
+    #[allow(clippy::too_many_arguments)]
+    fn leaf_varyings(
+        &mut self,
+        v: &crate::link::PVarying,
+        interp: Option<Interp>,
+        private: &str,
+        stem: &str,
+        ty: &GlType,
+        loc: &mut u32,
+        dir: &str,
+        span: Span,
+    ) {
+        match ty {
+            GlType::Matrix { cols, rows, .. } => {
+                self.lowered_columns(v, *loc, private, stem, *cols, *rows, dir, span);
+                *loc += u32::from(*cols);
+            }
+            GlType::Array(elem, n) => {
+                for k in 0..*n {
+                    self.leaf_varyings(v, interp, &format!("{private} [ {k} ]"), &format!("{stem}_{k}"), elem, loc, dir, span);
                 }
-                t if matches!(t.base(), GlType::Matrix { .. }) => {
-                    let e = Diagnostic::error(format!("block member `{}` is an array of matrices, which is not supported", m.name)).at(
-                        self.p.src.file,
-                        m.span,
-                        "pass the columns as vec members",
-                    );
-                    self.p.diags.push(e);
+            }
+            GlType::Struct(name) => {
+                let members: Vec<(crate::types::Name, GlType)> =
+                    self.p.src.parsed.structs.get(name).map(|d| d.members.iter().map(|m| (m.name.clone(), m.ty.clone())).collect()).unwrap_or_default();
+                for (mname, mty) in members {
+                    self.leaf_varyings(v, interp, &format!("{private} . {mname}"), &format!("{stem}_{mname}"), &mty, loc, dir, span);
                 }
-                t => {
-                    let slots = t.location_slots(&self.p.src.parsed.structs);
-                    self.layout_location(loc, m.span);
-                    match m.interp {
-                        // The member's own qualifier (the other stage's must be the same).
-                        Some(i) if i != Interp::Smooth => self.p.out.t(interp_word(i), m.span),
-                        Some(_) => {}
-                        None => self.varying_quals(v, m.span),
-                    }
-                    self.p.out.t(dir, m.span);
-                    self.p.range(m.ty_range.clone());
-                    self.p.out.t(&stem, m.span);
-                    self.member_dims(m);
-                    self.p.out.t(";", m.span);
-                    self.p.out.nl();
-                    if let GlType::Array(_, n) = t {
-                        // naga copies an interface array element by element only.
-                        for k in 0..*n {
-                            self.lowered.push(Lowered { private: format!("{private} [ {k} ]"), io: format!("{stem} [ {k} ]"), span: m.span });
-                        }
-                    } else {
-                        self.lowered.push(Lowered { private, io: stem, span: m.span });
-                    }
-                    loc += slots;
+            }
+            t => {
+                self.layout_location(*loc, span);
+                match interp {
+                    // The member's own qualifier (the other stage's must be the same).
+                    Some(i) if i != Interp::Smooth => self.p.out.t(interp_word(i), span),
+                    Some(_) => {}
+                    None if t.needs_flat() => self.p.out.t("flat", span),
+                    None => self.varying_quals(v, span),
                 }
+                self.p.out.t(dir, span);
+                self.p.out.t(&t.to_string(), span);
+                self.p.out.t(stem, span);
+                self.p.out.t(";", span);
+                self.p.out.nl();
+                self.lowered.push(Lowered { private: private.to_string(), io: stem.to_string(), span });
+                *loc += 1;
             }
         }
     }
