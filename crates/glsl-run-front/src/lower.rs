@@ -151,6 +151,11 @@ pub(crate) fn plan(src: &StageSrc<'_>) -> Lowering {
         },
         breakables: Vec::new(),
     };
+    // A struct type declared without a name: its `struct` keyword stands for the type in the
+    // declarations that use it, written as the name the parser gave it.
+    for (tok, name) in &src.parsed.anonymous_structs {
+        p.out.tok_renames.insert(*tok, name.clone());
+    }
     // The checker did not run (the stage has errors): nothing is printed anyway.
     if src.checked.expr_ty.len() != ast.exprs.len() {
         return p.out;

@@ -173,6 +173,8 @@ pub(crate) struct Subroutines {
 pub(crate) struct Parsed {
     pub items: Vec<Item>,
     pub subroutines: Subroutines,
+    /// The `struct` keyword of each struct type declared without a name, and the name given.
+    pub anonymous_structs: Vec<(u32, Name)>,
     /// The syntax of the function bodies.
     pub ast: Ast,
     pub complexity: Complexity,
@@ -217,6 +219,8 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, version: u32, diags: &mut Ve
         ast: Ast::default(),
         implicit: HashMap::default(),
         subroutines: Subroutines::default(),
+        anonymous_structs: 0,
+        anonymous: Vec::new(),
     };
     let mut items = Vec::with_capacity(toks.len() / 24 + 4);
     if toks.len() > MAX_TOKENS {
@@ -227,10 +231,26 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, version: u32, diags: &mut Ve
             "the limit is reached here",
         );
         p.diags.push(d);
-        return Parsed { items, subroutines: std::mem::take(&mut p.subroutines), ast: p.ast, complexity: p.complexity, structs: p.structs, consts: p.consts };
+        return Parsed {
+            items,
+            subroutines: std::mem::take(&mut p.subroutines),
+            anonymous_structs: std::mem::take(&mut p.anonymous),
+            ast: p.ast,
+            complexity: p.complexity,
+            structs: p.structs,
+            consts: p.consts,
+        };
     }
     if !p.check_nesting() {
-        return Parsed { items, subroutines: std::mem::take(&mut p.subroutines), ast: p.ast, complexity: p.complexity, structs: p.structs, consts: p.consts };
+        return Parsed {
+            items,
+            subroutines: std::mem::take(&mut p.subroutines),
+            anonymous_structs: std::mem::take(&mut p.anonymous),
+            ast: p.ast,
+            complexity: p.complexity,
+            structs: p.structs,
+            consts: p.consts,
+        };
     }
     while p.pos < toks.len() {
         let start = p.pos;
@@ -250,7 +270,15 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, version: u32, diags: &mut Ve
             p.pos += 1;
         }
     }
-    Parsed { items, subroutines: std::mem::take(&mut p.subroutines), ast: p.ast, complexity: p.complexity, structs: p.structs, consts: p.consts }
+    Parsed {
+        items,
+        subroutines: std::mem::take(&mut p.subroutines),
+        anonymous_structs: std::mem::take(&mut p.anonymous),
+        ast: p.ast,
+        complexity: p.complexity,
+        structs: p.structs,
+        consts: p.consts,
+    }
 }
 
 type PResult<T> = Result<T, (Span, String, String)>;
@@ -273,6 +301,9 @@ struct Parser<'t, 'a, 'd> {
     /// Globals declared `[]` and sized from their uses: size, declaration.
     implicit: HashMap<Name, (u32, Span)>,
     subroutines: Subroutines,
+    /// Struct types declared without a name so far.
+    anonymous_structs: u32,
+    anonymous: Vec<(u32, Name)>,
 }
 
 impl<'a> Parser<'_, 'a, '_> {
@@ -808,6 +839,7 @@ impl<'a> Parser<'_, 'a, '_> {
             && self.toks.get(self.pos).is_some_and(Tok::is_ident)
             && self.peek_at(1) == Some("{")
             && GlType::from_keyword(self.peek().unwrap_or("")).is_none()
+            && self.peek() != Some("struct")
         {
             let (name, name_span) = self.ident("a block name")?;
             self.pos += 1; // {
@@ -831,12 +863,19 @@ impl<'a> Parser<'_, 'a, '_> {
         let (ty, ty_range) = if self.peek() == Some("struct") {
             let struct_tok = self.pos;
             self.pos += 1;
-            let (name, span) = match self.toks.get(self.pos) {
+            let (name, span, anonymous) = match self.toks.get(self.pos) {
                 Some(t) if t.is_ident() => {
                     self.pos += 1;
-                    (Name::new(t.text), t.span)
+                    (Name::new(t.text), t.span, false)
                 }
-                _ => return self.fail("anonymous structs are not supported", "give the struct a name"),
+                // `uniform struct { vec4 x; } a;`: a struct type with no name gets one (the
+                // same in every stage that declares its anonymous structs in the same order,
+                // so the stages' uniforms of such types match).
+                Some(t) if t.is("{") => {
+                    self.anonymous_structs += 1;
+                    (Name::from(format!("glsl_run_struct_{}", self.anonymous_structs)), self.toks[struct_tok].span, true)
+                }
+                _ => return self.fail("expected a struct name or `{`", "after `struct`"),
             };
             if let Some(prev) = self.struct_spans.get(&name) {
                 let d = Diagnostic::error(format!("struct `{name}` is declared twice")).at(self.file, span, "declared again here").also(
@@ -861,8 +900,15 @@ impl<'a> Parser<'_, 'a, '_> {
             }
             // `struct S {...} s;` / `uniform struct S {...} s;`: the name token stands for the type.
             let _ = struct_tok;
-            let name_idx = self.toks[..self.pos].iter().rposition(|t| t.span == span && t.text == name).unwrap_or(struct_tok + 1);
-            (GlType::Struct(name), name_idx..name_idx + 1)
+            if anonymous {
+                // No token names the type: the `struct` keyword stands for it, and is written
+                // as the name it was given (`lower.rs`).
+                self.anonymous.push((struct_tok as u32, name.clone()));
+                (GlType::Struct(name), struct_tok..struct_tok + 1)
+            } else {
+                let name_idx = self.toks[..self.pos].iter().rposition(|t| t.span == span && t.text == name).unwrap_or(struct_tok + 1);
+                (GlType::Struct(name), name_idx..name_idx + 1)
+            }
         } else {
             self.type_spec()?
         };

@@ -196,8 +196,12 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                     (Some(Storage::Attribute), Stage::Fragment) => {}
                     // Several names with array dimensions are written one by one too: naga
                     // gives the dimensions of one to the next (`vec4 a[5], b[3];`).
+                    // So is a declaration that declares its struct type too (`struct S { ... } s;`,
+                    // the struct written above as an item of its own).
                     (None | Some(Storage::Const), _)
-                        if decls.iter().any(|d| self.declarator_rewritten(d)) || (decls.len() > 1 && decls.iter().any(|d| !d.arr.is_empty())) =>
+                        if decls.iter().any(|d| self.declarator_rewritten(d))
+                            || (decls.len() > 1 && decls.iter().any(|d| !d.arr.is_empty()))
+                            || range.clone().any(|k| self.p.src.toks[k].is("struct") || self.p.src.toks[k].is("{")) =>
                     {
                         // Written declarator by declarator: initializers that are not constant
                         // run at the start of `main` (and constants naga cannot hold, infinities
