@@ -1,7 +1,8 @@
 //! Meshes: the built-in shapes and `.obj` files, as indexed triangle lists.
 //!
 //! Every mesh has positions, normals, texture coordinates and counter-clockwise front faces
-//! (seen from outside), as OpenGL expects by default.
+//! (seen from outside), as OpenGL expects by default; tangents are generated from them for the
+//! programs that read a tangent frame.
 
 use glam::Vec3;
 
@@ -16,6 +17,43 @@ pub struct Mesh {
 impl Mesh {
     pub fn triangles(&self) -> usize {
         self.indices.len() / 3
+    }
+
+    /// Per-vertex tangents (xyz: along increasing u, orthogonal to the normal; w: ±1, the
+    /// handedness, with bitangent = cross(normal, tangent) * w along increasing v), summed over the
+    /// triangles around each vertex (Lengyel's method). Where the texture coordinates give no
+    /// direction (a pole, a degenerate triangle) the tangent is any unit vector orthogonal to the
+    /// normal.
+    pub fn tangents(&self) -> Vec<[f32; 4]> {
+        let n = self.positions.len();
+        let (mut along_u, mut along_v) = (vec![Vec3::ZERO; n], vec![Vec3::ZERO; n]);
+        for t in self.indices.chunks_exact(3) {
+            let [a, b, c] = [t[0] as usize, t[1] as usize, t[2] as usize];
+            if a.max(b).max(c) >= n || a.max(b).max(c) >= self.texcoords.len() {
+                continue;
+            }
+            let (p, uv) = (|i: usize| Vec3::from(self.positions[i]), |i: usize| self.texcoords[i]);
+            let (e1, e2) = (p(b) - p(a), p(c) - p(a));
+            let (du1, dv1, du2, dv2) = (uv(b)[0] - uv(a)[0], uv(b)[1] - uv(a)[1], uv(c)[0] - uv(a)[0], uv(c)[1] - uv(a)[1]);
+            let det = du1 * dv2 - du2 * dv1;
+            if det.abs() < 1e-12 {
+                continue;
+            }
+            let (s, tv) = ((e1 * dv2 - e2 * dv1) / det, (e2 * du1 - e1 * du2) / det);
+            for i in [a, b, c] {
+                along_u[i] += s;
+                along_v[i] += tv;
+            }
+        }
+        (0..n)
+            .map(|i| {
+                let normal = self.normals.get(i).map_or(Vec3::Z, |x| Vec3::from(*x));
+                let t = (along_u[i] - normal * normal.dot(along_u[i])).normalize_or_zero();
+                let t = if t == Vec3::ZERO { normal.any_orthonormal_vector() } else { t };
+                let w = if normal.cross(t).dot(along_v[i]) < 0.0 { -1.0 } else { 1.0 };
+                [t.x, t.y, t.z, w]
+            })
+            .collect()
     }
 
     fn push(&mut self, p: Vec3, n: Vec3, uv: [f32; 2]) -> u32 {
@@ -232,6 +270,24 @@ mod tests {
         assert!(outward_ccw(&cube(1.0)));
         assert!(outward_ccw(&uv_sphere(1.0, 16, 8)));
         assert_eq!(uv_sphere(1.0, 32, 16).triangles(), 32 * 16 * 2 - 2 * 32);
+    }
+
+    #[test]
+    fn tangents_follow_the_texture_coordinates() {
+        // The quad: u along +x, v along +y, normal +z.
+        for t in quad().tangents() {
+            assert_eq!(t, [1.0, 0.0, 0.0, 1.0]);
+        }
+        // The sphere: unit, orthogonal to the normal, right-handed (u grows with the longitude
+        // about +y, v from the south pole to the north).
+        let s = uv_sphere(1.0, 16, 8);
+        for (t, n) in s.tangents().iter().zip(&s.normals) {
+            let (t3, n) = (Vec3::new(t[0], t[1], t[2]), Vec3::from(*n));
+            assert!((t3.length() - 1.0).abs() < 1e-4 && t3.dot(n).abs() < 1e-4 && t[3] == 1.0, "{t:?} at {n}");
+        }
+        // The cube's +x face: u runs along -z.
+        let c = cube(1.0);
+        assert_eq!(c.tangents()[0], [0.0, 0.0, -1.0, 1.0]);
     }
 
     #[test]
