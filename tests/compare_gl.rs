@@ -13,6 +13,13 @@
 //! Known differences are listed in [`KNOWN`] with the reason; the test checks that each still
 //! differs, so the list cannot go stale. A failing comparison writes both pictures and a heat
 //! map under `target/compare-gl/`.
+//!
+//! `tests/programs/conventions/<family>-<name>` are programs written from the public naming
+//! conventions of course books and tutorial sites (the cookbook's `Light.Ld`, LearnOpenGL's
+//! `lightPos`, ogldev's `gWVP`, opengl-tutorial.org's `vertexPosition_modelspace`, ...): each must
+//! have every active uniform filled, come out lit (not black, not the clear colour), and agree
+//! with OpenGL, on the built-in scene and on `<stem>.toml` beside it, or only on `<stem>.only.toml`
+//! when it needs that scene (a course's own conventions file).
 
 use glsl_run_front::{SourceFile, Stage, translate};
 use glsl_run_gpu::{BackendChoice, Gpu};
@@ -20,7 +27,7 @@ use glsl_run_image::{Image, compare, heat_map};
 use glsl_run_render::{Steps, reference, render, render_gl};
 use glsl_run_scene::Scene;
 use glsl_run_shadertest::{Outcome, run_file, run_text_gl};
-use glsl_run_tests::{programs, root};
+use glsl_run_tests::{load, programs, root};
 
 const MAX_NEIGHBOURHOOD: u8 = 2;
 /// Small enough for a debug build on two cores; the lecture references are 256².
@@ -181,4 +188,90 @@ fn every_shader_test_gets_the_verdict_and_picture_opengl_gives() {
         }
     }
     assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+/// Whether a picture shows a lit object: at least a tenth of the pixels differ from the clear
+/// colour, and those are not dark on average (a program whose uniforms got no value draws black).
+fn lit(img: &Image, clear: [f32; 4]) -> Result<(), String> {
+    let clear = clear.map(|c| (c.clamp(0.0, 1.0) * 255.0).round() as i32);
+    let (mut object, mut brightness) = (0usize, 0usize);
+    for px in img.data.chunks_exact(4) {
+        if (0..3).any(|c| (i32::from(px[c]) - clear[c]).abs() > 8) {
+            object += 1;
+            brightness += usize::from(px[0].max(px[1]).max(px[2]));
+        }
+    }
+    let pixels = img.data.len() / 4;
+    if object * 10 < pixels {
+        return Err(format!("only {object} of {pixels} pixels differ from the clear colour"));
+    }
+    let mean = brightness / object;
+    if mean < 40 {
+        return Err(format!("the object is dark: its brightest channel averages {mean}/255"));
+    }
+    Ok(())
+}
+
+#[test]
+fn convention_programs_are_filled_lit_and_drawn_as_opengl_draws_them() {
+    let g = gpu();
+    let mut gl = gl();
+    let mut problems = Vec::new();
+    let all = programs("tests/programs/conventions");
+    assert!(all.len() >= 15, "{} programs", all.len());
+    let mut drawn = 0;
+    for p in &all {
+        let id = p.id("tests/programs");
+        let (files, stages) = load(p);
+        let text = |s: Stage| files.iter().zip(&stages).find(|(_, x)| x.0 == s).map(|(f, _)| f.text.clone()).unwrap_or_default();
+        let (vs, fs) = (text(Stage::Vertex), text(Stage::Fragment));
+        let t = match translate(&files, &stages) {
+            Ok(t) => t,
+            Err(f) => {
+                problems.push(format!("{id}: does not translate:\n{}", glsl_run_front::render_text(&f.diagnostics, &files)));
+                continue;
+            }
+        };
+        let dir = root().join(&p.dir);
+        let (only, also) = (dir.join(format!("{}.only.toml", p.stem)), dir.join(format!("{}.toml", p.stem)));
+        let mut scenes = Vec::new();
+        if only.exists() {
+            scenes.push(Scene::load(&only).unwrap_or_else(|e| panic!("{e}")));
+        } else {
+            scenes.push(Scene::default_scene());
+            if also.exists() {
+                scenes.push(Scene::load(&also).unwrap_or_else(|e| panic!("{e}")));
+            }
+        }
+        for mut scene in scenes {
+            scene.window.size = [SIZE, SIZE];
+            let on = format!("{id} on {}", scene.name());
+            let (ours, prepared) = match render(&g, &t, &scene, &mut Steps::default()) {
+                Ok(x) => x,
+                Err(e) => {
+                    problems.push(format!("{on}: glsl-run cannot render it: {e}"));
+                    continue;
+                }
+            };
+            let unfilled: Vec<&str> = prepared.report.unfilled.iter().map(|u| u.name.as_str()).collect();
+            if !unfilled.is_empty() {
+                problems.push(format!("{on}: no convention fills {}", unfilled.join(", ")));
+            }
+            if let Err(why) = lit(&ours, scene.window.clear) {
+                problems.push(format!("{on}: {why} ({})", save(&format!("{id}-unlit"), &ours, &ours)));
+            }
+            match render_gl(&mut gl, &vs, &fs, &prepared) {
+                Ok(theirs) => {
+                    drawn += 1;
+                    let d = compare(&ours, &theirs).expect("same size");
+                    if d.max_neighbourhood > MAX_NEIGHBOURHOOD {
+                        problems.push(format!("{on}: differs from OpenGL: {d:?} ({})", save(&id, &ours, &theirs)));
+                    }
+                }
+                Err(e) => problems.push(format!("{on}: OpenGL cannot render it: {e}")),
+            }
+        }
+    }
+    assert!(problems.is_empty(), "{} problems in {} programs:\n{}", problems.len(), all.len(), problems.join("\n"));
+    assert!(drawn >= all.len());
 }

@@ -1,10 +1,19 @@
-//! Filling a program from a scene, by name: uniforms by the conventions the lecture's programs
-//! and legacy GLSL use (`MVPMatrix`, `NormalMatrix`, `LightDirection`, `Lights[i].color`,
-//! `gl_ModelViewMatrix`, ...), then the scene's `[uniforms]` table over them; attributes by the
-//! usual names (`VertexPosition`, `aPos`, `in_Position`, `gl_Vertex`, ...).
+//! Filling a program from a scene, by name: uniforms by the naming conventions of
+//! `conventions.rs` (the lecture's `MVPMatrix`, the cookbook's `Light.Ld`, LearnOpenGL's
+//! `lightPos`, ogldev's `gWVP`, ...), then the scene's `[uniforms]` table over them;
+//! attributes by the same tables (`VertexPosition`, `aPos`, `vertexUV`, ...) from the mesh's
+//! streams, tangents included.
+//!
+//! Positions and directions are given in the space the program works in: world space when it
+//! has a model matrix (`model`, `gWorld`, `M`), eye space when it has a model-view or normal matrix
+//! and no model matrix (the lecture's, the cookbook's), the mesh's own space otherwise; a rule may
+//! name its space instead (`LightPosition_worldspace`, `gCameraLocalPos`).
 
+use crate::conventions::{
+    Candidate, Conventions, FogValue, LightValue, MaterialValue, Matrix, MatrixOp, Pick, Quantity, STREAMS, Source, Space, Stream, first_index,
+};
 use crate::mesh::{self, Mesh};
-use crate::{DEFAULT_RINGS, DEFAULT_SEGMENTS, DEFAULT_SUBDIVISIONS, Scene, SceneError, eye_direction, normal_matrix};
+use crate::{DEFAULT_RINGS, DEFAULT_SEGMENTS, DEFAULT_SUBDIVISIONS, Fog, Light, Scene, SceneError, eye_direction, normal_matrix};
 use glam::{Mat3, Mat4, Vec3, Vec4};
 use glsl_run_front::{Reflection, Uniform};
 use glsl_run_inputs::{VertexAttribute, VertexValues};
@@ -17,23 +26,53 @@ pub enum Value {
     Bool(Vec<bool>),
 }
 
+impl Value {
+    fn extend(&mut self, other: Value) -> Option<()> {
+        match (self, other) {
+            (Value::Float(a), Value::Float(b)) => a.extend(b),
+            (Value::Int(a), Value::Int(b)) => a.extend(b),
+            (Value::Bool(a), Value::Bool(b)) => a.extend(b),
+            _ => return None,
+        }
+        Some(())
+    }
+}
+
 /// One uniform filled, and where the value came from.
 #[derive(Clone, Debug)]
 pub struct Filled {
     pub name: String,
     pub value: Value,
+    /// What the value is and which convention gave it: `light 0 (directional): direction toward
+    /// the light, eye space [lecture: LightDirection]`, `[uniforms] in scene.toml`.
     pub source: String,
+    /// A member of a light the scene does not have: written as a light that is off (zero
+    /// colours, constant attenuation 1), listed in [`FillReport::lights_off`] rather than shown.
+    pub light_off: bool,
 }
 
-#[derive(Clone, Debug, Default)]
+/// An active uniform no convention fills.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Unfilled {
+    pub name: String,
+    /// The closest name a convention knows, and its family, when it looks like a misspelling.
+    pub closest: Option<(String, String)>,
+}
+
+#[derive(Clone, Debug)]
 pub struct FillReport {
     pub filled: Vec<Filled>,
     /// Active uniforms that got no value (GL leaves them at zero) and have no initializer.
-    pub unfilled: Vec<String>,
+    pub unfilled: Vec<Unfilled>,
     /// `[uniforms]` keys naming uniforms the program declares but never uses (ignored).
     pub inactive: Vec<String>,
-    /// Light-array elements the scene has no light for: they stay zero, i.e. off.
+    /// Light-array elements and light structs the scene has no light for: they are off.
     pub lights_off: Vec<String>,
+    /// The space positions and directions are given in, and why.
+    pub space: Space,
+    pub space_why: String,
+    /// The scene has no `[fog]` and the program reads fog values: the default fog gave them.
+    pub default_fog: bool,
     /// The scene's model-view and projection matrices (column-major): what a compatibility
     /// context's fixed-function matrix stacks hold for the same scene.
     pub modelview: [f32; 16],
@@ -56,28 +95,97 @@ fn components(gl_type: &str) -> usize {
     }
 }
 
-fn mat_value(m: Mat4, gl_type: &str) -> Option<Value> {
-    Some(Value::Float(match gl_type {
-        "mat4" => m.to_cols_array().to_vec(),
-        "mat3" => Mat3::from_mat4(m).to_cols_array().to_vec(),
-        _ => return None,
-    }))
+/// A quantity before it takes the uniform's type.
+enum Raw {
+    Vec(Vec4),
+    Scalar(f32),
+    Int(i32),
+    Bool(bool),
+    Mat(Mat4),
+    Mat3(Mat3),
 }
 
-fn vec_value(v: Vec4, gl_type: &str) -> Option<Value> {
-    let a = v.to_array();
-    Some(Value::Float(match gl_type {
-        "vec4" => a.to_vec(),
-        "vec3" => a[..3].to_vec(),
-        "vec2" => a[..2].to_vec(),
-        "float" => a[..1].to_vec(),
+/// `raw` as a value of the uniform's GL type, when it converts (a vector to its first
+/// components, a matrix to its upper-left 3×3; never a vector to a matrix).
+fn typed(raw: Raw, gl_type: &str) -> Option<Value> {
+    let int = matches!(gl_type, "int" | "uint");
+    Some(match raw {
+        Raw::Vec(v) => {
+            let a = v.to_array();
+            Value::Float(match gl_type {
+                "vec4" => a.to_vec(),
+                "vec3" => a[..3].to_vec(),
+                "vec2" => a[..2].to_vec(),
+                "float" => a[..1].to_vec(),
+                _ => return None,
+            })
+        }
+        Raw::Scalar(x) if gl_type == "float" => Value::Float(vec![x]),
+        Raw::Scalar(x) if int => Value::Int(vec![x as i32]),
+        Raw::Int(i) if int => Value::Int(vec![i]),
+        Raw::Int(i) if gl_type == "float" => Value::Float(vec![i as f32]),
+        Raw::Int(i) if gl_type == "bool" => Value::Bool(vec![i != 0]),
+        Raw::Bool(b) if gl_type == "bool" => Value::Bool(vec![b]),
+        Raw::Bool(b) if int => Value::Int(vec![i32::from(b)]),
+        Raw::Bool(b) if gl_type == "float" => Value::Float(vec![f32::from(u8::from(b))]),
+        Raw::Mat(m) if gl_type == "mat4" => Value::Float(m.to_cols_array().to_vec()),
+        Raw::Mat(m) if gl_type == "mat3" => Value::Float(Mat3::from_mat4(m).to_cols_array().to_vec()),
+        Raw::Mat3(m) if gl_type == "mat3" => Value::Float(m.to_cols_array().to_vec()),
         _ => return None,
-    }))
+    })
 }
 
-/// Lowercase, letters and digits only.
-fn squash(s: &str) -> String {
-    s.chars().filter(char::is_ascii_alphanumeric).map(|c| c.to_ascii_lowercase()).collect()
+/// A constant of a rule as one element of the uniform.
+fn constant_value(c: &[f64], u: &Uniform) -> Option<Value> {
+    if c.len() != components(&u.gl_type) {
+        return None;
+    }
+    Some(match u.storage.as_ref() {
+        "i32" => Value::Int(c.iter().map(|x| *x as i32).collect()),
+        "u32" if u.gl_type.starts_with('b') => Value::Bool(c.iter().map(|x| *x != 0.0).collect()),
+        "u32" => Value::Int(c.iter().map(|x| *x as i32).collect()),
+        _ => Value::Float(c.iter().map(|x| *x as f32).collect()),
+    })
+}
+
+fn mean(v: [f32; 3]) -> f32 {
+    (v[0] + v[1] + v[2]) / 3.0
+}
+
+/// Whether a light is one a pick takes.
+fn qualifies(l: &Light, p: Pick) -> bool {
+    match p {
+        Pick::Any => true,
+        Pick::On => l.enabled,
+        Pick::Directional => l.enabled && l.kind == "directional",
+        Pick::Point => l.enabled && l.kind == "point",
+        Pick::Spot => l.enabled && l.kind == "spot",
+        Pick::Local => l.enabled && l.kind != "directional",
+    }
+}
+
+/// What a light the scene does not have reads as: off, no colour, and an attenuation that
+/// divides by 1 (not by 0, which would write NaNs where the program adds the light in anyway).
+fn off_light() -> Light {
+    Light {
+        kind: "directional".into(),
+        enabled: false,
+        color: [0.0; 3],
+        ambient: [0.0; 3],
+        direction: Some([0.0; 3]),
+        position: None,
+        constant: 1.0,
+        linear: 0.0,
+        quadratic: 0.0,
+        spot_direction: None,
+        spot_cutoff: None,
+        spot_exponent: 0.0,
+    }
+}
+
+/// The fog a program reading fog values gets when the scene has none.
+fn default_fog() -> Fog {
+    Fog { mode: "linear".into(), density: 0.35, start: 1.0, end: 5.0, color: [0.6, 0.6, 0.65] }
 }
 
 struct Ctx<'s> {
@@ -85,6 +193,9 @@ struct Ctx<'s> {
     model: Mat4,
     view: Mat4,
     proj: Mat4,
+    width: u32,
+    height: u32,
+    fog: Fog,
 }
 
 impl Ctx<'_> {
@@ -92,177 +203,272 @@ impl Ctx<'_> {
         self.view * self.model
     }
 
-    /// The first light of a kind, or the first light.
-    fn light(&self, kinds: &[&str]) -> Option<(usize, &crate::Light)> {
-        let ls = &self.scene.lights;
-        ls.iter().enumerate().find(|(_, l)| kinds.contains(&l.kind.as_str()) && l.enabled).or_else(|| ls.iter().enumerate().next())
-    }
-
-    /// Direction toward the light in eye space (directional: its direction; others: from the
-    /// origin of eye space, where the viewer is).
-    fn to_light(&self, l: &crate::Light) -> Vec3 {
-        match l.kind.as_str() {
-            "directional" => eye_direction(self.view, l.direction.unwrap_or([0.0, 0.0, 1.0])),
-            _ => (self.view * Vec4::from((Vec3::from(l.position.unwrap_or_default()), 1.0))).truncate().normalize_or_zero(),
-        }
-    }
-
-    fn eye_position(&self, l: &crate::Light) -> Vec3 {
-        (self.view * Vec4::from((Vec3::from(l.position.unwrap_or_default()), 1.0))).truncate()
-    }
-
-    /// A member of the lecture's `LightProperties` (and the usual spellings of it).
-    fn light_member(&self, l: &crate::Light, member: &str, gl_type: &str) -> Option<Value> {
-        let local = l.kind != "directional";
-        let spot = l.kind == "spot";
-        let f = |x: f32| Some(Value::Float(vec![x]));
-        let b = |x: bool| Some(Value::Bool(vec![x]));
-        let v3 = |v: Vec3| vec_value(Vec4::from((v, if gl_type == "vec4" { if local { 1.0 } else { 0.0 } } else { 0.0 })), gl_type);
-        match squash(member).as_str() {
-            "isenabled" | "enabled" | "on" => b(l.enabled),
-            "islocal" | "local" => b(local),
-            "isspot" | "spot" => b(spot),
-            "ambient" => v3(l.ambient.into()),
-            "color" | "colour" | "diffuse" | "intensity" if gl_type != "float" => v3(l.color.into()),
-            "specular" => v3(l.color.into()),
-            // OGLPG stores a directional light's direction in `position`.
-            "position" | "pos" => v3(if local { self.eye_position(l) } else { self.to_light(l) }),
-            "direction" | "dir" => v3(if local { eye_direction(self.view, l.spot_direction.unwrap_or_default()) } else { self.to_light(l) }),
-            "halfvector" => v3((self.to_light(l) + Vec3::Z).normalize_or_zero()),
-            "conedirection" | "spotdirection" => v3(eye_direction(self.view, l.spot_direction.unwrap_or([0.0, -1.0, 0.0]))),
-            "spotcoscutoff" | "cutoff" | "coscutoff" => f(l.spot_cutoff.unwrap_or(180.0).to_radians().cos()),
-            "spotexponent" | "exponent" => f(l.spot_exponent),
-            "constantattenuation" | "constant" | "kc" => f(l.constant),
-            "linearattenuation" | "linear" | "kl" => f(l.linear),
-            "quadraticattenuation" | "quadratic" | "kq" => f(l.quadratic),
-            _ => None,
-        }
-    }
-
-    fn material_member(&self, member: &str, gl_type: &str) -> Option<Value> {
-        let m = &self.scene.material;
-        match squash(member).as_str() {
-            "ambient" | "ka" => vec_value(Vec4::from((Vec3::from(m.ambient), 1.0)), gl_type),
-            "diffuse" | "kd" | "color" | "colour" => vec_value(Vec4::from(m.diffuse), gl_type),
-            "specular" | "ks" => vec_value(Vec4::from((Vec3::from(m.specular), 1.0)), gl_type),
-            "shininess" | "exponent" => Some(Value::Float(vec![m.shininess])),
-            "strength" => Some(Value::Float(vec![m.strength])),
-            _ => None,
-        }
-    }
-
-    /// The convention for one uniform leaf: (value, source).
-    fn convention(&self, u: &Uniform) -> Option<(Value, String)> {
-        let ty = u.gl_type.as_ref();
-        if u.array_size > 1 {
-            return None;
-        }
-        // Struct members: `Lights[2].color`, `light.position`, `material.shininess`.
-        if let Some((head, member)) = u.name.rsplit_once('.') {
-            let (base, index) = match head.rsplit_once('[') {
-                Some((b, i)) => (b, i.trim_end_matches(']').parse::<usize>().ok()),
-                None => (head, None),
-            };
-            let sb = squash(base);
-            if sb.contains("light") {
-                let i = index.unwrap_or(0);
-                return match self.scene.lights.get(i) {
-                    Some(l) => self.light_member(l, member, ty).map(|v| (v, format!("light {i}"))),
-                    // Lights the scene does not have stay off (zero).
-                    None => None,
-                };
-            }
-            if sb.contains("material") || sb == "mat" || sb == "surface" {
-                return self.material_member(member, ty).map(|v| (v, "material".into()));
-            }
-            if sb.contains("fog") {
-                return self.fog_member(member, ty);
-            }
-            return None;
-        }
-        let (model, view, proj, mv) = (self.model, self.view, self.proj, self.mv());
-        let m = |x: Mat4| mat_value(x, ty).map(|v| (v, "camera and mesh transform".to_string()));
-        // `gl_ModelViewMatrix` → modelviewmatrix; `uMVP`, `u_mvp` → mvp.
-        let raw = u.name.strip_prefix("gl_").unwrap_or(&u.name);
-        let raw = match raw.strip_prefix('u') {
-            Some(r) if r.starts_with(|c: char| c.is_ascii_uppercase() || c == '_') => r,
-            _ => raw,
+    fn matrix(&self, m: Matrix, op: MatrixOp) -> Mat4 {
+        let x = match m {
+            Matrix::Model => self.model,
+            Matrix::View => self.view,
+            Matrix::Projection => self.proj,
+            Matrix::ModelView => self.mv(),
+            Matrix::Mvp => self.proj * self.mv(),
+            Matrix::ViewProjection => self.proj * self.view,
         };
-        let n = squash(raw);
-        match n.as_str() {
-            "mvpmatrix" | "modelviewprojectionmatrix" | "mvp" | "modelviewprojection" => m(proj * mv),
-            "mvmatrix" | "modelviewmatrix" | "modelview" | "mv" => m(mv),
-            "projectionmatrix" | "projection" | "p" | "proj" | "projmatrix" => m(proj),
-            "viewmatrix" | "view" | "v" => m(view),
-            "modelmatrix" | "model" | "m" | "world" | "worldmatrix" => m(model),
-            "normalmatrix" => match ty {
-                "mat3" => Some((Value::Float(normal_matrix(mv).to_cols_array().to_vec()), "camera and mesh transform".into())),
-                "mat4" => Some((Value::Float(mv.inverse().transpose().to_cols_array().to_vec()), "camera and mesh transform".into())),
-                _ => None,
-            },
-            "modelviewmatrixinverse" => m(mv.inverse()),
-            "projectionmatrixinverse" => m(proj.inverse()),
-            "modelviewprojectionmatrixinverse" => m((proj * mv).inverse()),
-            "modelviewmatrixtranspose" => m(mv.transpose()),
-            "projectionmatrixtranspose" => m(proj.transpose()),
-            "modelviewprojectionmatrixtranspose" => m((proj * mv).transpose()),
-            "modelviewmatrixinversetranspose" => m(mv.inverse().transpose()),
-            "projectionmatrixinversetranspose" => m(proj.inverse().transpose()),
-            "modelviewprojectionmatrixinversetranspose" => m((proj * mv).inverse().transpose()),
-            "eyedirection" | "eyedir" | "viewdirection" => vec_value(Vec4::Z, ty).map(|v| (v, "camera (eye space)".into())),
-            "eyeposition" | "eyepos" | "camerapos" | "cameraposition" | "viewpos" | "viewposition" => {
-                vec_value(Vec4::from((Vec3::from(self.scene.camera.eye), 1.0)), ty).map(|v| (v, "camera (world space)".into()))
-            }
-            "lightdirection" | "lightdir" | "tolight" => {
-                let (i, l) = self.light(&["directional"])?;
-                vec_value(Vec4::from((self.to_light(l), 0.0)), ty).map(|v| (v, format!("light {i}")))
-            }
-            "halfvector" => {
-                let (i, l) = self.light(&["directional"])?;
-                vec_value(Vec4::from(((self.to_light(l) + Vec3::Z).normalize_or_zero(), 0.0)), ty).map(|v| (v, format!("light {i}")))
-            }
-            "lightposition" | "lightpos" => {
-                let (i, l) = self.light(&["point", "spot"])?;
-                let p = if l.kind == "directional" { Vec4::from((self.to_light(l), 0.0)) } else { Vec4::from((self.eye_position(l), 1.0)) };
-                vec_value(p, ty).map(|v| (v, format!("light {i} (eye space)")))
-            }
-            "lightcolor" | "lightcolour" | "lightintensity" => {
-                let (i, l) = self.light(&["directional", "point", "spot"])?;
-                vec_value(Vec4::from((Vec3::from(l.color), 1.0)), ty).map(|v| (v, format!("light {i}")))
-            }
-            "ambient" | "ambientlight" | "lightambient" | "globalambient" => {
-                let (i, l) = self.light(&["directional", "point", "spot"])?;
-                vec_value(Vec4::from((Vec3::from(l.ambient), 1.0)), ty).map(|v| (v, format!("light {i}")))
-            }
-            "shininess" | "strength" | "specularcolor" | "ks" | "kd" | "ka" | "diffusecolor" | "ambientcolor" | "materialcolor" => {
-                let member = match n.as_str() {
-                    "specularcolor" => "specular",
-                    "diffusecolor" | "materialcolor" => "diffuse",
-                    "ambientcolor" => "ambient",
-                    x => x,
-                };
-                self.material_member(member, ty).map(|v| (v, "material".into()))
-            }
-            _ if n.starts_with("fog") => self.fog_member(&n[3..], ty),
-            _ => None,
+        match op {
+            MatrixOp::None => x,
+            MatrixOp::Inverse => x.inverse(),
+            MatrixOp::Transpose => x.transpose(),
+            MatrixOp::InverseTranspose => x.inverse().transpose(),
         }
     }
 
-    fn fog_member(&self, member: &str, ty: &str) -> Option<(Value, String)> {
-        let f = self.scene.fog.as_ref()?;
-        let v = match squash(member).as_str() {
-            "color" | "colour" => vec_value(Vec4::from((Vec3::from(f.color), 1.0)), ty),
-            "density" => Some(Value::Float(vec![f.density])),
-            "start" => Some(Value::Float(vec![f.start])),
-            "end" => Some(Value::Float(vec![f.end])),
-            "mode" => Some(Value::Int(vec![match f.mode.as_str() {
-                "linear" => 0,
-                "exp" => 1,
-                _ => 2,
-            }])),
-            _ => None,
-        }?;
-        Some((v, "fog".into()))
+    /// A world-space point in `space`.
+    fn point_in(&self, p: Vec3, space: Space) -> Vec3 {
+        match space {
+            Space::World => p,
+            Space::Eye => (self.view * Vec4::from((p, 1.0))).truncate(),
+            Space::Object => (self.model.inverse() * Vec4::from((p, 1.0))).truncate(),
+        }
+    }
+
+    /// A world-space direction in `space`, normalized.
+    fn direction_in(&self, d: Vec3, space: Space) -> Vec3 {
+        match space {
+            Space::World => d.normalize_or_zero(),
+            Space::Eye => eye_direction(self.view, d.to_array()),
+            Space::Object => (self.model.inverse() * Vec4::from((d, 0.0))).truncate().normalize_or_zero(),
+        }
+    }
+
+    fn target(&self) -> Vec3 {
+        Vec3::from(self.scene.camera.target)
+    }
+
+    fn to_viewer(&self, space: Space) -> Vec3 {
+        match space {
+            Space::Eye => Vec3::Z,
+            s => self.direction_in(Vec3::from(self.scene.camera.eye) - self.target(), s),
+        }
+    }
+
+    /// Direction toward the light (for a point or spot light: from the origin of the space).
+    fn to_light(&self, l: &Light, space: Space) -> Vec3 {
+        match l.kind.as_str() {
+            "directional" => self.direction_in(Vec3::from(l.direction.unwrap_or([0.0, 0.0, 1.0])), space),
+            _ => self.point_in(Vec3::from(l.position.unwrap_or_default()), space).normalize_or_zero(),
+        }
+    }
+
+    /// A point for the light: its position, or for a directional light a lamp along its
+    /// direction from the camera's target, twice as far as the camera.
+    fn lamp(&self, l: &Light) -> Vec3 {
+        match l.kind.as_str() {
+            "directional" => {
+                let distance = (Vec3::from(self.scene.camera.eye) - self.target()).length() * 2.0;
+                self.target() + Vec3::from(l.direction.unwrap_or([0.0, 0.0, 1.0])).normalize_or_zero() * distance
+            }
+            _ => Vec3::from(l.position.unwrap_or_default()),
+        }
+    }
+
+    fn light_value(&self, v: LightValue, l: &Light, space: Space) -> Raw {
+        let local = l.kind != "directional";
+        let cutoff = l.spot_cutoff.unwrap_or(180.0);
+        match v {
+            LightValue::Position if local => Raw::Vec(Vec4::from((self.point_in(Vec3::from(l.position.unwrap_or_default()), space), 1.0))),
+            LightValue::Position => Raw::Vec(Vec4::from((self.to_light(l, space), 0.0))),
+            LightValue::Point => Raw::Vec(Vec4::from((self.point_in(self.lamp(l), space), 1.0))),
+            LightValue::ToLight => Raw::Vec(Vec4::from((self.to_light(l, space), 0.0))),
+            LightValue::Direction => {
+                let d = match l.kind.as_str() {
+                    "spot" => self.direction_in(Vec3::from(l.spot_direction.unwrap_or([0.0, -1.0, 0.0])), space),
+                    "directional" => -self.to_light(l, space),
+                    _ => self.direction_in(self.target() - Vec3::from(l.position.unwrap_or_default()), space),
+                };
+                Raw::Vec(Vec4::from((d, 0.0)))
+            }
+            LightValue::HalfVector => Raw::Vec(Vec4::from(((self.to_light(l, space) + self.to_viewer(space)).normalize_or_zero(), 0.0))),
+            LightValue::Color | LightValue::Specular => Raw::Vec(Vec4::from((Vec3::from(l.color), 1.0))),
+            LightValue::Ambient => Raw::Vec(Vec4::from((Vec3::from(l.ambient), 1.0))),
+            LightValue::AmbientIntensity => Raw::Scalar(mean(l.ambient)),
+            LightValue::DiffuseIntensity => Raw::Scalar(if l.enabled { 1.0 } else { 0.0 }),
+            LightValue::Constant => Raw::Scalar(l.constant),
+            LightValue::Linear => Raw::Scalar(l.linear),
+            LightValue::Quadratic => Raw::Scalar(l.quadratic),
+            LightValue::Enabled => Raw::Bool(l.enabled),
+            LightValue::Local => Raw::Bool(local),
+            LightValue::Spot => Raw::Bool(l.kind == "spot"),
+            LightValue::SpotCosCutoff => Raw::Scalar(cutoff.to_radians().cos()),
+            LightValue::SpotCosInnerCutoff => Raw::Scalar((cutoff - 5.0).max(0.0).to_radians().cos()),
+            LightValue::SpotCutoffDegrees => Raw::Scalar(cutoff),
+            LightValue::SpotCutoffRadians => Raw::Scalar(cutoff.to_radians()),
+            LightValue::SpotExponent => Raw::Scalar(l.spot_exponent),
+            // Counted by the caller.
+            LightValue::Count => Raw::Int(0),
+        }
+    }
+
+    /// The light a rule takes: the N-th light a pick accepts for an indexed name, else the first
+    /// light of the first pick that finds one.
+    fn pick(&self, picks: &[Pick], index: Option<usize>) -> Option<(usize, &Light)> {
+        let picks = if picks.is_empty() { &[Pick::Any][..] } else { picks };
+        let lights = self.scene.lights.iter().enumerate();
+        match index {
+            Some(i) => lights.filter(|(_, l)| picks.iter().any(|p| qualifies(l, *p))).nth(i),
+            None => picks.iter().find_map(|p| self.scene.lights.iter().enumerate().find(|(_, l)| qualifies(l, *p))),
+        }
+    }
+
+    /// One element's value of a quantity, its description, and whether it is of a missing light.
+    fn quantity(&self, q: Quantity, rule_light: &[Pick], gl_type: &str, space: Space, index: Option<usize>) -> Option<(Value, String, bool)> {
+        let sp = format!(", {} space", space.word());
+        let spatial = |d: &str| format!("{d}{sp}");
+        let (raw, what, missing) = match q {
+            Quantity::Matrix(m, op) => (Raw::Mat(self.matrix(m, op)), q.describe(), false),
+            Quantity::ModelRotation => (Raw::Mat(self.scene.model_rotation()), q.describe(), false),
+            Quantity::NormalMatrix => {
+                let of = match space {
+                    Space::Eye => self.mv(),
+                    Space::World => self.model,
+                    Space::Object => Mat4::IDENTITY,
+                };
+                let raw = match gl_type {
+                    "mat3" => Raw::Mat3(normal_matrix(of)),
+                    _ => Raw::Mat(of.inverse().transpose()),
+                };
+                (raw, spatial("normal matrix"), false)
+            }
+            Quantity::CameraPosition => {
+                let p = match space {
+                    Space::Eye => Vec3::ZERO,
+                    s => self.point_in(Vec3::from(self.scene.camera.eye), s),
+                };
+                (Raw::Vec(Vec4::from((p, 1.0))), spatial("camera position"), false)
+            }
+            Quantity::ToViewer => (Raw::Vec(Vec4::from((self.to_viewer(space), 0.0))), spatial(&q.describe()), false),
+            Quantity::WindowSize => (Raw::Vec(Vec4::new(self.width as f32, self.height as f32, 0.0, 0.0)), q.describe(), false),
+            Quantity::Light(LightValue::Count) => {
+                let picks = if rule_light.is_empty() { &[Pick::Any][..] } else { rule_light };
+                let n = self.scene.lights.iter().filter(|l| picks.iter().any(|p| qualifies(l, *p))).count();
+                (Raw::Int(n as i32), format!("{n} light(s) of the scene"), false)
+            }
+            Quantity::Light(v) => {
+                let off = off_light();
+                let (what, l, missing) = match self.pick(rule_light, index) {
+                    Some((i, l)) => (format!("light {i} ({})", l.kind), l, false),
+                    None => ("no such light in the scene: off".to_string(), &off, true),
+                };
+                let spatial_value =
+                    matches!(v, LightValue::Position | LightValue::Point | LightValue::ToLight | LightValue::Direction | LightValue::HalfVector);
+                let d = match v {
+                    LightValue::Position | LightValue::Point if l.kind != "directional" => "position".to_string(),
+                    LightValue::Position => "direction toward the light (w = 0: a directional light's position)".to_string(),
+                    LightValue::Point => "a lamp far along its direction".to_string(),
+                    _ => q.describe(),
+                };
+                (self.light_value(v, l, space), if spatial_value { format!("{what}: {}", spatial(&d)) } else { format!("{what}: {d}") }, missing)
+            }
+            Quantity::Material(v) => {
+                let m = &self.scene.material;
+                let raw = match v {
+                    MaterialValue::Ambient => Raw::Vec(Vec4::from((Vec3::from(m.ambient), 1.0))),
+                    MaterialValue::Diffuse => Raw::Vec(Vec4::from(m.diffuse)),
+                    MaterialValue::Specular => Raw::Vec(Vec4::from((Vec3::from(m.specular), 1.0))),
+                    MaterialValue::Shininess => Raw::Scalar(m.shininess),
+                    MaterialValue::Strength => Raw::Scalar(m.strength),
+                    MaterialValue::SpecularIntensity => Raw::Scalar(mean(m.specular)),
+                };
+                (raw, q.describe(), false)
+            }
+            Quantity::Fog(v) => {
+                let f = &self.fog;
+                let raw = match v {
+                    FogValue::Color => Raw::Vec(Vec4::from((Vec3::from(f.color), 1.0))),
+                    FogValue::Density => Raw::Scalar(f.density),
+                    FogValue::Start => Raw::Scalar(f.start),
+                    FogValue::End => Raw::Scalar(f.end),
+                    FogValue::Mode => Raw::Int(match f.mode.as_str() {
+                        "linear" => 0,
+                        "exp" => 1,
+                        _ => 2,
+                    }),
+                };
+                let what = if self.scene.fog.is_some() { q.describe() } else { format!("{} (the scene has no [fog]: the default fog)", q.describe()) };
+                (raw, what, false)
+            }
+        };
+        Some((typed(raw, gl_type)?, what, missing))
+    }
+
+    /// A candidate rule's value for a uniform (every element of an array), its source, and the
+    /// light elements it found missing; `None` when the rule does not apply to the uniform's type.
+    fn apply(&self, c: &Candidate, u: &Uniform, program_space: Space) -> Option<(Value, String, Vec<String>)> {
+        let ty = u.gl_type.as_ref();
+        if !c.rule.types.is_empty() && !c.rule.types.iter().any(|t| t == ty) {
+            return None;
+        }
+        let space = c.rule.space.unwrap_or(program_space);
+        // An array of a basic type (`lightPositions[0]`, 4 elements): element N takes light N.
+        let per_element = u.array_size > 1 && u.name.matches('[').count() == 1;
+        let elements = if u.array_size > 1 { u.array_size as usize } else { 1 };
+        let mut value: Option<Value> = None;
+        let mut what = String::new();
+        let mut off = Vec::new();
+        for e in 0..elements {
+            let index = if per_element { Some(e) } else { first_index(&u.name) };
+            let (v, w, missing) = match &c.rule.value {
+                Source::Constant(k) => (constant_value(k, u)?, format!("constant {k:?}"), false),
+                Source::Quantity(q) => self.quantity(*q, &c.rule.light, ty, space, index)?,
+            };
+            if missing {
+                off.push(light_element(&u.name, per_element.then_some(e)));
+            }
+            match &mut value {
+                None => {
+                    value = Some(v);
+                    what = w;
+                }
+                Some(all) => all.extend(v)?,
+            }
+        }
+        let source = format!("{what} [{}: {}]", c.family.name, c.pattern);
+        Some((value?, source, off))
+    }
+}
+
+/// How a missing light is named: `Lights[3]`, `dirLight`, `lightPositions[2]`.
+fn light_element(name: &str, element: Option<usize>) -> String {
+    if let Some(e) = element {
+        return format!("{}[{e}]", name.split('[').next().unwrap_or(name));
+    }
+    match name.find(']') {
+        Some(close) if name.find('.').is_none_or(|dot| close < dot) => name[..=close].to_string(),
+        _ => name.split('.').next().unwrap_or(name).to_string(),
+    }
+}
+
+/// The space the program works in, from its matrices: world with a model matrix, eye with a
+/// model-view or normal matrix and no model matrix, the mesh's own space otherwise.
+pub(crate) fn program_space(r: &Reflection, conventions: &Conventions) -> (Space, String) {
+    let mut eye: Option<&str> = None;
+    for u in &r.uniforms {
+        if !matches!(u.gl_type.as_ref(), "mat3" | "mat4") {
+            continue;
+        }
+        let Some(c) = conventions.candidates(&u.name).into_iter().find(|c| c.rule.types.is_empty() || c.rule.types.iter().any(|t| *t == u.gl_type)) else {
+            continue;
+        };
+        match c.rule.value {
+            Source::Quantity(Quantity::Matrix(Matrix::Model, _)) => {
+                return (Space::World, format!("the program has a model matrix, `{}`", u.name));
+            }
+            Source::Quantity(Quantity::Matrix(Matrix::ModelView, _) | Quantity::NormalMatrix) => {
+                eye.get_or_insert(&u.name);
+            }
+            _ => {}
+        }
+    }
+    match eye {
+        Some(n) => (Space::Eye, format!("the program has `{n}` and no model matrix")),
+        None => (Space::Object, "the program has no model, model-view or normal matrix".into()),
     }
 }
 
@@ -299,11 +505,24 @@ fn table_value(v: &toml::Value, u: &Uniform, elements: usize) -> Result<Value, S
 
 /// Values for the program's active uniforms from the scene.
 pub fn fill(r: &Reflection, scene: &Scene, width: u32, height: u32) -> Result<FillReport, SceneError> {
+    let conventions = Conventions::new(&scene.conventions_loaded)?;
     let (model, view, proj) = scene.matrices(width, height);
-    let ctx = Ctx { scene, model, view, proj };
-    let mut report = FillReport { modelview: ctx.mv().to_cols_array(), projection: proj.to_cols_array(), ..FillReport::default() };
+    let ctx = Ctx { scene, model, view, proj, width, height, fog: scene.fog.clone().unwrap_or_else(default_fog) };
+    let (space, space_why) = program_space(r, &conventions);
+    let mut report = FillReport {
+        filled: Vec::new(),
+        unfilled: Vec::new(),
+        inactive: Vec::new(),
+        lights_off: Vec::new(),
+        space,
+        space_why,
+        default_fog: false,
+        modelview: ctx.mv().to_cols_array(),
+        projection: proj.to_cols_array(),
+    };
     let mut done: Vec<&str> = Vec::new();
     // [uniforms] first: it overrides the conventions.
+    let source = format!("[uniforms] in {}", scene.name());
     for (key, v) in &scene.uniforms {
         let invalid = |m: String| SceneError::Invalid { path: scene.name(), message: format!("`uniforms.{key}`: {m}") };
         // `weights[2]`: element 2 of the array `weights`.
@@ -320,7 +539,7 @@ pub fn fill(r: &Reflection, scene: &Scene, width: u32, height: u32) -> Result<Fi
             (None, None, Some(_)) => {
                 let unit =
                     v.as_integer().filter(|i| (0..32).contains(i)).ok_or_else(|| invalid("a sampler's value is its texture unit, an integer 0..31".into()))?;
-                report.filled.push(Filled { name: key.clone(), value: Value::Int(vec![unit as i32]), source: format!("[uniforms] in {}", scene.name()) });
+                report.filled.push(Filled { name: key.clone(), value: Value::Int(vec![unit as i32]), source: source.to_string(), light_off: false });
                 continue;
             }
             _ => {
@@ -337,35 +556,32 @@ pub fn fill(r: &Reflection, scene: &Scene, width: u32, height: u32) -> Result<Fi
         }
         let value = table_value(v, u, (u.array_size - first) as usize).map_err(invalid)?;
         let name = if u.array_size > 1 { format!("{}[{first}]", u.name.trim_end_matches("[0]")) } else { u.name.to_string() };
-        report.filled.push(Filled { name, value, source: format!("[uniforms] in {}", scene.name()) });
+        report.filled.push(Filled { name, value, source: source.to_string(), light_off: false });
         done.push(u.name.as_str());
     }
     for u in &r.uniforms {
         if done.contains(&u.name.as_str()) {
             continue;
         }
-        match ctx.convention(u) {
-            Some((value, source)) => report.filled.push(Filled { name: u.name.to_string(), value, source }),
-            None if u.default.is_some() => {}
-            None => match light_element(&u.name) {
-                Some((array, i)) if squash(array).contains("light") && i >= scene.lights.len() => {
-                    let e = format!("{array}[{i}]");
+        let found = conventions.candidates(&u.name).iter().find_map(|c| ctx.apply(c, u, space).map(|x| (x, c.rule.value.clone())));
+        match found {
+            Some(((value, source, off), rule_value)) => {
+                if scene.fog.is_none() && matches!(rule_value, Source::Quantity(Quantity::Fog(_))) {
+                    report.default_fog = true;
+                }
+                let light_off = !off.is_empty();
+                for e in off {
                     if !report.lights_off.contains(&e) {
                         report.lights_off.push(e);
                     }
                 }
-                _ => report.unfilled.push(u.name.to_string()),
-            },
+                report.filled.push(Filled { name: u.name.to_string(), value, source, light_off });
+            }
+            None if u.default.is_some() => {}
+            None => report.unfilled.push(Unfilled { name: u.name.to_string(), closest: conventions.closest(&u.name).map(|(n, f)| (n, f.to_string())) }),
         }
     }
     Ok(report)
-}
-
-/// `Lights[3].color` → (`Lights`, 3).
-fn light_element(name: &str) -> Option<(&str, usize)> {
-    let (head, _) = name.split_once('.')?;
-    let (array, i) = head.strip_suffix(']')?.rsplit_once('[')?;
-    Some((array, i.parse().ok()?))
 }
 
 /// The scene's mesh (built-in or `.obj`). The tessellation is checked here too (a scene built in
@@ -393,42 +609,19 @@ pub fn mesh_of(scene: &Scene) -> Result<Mesh, SceneError> {
     })
 }
 
-#[derive(Clone, Copy, PartialEq, Eq, Debug)]
-enum Stream {
-    Position,
-    Normal,
-    Color,
-    TexCoord,
+/// The stream a scene's `[attributes]` string names: a stream's name or one of its words.
+fn named_stream(s: &str, conventions: &Conventions) -> Option<Stream> {
+    STREAMS.iter().find(|(n, _)| *n == s).map(|x| x.1).or_else(|| conventions.stream(s).map(|x| x.0))
 }
 
-/// Which mesh stream an attribute name asks for.
-fn stream_of(name: &str) -> Option<Stream> {
-    let mut n = squash(name);
-    for prefix in ["gl", "piglit", "in", "attr", "vertex", "mc", "a", "v", "i"] {
-        if n.len() > prefix.len() + 1
-            && let Some(rest) = n.strip_prefix(prefix)
-            && stream_word(rest).is_some()
-        {
-            n = rest.to_string();
-            break;
-        }
-    }
-    stream_word(&n)
-}
-
-fn stream_word(n: &str) -> Option<Stream> {
-    Some(match n {
-        "position" | "pos" | "vertex" | "positions" | "p" | "xyz" => Stream::Position,
-        "normal" | "normals" | "norm" | "n" => Stream::Normal,
-        "color" | "colour" | "colors" | "col" | "rgba" => Stream::Color,
-        "texcoord" | "texcoords" | "uv" | "uvs" | "st" | "tex" | "tc" | "texcoord0" | "multitexcoord0" | "texturecoord" => Stream::TexCoord,
-        _ => return None,
-    })
+fn stream_names() -> String {
+    STREAMS.iter().map(|s| format!("\"{}\"", s.0)).collect::<Vec<_>>().join(", ")
 }
 
 /// Vertex data for the program's attributes, by name: the scene's `[attributes]` first, then the
-/// naming conventions (`VertexPosition`, `aNormal`, `gl_MultiTexCoord0`, ...).
+/// naming conventions (`VertexPosition`, `aNormal`, `gl_MultiTexCoord0`, `VertexTangent`, ...).
 pub fn attributes(r: &Reflection, mesh: &Mesh, scene: &Scene) -> Result<Vec<VertexAttribute>, SceneError> {
+    let conventions = Conventions::new(&scene.conventions_loaded)?;
     let invalid = |m: String| SceneError::Invalid { path: scene.name(), message: m };
     for key in scene.attributes.keys() {
         if !r.attributes.iter().any(|a| a.name == *key) {
@@ -437,15 +630,13 @@ pub fn attributes(r: &Reflection, mesh: &Mesh, scene: &Scene) -> Result<Vec<Vert
         }
     }
     let vertices = mesh.positions.len();
+    let mut tangents: Option<Vec<[f32; 4]>> = None;
     let mut out = Vec::new();
     for a in &r.attributes {
         let ty = a.gl_type.as_ref();
         let stream = match scene.attributes.get(&a.name) {
-            Some(toml::Value::String(s)) => Some(stream_word(&squash(s)).ok_or_else(|| {
-                invalid(format!(
-                    "`attributes.{}`: \"{s}\" is not a mesh stream (use \"position\", \"normal\", \"texcoord\" or \"color\", or a constant such as [1, 0, 0])",
-                    a.name
-                ))
+            Some(toml::Value::String(s)) => Some(named_stream(s, &conventions).ok_or_else(|| {
+                invalid(format!("`attributes.{}`: \"{s}\" is not a mesh stream (use one of {}, or a constant such as [1, 0, 0])", a.name, stream_names()))
             })?),
             Some(v) => {
                 let want = components(ty).max(1);
@@ -469,35 +660,51 @@ pub fn attributes(r: &Reflection, mesh: &Mesh, scene: &Scene) -> Result<Vec<Vert
                 if vals.len() != want {
                     return Err(invalid(format!("`attributes.{}`: {} ({ty}) takes {want} value(s), got {}", a.name, a.name, vals.len())));
                 }
-                let values = if ty.starts_with("int") || ty.starts_with("ivec") {
-                    VertexValues::I32((0..vertices).flat_map(|_| vals.iter().map(|x| *x as i32)).collect())
-                } else if ty.starts_with("uint") || ty.starts_with("uvec") {
-                    VertexValues::U32((0..vertices).flat_map(|_| vals.iter().map(|x| *x as u32)).collect())
-                } else {
-                    VertexValues::F32((0..vertices).flat_map(|_| vals.iter().map(|x| *x as f32)).collect())
-                };
-                out.push(VertexAttribute { name: a.name.clone(), components: want as u32, values });
+                out.push(VertexAttribute { name: a.name.clone(), components: want as u32, values: constant_stream(ty, &vals, vertices) });
                 continue;
             }
-            None => stream_of(&a.name),
+            None => conventions.stream(&a.name).map(|x| x.0),
         };
         let Some(stream) = stream else {
             return Err(invalid(format!(
-                "the program reads attribute `{}` ({ty}), which the mesh cannot provide: meshes give positions (e.g. `VertexPosition`, `aPos`), normals (`VertexNormal`), colours (`VertexColor`) and texture coordinates (`VertexTexCoord`); give it a value in the scene, e.g. `[attributes] {} = {}`",
+                "the program reads attribute `{}` ({ty}), which the mesh cannot provide: meshes give positions (e.g. `VertexPosition`, `aPos`), normals (`VertexNormal`), colours (`VertexColor`), texture coordinates (`VertexTexCoord`), tangents (`VertexTangent`) and bitangents; give it a value in the scene, e.g. `[attributes] {} = {}`, or a stream, e.g. `{} = \"normal\"`",
                 a.name,
                 a.name,
-                example_value(ty)
+                example_value(ty),
+                a.name
             )));
         };
+        let mut tangent_frame = || tangents.get_or_insert_with(|| mesh.tangents()).clone();
         let (k, data): (u32, Vec<f32>) = match stream {
             Stream::Position => (3, mesh.positions.iter().flatten().copied().collect()),
             Stream::Normal => (3, mesh.normals.iter().flatten().copied().collect()),
-            Stream::TexCoord => (2, mesh.texcoords.iter().flatten().copied().collect()),
+            Stream::TexCoord | Stream::TexCoord1 => (2, mesh.texcoords.iter().flatten().copied().collect()),
             Stream::Color => (4, mesh.positions.iter().flat_map(|_| scene.material.diffuse).collect()),
+            Stream::Tangent => (4, tangent_frame().iter().flatten().copied().collect()),
+            Stream::Bitangent => {
+                let t = tangent_frame();
+                (3, mesh.normals.iter().zip(&t).flat_map(|(n, t)| (Vec3::from(*n).cross(Vec3::new(t[0], t[1], t[2])) * t[3]).to_array()).collect())
+            }
+            Stream::BoneIds => {
+                out.push(VertexAttribute { name: a.name.clone(), components: 4, values: constant_stream(ty, &[0.0; 4], vertices) });
+                continue;
+            }
+            Stream::BoneWeights => (4, (0..vertices).flat_map(|_| [1.0, 0.0, 0.0, 0.0]).collect()),
         };
         out.push(VertexAttribute { name: a.name.clone(), components: k, values: VertexValues::F32(data) });
     }
     Ok(out)
+}
+
+/// One value for every vertex, in the attribute's scalar type.
+fn constant_stream(ty: &str, vals: &[f64], vertices: usize) -> VertexValues {
+    if ty.starts_with("int") || ty.starts_with("ivec") {
+        VertexValues::I32((0..vertices).flat_map(|_| vals.iter().map(|x| *x as i32)).collect())
+    } else if ty.starts_with("uint") || ty.starts_with("uvec") {
+        VertexValues::U32((0..vertices).flat_map(|_| vals.iter().map(|x| *x as u32)).collect())
+    } else {
+        VertexValues::F32((0..vertices).flat_map(|_| vals.iter().map(|x| *x as f32)).collect())
+    }
 }
 
 /// A constant of a GL type, as a scene writes it.
@@ -515,29 +722,171 @@ fn example_value(ty: &str) -> String {
 }
 
 #[cfg(test)]
+// Tests stop at the first surprise: `unwrap` is how they say so.
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
+    use glsl_run_front::{SourceFile, Stage, translate};
+    use std::path::Path;
+
+    /// The reflection of a vertex and a fragment shader.
+    fn reflect(vs: &str, fs: &str) -> Reflection {
+        let files = [SourceFile::new("t.vert", vs.to_string()), SourceFile::new("t.frag", fs.to_string())];
+        match translate(&files, &[(Stage::Vertex, 0), (Stage::Fragment, 1)]) {
+            Ok(t) => t.reflection,
+            Err(f) => panic!("{}", glsl_run_front::render_text(&f.diagnostics, &files)),
+        }
+    }
+
+    /// A program with `matrices` in its vertex stage and vec3 `uniforms` (an array: `name[N]`)
+    /// added to its fragment stage's output.
+    fn program(matrices: &[&str], uniforms: &[&str]) -> Reflection {
+        let decl: String = matrices.iter().map(|m| format!("uniform mat4 {m};\n")).collect();
+        let use_: String = matrices.iter().map(|m| format!(" * {m}")).collect();
+        let vs = format!("#version 330\nin vec3 VertexPosition;\n{decl}void main() {{ gl_Position = mat4(1.0){use_} * vec4(VertexPosition, 1.0); }}\n");
+        let fdecl: String = uniforms.iter().map(|n| format!("uniform vec3 {n};\n")).collect();
+        let fuse: String = uniforms.iter().map(|n| format!(" + {}", n.replace("[2]", "[1]"))).collect();
+        let fs = format!("#version 330\n{fdecl}out vec4 c;\nvoid main() {{ c = vec4(vec3(0.0){fuse}, 1.0); }}\n");
+        reflect(&vs, &fs)
+    }
+
+    fn value<'r>(r: &'r FillReport, name: &str) -> &'r Filled {
+        r.filled.iter().find(|f| f.name == name).unwrap_or_else(|| panic!("{name} not filled: {r:?}"))
+    }
+
+    fn floats(r: &FillReport, name: &str) -> Vec<f32> {
+        match &value(r, name).value {
+            Value::Float(v) => v.clone(),
+            v => panic!("{name}: {v:?}"),
+        }
+    }
+
+    fn close(a: &[f32], b: &[f32]) -> bool {
+        a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-5)
+    }
 
     #[test]
-    fn attribute_names() {
-        for (n, s) in [
-            ("VertexPosition", Stream::Position),
-            ("aPos", Stream::Position),
-            ("in_Position", Stream::Position),
-            ("gl_Vertex", Stream::Position),
-            ("piglit_vertex", Stream::Position),
-            ("VertexNormal", Stream::Normal),
-            ("gl_Normal", Stream::Normal),
-            ("aNormal", Stream::Normal),
-            ("VertexColor", Stream::Color),
-            ("in_Color", Stream::Color),
-            ("aTexCoords", Stream::TexCoord),
-            ("gl_MultiTexCoord0", Stream::TexCoord),
-            ("VertexTexCoord", Stream::TexCoord),
-            ("position", Stream::Position),
-        ] {
-            assert_eq!(stream_of(n), Some(s), "{n}");
-        }
-        assert_eq!(stream_of("weights"), None);
+    fn the_space_follows_the_programs_matrices() {
+        let scene = Scene::default_scene();
+        let eye = Vec3::from(scene.camera.eye);
+        let light = Vec3::from(scene.lights[0].direction.unwrap()).normalize();
+        // LearnOpenGL: a model matrix, so lightPos and viewPos are both world-space values.
+        let r = program(&["projection", "view", "model"], &["lightPos", "viewPos"]);
+        let f = fill(&r, &scene, 64, 64).unwrap();
+        assert_eq!((f.space, f.space_why.as_str()), (Space::World, "the program has a model matrix, `model`"));
+        assert!(close(&floats(&f, "viewPos"), &eye.to_array()));
+        let lamp = light * eye.length() * 2.0;
+        assert!(close(&floats(&f, "lightPos"), &lamp.to_array()), "{:?}", floats(&f, "lightPos"));
+        // The lecture: only a model-view and a normal matrix, so eye space.
+        let r = program(&["MVPMatrix", "MVMatrix"], &["LightDirection", "EyePosition"]);
+        let f = fill(&r, &scene, 64, 64).unwrap();
+        assert_eq!(f.space, Space::Eye);
+        let (_, view, _) = scene.matrices(64, 64);
+        assert!(close(&floats(&f, "LightDirection"), &eye_direction(view, light.to_array()).to_array()));
+        assert!(close(&floats(&f, "EyePosition"), &[0.0, 0.0, 0.0]));
+        // Only an MVP: the mesh's own space, which a turned mesh shows.
+        let mut turned = Scene::default_scene();
+        turned.mesh.rotate = [0.0, 90.0, 0.0];
+        let r = program(&["uMVP"], &["LightDir"]);
+        let f = fill(&r, &turned, 64, 64).unwrap();
+        assert_eq!(f.space, Space::Object);
+        let (model, _, _) = turned.matrices(64, 64);
+        let local = (model.inverse() * Vec4::from((light, 0.0))).truncate().normalize();
+        assert!(close(&floats(&f, "LightDir"), &local.to_array()), "{:?} {local}", floats(&f, "LightDir"));
+        // A rule's own space wins: opengl-tutorial's `LightPosition_worldspace` with a model-view.
+        let r = program(&["MVMatrix"], &["LightPosition_worldspace"]);
+        let f = fill(&r, &scene, 64, 64).unwrap();
+        assert!(close(&floats(&f, "LightPosition_worldspace"), &lamp.to_array()));
+    }
+
+    #[test]
+    fn the_books_names_are_filled_and_say_by_which_convention() {
+        let scene = Scene::default_scene();
+        let vs = "#version 400\nin vec3 VertexPosition;\nuniform mat4 ModelViewMatrix;\nvoid main() { gl_Position = ModelViewMatrix * vec4(VertexPosition, 1.0); }\n";
+        let fs = "#version 400\nstruct LightInfo { vec4 Position; vec3 La; vec3 Ld; };\nuniform LightInfo Light;\nstruct MaterialInfo { vec3 Kd; float Shininess; };\nuniform MaterialInfo Material;\nstruct FogInfo { float MaxDist; float MinDist; vec3 Color; };\nuniform FogInfo Fog;\nout vec4 c;\nvoid main() { c = Light.Position + vec4(Light.La + Light.Ld + Material.Kd + Fog.Color, Material.Shininess + Fog.MaxDist + Fog.MinDist); }\n";
+        let f = fill(&reflect(vs, fs), &scene, 64, 64).unwrap();
+        assert!(f.unfilled.is_empty(), "{:?}", f.unfilled);
+        assert_eq!(floats(&f, "Light.La"), [0.15; 3]);
+        assert_eq!(value(&f, "Light.Ld").source, "light 0 (directional): colour [cookbook: Light.Ld]");
+        // A directional light's homogeneous position: its direction, w = 0.
+        assert_eq!(floats(&f, "Light.Position")[3], 0.0);
+        assert_eq!(floats(&f, "Fog.MaxDist"), [5.0]);
+        assert!(f.default_fog && value(&f, "Fog.MinDist").source.contains("the scene has no [fog]"));
+        assert_eq!(floats(&f, "Material.Shininess"), [scene.material.shininess]);
+    }
+
+    #[test]
+    fn lights_are_picked_by_kind_and_missing_ones_are_off() {
+        let text = "[[light]]\nkind = \"point\"\nposition = [1, 2, 3]\ncolor = [1, 0, 0]\n[[light]]\nkind = \"directional\"\ndirection = [0, 1, 0]\ncolor = [0, 1, 0]\n";
+        let scene = Scene::parse(text, Path::new("s.toml")).unwrap();
+        let vs =
+            "#version 330\nin vec3 Position;\nuniform mat4 gWVP;\nuniform mat4 gWorld;\nvoid main() { gl_Position = gWVP * gWorld * vec4(Position, 1.0); }\n";
+        let fs = "#version 330\nstruct BaseLight { vec3 Color; float AmbientIntensity; };\nstruct DirectionalLight { BaseLight Base; vec3 Direction; };\nstruct Attenuation { float Constant; float Linear; float Exp; };\nstruct PointLight { BaseLight Base; vec3 Position; Attenuation Atten; };\nuniform DirectionalLight gDirectionalLight;\nuniform PointLight gPointLights[2];\nuniform int gNumPointLights;\nout vec4 c;\nvoid main() { vec3 s = gDirectionalLight.Base.Color + gDirectionalLight.Direction; for (int i = 0; i < gNumPointLights; i++) s += gPointLights[i].Base.Color * gPointLights[i].Position / gPointLights[i].Atten.Constant; c = vec4(s, 1.0); }\n";
+        let f = fill(&reflect(vs, fs), &scene, 64, 64).unwrap();
+        assert_eq!(floats(&f, "gDirectionalLight.Base.Color"), [0.0, 1.0, 0.0]);
+        assert_eq!(floats(&f, "gDirectionalLight.Direction"), [0.0, -1.0, 0.0]);
+        assert_eq!(floats(&f, "gPointLights[0].Base.Color"), [1.0, 0.0, 0.0]);
+        assert_eq!(floats(&f, "gPointLights[0].Position"), [1.0, 2.0, 3.0]);
+        assert_eq!(value(&f, "gNumPointLights").value, Value::Int(vec![1]));
+        // The second point light is off: no colour, and it divides by 1.
+        assert!(value(&f, "gPointLights[1].Base.Color").light_off);
+        assert_eq!(floats(&f, "gPointLights[1].Base.Color"), [0.0; 3]);
+        assert_eq!(floats(&f, "gPointLights[1].Atten.Constant"), [1.0]);
+        assert_eq!(f.lights_off, ["gPointLights[1]"]);
+    }
+
+    #[test]
+    fn arrays_of_a_basic_type_take_one_light_per_element() {
+        let text = "[[light]]\nkind = \"point\"\nposition = [1, 2, 3]\ncolor = [1, 0, 0]\n";
+        let scene = Scene::parse(text, Path::new("s.toml")).unwrap();
+        let r = program(&["model"], &["lightColors[2]"]);
+        let f = fill(&r, &scene, 64, 64).unwrap();
+        assert_eq!(floats(&f, "lightColors[0]"), [1.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+        assert_eq!(f.lights_off, ["lightColors[1]"]);
+    }
+
+    #[test]
+    fn a_scene_names_its_own_conventions() {
+        let dir = tempfile::tempdir().unwrap();
+        let course = dir.path().join("course.toml");
+        std::fs::write(
+            &course,
+            "family = \"course\"\n[[uniform]]\nnames = [\"Lumiere\"]\nvalue = \"light.color\"\n[[attribute]]\nnames = [\"sommet\"]\nstream = \"position\"\n",
+        )
+        .unwrap();
+        let scene_path = dir.path().join("s.toml");
+        let scene =
+            Scene::parse("conventions = \"course.toml\"\n[material]\nshininess = 8.0\n[[light]]\nkind = \"point\"\nposition = [0, 1, 2]\n", &scene_path)
+                .unwrap();
+        let vs = "#version 330\nin vec3 sommet;\nvoid main() { gl_Position = vec4(sommet, 1.0); }\n";
+        let fs = "#version 330\nuniform vec3 Lumiere;\nuniform float Shininess;\nout vec4 c;\nvoid main() { c = vec4(Lumiere, Shininess); }\n";
+        let r = reflect(vs, fs);
+        let f = fill(&r, &scene, 64, 64).unwrap();
+        assert_eq!(floats(&f, "Lumiere"), [1.0; 3]);
+        assert_eq!(value(&f, "Lumiere").source, "light 0 (point): colour [course: Lumiere]");
+        assert_eq!(floats(&f, "Shininess"), [8.0]);
+        let a = attributes(&r, &mesh::quad(), &scene).unwrap();
+        assert_eq!(a[0].name, "sommet");
+        // A broken course table is an error naming the scene, the key, the file and the rule.
+        std::fs::write(&course, "family = \"course\"\n[[uniform]]\nnames = [\"x\"]\nvalue = \"light.colour\"\n").unwrap();
+        let e = Scene::parse("conventions = \"course.toml\"\n", &scene_path).unwrap_err().to_string();
+        assert!(e.contains("s.toml") && e.contains("`conventions` = \"course.toml\"") && e.contains("`uniform[0]`") && e.contains("light.colour"), "{e}");
+        let e = Scene::parse("conventions = \"missing.toml\"\n", &scene_path).unwrap_err().to_string();
+        assert!(e.contains("missing.toml") && e.contains("cannot read"), "{e}");
+    }
+
+    #[test]
+    fn tangent_frames_and_second_coordinates_are_fed() {
+        let vs = "#version 330\nin vec3 VertexPosition;\nin vec4 VertexTangent;\nin vec3 aBitangent;\nin vec2 uv2;\nout vec4 t;\nvoid main() { t = VertexTangent + vec4(aBitangent, 0.0) + vec4(uv2, 0.0, 0.0); gl_Position = vec4(VertexPosition, 1.0); }\n";
+        let fs = "#version 330\nin vec4 t;\nout vec4 c;\nvoid main() { c = t; }\n";
+        let r = reflect(vs, fs);
+        let a = attributes(&r, &mesh::quad(), &Scene::default_scene()).unwrap();
+        let get = |n: &str| match a.iter().find(|x| x.name == n).map(|x| (x.components, &x.values)) {
+            Some((k, VertexValues::F32(v))) => (k, v.clone()),
+            other => panic!("{n}: {other:?}"),
+        };
+        assert_eq!(get("VertexTangent"), (4, [1.0, 0.0, 0.0, 1.0].repeat(4)));
+        assert_eq!(get("aBitangent"), (3, [0.0, 1.0, 0.0].repeat(4)));
+        assert_eq!(get("uv2"), (2, [0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0, 1.0].to_vec()));
     }
 }

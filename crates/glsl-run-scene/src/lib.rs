@@ -3,18 +3,21 @@
 //!
 //! [`Scene::parse`] reads the file (unknown keys and bad values are errors naming the file, the
 //! key and the line); [`Scene::default_scene`] is the built-in lit sphere. [`fill`] turns a scene
-//! into values for a program's active uniforms (by the conventions of the lecture's programs and
-//! of legacy GLSL) and [`attributes`] into vertex data (by the usual attribute names). This crate
-//! knows the reflection, not the GPU.
+//! into values for a program's active uniforms and [`attributes`] into vertex data, both by the
+//! naming conventions of `conventions/*.toml` (the lecture's, the cookbook's, LearnOpenGL's,
+//! ogldev's, opengl-tutorial.org's) and the scene's own `conventions` file. This crate knows the
+//! reflection, not the GPU.
 //!
 //! Scenes come from people who may be hostile: everything that sizes an allocation (window,
 //! textures, mesh tessellation, `.obj` files) is bounded when the scene is parsed or the file is
 //! loaded, with checked arithmetic, and every float must be finite (TOML has `inf` and `nan`).
 
+mod conventions;
 mod fill;
 pub mod mesh;
 
-pub use fill::{FillReport, Filled, Value, attributes, fill, mesh_of};
+pub use conventions::{Conventions, Family, MAX_CONVENTIONS_BYTES, Space, Stream, shipped as shipped_conventions};
+pub use fill::{FillReport, Filled, Unfilled, Value, attributes, fill, mesh_of};
 
 use glam::{Mat3, Mat4, Vec3, Vec4};
 use serde::Deserialize;
@@ -26,6 +29,8 @@ pub enum SceneError {
     Read { path: String, source: std::io::Error },
     #[error("{path}: {message}")]
     Invalid { path: String, message: String },
+    #[error("internal error: {0}")]
+    Internal(String),
 }
 
 /// The largest window or texture width or height: WebGPU's default `max_texture_dimension_2d`,
@@ -356,9 +361,33 @@ pub struct Scene {
     /// a value every vertex gets (`aTangent = [1, 0, 0]`, `MaterialId = 2`).
     #[serde(default)]
     pub attributes: toml::Table,
+    /// A course's own naming conventions (a file, or several, relative to the scene), searched
+    /// before the shipped ones: `conventions = "my-course.toml"`.
+    #[serde(default)]
+    pub conventions: Option<OneOrMore>,
+    /// The `conventions` files, read when the scene is.
+    #[serde(skip)]
+    pub conventions_loaded: Vec<Family>,
     /// Where the scene came from (for messages) and what relative paths are relative to.
     #[serde(skip)]
     pub source: Option<PathBuf>,
+}
+
+/// One path or a list of them.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(untagged)]
+pub enum OneOrMore {
+    One(PathBuf),
+    More(Vec<PathBuf>),
+}
+
+impl OneOrMore {
+    pub fn paths(&self) -> &[PathBuf] {
+        match self {
+            OneOrMore::One(p) => std::slice::from_ref(p),
+            OneOrMore::More(v) => v,
+        }
+    }
 }
 
 impl Scene {
@@ -403,12 +432,17 @@ impl Scene {
         Scene::parse(&text, path)
     }
 
-    /// Parses scene TOML; `path` names it in errors and anchors relative paths.
+    /// Parses scene TOML; `path` names it in errors and anchors relative paths; the scene's
+    /// `conventions` files are read here.
     pub fn parse(text: &str, path: &Path) -> Result<Scene, SceneError> {
         let invalid = |message: String| SceneError::Invalid { path: path.display().to_string(), message };
         let mut s: Scene = toml::from_str(text).map_err(|e| invalid(e.to_string().trim_end().to_string()))?;
         s.source = Some(path.to_path_buf());
         s.validate().map_err(invalid)?;
+        for rel in s.conventions.as_ref().map(OneOrMore::paths).unwrap_or_default() {
+            let family = Family::load(&s.resolve(rel)).map_err(|e| invalid(format!("`conventions` = \"{}\": {e}", rel.display())))?;
+            s.conventions_loaded.push(family);
+        }
         Ok(s)
     }
 
@@ -552,6 +586,12 @@ impl Scene {
             Some(dir) if p.is_relative() => dir.join(p),
             _ => p.to_path_buf(),
         }
+    }
+
+    /// The rotation part of the model matrix (`mesh.rotate`).
+    pub fn model_rotation(&self) -> Mat4 {
+        let r = Vec3::from(self.mesh.rotate) * (std::f32::consts::PI / 180.0);
+        Mat4::from_rotation_z(r.z) * Mat4::from_rotation_y(r.y) * Mat4::from_rotation_x(r.x)
     }
 
     /// Model, view and projection matrices (GL conventions: right-handed, clip z in [-1, 1]).

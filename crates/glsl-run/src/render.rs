@@ -149,15 +149,22 @@ fn run_inner(args: Args) -> Result<u8> {
     steps.push(("PNG write", t.elapsed()));
     if !args.quiet {
         eprintln!("rendered {} ({} triangles, {w}×{h}) on {} ({}) → {}", scene.name(), p.triangles, gpu.info.name, gpu.info.backend, output.display());
-        for f in &p.report.filled {
+        let r = &p.report;
+        if !r.filled.is_empty() || !r.unfilled.is_empty() {
+            eprintln!("  positions and directions in {} space: {}", r.space.word(), r.space_why);
+        }
+        for f in r.filled.iter().filter(|f| !f.light_off) {
             eprintln!("  {:<28} ← {}", f.name, f.source);
         }
-        for n in &p.report.unfilled {
-            eprintln!("  {n:<28} (no value: zero, as in GL)");
+        for n in &r.unfilled {
+            match &n.closest {
+                Some((name, family)) => eprintln!("  {:<28} (no value: zero, as in GL; did you mean `{name}` ({family})?)", n.name),
+                None => eprintln!("  {:<28} (no value: zero, as in GL)", n.name),
+            }
         }
-        if let (Some(first), Some(last)) = (p.report.lights_off.first(), p.report.lights_off.last()) {
+        if let (Some(first), Some(last)) = (r.lights_off.first(), r.lights_off.last()) {
             let span = if first == last { first.clone() } else { format!("{first} … {last}") };
-            eprintln!("  {span}: the scene has {} light(s); these stay off (zero, as in GL)", scene.lights.len());
+            eprintln!("  {span}: no such light in the scene ({} light(s)); off (no colour, constant attenuation 1)", scene.lights.len());
         }
         for n in &p.report.inactive {
             eprintln!("  warning: `{n}` in [uniforms] is declared but inactive in the program; ignored");

@@ -162,7 +162,8 @@ fn render_writes_a_png_on_the_default_scene() {
     let o = render(&["shaders-glsl/lecture/directional-light", "--size", "64x64", "-o", &out.to_string_lossy(), "--timings"]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
     let err = text(&o.stderr);
-    assert!(err.contains("MVPMatrix") && err.contains("camera"), "{err}");
+    assert!(err.contains("MVPMatrix") && err.contains("model-view-projection matrix [lecture: MVPMatrix]"), "{err}");
+    assert!(err.contains("positions and directions in eye space"), "{err}");
     assert!(err.contains("readback") && err.contains("PNG write"), "{err}");
     let img = glsl_run_image::Image::read_png(&out).expect("png");
     assert_eq!((img.width, img.height), (64, 64));
@@ -189,6 +190,21 @@ fn uniforms_table_overrides_conventions() {
     let img = glsl_run_image::Image::read_png(&out).expect("png");
     let p = img.pixel(32, 28);
     assert!(p[0] > 40 && p[1] == 0 && p[2] == 0, "lit by red only: {p:?}");
+}
+
+#[test]
+fn unfilled_names_get_the_closest_known_name() {
+    let d = tmpdir("render-suggestion");
+    let (vs, fs) = (d.join("typo.vert"), d.join("typo.frag"));
+    std::fs::write(&vs, "#version 330\nin vec3 VertexPosition;\nuniform mat4 MVP;\nvoid main() { gl_Position = MVP * vec4(VertexPosition, 1.0); }\n")
+        .expect("write");
+    std::fs::write(&fs, "#version 330\nstruct L { vec3 La; vec3 Lx; };\nuniform L Light;\nout vec4 c;\nvoid main() { c = vec4(Light.La + Light.Lx, 1.0); }\n")
+        .expect("write");
+    let o = render(&[&vs.to_string_lossy(), &fs.to_string_lossy(), "--size", "16x16", "-o", &d.join("typo.png").to_string_lossy()]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let err = text(&o.stderr);
+    assert!(err.contains("Light.La                     ← light 0 (directional): ambient colour [cookbook: Light.La]"), "{err}");
+    assert!(err.contains("Light.Lx                     (no value: zero, as in GL; did you mean `Light.La` (cookbook)?)"), "{err}");
 }
 
 #[test]

@@ -1,0 +1,14 @@
+// Cookbook family (third edition): eye-space position and normal for a spot light.
+#version 410
+layout (location = 0) in vec3 VertexPosition;
+layout (location = 1) in vec3 VertexNormal;
+out vec3 Position;
+out vec3 Normal;
+uniform mat4 ModelViewMatrix;
+uniform mat3 NormalMatrix;
+uniform mat4 MVP;
+void main() {
+    Normal = normalize(NormalMatrix * VertexNormal);
+    Position = (ModelViewMatrix * vec4(VertexPosition, 1.0)).xyz;
+    gl_Position = MVP * vec4(VertexPosition, 1.0);
+}
