@@ -34,16 +34,16 @@ pub fn to_gpu_value(v: &Value) -> UniformValue {
 /// (t = 0), as course code that flips on load gets it.
 pub fn scene_textures(gpu: &Gpu, scene: &Scene) -> Result<TextureUnits, RenderError> {
     let mut units = TextureUnits::default();
-    for (unit, desc) in texture_descs(scene)? {
+    for (unit, desc) in texture_descs(scene, &scene.textures)? {
         units.bind(unit, gpu.create_texture(&desc)?);
     }
     Ok(units)
 }
 
-/// The scene's textures as data, by unit.
-pub fn texture_descs(scene: &Scene) -> Result<Vec<(u32, TextureDesc)>, RenderError> {
+/// Textures of a scene (paths relative to it) as data, by unit.
+pub fn texture_descs(scene: &Scene, specs: &[glsl_run_scene::TextureSpec]) -> Result<Vec<(u32, TextureDesc)>, RenderError> {
     let mut out = Vec::new();
-    for (i, t) in scene.textures.iter().enumerate() {
+    for (i, t) in specs.iter().enumerate() {
         let (w, h, data) = match t.kind.as_str() {
             "png" => {
                 let rel = t.path.clone().unwrap_or_default();
@@ -99,6 +99,8 @@ pub struct Prepared {
     /// The inputs, kept to replay the draw on another API (`render_gl`).
     pub input: VertexInput,
     pub textures: Vec<(u32, TextureDesc)>,
+    /// The scene has no `[[texture]]`: unit 0 got the built-in scene's checkerboard.
+    pub texture_defaulted: bool,
     pub triangles: usize,
     pub width: u32,
     pub height: u32,
@@ -123,7 +125,8 @@ pub fn prepare_program(gpu: &Gpu, program: Arc<Program>, scene: &Scene) -> Resul
         constant_missing: false,
     };
     let uploaded = gpu.upload(&program, &input)?;
-    let textures = texture_descs(scene)?;
+    let (specs, texture_defaulted) = scene.textures_for(&program.reflection);
+    let textures = texture_descs(scene, &specs)?;
     let report = glsl_run_scene::fill(&program.reflection, scene, width, height)?;
     let mut uniforms = Uniforms::new(program.reflection.clone());
     for f in &report.filled {
@@ -151,6 +154,7 @@ pub fn prepare_program(gpu: &Gpu, program: Arc<Program>, scene: &Scene) -> Resul
         report,
         input,
         textures,
+        texture_defaulted,
         triangles: mesh.triangles(),
         width,
         height,
@@ -343,18 +347,46 @@ pub mod reference {
         v
     }
 
-    pub fn scene_for(root: &Path, program: &str) -> Result<Scene, RenderError> {
+    /// The scene file `scenes/lecture-scenes.toml` maps a lecture program to, if any.
+    fn mapped(root: &Path, program: &str) -> Result<Option<std::path::PathBuf>, RenderError> {
         let map_path = root.join("scenes/lecture-scenes.toml");
         let map: toml_map::Table = match std::fs::read_to_string(&map_path) {
             Ok(t) => toml_map::parse(&t).map_err(|e| RenderError::Other(format!("{}: {e}", map_path.display())))?,
             Err(_) => Default::default(),
         };
-        let mut scene = match map.get(program) {
-            Some(file) => Scene::load(&root.join("scenes").join(file))?,
+        Ok(map.get(program).map(|file| root.join("scenes").join(file)))
+    }
+
+    pub fn scene_for(root: &Path, program: &str) -> Result<Scene, RenderError> {
+        let mut scene = match mapped(root, program)? {
+            Some(file) => Scene::load(&file)?,
             None => Scene::default_scene(),
         };
         scene.window.size = [SIZE, SIZE];
         Ok(scene)
+    }
+
+    /// The scene a lecture program is drawn on when no scene is given: for a shader file in a
+    /// repository's `shaders-glsl/lecture/`, the scene `scenes/lecture-scenes.toml` there maps
+    /// its stem to (`fog-exp.vert` → `scenes/fog.toml`), at the scene's own size. `None`: the
+    /// file is no lecture program, or its program is not mapped.
+    pub fn lecture_scene_of(shader: &Path) -> Result<Option<(Scene, std::path::PathBuf)>, RenderError> {
+        let Ok(full) = shader.canonicalize() else { return Ok(None) };
+        let (Some(dir), Some(stem)) = (full.parent(), full.file_name().and_then(|n| n.to_str())) else { return Ok(None) };
+        let (Some(lecture), Some(shaders)) = (dir.file_name(), dir.parent()) else { return Ok(None) };
+        if lecture != "lecture" || shaders.file_name().is_none_or(|n| n != "shaders-glsl") {
+            return Ok(None);
+        }
+        let Some(root) = shaders.parent() else { return Ok(None) };
+        let program = stem.split('.').next().unwrap_or(stem);
+        let Some(file) = mapped(root, program)? else { return Ok(None) };
+        // Named from the working folder when it is inside (messages show `scenes/fog.toml`).
+        let here = std::env::current_dir().and_then(|d| d.canonicalize()).ok();
+        let file = match here.as_ref().and_then(|h| file.strip_prefix(h).ok()) {
+            Some(rel) => rel.to_path_buf(),
+            None => file,
+        };
+        Ok(Some((Scene::load(&file)?, file)))
     }
 
     pub fn render_program(gpu: &Gpu, root: &Path, program: &str) -> Result<Image, RenderError> {

@@ -1,6 +1,6 @@
 //! Filling a program from a scene, by name: uniforms by the naming conventions of
 //! `conventions.rs` (the lecture's `MVPMatrix`, the cookbook's `Light.Ld`, LearnOpenGL's
-//! `lightPos`, ogldev's `gWVP`, ...), then the scene's `[uniforms]` table over them;
+//! `lightPos`, ogldev's `gWVP`, ...), then the scene's `[uniforms]` table and `--set` over them;
 //! attributes by the same tables (`VertexPosition`, `aPos`, `vertexUV`, ...) from the mesh's
 //! streams, tangents included.
 //!
@@ -521,10 +521,13 @@ pub fn fill(r: &Reflection, scene: &Scene, width: u32, height: u32) -> Result<Fi
         projection: proj.to_cols_array(),
     };
     let mut done: Vec<&str> = Vec::new();
-    // [uniforms] first: it overrides the conventions.
-    let source = format!("[uniforms] in {}", scene.name());
-    for (key, v) in &scene.uniforms {
-        let invalid = |m: String| SceneError::Invalid { path: scene.name(), message: format!("`uniforms.{key}`: {m}") };
+    // [uniforms], then --set, over the conventions (a key both give takes --set's value).
+    let table_source = format!("[uniforms] in {}", scene.name());
+    let given = scene.uniforms.iter().filter(|(k, _)| !scene.set.contains_key(*k)).map(|(k, v)| (k, v, table_source.as_str()));
+    let given: Vec<_> = given.chain(scene.set.iter().map(|(k, v)| (k, v, "--set on the command line"))).collect();
+    for (key, v, source) in given {
+        let what = if source == table_source { format!("`uniforms.{key}`") } else { format!("--set {key}") };
+        let invalid = |m: String| SceneError::Invalid { path: scene.name(), message: format!("{what}: {m}") };
         // `weights[2]`: element 2 of the array `weights`.
         let (base, index) = match key.strip_suffix(']').and_then(|k| k.rsplit_once('[')) {
             Some((b, i)) => (b.to_string(), i.parse::<u32>().ok()),
@@ -846,7 +849,7 @@ mod tests {
     }
 
     #[test]
-    fn a_scene_names_its_own_conventions() {
+    fn a_scene_names_its_own_conventions_and_has_a_light_without_one() {
         let dir = tempfile::tempdir().unwrap();
         let course = dir.path().join("course.toml");
         std::fs::write(
@@ -855,15 +858,14 @@ mod tests {
         )
         .unwrap();
         let scene_path = dir.path().join("s.toml");
-        let scene =
-            Scene::parse("conventions = \"course.toml\"\n[material]\nshininess = 8.0\n[[light]]\nkind = \"point\"\nposition = [0, 1, 2]\n", &scene_path)
-                .unwrap();
+        let scene = Scene::parse("conventions = \"course.toml\"\n[material]\nshininess = 8.0\n", &scene_path).unwrap();
+        assert!(scene.light_defaulted && scene.lights.len() == 1);
         let vs = "#version 330\nin vec3 sommet;\nvoid main() { gl_Position = vec4(sommet, 1.0); }\n";
         let fs = "#version 330\nuniform vec3 Lumiere;\nuniform float Shininess;\nout vec4 c;\nvoid main() { c = vec4(Lumiere, Shininess); }\n";
         let r = reflect(vs, fs);
         let f = fill(&r, &scene, 64, 64).unwrap();
         assert_eq!(floats(&f, "Lumiere"), [1.0; 3]);
-        assert_eq!(value(&f, "Lumiere").source, "light 0 (point): colour [course: Lumiere]");
+        assert_eq!(value(&f, "Lumiere").source, "light 0 (directional): colour [course: Lumiere]");
         assert_eq!(floats(&f, "Shininess"), [8.0]);
         let a = attributes(&r, &mesh::quad(), &scene).unwrap();
         assert_eq!(a[0].name, "sommet");
@@ -873,6 +875,19 @@ mod tests {
         assert!(e.contains("s.toml") && e.contains("`conventions` = \"course.toml\"") && e.contains("`uniform[0]`") && e.contains("light.colour"), "{e}");
         let e = Scene::parse("conventions = \"missing.toml\"\n", &scene_path).unwrap_err().to_string();
         assert!(e.contains("missing.toml") && e.contains("cannot read"), "{e}");
+    }
+
+    #[test]
+    fn set_parses_gl_names_and_values() {
+        let mut s = Scene::default_scene();
+        s.set_uniform("Lights[2].color=1,0,0.5").unwrap();
+        s.set_uniform("useTexture = true").unwrap();
+        s.set_uniform("Shininess=[64]").unwrap();
+        assert_eq!(s.set.get("Lights[2].color").map(ToString::to_string).as_deref(), Some("[1, 0, 0.5]"));
+        assert_eq!(s.set.get("useTexture"), Some(&toml::Value::Boolean(true)));
+        assert_eq!(s.set.get("Shininess"), Some(&toml::Value::Integer(64)));
+        assert!(s.set_uniform("x=nan").unwrap_err().contains("`nan` is not a finite number"));
+        assert!(s.set_uniform("=1").unwrap_err().contains("name is empty"));
     }
 
     #[test]

@@ -368,6 +368,12 @@ pub struct Scene {
     /// The `conventions` files, read when the scene is.
     #[serde(skip)]
     pub conventions_loaded: Vec<Family>,
+    /// Uniforms from the command line (`--set NAME=VALUE`), over `[uniforms]`.
+    #[serde(skip)]
+    pub set: toml::Table,
+    /// The file had no `[[light]]`: it has the built-in scene's light.
+    #[serde(skip)]
+    pub light_defaulted: bool,
     /// Where the scene came from (for messages) and what relative paths are relative to.
     #[serde(skip)]
     pub source: Option<PathBuf>,
@@ -390,35 +396,45 @@ impl OneOrMore {
     }
 }
 
+/// The built-in scene's texture: a checkerboard on unit 0.
+pub fn default_texture() -> TextureSpec {
+    TextureSpec {
+        unit: 0,
+        kind: "checkerboard".into(),
+        path: None,
+        size: Some([256, 256]),
+        squares: Some(16),
+        colors: Some([[0.95, 0.95, 0.9, 1.0], [0.25, 0.3, 0.55, 1.0]]),
+        linear: true,
+        mipmaps: true,
+    }
+}
+
+/// The built-in scene's light: white, directional, from the upper right front.
+pub fn default_light() -> Light {
+    Light {
+        kind: "directional".into(),
+        enabled: true,
+        color: [1.0, 1.0, 1.0],
+        ambient: [0.15, 0.15, 0.15],
+        direction: Some([0.5, 0.6, 1.0]),
+        position: None,
+        constant: 1.0,
+        linear: 0.0,
+        quadratic: 0.0,
+        spot_direction: None,
+        spot_cutoff: None,
+        spot_exponent: 0.0,
+    }
+}
+
 impl Scene {
     /// The built-in scene: a lit sphere, one directional light, a camera.
     pub fn default_scene() -> Scene {
         Scene {
-            lights: vec![Light {
-                kind: "directional".into(),
-                enabled: true,
-                color: [1.0, 1.0, 1.0],
-                ambient: [0.15, 0.15, 0.15],
-                direction: Some([0.5, 0.6, 1.0]),
-                position: None,
-                constant: 1.0,
-                linear: 0.0,
-                quadratic: 0.0,
-                spot_direction: None,
-                spot_cutoff: None,
-                spot_exponent: 0.0,
-            }],
+            lights: vec![default_light()],
             // Texture unit 0 holds a checkerboard, so textured programs show their texturing.
-            textures: vec![TextureSpec {
-                unit: 0,
-                kind: "checkerboard".into(),
-                path: None,
-                size: Some([256, 256]),
-                squares: Some(16),
-                colors: Some([[0.95, 0.95, 0.9, 1.0], [0.25, 0.3, 0.55, 1.0]]),
-                linear: true,
-                mipmaps: true,
-            }],
+            textures: vec![default_texture()],
             ..Scene::default()
         }
     }
@@ -432,13 +448,17 @@ impl Scene {
         Scene::parse(&text, path)
     }
 
-    /// Parses scene TOML; `path` names it in errors and anchors relative paths; the scene's
-    /// `conventions` files are read here.
+    /// Parses scene TOML; `path` names it in errors and anchors relative paths. A scene without
+    /// `[[light]]` gets the built-in scene's light; its `conventions` files are read here.
     pub fn parse(text: &str, path: &Path) -> Result<Scene, SceneError> {
         let invalid = |message: String| SceneError::Invalid { path: path.display().to_string(), message };
         let mut s: Scene = toml::from_str(text).map_err(|e| invalid(e.to_string().trim_end().to_string()))?;
         s.source = Some(path.to_path_buf());
         s.validate().map_err(invalid)?;
+        if s.lights.is_empty() {
+            s.lights.push(default_light());
+            s.light_defaulted = true;
+        }
         for rel in s.conventions.as_ref().map(OneOrMore::paths).unwrap_or_default() {
             let family = Family::load(&s.resolve(rel)).map_err(|e| invalid(format!("`conventions` = \"{}\": {e}", rel.display())))?;
             s.conventions_loaded.push(family);
@@ -578,6 +598,46 @@ impl Scene {
             Some((k, x)) => Err(format!("`{k}` must be finite, found {x}")),
             None => Ok(()),
         }
+    }
+
+    /// `--set NAME=VALUE`: a uniform by its GL name (`Lights[2].color=1,0,0`, `Shininess=64`,
+    /// `useTexture=true`, a sampler's unit `tex=1`), over `[uniforms]`. A value is numbers or
+    /// booleans separated by commas, optionally in brackets.
+    pub fn set_uniform(&mut self, assignment: &str) -> Result<(), String> {
+        let (name, value) = assignment.split_once('=').ok_or_else(|| format!("--set {assignment}: expected NAME=VALUE, e.g. Lights[2].color=1,0,0"))?;
+        let name = name.trim();
+        if name.is_empty() {
+            return Err(format!("--set {assignment}: the uniform's name is empty"));
+        }
+        let inner = value.trim().trim_start_matches('[').trim_end_matches(']');
+        let mut items = Vec::new();
+        for item in inner.split(',').map(str::trim) {
+            let v = match item {
+                "true" => toml::Value::Boolean(true),
+                "false" => toml::Value::Boolean(false),
+                _ => match (item.parse::<i64>(), item.parse::<f64>()) {
+                    (Ok(i), _) => toml::Value::Integer(i),
+                    (_, Ok(f)) if f.is_finite() => toml::Value::Float(f),
+                    _ => return Err(format!("--set {assignment}: `{item}` is not a finite number or a boolean")),
+                },
+            };
+            items.push(v);
+        }
+        let value = if items.len() == 1 { items.remove(0) } else { toml::Value::Array(items) };
+        self.set.insert(name.to_string(), value);
+        Ok(())
+    }
+
+    /// The textures a program is drawn with, and whether they are the default: the scene's
+    /// `[[texture]]`s; a scene with none gives unit 0 the built-in scene's checkerboard when the
+    /// program reads unit 0, and only with float 2D samplers (any other would not sample it).
+    pub fn textures_for(&self, r: &glsl_run_front::Reflection) -> (Vec<TextureSpec>, bool) {
+        let on_unit_0: Vec<_> = r.textures.iter().filter(|t| t.unit == 0).collect();
+        let plain_2d = |t: &&glsl_run_front::Texture| t.dimension == "2d" && t.sample_type == "float" && !t.multisampled;
+        if self.textures.is_empty() && !on_unit_0.is_empty() && on_unit_0.iter().all(plain_2d) {
+            return (vec![default_texture()], true);
+        }
+        (self.textures.clone(), false)
     }
 
     /// A path from the scene file, made relative to the scene's folder.

@@ -7,16 +7,21 @@ use anyhow::{Context, Result, bail};
 use glsl_run_front::translate;
 use glsl_run_gpu::{BackendChoice, Gpu};
 use glsl_run_scene::Scene;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 #[derive(clap::Args)]
 pub struct Args {
     #[command(flatten)]
     shaders: ShaderArgs,
-    /// Scene file (TOML); without it, a lit sphere with one directional light.
+    /// Scene file (TOML); without it, the scene `scenes/lecture-scenes.toml` maps a lecture
+    /// program to, else a lit sphere with one directional light.
     #[arg(long, value_name = "SCENE")]
     scene: Option<PathBuf>,
+    /// A uniform's value by its GL name, over the scene and the conventions (repeatable):
+    /// `--set Shininess=64 --set Lights[2].color=1,0,0 --set useTexture=true`.
+    #[arg(long, value_name = "NAME=VALUE")]
+    set: Vec<String>,
     /// Output PNG [default: <program name>.png].
     #[arg(short, long, value_name = "PNG")]
     output: Option<PathBuf>,
@@ -106,10 +111,20 @@ fn run_inner(args: Args) -> Result<u8> {
         print_diags(&pre, &files, args.format, None);
         return Ok(1);
     }
+    let mut picked = None;
     let mut scene = match &args.scene {
         Some(p) => Scene::load(p)?,
-        None => Scene::default_scene(),
+        None => match resolved.shaders.iter().find_map(|n| glsl_run_render::reference::lecture_scene_of(Path::new(&n.path)).transpose()).transpose()? {
+            Some((s, file)) => {
+                picked = Some(file);
+                s
+            }
+            None => Scene::default_scene(),
+        },
     };
+    for s in &args.set {
+        scene.set_uniform(s).map_err(anyhow::Error::msg)?;
+    }
     if let Some(s) = &args.size {
         let (w, h) = parse_size(s)?;
         scene.window.size = [w, h];
@@ -149,6 +164,15 @@ fn run_inner(args: Args) -> Result<u8> {
     steps.push(("PNG write", t.elapsed()));
     if !args.quiet {
         eprintln!("rendered {} ({} triangles, {w}×{h}) on {} ({}) → {}", scene.name(), p.triangles, gpu.info.name, gpu.info.backend, output.display());
+        if picked.is_some() {
+            eprintln!("  (scenes/lecture-scenes.toml maps this lecture program to its scene; --scene draws it on another)");
+        }
+        if scene.light_defaulted {
+            eprintln!("  (the scene has no [[light]]: it is lit by the built-in scene's directional light)");
+        }
+        if p.texture_defaulted {
+            eprintln!("  (the scene has no [[texture]]: unit 0 holds the built-in scene's checkerboard)");
+        }
         let r = &p.report;
         if !r.filled.is_empty() || !r.unfilled.is_empty() {
             eprintln!("  positions and directions in {} space: {}", r.space.word(), r.space_why);

@@ -193,6 +193,51 @@ fn uniforms_table_overrides_conventions() {
 }
 
 #[test]
+fn set_gives_any_uniform_a_value_and_says_so() {
+    let d = tmpdir("render-set");
+    let out = d.join("o.png");
+    let o = render(&[
+        "shaders-glsl/lecture/directional-light",
+        "--size",
+        "64x64",
+        "--set",
+        "LightColor=1,0,0",
+        "--set",
+        "Ambient=[0, 0, 0]",
+        "-o",
+        &out.to_string_lossy(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let err = text(&o.stderr);
+    assert!(err.contains("LightColor                   ← --set on the command line"), "{err}");
+    let p = glsl_run_image::Image::read_png(&out).expect("png").pixel(32, 28);
+    assert!(p[0] > 40 && p[1] == 0 && p[2] == 0, "lit by red only: {p:?}");
+    for (set, words) in [
+        ("NoSuchUniform=1", vec!["--set NoSuchUniform", "no uniform of this name"]),
+        ("LightColor=1,x,0", vec!["--set LightColor=1,x,0", "`x` is not a finite number"]),
+        ("LightColor", vec!["expected NAME=VALUE"]),
+        ("LightColor=1,0", vec!["--set LightColor", "vec3", "found 2"]),
+    ] {
+        let o = render(&["shaders-glsl/lecture/directional-light", "--size", "16x16", "--set", set, "-o", &d.join("bad.png").to_string_lossy()]);
+        assert_eq!(o.status.code(), Some(2), "{set}: {}", text(&o.stderr));
+        let err = text(&o.stderr);
+        assert!(words.iter().all(|w| err.contains(w)), "{set}: {err}");
+    }
+}
+
+#[test]
+fn a_lecture_program_takes_its_scene() {
+    let d = tmpdir("render-lecture-scene");
+    let out = d.join("fog.png");
+    let o = render(&["shaders-glsl/lecture/fog-exp.vert", "shaders-glsl/lecture/fog-exp.frag", "--size", "64x64", "-o", &out.to_string_lossy()]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let err = text(&o.stderr);
+    assert!(err.contains("rendered scenes/fog.toml") && err.contains("FogDensity") && err.contains("lecture-scenes.toml"), "{err}");
+    // The clear colour of the fog scene, not the built-in one's.
+    assert_eq!(glsl_run_image::Image::read_png(&out).expect("png").pixel(0, 0)[0], 153);
+}
+
+#[test]
 fn unfilled_names_get_the_closest_known_name() {
     let d = tmpdir("render-suggestion");
     let (vs, fs) = (d.join("typo.vert"), d.join("typo.frag"));
