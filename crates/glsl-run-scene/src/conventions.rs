@@ -842,7 +842,7 @@ mod tests {
         let c = Conventions::new(&[]).unwrap();
         assert_eq!(c.closest("Light.Lx"), Some(("Light.La".into(), "cookbook")));
         assert_eq!(c.closest("gNumPointLight"), Some(("gNumPointLights".into(), "ogldev")));
-        assert_eq!(c.closest("objectColour"), Some(("objectColor".into(), "learnopengl")));
+        assert_eq!(c.closest("gEyeWorldPoss"), Some(("gEyeWorldPos".into(), "ogldev")));
         assert_eq!(c.closest("gPointLights[2].Atten.Exq").map(|x| x.0), Some("gPointLights[i].Atten.Exp".into()));
         assert_eq!(c.closest("uTotallyUnrelated"), None);
         assert_eq!(edit_distance("kitten", "sitting"), 3);
