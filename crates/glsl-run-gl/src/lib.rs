@@ -433,47 +433,69 @@ impl Gl {
     pub fn texture(&mut self, d: &TextureDesc, compat: bool) -> Result<GlTexture, GlError> {
         self.make_current(compat)?;
         let gl = self.ctx();
-        if d.dim != TextureDim::D2 {
-            return Err(GlError::Call("only 2D textures are uploaded to the GL reference".into()));
+        // A cube map's six faces (+X, -X, +Y, -Y, +Z, -Z) follow each other in `data`, each
+        // uploaded as GL stores it (row 0 at t = 0), as WebGPU stores the same bytes.
+        let (target, faces) = match d.dim {
+            TextureDim::D2 => (glow::TEXTURE_2D, 1),
+            TextureDim::Cube => (glow::TEXTURE_CUBE_MAP, 6),
+            _ => return Err(GlError::Call("only 2D and cube textures are uploaded to the GL reference".into())),
+        };
+        let face_bytes = (d.width as usize) * (d.height as usize) * 4;
+        if d.data.len() != face_bytes * faces as usize {
+            return Err(GlError::Call(format!(
+                "texture data has {} bytes; {} face(s) of {}×{} RGBA8 need {}",
+                d.data.len(),
+                faces,
+                d.width,
+                d.height,
+                face_bytes * faces as usize
+            )));
         }
         unsafe {
             let t = gl.create_texture().map_err(GlError::Call)?;
-            gl.bind_texture(glow::TEXTURE_2D, Some(t));
+            gl.bind_texture(target, Some(t));
             let levels = if d.mipmaps { 32 - d.width.max(d.height).leading_zeros() } else { 1 };
             let (mut data, mut w, mut h) = (d.data.clone(), d.width, d.height);
             for level in 0..levels {
-                gl.tex_image_2d(
-                    glow::TEXTURE_2D,
-                    level as i32,
-                    glow::RGBA8 as i32,
-                    w as i32,
-                    h as i32,
-                    0,
-                    glow::RGBA,
-                    glow::UNSIGNED_BYTE,
-                    glow::PixelUnpackData::Slice(Some(&data)),
-                );
+                let face = (w as usize) * (h as usize) * 4;
+                for f in 0..faces {
+                    let image = if faces == 1 { glow::TEXTURE_2D } else { glow::TEXTURE_CUBE_MAP_POSITIVE_X + f };
+                    gl.tex_image_2d(
+                        image,
+                        level as i32,
+                        glow::RGBA8 as i32,
+                        w as i32,
+                        h as i32,
+                        0,
+                        glow::RGBA,
+                        glow::UNSIGNED_BYTE,
+                        glow::PixelUnpackData::Slice(Some(&data[f as usize * face..(f as usize + 1) * face])),
+                    );
+                }
                 if level + 1 < levels {
-                    (data, w, h) = glsl_run_inputs::downsample(&data, w, h, 1);
+                    (data, w, h) = glsl_run_inputs::downsample(&data, w, h, faces);
                 }
             }
-            gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_MAX_LEVEL, levels as i32 - 1);
+            gl.tex_parameter_i32(target, glow::TEXTURE_MAX_LEVEL, levels as i32 - 1);
             let (min, mag) = match (d.filter, d.mipmaps) {
                 (Filter::Nearest, false) => (glow::NEAREST, glow::NEAREST),
                 (Filter::Linear, false) => (glow::LINEAR, glow::LINEAR),
                 (Filter::Nearest, true) => (glow::NEAREST_MIPMAP_NEAREST, glow::NEAREST),
                 (Filter::Linear, true) => (glow::LINEAR_MIPMAP_LINEAR, glow::LINEAR),
             };
-            gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_MIN_FILTER, min as i32);
-            gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_MAG_FILTER, mag as i32);
+            gl.tex_parameter_i32(target, glow::TEXTURE_MIN_FILTER, min as i32);
+            gl.tex_parameter_i32(target, glow::TEXTURE_MAG_FILTER, mag as i32);
             let wrap = match d.wrap {
                 Wrap::ClampToEdge => glow::CLAMP_TO_EDGE,
                 Wrap::Repeat => glow::REPEAT,
                 Wrap::MirroredRepeat => glow::MIRRORED_REPEAT,
             } as i32;
-            gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_WRAP_S, wrap);
-            gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_WRAP_T, wrap);
-            Ok(GlTexture { texture: t, target: glow::TEXTURE_2D, compat })
+            gl.tex_parameter_i32(target, glow::TEXTURE_WRAP_S, wrap);
+            gl.tex_parameter_i32(target, glow::TEXTURE_WRAP_T, wrap);
+            if faces == 6 {
+                gl.tex_parameter_i32(target, glow::TEXTURE_WRAP_R, wrap);
+            }
+            Ok(GlTexture { texture: t, target, compat })
         }
     }
 

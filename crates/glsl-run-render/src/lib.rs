@@ -44,6 +44,14 @@ pub fn scene_textures(gpu: &Gpu, scene: &Scene) -> Result<TextureUnits, RenderEr
 pub fn texture_descs(scene: &Scene, specs: &[glsl_run_scene::TextureSpec]) -> Result<Vec<(u32, TextureDesc)>, RenderError> {
     let mut out = Vec::new();
     for (i, t) in specs.iter().enumerate() {
+        let filter = if t.linear { Filter::Linear } else { Filter::Nearest };
+        if let Some(data) = cube_faces(scene, i, t)? {
+            // Cube maps are sampled across their faces' edges; wrapping does not apply.
+            let (size, data) = data;
+            let desc = TextureDesc { width: size, height: size, layers: 6, dim: TextureDim::Cube, data, filter, wrap: Wrap::ClampToEdge, mipmaps: t.mipmaps };
+            out.push((t.unit, desc));
+            continue;
+        }
         let (w, h, data) = match t.kind.as_str() {
             "png" => {
                 let rel = t.path.clone().unwrap_or_default();
@@ -72,19 +80,74 @@ pub fn texture_descs(scene: &Scene, specs: &[glsl_run_scene::TextureSpec]) -> Re
                 (w, h, d)
             }
         };
-        let desc = TextureDesc {
-            width: w,
-            height: h,
-            layers: 1,
-            dim: TextureDim::D2,
-            data,
-            filter: if t.linear { Filter::Linear } else { Filter::Nearest },
-            wrap: Wrap::Repeat,
-            mipmaps: t.mipmaps,
-        };
+        let desc = TextureDesc { width: w, height: h, layers: 1, dim: TextureDim::D2, data, filter, wrap: Wrap::Repeat, mipmaps: t.mipmaps };
         out.push((t.unit, desc));
     }
     Ok(out)
+}
+
+/// A `cube` texture's six PNG faces or a generated `sky`: the face size and the faces' texels one
+/// after another (+X, -X, +Y, -Y, +Z, -Z), each top row first; `None` for a 2D texture.
+fn cube_faces(scene: &Scene, i: usize, t: &glsl_run_scene::TextureSpec) -> Result<Option<(u32, Vec<u8>)>, RenderError> {
+    let invalid = |message: String| SceneError::Invalid { path: scene.name(), message };
+    match t.kind.as_str() {
+        "cube" => {
+            let mut size = None;
+            let mut data = Vec::new();
+            for (f, rel) in t.paths.iter().flatten().enumerate() {
+                let img = Image::read_png(&scene.resolve(rel)).map_err(|e| invalid(format!("`texture[{i}].paths[{f}]`: {e}")))?;
+                if img.width != img.height || size.is_some_and(|s| s != img.width) {
+                    return Err(RenderError::Scene(invalid(format!(
+                        "`texture[{i}].paths[{f}]` = \"{}\" is {}×{}: a cube map's six faces are squares of one size{}",
+                        rel.display(),
+                        img.width,
+                        img.height,
+                        size.map_or_else(String::new, |s| format!(" ({s}×{s} here)"))
+                    ))));
+                }
+                size = Some(img.width);
+                data.extend_from_slice(&img.data);
+            }
+            Ok(size.map(|s| (s, data)))
+        }
+        "sky" => {
+            let n = t.size.map_or(64, |s| s[0]).max(1);
+            let [zenith, horizon] = t.colors.unwrap_or([[0.25, 0.45, 0.85, 1.0], [0.85, 0.9, 0.95, 1.0]]);
+            Ok(Some((n, sky(n, zenith, horizon))))
+        }
+        _ => Ok(None),
+    }
+}
+
+/// A sky on the six faces of an `n`×`n` cube map: `zenith` overhead, `horizon` around, a brown
+/// ground below, tinted red toward +x and blue toward +z. Face directions follow GL's cube-map
+/// table (the same in WebGPU): texel (s, t) of face +X looks along (1, -(2t-1), -(2s-1)).
+pub fn sky(n: u32, zenith: [f32; 4], horizon: [f32; 4]) -> Vec<u8> {
+    let ground = [0.35, 0.3, 0.25, 1.0];
+    let mix = |a: [f32; 4], b: [f32; 4], k: f32| -> [f32; 4] { std::array::from_fn(|c| a[c] + (b[c] - a[c]) * k) };
+    let mut out = Vec::with_capacity((n * n * 24) as usize);
+    for face in 0..6 {
+        for row in 0..n {
+            for col in 0..n {
+                let (sc, tc) = ((2 * col + 1) as f32 / n as f32 - 1.0, (2 * row + 1) as f32 / n as f32 - 1.0);
+                let d = match face {
+                    0 => [1.0, -tc, -sc],
+                    1 => [-1.0, -tc, sc],
+                    2 => [sc, 1.0, tc],
+                    3 => [sc, -1.0, -tc],
+                    4 => [sc, -tc, 1.0],
+                    _ => [-sc, -tc, -1.0],
+                };
+                let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+                let [x, y, z] = d.map(|v| v / len);
+                let mut c = if y >= 0.0 { mix(horizon, zenith, y.sqrt()) } else { mix(horizon, ground, (-y).sqrt()) };
+                c[0] += 0.1 * x;
+                c[2] += 0.1 * z;
+                out.extend(c.map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8));
+            }
+        }
+    }
+    out
 }
 
 /// Everything a scene draw needs on the device.
@@ -99,8 +162,8 @@ pub struct Prepared {
     /// The inputs, kept to replay the draw on another API (`render_gl`).
     pub input: VertexInput,
     pub textures: Vec<(u32, TextureDesc)>,
-    /// The scene has no `[[texture]]`: unit 0 got the built-in scene's checkerboard.
-    pub texture_defaulted: bool,
+    /// Textures given by default (the scene has none on a unit the program reads), in words.
+    pub texture_notes: Vec<String>,
     pub triangles: usize,
     pub width: u32,
     pub height: u32,
@@ -125,7 +188,7 @@ pub fn prepare_program(gpu: &Gpu, program: Arc<Program>, scene: &Scene) -> Resul
         constant_missing: false,
     };
     let uploaded = gpu.upload(&program, &input)?;
-    let (specs, texture_defaulted) = scene.textures_for(&program.reflection);
+    let (specs, texture_notes) = scene.textures_for(&program.reflection);
     let textures = texture_descs(scene, &specs)?;
     let report = glsl_run_scene::fill(&program.reflection, scene, width, height)?;
     let mut uniforms = Uniforms::new(program.reflection.clone());
@@ -154,7 +217,7 @@ pub fn prepare_program(gpu: &Gpu, program: Arc<Program>, scene: &Scene) -> Resul
         report,
         input,
         textures,
-        texture_defaulted,
+        texture_notes,
         triangles: mesh.triangles(),
         width,
         height,
@@ -419,5 +482,25 @@ pub mod reference {
             }
             Ok(t)
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::sky;
+
+    #[test]
+    fn the_sky_is_blue_overhead_brown_below_and_red_toward_plus_x() {
+        let n = 8;
+        let centre = |face: usize| {
+            let i = (face * (n * n) as usize + (n / 2 * n + n / 2) as usize) * 4;
+            let faces = sky(n, [0.25, 0.45, 0.85, 1.0], [0.85, 0.9, 0.95, 1.0]);
+            [faces[i], faces[i + 1], faces[i + 2]]
+        };
+        let (px, nx, py, ny) = (centre(0), centre(1), centre(2), centre(3));
+        assert!(py[2] > py[0] && py[2] > 180, "+Y {py:?}");
+        assert!(ny[0] > ny[2] && ny[0] < 120, "-Y {ny:?}");
+        assert!(px[0] > nx[0], "+X {px:?} -X {nx:?}");
+        assert_eq!(sky(n, [0.0; 4], [1.0; 4]).len(), (6 * n * n * 4) as usize);
     }
 }

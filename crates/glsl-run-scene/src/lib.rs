@@ -321,14 +321,18 @@ fn d_fog_color() -> [f32; 3] {
     [0.6, 0.6, 0.65]
 }
 
-/// A texture for a unit: a checkerboard or a PNG file.
-#[derive(Clone, Debug, Deserialize)]
+/// A texture for a unit: a checkerboard or a PNG file; a cube map of six PNG files or a
+/// generated sky.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct TextureSpec {
     pub unit: u32,
-    /// checkerboard or png.
+    /// checkerboard, png, cube (six `paths`: +X, -X, +Y, -Y, +Z, -Z) or sky.
     pub kind: String,
     pub path: Option<PathBuf>,
+    /// For `cube`: the six faces, square PNGs of one size, each read top row first (row 0 at
+    /// t = 0, as GL and WebGPU address cube faces, and as skybox images are drawn).
+    pub paths: Option<Vec<PathBuf>>,
     pub size: Option<[u32; 2]>,
     pub squares: Option<u32>,
     pub colors: Option<[[f32; 4]; 2]>,
@@ -402,11 +406,28 @@ pub fn default_texture() -> TextureSpec {
         unit: 0,
         kind: "checkerboard".into(),
         path: None,
+        paths: None,
         size: Some([256, 256]),
         squares: Some(16),
         colors: Some([[0.95, 0.95, 0.9, 1.0], [0.25, 0.3, 0.55, 1.0]]),
         linear: true,
         mipmaps: true,
+    }
+}
+
+/// The sky a cube sampler reads when the scene gives its unit no cube map: blue overhead, pale at
+/// the horizon, brown below, tinted red toward +x and blue toward +z (so a mirrored lookup shows).
+pub fn default_sky(unit: u32) -> TextureSpec {
+    TextureSpec {
+        unit,
+        kind: "sky".into(),
+        path: None,
+        paths: None,
+        size: Some([64, 64]),
+        squares: None,
+        colors: Some([[0.25, 0.45, 0.85, 1.0], [0.85, 0.9, 0.95, 1.0]]),
+        linear: true,
+        mipmaps: false,
     }
 }
 
@@ -521,10 +542,19 @@ impl Scene {
         }
         for (i, t) in self.textures.iter().enumerate() {
             match t.kind.as_str() {
-                "checkerboard" => {}
+                "checkerboard" | "sky" => {}
                 "png" if t.path.is_none() => return Err(format!("`texture[{i}].path` is required for a png texture")),
                 "png" => {}
-                k => return Err(format!("`texture[{i}].kind` = \"{k}\" is not checkerboard or png")),
+                "cube" if t.paths.as_ref().is_none_or(|p| p.len() != 6) => {
+                    return Err(format!("`texture[{i}].paths` must name six PNG files for a cube texture (+X, -X, +Y, -Y, +Z, -Z)"));
+                }
+                "cube" => {}
+                k => return Err(format!("`texture[{i}].kind` = \"{k}\" is not checkerboard, png, cube or sky")),
+            }
+            if let (Some([w, h]), "sky") = (t.size, t.kind.as_str())
+                && w != h
+            {
+                return Err(format!("`texture[{i}].size` of a sky must be square (a cube map's faces are), found [{w}, {h}]"));
             }
             if t.unit >= TEXTURE_UNITS {
                 return Err(format!("`texture[{i}].unit` must be 0..{}, found {}", TEXTURE_UNITS - 1, t.unit));
@@ -628,16 +658,41 @@ impl Scene {
         Ok(())
     }
 
-    /// The textures a program is drawn with, and whether they are the default: the scene's
-    /// `[[texture]]`s; a scene with none gives unit 0 the built-in scene's checkerboard when the
-    /// program reads unit 0, and only with float 2D samplers (any other would not sample it).
-    pub fn textures_for(&self, r: &glsl_run_front::Reflection) -> (Vec<TextureSpec>, bool) {
-        let on_unit_0: Vec<_> = r.textures.iter().filter(|t| t.unit == 0).collect();
-        let plain_2d = |t: &&glsl_run_front::Texture| t.dimension == "2d" && t.sample_type == "float" && !t.multisampled;
-        if self.textures.is_empty() && !on_unit_0.is_empty() && on_unit_0.iter().all(plain_2d) {
-            return (vec![default_texture()], true);
+    /// The textures a program is drawn with, and what was given by default: the scene's
+    /// `[[texture]]`s; a scene with none gives unit 0 the built-in scene's checkerboard when only
+    /// float 2D samplers read it (any other would not sample it); a unit only cube samplers read
+    /// that holds no texture, or the built-in checkerboard, gets a generated sky.
+    pub fn textures_for(&self, r: &glsl_run_front::Reflection) -> (Vec<TextureSpec>, Vec<String>) {
+        // The unit a sampler reads: its value in [uniforms] or --set, else the program's.
+        let unit_of = |t: &glsl_run_front::Texture| {
+            let given = self.set.get(&t.name).or_else(|| self.uniforms.get(&t.name)).and_then(toml::Value::as_integer);
+            given.and_then(|u| u32::try_from(u).ok()).unwrap_or(t.unit)
+        };
+        let readers = |unit: u32| r.textures.iter().filter(move |t| unit_of(t) == unit);
+        let float = |t: &glsl_run_front::Texture, dim: &str| t.dimension == dim && t.sample_type == "float" && !t.multisampled;
+        let mut specs = self.textures.clone();
+        let mut notes = Vec::new();
+        if specs.is_empty() && readers(0).next().is_some() && readers(0).all(|t| float(t, "2d")) {
+            specs.push(default_texture());
+            notes.push("unit 0 holds the built-in scene's checkerboard (the scene has no [[texture]])".to_string());
         }
-        (self.textures.clone(), false)
+        let mut units: Vec<u32> = r.textures.iter().map(unit_of).collect();
+        units.sort_unstable();
+        units.dedup();
+        for unit in units {
+            if !readers(unit).all(|t| float(t, "cube")) {
+                continue;
+            }
+            let here = specs.iter().position(|s| s.unit == unit);
+            if here.is_some_and(|i| specs[i] != default_texture()) {
+                continue;
+            }
+            specs.retain(|s| s.unit != unit);
+            specs.push(default_sky(unit));
+            let names: Vec<&str> = readers(unit).map(|t| t.name.as_str()).collect();
+            notes.push(format!("unit {unit} holds a generated sky for `{}` (no cube map on that unit)", names.join("`, `")));
+        }
+        (specs, notes)
     }
 
     /// A path from the scene file, made relative to the scene's folder.
@@ -788,6 +843,36 @@ mod tests {
         }
         let e = error("[camera]\nkind = \"orthographic\"\nheight = 0\n");
         assert!(e.contains("`camera.height` must be > 0"), "{e}");
+    }
+
+    #[test]
+    fn cube_textures_need_six_faces_and_cube_samplers_get_a_sky() {
+        let e = error("[[texture]]\nunit = 0\nkind = \"cube\"\npaths = [\"a.png\"]\n");
+        assert!(e.contains("`texture[0].paths` must name six PNG files"), "{e}");
+        let e = error("[[texture]]\nunit = 0\nkind = \"sky\"\nsize = [64, 32]\n");
+        assert!(e.contains("must be square"), "{e}");
+        let e = error("[[texture]]\nunit = 0\nkind = \"skybox\"\n");
+        assert!(e.contains("is not checkerboard, png, cube or sky"), "{e}");
+        let reflect = |fs: &str| {
+            let vs = "#version 330\nin vec3 p;\nout vec3 d;\nvoid main() { d = p; gl_Position = vec4(p, 1.0); }\n";
+            let files = [glsl_run_front::SourceFile::new("t.vert", vs.to_string()), glsl_run_front::SourceFile::new("t.frag", fs.to_string())];
+            glsl_run_front::translate(&files, &[(glsl_run_front::Stage::Vertex, 0), (glsl_run_front::Stage::Fragment, 1)]).map(|t| t.reflection).unwrap()
+        };
+        let cube = reflect("#version 330\nin vec3 d;\nuniform samplerCube sky;\nout vec4 c;\nvoid main() { c = texture(sky, d); }\n");
+        // The built-in scene's checkerboard on unit 0 makes way for a sky; a scene's cube map stays.
+        let (specs, notes) = Scene::default_scene().textures_for(&cube);
+        assert_eq!(specs, [default_sky(0)]);
+        assert!(notes[0].contains("generated sky for `sky`"), "{notes:?}");
+        let given = Scene::parse("[[texture]]\nunit = 0\nkind = \"sky\"\nsize = [8, 8]\n", Path::new("s.toml")).unwrap();
+        assert_eq!(given.textures_for(&cube), (given.textures.clone(), vec![]));
+        // A 2D sampler on a scene without textures gets the checkerboard; a cube on unit 3 a sky.
+        let both = reflect(
+            "#version 330\nin vec3 d;\nuniform sampler2D a;\nuniform samplerCube b;\nout vec4 c;\nvoid main() { c = texture(a, d.xy) + texture(b, d); }\n",
+        );
+        let mut s = Scene::parse("", Path::new("s.toml")).unwrap();
+        s.set_uniform("b=3").unwrap();
+        let (specs, notes) = s.textures_for(&both);
+        assert_eq!(specs, [default_texture(), default_sky(3)], "{notes:?}");
     }
 
     #[test]

@@ -170,8 +170,8 @@ fn run_inner(args: Args) -> Result<u8> {
         if scene.light_defaulted {
             eprintln!("  (the scene has no [[light]]: it is lit by the built-in scene's directional light)");
         }
-        if p.texture_defaulted {
-            eprintln!("  (the scene has no [[texture]]: unit 0 holds the built-in scene's checkerboard)");
+        for n in &p.texture_notes {
+            eprintln!("  ({n})");
         }
         let r = &p.report;
         if !r.filled.is_empty() || !r.unfilled.is_empty() {
