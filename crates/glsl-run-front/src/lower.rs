@@ -151,6 +151,11 @@ pub(crate) fn plan(src: &StageSrc<'_>) -> Lowering {
         },
         breakables: Vec::new(),
     };
+    // A struct type declared without a name: its `struct` keyword stands for the type in the
+    // declarations that use it, written as the name the parser gave it.
+    for (tok, name) in &src.parsed.anonymous_structs {
+        p.out.tok_renames.insert(*tok, name.clone());
+    }
     // The checker did not run (the stage has errors): nothing is printed anyway.
     if src.checked.expr_ty.len() != ast.exprs.len() {
         return p.out;
@@ -278,7 +283,16 @@ impl<'a> Planner<'_, 'a> {
                 let first = self.checked.decl_locals.get(d as usize).copied().unwrap_or(0);
                 let vars: Vec<u32> = ast.decls[d as usize].vars.iter().map(|v| v.name).collect();
                 for (k, tok) in vars.into_iter().enumerate() {
-                    self.declare_local(first + k as u32, tok, scope, type_or_fn);
+                    let id = first + k as u32;
+                    // A redeclaration that sizes an earlier local is that local.
+                    if let Some(&earlier) = self.checked.redeclared.get(&id) {
+                        if let Some(name) = self.out.renames.get(&earlier).cloned() {
+                            self.out.tok_renames.insert(tok, name.clone());
+                            self.out.renames.insert(id, name);
+                        }
+                        continue;
+                    }
+                    self.declare_local(id, tok, scope, type_or_fn);
                 }
                 return; // declared into the enclosing scope
             }
@@ -328,6 +342,11 @@ impl<'a> Planner<'_, 'a> {
     fn stmt(&mut self, s: StmtId) -> bool {
         let ast = self.ast;
         let st = *ast.stmt(s);
+        if self.checked.dead_branches.contains(&s) {
+            // Written as `{ }` (see `Checked::dead_branches`).
+            self.out.stmt[s as usize] |= NEEDS;
+            return true;
+        }
         let mut flags = 0u8;
         let mut needs = false;
         let mut hoists = false;
@@ -347,6 +366,11 @@ impl<'a> Planner<'_, 'a> {
                     // Sizes that are not literals (a local `const`): written as numbers.
                     needs |= ast.dims(v.dims).iter().chain(ast.dims(decl.ty.dims)).any(|d| d.is_none_or(|x| !matches!(ast.expr(x).kind, ExprKind::Int { .. })));
                 }
+                // Several names with array dimensions: one declaration each (see `print::decl`).
+                needs |= decl.vars.len() > 1 && decl.vars.iter().any(|v| !ast.dims(v.dims).is_empty());
+                // A redeclaration that sizes an earlier local is written as an assignment.
+                let first = self.checked.decl_locals.get(d as usize).copied().unwrap_or(0);
+                needs |= (0..decl.vars.len() as u32).any(|k| self.checked.redeclared.contains_key(&(first + k)));
             }
             StmtKind::Block(list) => {
                 for &c in ast.list(list) {
@@ -575,7 +599,12 @@ impl<'a> Planner<'_, 'a> {
                         }
                         effects |= sig.outs != 0;
                     }
-                    (Callee::Name(_), Ref::UserCall(_)) => effects = true,
+                    (Callee::Name(tok), Ref::UserCall(item)) => {
+                        effects = true;
+                        // A subroutine uniform's call is written as a call of the chosen function.
+                        needs |=
+                            matches!(self.src.parsed.items.get(item as usize), Some(Item::Function { name, .. }) if name != self.src.toks[tok as usize].text);
+                    }
                     (Callee::Type(t), _) => {
                         // `float[](...)` gets its size; `vec4(b)` from one bool converts it first.
                         let spec = ast.types[t as usize];
@@ -586,6 +615,12 @@ impl<'a> Planner<'_, 'a> {
                             && s != a
                         {
                             needs = true;
+                        }
+                        // A vector from a matrix, or from pieces of another scalar kind: naga
+                        // composes neither (each piece is converted, a matrix taken apart).
+                        if let Some(GlType::Vector(s, _)) = self.ty(e) {
+                            needs |= args_l.len() > 1 && args_l.iter().any(|&a| matches!(self.ty(a), Some(GlType::Vector(k, _)) if k != s));
+                            needs |= args_l.iter().any(|&a| matches!(self.ty(a), Some(GlType::Matrix { .. })));
                         }
                     }
                     _ => {}

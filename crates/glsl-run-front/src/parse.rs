@@ -52,6 +52,9 @@ pub(crate) struct Quals {
     pub invariant: bool,
     pub layout: Vec<LayoutQ>,
     pub span: Option<Span>,
+    /// `subroutine` (a subroutine type, or with `uniform` a subroutine uniform), or
+    /// `subroutine(T1, T2)` (a function of those subroutine types), GLSL 4.00 section 6.1.2.
+    pub subroutine: Option<(Vec<Name>, Span)>,
 }
 
 impl Quals {
@@ -82,6 +85,8 @@ pub(crate) struct Declarator {
 
 #[derive(Clone, Debug)]
 pub(crate) struct MemberDecl {
+    /// An interface block member's own interpolation qualifier (`flat float f;`).
+    pub interp: Option<Interp>,
     pub name: Name,
     pub span: Span,
     pub ty: GlType,
@@ -146,8 +151,30 @@ pub(crate) struct Complexity {
     pub max_nesting: usize,
 }
 
+/// A subroutine uniform (`subroutine uniform shadeModelType shadeModel;`).
+#[derive(Clone, Debug)]
+pub(crate) struct SubroutineUniform {
+    pub name: Name,
+    pub span: Span,
+    /// Its subroutine type's name.
+    pub ty: Name,
+}
+
+/// GLSL 4.00's subroutines in a stage (section 6.1.2).
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Subroutines {
+    /// Subroutine types: name, and the item of the function prototype that gives its signature.
+    pub types: Vec<(Name, usize)>,
+    /// Function items declared `subroutine(T, ...)`, with their types, in declaration order.
+    pub functions: Vec<(usize, Vec<Name>)>,
+    pub uniforms: Vec<SubroutineUniform>,
+}
+
 pub(crate) struct Parsed {
     pub items: Vec<Item>,
+    pub subroutines: Subroutines,
+    /// The `struct` keyword of each struct type declared without a name, and the name given.
+    pub anonymous_structs: Vec<(u32, Name)>,
     /// The syntax of the function bodies.
     pub ast: Ast,
     pub complexity: Complexity,
@@ -191,6 +218,9 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, version: u32, diags: &mut Ve
         version,
         ast: Ast::default(),
         implicit: HashMap::default(),
+        subroutines: Subroutines::default(),
+        anonymous_structs: 0,
+        anonymous: Vec::new(),
     };
     let mut items = Vec::with_capacity(toks.len() / 24 + 4);
     if toks.len() > MAX_TOKENS {
@@ -201,10 +231,26 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, version: u32, diags: &mut Ve
             "the limit is reached here",
         );
         p.diags.push(d);
-        return Parsed { items, ast: p.ast, complexity: p.complexity, structs: p.structs, consts: p.consts };
+        return Parsed {
+            items,
+            subroutines: std::mem::take(&mut p.subroutines),
+            anonymous_structs: std::mem::take(&mut p.anonymous),
+            ast: p.ast,
+            complexity: p.complexity,
+            structs: p.structs,
+            consts: p.consts,
+        };
     }
     if !p.check_nesting() {
-        return Parsed { items, ast: p.ast, complexity: p.complexity, structs: p.structs, consts: p.consts };
+        return Parsed {
+            items,
+            subroutines: std::mem::take(&mut p.subroutines),
+            anonymous_structs: std::mem::take(&mut p.anonymous),
+            ast: p.ast,
+            complexity: p.complexity,
+            structs: p.structs,
+            consts: p.consts,
+        };
     }
     while p.pos < toks.len() {
         let start = p.pos;
@@ -224,7 +270,15 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, version: u32, diags: &mut Ve
             p.pos += 1;
         }
     }
-    Parsed { items, ast: p.ast, complexity: p.complexity, structs: p.structs, consts: p.consts }
+    Parsed {
+        items,
+        subroutines: std::mem::take(&mut p.subroutines),
+        anonymous_structs: std::mem::take(&mut p.anonymous),
+        ast: p.ast,
+        complexity: p.complexity,
+        structs: p.structs,
+        consts: p.consts,
+    }
 }
 
 type PResult<T> = Result<T, (Span, String, String)>;
@@ -246,6 +300,10 @@ struct Parser<'t, 'a, 'd> {
     ast: Ast,
     /// Globals declared `[]` and sized from their uses: size, declaration.
     implicit: HashMap<Name, (u32, Span)>,
+    subroutines: Subroutines,
+    /// Struct types declared without a name so far.
+    anonymous_structs: u32,
+    anonymous: Vec<(u32, Name)>,
 }
 
 impl<'a> Parser<'_, 'a, '_> {
@@ -552,9 +610,26 @@ impl<'a> Parser<'_, 'a, '_> {
                     self.expect(")", "to close `layout(`")?;
                     break;
                 }
+            } else if text == "subroutine" && self.version >= 400 {
+                self.pos += 1;
+                let mut types = Vec::new();
+                if self.peek() == Some("(") {
+                    self.pos += 1;
+                    loop {
+                        let (name, _) = self.ident("a subroutine type")?;
+                        types.push(name);
+                        if self.peek() == Some(",") {
+                            self.pos += 1;
+                            continue;
+                        }
+                        self.expect(")", "to close `subroutine(`")?;
+                        break;
+                    }
+                }
+                q.subroutine = Some((types, span));
             } else if matches!(text, "subroutine" | "patch" | "buffer" | "shared" | "coherent" | "volatile" | "restrict" | "readonly" | "writeonly") {
                 let why = match text {
-                    "subroutine" => "subroutines have no WebGPU equivalent",
+                    "subroutine" => "subroutines need GLSL 4.00",
                     "patch" => "tessellation shaders are not supported",
                     _ => "storage buffers and images need GLSL 4.20+, which glsl-run does not run",
                 };
@@ -679,16 +754,20 @@ impl<'a> Parser<'_, 'a, '_> {
                 None => return self.fail(format!("unterminated {what}"), "expected `}`"),
                 _ => {}
             }
+            // Members' precision qualifiers are dropped; a block member's interpolation is kept.
             let q = self.quals()?;
-            let _ = q; // members' qualifiers (precision, interpolation in blocks) are dropped
+            let interp = q.interp.map(|i| i.0);
             let (ty, ty_range) = self.type_spec()?;
             loop {
                 let (name, span) = self.ident("a member name")?;
                 let arr_start = self.pos;
                 let dims = self.array_dims()?;
-                let mty =
-                    Self::apply_dims(&ty, &dims, None).ok_or_else(|| (span, format!("member `{name}` needs an array size"), "unsized array".to_string()))?;
-                members.push(MemberDecl { name, span, ty: mty, ty_range: ty_range.clone(), arr: arr_start..self.pos });
+                // An interface block's member declared `[]` is sized by the largest constant
+                // index the stage uses on it (GLSL 1.50 section 4.3.7).
+                let implicit = (what != "struct" && matches!(dims.as_slice(), [None])).then(|| self.implicit_array_size(&name)).flatten();
+                let mty = Self::apply_dims(&ty, &dims, implicit)
+                    .ok_or_else(|| (span, format!("member `{name}` needs an array size"), "unsized array, and no constant index sizes it".to_string()))?;
+                members.push(MemberDecl { interp, name, span, ty: mty, ty_range: ty_range.clone(), arr: arr_start..self.pos });
                 if self.peek() == Some(",") {
                     self.pos += 1;
                     continue;
@@ -721,6 +800,21 @@ impl<'a> Parser<'_, 'a, '_> {
             _ => {}
         }
         let quals = self.quals()?;
+        // `subroutine uniform T name;`: the uniform's type is a subroutine type's name.
+        if quals.subroutine.is_some() && quals.storage() == Some(Storage::Uniform) {
+            let (ty, ty_span) = self.ident("a subroutine type")?;
+            if !self.subroutines.types.iter().any(|(n, _)| *n == ty) {
+                return Err((ty_span, format!("`{ty}` is not a subroutine type declared before"), "declare it with `subroutine`".into()));
+            }
+            let (name, span) = self.ident("a subroutine uniform's name")?;
+            if self.peek() == Some("[") {
+                return self.fail("arrays of subroutine uniforms are not supported", "declare one subroutine uniform per choice");
+            }
+            self.expect(";", "after a subroutine uniform")?;
+            self.subroutines.uniforms.push(SubroutineUniform { name, span, ty });
+            out.push(Item::Ignored);
+            return Ok(());
+        }
         // Default declarations: `layout(std140) uniform;`, `layout(early_fragment_tests) in;`.
         if matches!(quals.storage(), Some(Storage::Uniform | Storage::In | Storage::Out)) && self.peek() == Some(";") {
             self.pos += 1;
@@ -745,6 +839,7 @@ impl<'a> Parser<'_, 'a, '_> {
             && self.toks.get(self.pos).is_some_and(Tok::is_ident)
             && self.peek_at(1) == Some("{")
             && GlType::from_keyword(self.peek().unwrap_or("")).is_none()
+            && self.peek() != Some("struct")
         {
             let (name, name_span) = self.ident("a block name")?;
             self.pos += 1; // {
@@ -768,12 +863,19 @@ impl<'a> Parser<'_, 'a, '_> {
         let (ty, ty_range) = if self.peek() == Some("struct") {
             let struct_tok = self.pos;
             self.pos += 1;
-            let (name, span) = match self.toks.get(self.pos) {
+            let (name, span, anonymous) = match self.toks.get(self.pos) {
                 Some(t) if t.is_ident() => {
                     self.pos += 1;
-                    (Name::new(t.text), t.span)
+                    (Name::new(t.text), t.span, false)
                 }
-                _ => return self.fail("anonymous structs are not supported", "give the struct a name"),
+                // `uniform struct { vec4 x; } a;`: a struct type with no name gets one (the
+                // same in every stage that declares its anonymous structs in the same order,
+                // so the stages' uniforms of such types match).
+                Some(t) if t.is("{") => {
+                    self.anonymous_structs += 1;
+                    (Name::from(format!("glsl_run_struct_{}", self.anonymous_structs)), self.toks[struct_tok].span, true)
+                }
+                _ => return self.fail("expected a struct name or `{`", "after `struct`"),
             };
             if let Some(prev) = self.struct_spans.get(&name) {
                 let d = Diagnostic::error(format!("struct `{name}` is declared twice")).at(self.file, span, "declared again here").also(
@@ -798,8 +900,15 @@ impl<'a> Parser<'_, 'a, '_> {
             }
             // `struct S {...} s;` / `uniform struct S {...} s;`: the name token stands for the type.
             let _ = struct_tok;
-            let name_idx = self.toks[..self.pos].iter().rposition(|t| t.span == span && t.text == name).unwrap_or(struct_tok + 1);
-            (GlType::Struct(name), name_idx..name_idx + 1)
+            if anonymous {
+                // No token names the type: the `struct` keyword stands for it, and is written
+                // as the name it was given (`lower.rs`).
+                self.anonymous.push((struct_tok as u32, name.clone()));
+                (GlType::Struct(name), struct_tok..struct_tok + 1)
+            } else {
+                let name_idx = self.toks[..self.pos].iter().rposition(|t| t.span == span && t.text == name).unwrap_or(struct_tok + 1);
+                (GlType::Struct(name), name_idx..name_idx + 1)
+            }
         } else {
             self.type_spec()?
         };
@@ -830,6 +939,17 @@ impl<'a> Parser<'_, 'a, '_> {
                 }
                 _ => return self.fail(format!("expected `{{` or `;` after the parameters of `{name}`"), "expected a body"),
             };
+            match &quals.subroutine {
+                // `subroutine vec3 shadeModelType(...);`: a subroutine type, with this signature.
+                Some((types, sspan)) if types.is_empty() => {
+                    if body.is_some() {
+                        return Err((*sspan, format!("subroutine type `{name}` cannot have a body"), "a subroutine type is declared like a prototype".into()));
+                    }
+                    self.subroutines.types.push((name.clone(), out.len()));
+                }
+                Some((types, _)) => self.subroutines.functions.push((out.len(), types.clone())),
+                None => {}
+            }
             out.push(Item::Function { ret: ty_range, name, name_span, params, body, block, ret_ty: ty });
             return Ok(());
         }

@@ -393,6 +393,10 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             return;
         }
         let span = st.span;
+        if self.src.checked.dead_branches.contains(&s) {
+            self.out.ts("{ }", span);
+            return;
+        }
         let braced = self.low.stmt_has(s, STMT_HOISTS) && !matches!(st.kind, StmtKind::Decl(_));
         if braced {
             self.out.t("{", span);
@@ -624,9 +628,16 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
         let ast = self.ast();
         let decl = &ast.decls[d as usize];
         let first = self.src.checked.decl_locals.get(d as usize).copied().unwrap_or(0);
+        if (0..decl.vars.len() as u32).any(|k| self.src.checked.redeclared.contains_key(&(first + k))) {
+            self.decl_with_redeclarations(d);
+            return;
+        }
         let inline_struct = matches!(decl.ty.base, TypeBase::Struct(_));
         let span = decl.span;
-        let separate = !inline_struct && decl.vars.iter().any(|v| v.init.is_some_and(|i| self.low.expr_has(i, HAS_HOIST)));
+        // One declaration per name also when several are arrays: naga gives the dimensions
+        // of one to the next (`vec4 a[5], b[5];` declares `b` as `vec4[5][5]`).
+        let several_arrays = decl.vars.len() > 1 && decl.vars.iter().any(|v| !ast.dims(v.dims).is_empty());
+        let separate = !inline_struct && (several_arrays || decl.vars.iter().any(|v| v.init.is_some_and(|i| self.low.expr_has(i, HAS_HOIST))));
         let mut started = false;
         for (k, v) in decl.vars.iter().enumerate() {
             if let Some(i) = v.init {
@@ -775,6 +786,40 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             self.continue_stmt(end_of(span));
         }
         self.out.t("}", end_of(span));
+    }
+
+    /// A declaration that redeclares an implicitly sized local (`float a[] = float[](0, 1);`,
+    /// GLSL 1.20 section 4.1.9): that name's initializer is an assignment to the local
+    /// declared before (whose declaration has the size); other names are declared one by one.
+    fn decl_with_redeclarations(&mut self, d: u32) {
+        let ast = self.ast();
+        let decl = &ast.decls[d as usize];
+        let first = self.src.checked.decl_locals.get(d as usize).copied().unwrap_or(0);
+        for (k, v) in decl.vars.iter().enumerate() {
+            let id = first + k as u32;
+            if let Some(i) = v.init {
+                self.pre(i);
+            }
+            let n = self.name_of(v.name);
+            if !self.src.checked.redeclared.contains_key(&id) {
+                let Some(l) = self.src.checked.locals.get(id as usize) else { continue };
+                let (base, dims) = split_array(&l.ty);
+                self.out.t(&self.type_text(&base), v.span);
+                self.out.t(&n, v.span);
+                if !dims.is_empty() {
+                    self.out.ts(&dims, v.span);
+                }
+            } else if v.init.is_some() {
+                self.out.t(&n, v.span);
+            }
+            if let Some(i) = v.init {
+                self.out.t("=", v.span);
+                self.expr_top(i);
+            }
+            if v.init.is_some() || !self.src.checked.redeclared.contains_key(&id) {
+                self.out.t(";", v.span);
+            }
+        }
     }
 
     /// `T name[N];` for each name of a declaration (its initializers written by `assign_only`).
@@ -1191,6 +1236,67 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
         }
     }
 
+    /// The arguments of a vector constructor `svecN(...)` naga cannot compose as written: each
+    /// piece converted to scalar kind `s`, a matrix's components in column-major order, as
+    /// many as the vector still needs (GLSL 1.10 section 5.4.2).
+    fn vector_pieces(&mut self, args: &[ExprId], s: Scalar, n: u8, span: Span) {
+        let mut left = u32::from(n);
+        let mut first = true;
+        for &a in args {
+            if left == 0 {
+                break;
+            }
+            let ty = self.ty(a).cloned();
+            let mut comma = |p: &mut Self| {
+                if !first {
+                    p.out.t(",", span);
+                }
+                first = false;
+            };
+            match ty {
+                Some(GlType::Matrix { cols, rows, .. }) => {
+                    'columns: for c in 0..cols {
+                        for r in 0..rows {
+                            if left == 0 {
+                                break 'columns;
+                            }
+                            comma(self);
+                            self.out.t(&GlType::Scalar(s).to_string(), span);
+                            self.out.ts("( (", span);
+                            self.expr_top(a);
+                            self.out.ts(&format!(") [ {c} ] [ {r} ] )"), span);
+                            left -= 1;
+                        }
+                    }
+                }
+                Some(t) => {
+                    let count = match &t {
+                        GlType::Vector(_, k) => u32::from(*k),
+                        _ => 1,
+                    };
+                    comma(self);
+                    let conv = match &t {
+                        GlType::Vector(_, k) => GlType::Vector(s, *k),
+                        _ => GlType::Scalar(s),
+                    };
+                    self.out.t(&conv.to_string(), span);
+                    self.out.t("(", span);
+                    self.expr_top(a);
+                    self.out.t(")", span);
+                    if count > left {
+                        // The last piece's extra components are dropped.
+                        self.out.ts(&format!(". {}", &"xyzw"[..left as usize]), span);
+                    }
+                    left = left.saturating_sub(count);
+                }
+                None => {
+                    comma(self);
+                    self.expr_top(a);
+                }
+            }
+        }
+    }
+
     /// A call written node by node: a constructor, a user function, a built-in (maybe
     /// rewritten).
     fn call(&mut self, e: ExprId) {
@@ -1218,6 +1324,11 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                     self.out.t("(", span);
                     self.expr_top(args_l[0]);
                     self.out.t(")", span);
+                } else if let Some(GlType::Vector(s, n)) = self.ty(e).cloned()
+                    && (args_l.iter().any(|&a| matches!(self.ty(a), Some(GlType::Matrix { .. })))
+                        || (args_l.len() > 1 && args_l.iter().any(|&a| matches!(self.ty(a), Some(GlType::Vector(k, _)) if *k != s))))
+                {
+                    self.vector_pieces(&args_l, s, n, span);
                 } else {
                     self.args(&args_l, None, span);
                 }
@@ -1248,7 +1359,11 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                         }
                         self.out.t(name, name_span);
                     }
-                    Ref::UserCall(_) => self.ident(name, name_span),
+                    // The function called (for a subroutine uniform, the one chosen for it).
+                    Ref::UserCall(item) => match self.src.parsed.items.get(item as usize) {
+                        Some(crate::parse::Item::Function { name: callee, .. }) => self.ident(callee, name_span),
+                        _ => self.ident(name, name_span),
+                    },
                     _ => self.range(tok as usize..tok as usize + 1),
                 }
                 self.out.t("(", span);

@@ -194,7 +194,15 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                         }
                     }
                     (Some(Storage::Attribute), Stage::Fragment) => {}
-                    (None | Some(Storage::Const), _) if decls.iter().any(|d| self.declarator_rewritten(d)) => {
+                    // Several names with array dimensions are written one by one too: naga
+                    // gives the dimensions of one to the next (`vec4 a[5], b[3];`).
+                    // So is a declaration that declares its struct type too (`struct S { ... } s;`,
+                    // the struct written above as an item of its own).
+                    (None | Some(Storage::Const), _)
+                        if decls.iter().any(|d| self.declarator_rewritten(d))
+                            || (decls.len() > 1 && decls.iter().any(|d| !d.arr.is_empty()))
+                            || range.clone().any(|k| self.p.src.toks[k].is("struct") || self.p.src.toks[k].is("{")) =>
+                    {
                         // Written declarator by declarator: initializers that are not constant
                         // run at the start of `main` (and constants naga cannot hold, infinities
                         // and NaNs, become variables); sizes taken from uses or initializers
@@ -239,8 +247,15 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                         }
                         _ => {
                             let Some(v) = self.p.plan.varying(stage, name) else { continue };
-                            if members.iter().any(|m| matches!(m.ty.base(), GlType::Matrix { .. })) {
-                                self.lowered_block(v, name, members, instance.as_ref().map(|i| i.name.as_str()), span);
+                            // Matrices and arrays: naga gives each block member one location, so
+                            // members that take several are declared one by one.
+                            let array_of_blocks = instance.as_ref().is_some_and(|i| !i.arr.is_empty());
+                            if array_of_blocks
+                                || members.iter().any(|m| {
+                                    matches!(m.ty.base(), GlType::Matrix { .. } | GlType::Struct(_)) || matches!(m.ty, GlType::Array(..)) || m.interp.is_some()
+                                })
+                            {
+                                self.lowered_block(v, name, members, instance.as_ref(), span);
                                 continue;
                             }
                             self.layout_location(v.location, span);
@@ -330,14 +345,30 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
         for m in members {
             self.p.range(m.ty_range.clone());
             self.p.ident(&m.name, m.span);
-            self.p.range(m.arr.clone());
+            self.member_dims(m);
             self.p.out.t(";", m.span);
         }
     }
 
-    fn lowered_block(&mut self, v: &crate::link::PVarying, name: &str, members: &[parse::MemberDecl], instance: Option<&str>, span: Span) {
+    /// A member's array dimensions as written, or its size where it was declared `[]`.
+    fn member_dims(&mut self, m: &parse::MemberDecl) {
+        let toks = &self.p.src.toks;
+        let written_unsized = m.arr.clone().any(|k| toks[k].is("[") && toks.get(k + 1).is_some_and(|t| t.is("]")));
+        if written_unsized && let GlType::Array(_, n) = &m.ty {
+            self.p.out.ts(&format!("[ {n} ]"), m.span);
+        } else {
+            self.p.range(m.arr.clone());
+        }
+    }
+
+    fn lowered_block(&mut self, v: &crate::link::PVarying, name: &str, members: &[parse::MemberDecl], instance: Option<&parse::Declarator>, span: Span) {
         let stage = self.p.src.stage;
         let dir = if stage == Stage::Vertex { "out" } else { "in" };
+        // An array of blocks: its elements one after another.
+        let elements = match instance.map(|i| &i.ty) {
+            Some(GlType::Array(_, n)) => Some(*n),
+            _ => None,
+        };
         if let Some(inst) = instance {
             self.p.out.t("struct", span);
             self.p.out.t(name, span);
@@ -345,51 +376,90 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
             self.member_decls(members);
             self.p.out.ts("} ;", span);
             self.p.out.t(name, span);
-            self.p.ident(inst, span);
+            self.p.ident(&inst.name, span);
+            if let Some(n) = elements {
+                self.p.out.ts(&format!("[ {n} ]"), span);
+            }
             self.p.out.t(";", span);
             self.p.out.nl();
         } else {
             for m in members {
                 self.p.range(m.ty_range.clone());
                 self.p.ident(&m.name, m.span);
-                self.p.range(m.arr.clone());
+                self.member_dims(m);
                 self.p.out.t(";", m.span);
                 self.p.out.nl();
             }
         }
         let mut loc = v.location;
+        let element_paths: Vec<(String, String)> = match (instance, elements) {
+            (Some(i), Some(n)) => (0..n).map(|k| (format!("{} [ {k} ]", i.name), format!("{}_{k}", i.name))).collect(),
+            (Some(i), None) => vec![(i.name.to_string(), i.name.to_string())],
+            (None, _) => vec![(String::new(), name.to_string())],
+        };
+        for (path, stem_base) in &element_paths {
+            self.lowered_members(v, members, path, stem_base, &mut loc, dir);
+        }
+    }
+
+    /// The interface variables of one block (or one element of an array of blocks) whose
+    /// members are at `path` (`inst`, `inst [ 1 ]`; empty for an unnamed block).
+    fn lowered_members(&mut self, v: &crate::link::PVarying, members: &[parse::MemberDecl], path: &str, stem_base: &str, loc: &mut u32, dir: &str) {
         for m in members {
-            let private = match instance {
-                Some(i) => format!("{i} . {}", m.name),
-                None => m.name.to_string(),
-            };
-            let stem = format!("{}_{}", instance.unwrap_or(name), m.name);
-            match &m.ty {
-                GlType::Matrix { cols, rows, .. } => {
-                    self.lowered_columns(v, loc, &private, &stem, *cols, *rows, dir, m.span);
-                    loc += u32::from(*cols);
+            let private = if path.is_empty() { m.name.to_string() } else { format!("{path} . {}", m.name) };
+            let stem = format!("{stem_base}_{}", m.name);
+            self.leaf_varyings(v, m.interp, &private, &stem, &m.ty, loc, dir, m.span);
+        }
+    }
+
+    /// One interface variable per leaf of a lowered block member (scalars and vectors; matrix
+    /// columns; array elements and struct members one by one), each at the next location, and
+    /// the copies between it and the member's private value.
+    #[allow(clippy::too_many_arguments)]
+    fn leaf_varyings(
+        &mut self,
+        v: &crate::link::PVarying,
+        interp: Option<Interp>,
+        private: &str,
+        stem: &str,
+        ty: &GlType,
+        loc: &mut u32,
+        dir: &str,
+        span: Span,
+    ) {
+        match ty {
+            GlType::Matrix { cols, rows, .. } => {
+                self.lowered_columns(v, *loc, private, stem, *cols, *rows, dir, span);
+                *loc += u32::from(*cols);
+            }
+            GlType::Array(elem, n) => {
+                for k in 0..*n {
+                    self.leaf_varyings(v, interp, &format!("{private} [ {k} ]"), &format!("{stem}_{k}"), elem, loc, dir, span);
                 }
-                t if matches!(t.base(), GlType::Matrix { .. }) => {
-                    let e = Diagnostic::error(format!("block member `{}` is an array of matrices, which is not supported", m.name)).at(
-                        self.p.src.file,
-                        m.span,
-                        "pass the columns as vec members",
-                    );
-                    self.p.diags.push(e);
+            }
+            GlType::Struct(name) => {
+                let members: Vec<(crate::types::Name, GlType)> =
+                    self.p.src.parsed.structs.get(name).map(|d| d.members.iter().map(|m| (m.name.clone(), m.ty.clone())).collect()).unwrap_or_default();
+                for (mname, mty) in members {
+                    self.leaf_varyings(v, interp, &format!("{private} . {mname}"), &format!("{stem}_{mname}"), &mty, loc, dir, span);
                 }
-                t => {
-                    let slots = t.location_slots(&self.p.src.parsed.structs);
-                    self.layout_location(loc, m.span);
-                    self.varying_quals(v, m.span);
-                    self.p.out.t(dir, m.span);
-                    self.p.range(m.ty_range.clone());
-                    self.p.out.t(&stem, m.span);
-                    self.p.range(m.arr.clone());
-                    self.p.out.t(";", m.span);
-                    self.p.out.nl();
-                    self.lowered.push(Lowered { private, io: stem, span: m.span });
-                    loc += slots;
+            }
+            t => {
+                self.layout_location(*loc, span);
+                match interp {
+                    // The member's own qualifier (the other stage's must be the same).
+                    Some(i) if i != Interp::Smooth => self.p.out.t(interp_word(i), span),
+                    Some(_) => {}
+                    None if t.needs_flat() => self.p.out.t("flat", span),
+                    None => self.varying_quals(v, span),
                 }
+                self.p.out.t(dir, span);
+                self.p.out.t(&t.to_string(), span);
+                self.p.out.t(stem, span);
+                self.p.out.t(";", span);
+                self.p.out.nl();
+                self.lowered.push(Lowered { private: private.to_string(), io: stem.to_string(), span });
+                *loc += 1;
             }
         }
     }
@@ -565,6 +635,26 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                 self.p.out.t("in", span);
                 self.p.out.t(&a.ty.name(), span);
                 self.p.out.t(&a.name, span);
+                self.p.out.t(";", span);
+                self.p.out.nl();
+            }
+            // Fragment inputs no vertex output writes (see `link::varyings`): an output at the
+            // same location that nothing writes, so the stages' interfaces match.
+            for v in self.p.plan.varyings.iter().filter(|v| !v.builtin && v.vs.is_none()) {
+                let Some(fs_side) = &v.fs else { continue };
+                let span = fs_side.span;
+                self.layout_location(v.location, span);
+                self.varying_quals(v, span);
+                self.p.out.t("out", span);
+                let name = format!("glsl_run_unwritten_{}", v.name);
+                if let GlType::Array(e, n) = &v.ty {
+                    self.p.out.t(&e.to_string(), span);
+                    self.p.out.t(&name, span);
+                    self.p.out.ts(&format!("[ {n} ]"), span);
+                } else {
+                    self.p.out.t(&v.ty.name(), span);
+                    self.p.out.t(&name, span);
+                }
                 self.p.out.t(";", span);
                 self.p.out.nl();
             }

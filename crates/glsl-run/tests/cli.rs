@@ -135,6 +135,88 @@ fn bytes_that_are_not_utf8_warn_in_comments_and_fail_outside() {
 }
 
 #[test]
+fn a_fragment_input_no_vertex_output_writes_is_an_error_only_when_read() {
+    // Read (a typo, `TexCoord` for the vertex shader's `TexCoord0`, or a missing geometry
+    // stage): an error at the input that says both; declared and never read: accepted, as GL.
+    let d = tmpdir("unwritten");
+    let (vs, fs) = (d.join("t.vert"), d.join("t.frag"));
+    std::fs::write(
+        &vs,
+        "#version 330 core\nin vec4 VertexPosition;\nout vec2 TexCoord0;\nvoid main() { TexCoord0 = vec2(1); gl_Position = VertexPosition; }\n",
+    )
+    .expect("write");
+    std::fs::write(&fs, "#version 330 core\nin vec2 TexCoord;\nout vec4 c;\nvoid main() { c = vec4(TexCoord, 0.0, 1.0); }\n").expect("write");
+    let o = run(&["translate", &vs.to_string_lossy(), &fs.to_string_lossy()]);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o.stderr));
+    let err = text(&o.stderr);
+    assert!(err.contains("error: fragment shader input `TexCoord` is not written by the vertex shader") && err.contains("t.frag:2:9"), "{err}");
+    assert!(err.contains("geometry"), "{err}");
+    std::fs::write(&fs, "#version 330 core\nin vec2 TexCoord;\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n").expect("write");
+    let o = run(&["translate", &vs.to_string_lossy(), &fs.to_string_lossy()]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+}
+
+#[test]
+fn outputs_no_code_writes_are_warnings_at_their_declarations() {
+    let d = tmpdir("never-written");
+    let (vs, fs) = (d.join("n.vert"), d.join("n.frag"));
+    std::fs::write(&vs, "#version 330 core\nin vec4 P;\nout vec3 Normal;\nout vec4 Color;\nvoid main() { Color = P; }\n").expect("write");
+    std::fs::write(
+        &fs,
+        "#version 330 core\nin vec3 Normal;\nin vec4 Color;\nout vec4 FragColor;\nout vec4 Second;\nvoid main() { FragColor = Color + vec4(Normal, 0.0); }\n",
+    )
+    .expect("write");
+    let o = run(&["translate", &vs.to_string_lossy(), &fs.to_string_lossy()]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let err = text(&o.stderr);
+    for (want, at) in [
+        ("the vertex shader never writes `gl_Position`", "n.vert:5:6"),
+        ("vertex shader output `Normal` is read by the fragment shader but never written", "n.vert:3:10"),
+        ("fragment shader output `Second` is never written", "n.frag:5:10"),
+    ] {
+        assert!(err.contains(want) && err.contains(at), "{want} at {at}:\n{err}");
+    }
+    assert!(!err.contains("`Color` is read by the fragment shader but never written"), "{err}");
+}
+
+#[test]
+fn subroutine_uniforms_call_the_function_chosen_for_them() {
+    let d = tmpdir("subroutine");
+    let fs = d.join("s.frag");
+    std::fs::write(
+        &fs,
+        "#version 400\nsubroutine vec4 colorType(float k);\nsubroutine uniform colorType pickColor;\nout vec4 c;\n\
+         subroutine(colorType) vec4 green(float k) { return vec4(0.0, k, 0.0, 1.0); }\n\
+         subroutine(colorType) vec4 red(float k) { return vec4(k, 0.0, 0.0, 1.0); }\n\
+         void main() { c = pickColor(1.0); }\n",
+    )
+    .expect("write");
+    let f = fs.to_string_lossy();
+    // Not chosen: the first function of the type, with a warning at the uniform.
+    let o = run(&["translate", &f]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains("green("), "{}", text(&o.stdout));
+    assert!(text(&o.stderr).contains("subroutine uniform `pickColor` is not set") && text(&o.stderr).contains("s.frag:3:30"), "{}", text(&o.stderr));
+    // Chosen on the command line.
+    let o = run(&["translate", "--subroutine", "pickColor=red", &f]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains("red(") && !text(&o.stderr).contains("not set"), "{}", text(&o.stderr));
+    // A function of another type, or a uniform the program lacks: errors.
+    let o = run(&["translate", "--subroutine", "pickColor=blue", &f]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        text(&o.stderr).contains("`blue` is not a function of subroutine type `colorType`") && text(&o.stderr).contains("`green`, `red`"),
+        "{}",
+        text(&o.stderr)
+    );
+    let o = run(&["translate", "--subroutine", "pick=red", &f]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(text(&o.stderr).contains("subroutine uniform `pick`"), "{}", text(&o.stderr));
+    let o = run(&["translate", "--subroutine", "pick", &f]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
 fn warnings_for_inactive_uniforms_do_not_fail() {
     let d = tmpdir("warn");
     let src = d.join("w.frag");

@@ -90,6 +90,15 @@ pub(crate) struct Checked<'a> {
     pub param_dirs: HashMap<u32, Vec<Dir>>,
     /// The values of global initializers that are constant expressions.
     pub init_values: HashMap<ExprId, Value>,
+    /// Locals declared `T a[];` (sized by the largest constant index used, or by a later
+    /// redeclaration): their type holds the size found.
+    pub implicit_locals: HashSet<u32>,
+    /// Redeclarations of such a local in its scope (`float a[] = float[](0, 1);`): the
+    /// redeclaring local's id, and the local it sizes (its uses refer to that one).
+    pub redeclared: HashMap<u32, u32>,
+    /// Branches a constant condition skips that call a function never defined: written as
+    /// `{ }` (GL folds them away before linking).
+    pub dead_branches: HashSet<StmtId>,
     /// Constant expressions whose value holds an infinity or a NaN (`inversesqrt(0.0)`,
     /// `1.0 / 0.0`, the initializers of such constants): GL folds them to that value, naga
     /// refuses to, so they are written as their bits.
@@ -162,7 +171,11 @@ pub(crate) struct Checker<'s, 'a, 'd> {
     /// `return` statements seen in the function being checked.
     returns: u32,
     /// Calls of functions only declared so far (item, span): an error unless defined later.
-    prototype_calls: Vec<(usize, Span)>,
+    prototype_calls: Vec<(usize, Span, Option<StmtId>)>,
+    /// The outermost branch being checked that a constant condition skips (`if (false)`).
+    dead_branch: Option<StmtId>,
+    /// Each subroutine uniform, and the function item its calls call.
+    subroutine_choice: HashMap<&'a str, usize>,
 }
 
 fn dir_of(toks: &[Tok<'_>], quals: &std::ops::Range<usize>) -> Dir {
@@ -196,11 +209,13 @@ pub(crate) struct Dialect<'e> {
     /// The compatibility profile (or GLSL 1.10–1.30).
     pub compat: bool,
     pub extensions: &'e [&'static str],
+    /// The function each subroutine uniform calls (by names), as the scene chose them.
+    pub subroutines: &'e [(String, String)],
 }
 
 /// Runs the analysis of one stage.
 pub(crate) fn check<'a>(toks: &[Tok<'a>], parsed: &Parsed, dialect: &Dialect<'_>, file: FileId, diags: &mut Vec<Diagnostic>) -> Checked<'a> {
-    let Dialect { stage, version, compat, extensions } = *dialect;
+    let Dialect { stage, version, compat, extensions, subroutines } = *dialect;
     let ast = &parsed.ast;
     let mut c = Checker {
         toks,
@@ -232,6 +247,8 @@ pub(crate) fn check<'a>(toks: &[Tok<'a>], parsed: &Parsed, dialect: &Dialect<'_>
         reported: HashSet::default(),
         returns: 0,
         prototype_calls: Vec::new(),
+        dead_branch: None,
+        subroutine_choice: HashMap::default(),
     };
     c.blocks.insert(
         Name::new("gl_DepthRangeParameters"),
@@ -241,6 +258,7 @@ pub(crate) fn check<'a>(toks: &[Tok<'a>], parsed: &Parsed, dialect: &Dialect<'_>
             &Structs::default(),
         ),
     );
+    c.subroutine_choices(subroutines);
     c.items();
     c.undefined_functions();
     c.out
@@ -356,7 +374,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
     fn undefined_functions(&mut self) {
         let items = &self.parsed.items;
         let calls = std::mem::take(&mut self.prototype_calls);
-        for (callee, span) in calls {
+        for (callee, span, dead) in calls {
             let Some(Item::Function { name, params, .. }) = items.get(callee) else { continue };
             let defined = items.iter().any(|i| match i {
                 Item::Function { name: n, params: p, block: Some(_), .. } => {
@@ -364,7 +382,11 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 }
                 _ => false,
             });
-            if !defined {
+            if !defined && let Some(branch) = dead {
+                // Code a constant condition skips is folded away before GL links (Mesa
+                // measured): the call is no error, and the branch is written empty.
+                self.out.dead_branches.insert(branch);
+            } else if !defined {
                 self.error(span, format!("`{name}` is declared but never defined"), "called here");
             }
         }
@@ -372,6 +394,77 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
 
     /// A name from the parsed program as a token's text (the same bytes, with the stage's
     /// lifetime): the first identifier token spelled so.
+    /// GLSL 4.00's subroutines, lowered as the program will run them: each subroutine uniform
+    /// calls one function of its type, the one the scene names (`choices`), or the first of
+    /// that type the program declares (with a warning: GL leaves an unset one undefined).
+    /// Functions declared with a subroutine type must have its signature.
+    fn subroutine_choices(&mut self, choices: &[(String, String)]) {
+        let subs = &self.parsed.subroutines;
+        let items = &self.parsed.items;
+        let signature = |item: usize| match items.get(item) {
+            Some(Item::Function { params, ret_ty, .. }) => Some((params.iter().map(|p| p.ty.clone()).collect::<Vec<_>>(), ret_ty.clone())),
+            _ => None,
+        };
+        let fn_name = |item: usize| match items.get(item) {
+            Some(Item::Function { name, name_span, .. }) => Some((name.clone(), *name_span)),
+            _ => None,
+        };
+        for (item, types) in &subs.functions {
+            for t in types {
+                let Some(&(_, type_item)) = subs.types.iter().find(|(n, _)| n == t) else {
+                    if let Some((_, span)) = fn_name(*item) {
+                        self.error(span, format!("`{t}` is not a subroutine type declared before"), "unknown subroutine type");
+                    }
+                    continue;
+                };
+                if signature(*item) != signature(type_item)
+                    && let Some((name, span)) = fn_name(*item)
+                {
+                    self.error(span, format!("`{name}` does not have the signature of subroutine type `{t}`"), "parameters and return type must match");
+                }
+            }
+        }
+        for u in &subs.uniforms {
+            let of_type: Vec<usize> = subs.functions.iter().filter(|(_, ts)| ts.contains(&u.ty)).map(|(i, _)| *i).collect();
+            let wanted = choices.iter().find(|(un, _)| *un == u.name.as_str()).map(|(_, f)| f.as_str());
+            let chosen = match wanted {
+                Some(f) => match of_type.iter().find(|&&i| fn_name(i).is_some_and(|(n, _)| n == f)) {
+                    Some(&i) => Some(i),
+                    None => {
+                        let names: Vec<String> = of_type.iter().filter_map(|&i| fn_name(i).map(|(n, _)| format!("`{n}`"))).collect();
+                        self.error(
+                            u.span,
+                            format!("`{f}` is not a function of subroutine type `{}`, which `{}` has", u.ty, u.name),
+                            format!("choose one of {}", if names.is_empty() { "none: no function has that type".to_string() } else { names.join(", ") }),
+                        );
+                        // Calls still resolve (to the first), so nothing else is reported.
+                        of_type.first().copied()
+                    }
+                },
+                None => {
+                    let first = of_type.first().copied();
+                    match first.and_then(fn_name) {
+                        Some((n, _)) => {
+                            let w = Diagnostic::warning(format!(
+                                "subroutine uniform `{}` is not set: it calls `{n}`, the first function of type `{}`",
+                                u.name, u.ty
+                            ))
+                            .at(self.file, u.span, "no function chosen")
+                            .note("GL leaves an unset subroutine uniform undefined; choose one in the scene's [subroutines] table");
+                            self.diags.push(w);
+                        }
+                        None => self.error(u.span, format!("no function has subroutine type `{}`", u.ty), "declare one with `subroutine(T)`"),
+                    }
+                    first
+                }
+            };
+            if let Some(i) = chosen {
+                let n: &'a str = self.intern(&u.name);
+                self.subroutine_choice.insert(n, i);
+            }
+        }
+    }
+
     fn intern(&self, name: &str) -> &'a str {
         self.toks.iter().find(|t| t.text == name).map_or("", |t| t.text)
     }
@@ -389,7 +482,16 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         self.scope.clear();
         self.marks.clear();
         self.returns = 0;
+        let first_local = self.out.locals.len();
         self.stmt(body);
+        // Implicitly sized locals that nothing sized.
+        let unsized_locals: Vec<(String, Span)> = (first_local..self.out.locals.len())
+            .filter(|&i| self.out.implicit_locals.contains(&(i as u32)))
+            .filter_map(|i| self.out.locals.get(i).filter(|l| matches!(l.ty, GlType::Array(_, 0))).map(|l| (l.name.to_string(), l.span)))
+            .collect();
+        for (name, span) in unsized_locals {
+            self.error(span, format!("`{name}` needs an array size (or an initializer that gives one)"), "unsized array, never indexed with a constant");
+        }
         if *ret != GlType::Void && self.returns == 0 {
             let (name, span) = match &self.parsed.items[item] {
                 Item::Function { name, name_span, .. } => (name.to_string(), *name_span),
@@ -433,13 +535,26 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             }
             StmtKind::If { cond, then, els } => {
                 self.condition_expr(cond, "`if`");
+                let constant = match self.const_value(cond).and_then(|v| v.data.first().copied()) {
+                    Some(Num::B(b)) => Some(b),
+                    _ => None,
+                };
+                let outer = self.dead_branch;
+                if constant == Some(false) && outer.is_none() {
+                    self.dead_branch = Some(then);
+                }
                 self.open();
                 self.stmt(then);
                 self.close();
+                self.dead_branch = outer;
                 if let Some(e) = els {
+                    if constant == Some(true) && outer.is_none() {
+                        self.dead_branch = Some(e);
+                    }
                     self.open();
                     self.stmt(e);
                     self.close();
+                    self.dead_branch = outer;
                 }
             }
             StmtKind::Switch { selector, body } => {
@@ -719,9 +834,16 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 _ => None,
             };
             let ty = self.apply_dims(base.clone(), &v.dims, init_len);
+            let mut implicit = false;
             let ty = match ty {
                 Some(GlType::Array(e, 0)) => match init_len {
                     Some(k) => Some(GlType::Array(e, k)),
+                    // GLSL 1.10 section 4.1.9: an array declared without a size is sized by
+                    // the constant indices it is used with, or by a redeclaration.
+                    None if !decl.is_const && !matches!(*e, GlType::Array(..)) => {
+                        implicit = true;
+                        Some(GlType::Array(e, 0))
+                    }
                     None => {
                         self.error(v.span, format!("`{n}` needs an array size (or an initializer that gives one)"), "unsized array");
                         Some(GlType::Array(e, 1))
@@ -750,7 +872,30 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 self.error(v.span, format!("`{n}` cannot have type `void`"), "void variable");
             }
             let id = self.out.locals.len() as u32;
-            self.out.locals.push(Local { name: n, ty: ty.unwrap_or(GlType::Void), is_const: decl.is_const, value, span: v.span });
+            let ty = ty.unwrap_or(GlType::Void);
+            // A redeclaration of an implicitly sized local in its own scope gives its size.
+            let start = self.marks.last().copied().unwrap_or(0);
+            let earlier = self.scope[start..].iter().rev().find(|(name, _)| *name == n).map(|(_, sym)| *sym);
+            if let Some(Sym::Local(prev)) = earlier
+                && self.out.implicit_locals.contains(&prev)
+                && let (GlType::Array(new_elem, size), Some(GlType::Array(old_elem, used))) = (&ty, self.out.locals.get(prev as usize).map(|l| &l.ty))
+                && new_elem == old_elem
+                && *size > 0
+            {
+                if *size < *used {
+                    self.error(v.span, format!("`{n}` is redeclared with {size} elements, but element {} is used", used - 1), "too small");
+                }
+                let sized = ty.clone();
+                self.out.locals.push(Local { name: n, ty, is_const: decl.is_const, value, span: v.span });
+                self.out.locals[prev as usize].ty = sized;
+                self.out.implicit_locals.remove(&prev);
+                self.out.redeclared.insert(id, prev);
+                continue;
+            }
+            if implicit {
+                self.out.implicit_locals.insert(id);
+            }
+            self.out.locals.push(Local { name: n, ty, is_const: decl.is_const, value, span: v.span });
             self.declare(n, Sym::Local(id), self.tok_span(v.name));
         }
     }
@@ -894,6 +1039,11 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 let t = self.expr(base)?;
                 if self.version < 120 {
                     self.error(ex.span, "`.length()` needs GLSL 1.20", "length");
+                }
+                if let Ref::Local(id) = self.out.reference(base)
+                    && self.out.implicit_locals.contains(&id)
+                {
+                    self.error(ex.span, "`.length()` of an array declared without a size", "its size is not known here: declare it with one");
                 }
                 match t {
                     GlType::Array(..) => self.set(e, Some(GlType::INT), Ref::None),
@@ -1081,6 +1231,26 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 *slot = (*slot).max(n);
             }
         }
+        // An implicitly sized local grows to the largest constant index used on it.
+        if let Ref::Local(id) = self.out.reference(base)
+            && self.out.implicit_locals.contains(&id)
+        {
+            match constant {
+                Some(k) if (0..65536).contains(&k) => {
+                    if let Some(GlType::Array(el, n)) = self.out.locals.get_mut(id as usize).map(|l| &mut l.ty) {
+                        let _ = el;
+                        *n = (*n).max(k as u32 + 1);
+                    }
+                }
+                Some(k) => self.error(self.span(index), format!("index {k} is out of bounds"), "out of bounds"),
+                None => self.error(
+                    self.span(index),
+                    "an array declared without a size can be indexed only with a constant integral expression",
+                    "not constant: give the array a size",
+                ),
+            }
+            return self.set(e, Some(elem), Ref::None);
+        }
         if let Some(k) = constant
             && (k < 0 || (len > 0 && k >= i64::from(len)))
         {
@@ -1260,6 +1430,22 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         let mut candidates: Vec<(usize, GlType, Ref, Vec<Dir>)> = Vec::new();
         let mut arity_ok = false;
         let visible = self.visible_items;
+        // A subroutine uniform calls the function chosen for it (wherever it is declared).
+        if let Some(&item) = self.subroutine_choice.get(name)
+            && let Some(Item::Function { params, ret_ty, .. }) = self.parsed.items.get(item)
+        {
+            let dirs: Vec<Dir> = params.iter().map(|p| dir_of(self.toks, &p.quals)).collect();
+            if params.len() == tys.len()
+                && let Some(c) = cost(tys, params.iter().map(|p| &p.ty).zip(dirs.iter().copied()), self.version)
+            {
+                candidates.push((c, ret_ty.clone(), Ref::UserCall(item as u32), dirs));
+                arity_ok = true;
+            } else {
+                let want: Vec<String> = params.iter().map(|p| p.ty.to_string()).collect();
+                self.error(span, format!("subroutine `{name}` takes ({}), and is called with other arguments", want.join(", ")), "wrong arguments");
+                return self.set(e, None, Ref::None);
+            }
+        }
         if let Some(list) = self.functions.get(name) {
             for f in list.iter().filter(|f| f.item < visible) {
                 if f.params.len() != tys.len() {
@@ -1354,7 +1540,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         if let Ref::UserCall(callee) = r
             && matches!(self.parsed.items.get(callee as usize), Some(Item::Function { block: None, .. }))
         {
-            self.prototype_calls.push((callee as usize, span));
+            self.prototype_calls.push((callee as usize, span, self.dead_branch));
         }
         self.set(e, Some(ret), r)
     }
@@ -1389,7 +1575,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                         self.version >= 120
                             && !n.starts_with("texture")
                             && !n.starts_with("shadow")
-                            && !matches!(n, "dFdx" | "dFdy" | "fwidth" | "noise1" | "noise2" | "noise3" | "noise4" | "ftransform")
+                            && !matches!(n, "noise1" | "noise2" | "noise3" | "noise4" | "ftransform")
                     }
                     _ => false,
                 };
