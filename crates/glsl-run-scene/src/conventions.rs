@@ -674,7 +674,7 @@ impl<'a> Conventions<'a> {
         let target = plain(name);
         // A misspelling keeps the name's shape: `light.intensity` is no `LightIntensity`.
         let segments = |s: &str| s.matches('.').count();
-        let limit = (target.chars().count() / 4).clamp(1, 3);
+        let limit = (target.chars().count() / 5).clamp(1, 3);
         let mut best: Option<(usize, String, &str)> = None;
         for f in &self.families {
             for rule in &f.uniforms {
