@@ -3,18 +3,21 @@
 //!
 //! [`Scene::parse`] reads the file (unknown keys and bad values are errors naming the file, the
 //! key and the line); [`Scene::default_scene`] is the built-in lit sphere. [`fill`] turns a scene
-//! into values for a program's active uniforms (by the conventions of the lecture's programs and
-//! of legacy GLSL) and [`attributes`] into vertex data (by the usual attribute names). This crate
-//! knows the reflection, not the GPU.
+//! into values for a program's active uniforms and [`attributes`] into vertex data, both by the
+//! naming conventions of `conventions/*.toml` (the lecture's, the cookbook's, LearnOpenGL's,
+//! ogldev's, opengl-tutorial.org's) and the scene's own `conventions` file. This crate knows the
+//! reflection, not the GPU.
 //!
 //! Scenes come from people who may be hostile: everything that sizes an allocation (window,
 //! textures, mesh tessellation, `.obj` files) is bounded when the scene is parsed or the file is
 //! loaded, with checked arithmetic, and every float must be finite (TOML has `inf` and `nan`).
 
+mod conventions;
 mod fill;
 pub mod mesh;
 
-pub use fill::{FillReport, Filled, Value, attributes, fill, mesh_of};
+pub use conventions::{Conventions, Family, MAX_CONVENTIONS_BYTES, Space, Stream, shipped as shipped_conventions};
+pub use fill::{FillReport, Filled, Unfilled, Value, attributes, fill, mesh_of};
 
 use glam::{Mat3, Mat4, Vec3, Vec4};
 use serde::Deserialize;
@@ -26,6 +29,8 @@ pub enum SceneError {
     Read { path: String, source: std::io::Error },
     #[error("{path}: {message}")]
     Invalid { path: String, message: String },
+    #[error("internal error: {0}")]
+    Internal(String),
 }
 
 /// The largest window or texture width or height: WebGPU's default `max_texture_dimension_2d`,
@@ -316,14 +321,18 @@ fn d_fog_color() -> [f32; 3] {
     [0.6, 0.6, 0.65]
 }
 
-/// A texture for a unit: a checkerboard or a PNG file.
-#[derive(Clone, Debug, Deserialize)]
+/// A texture for a unit: a checkerboard or a PNG file; a cube map of six PNG files or a
+/// generated sky.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct TextureSpec {
     pub unit: u32,
-    /// checkerboard or png.
+    /// checkerboard, png, cube (six `paths`: +X, -X, +Y, -Y, +Z, -Z) or sky.
     pub kind: String,
     pub path: Option<PathBuf>,
+    /// For `cube`: the six faces, square PNGs of one size, each read top row first (row 0 at
+    /// t = 0, as GL and WebGPU address cube faces, and as skybox images are drawn).
+    pub paths: Option<Vec<PathBuf>>,
     pub size: Option<[u32; 2]>,
     pub squares: Option<u32>,
     pub colors: Option<[[f32; 4]; 2]>,
@@ -356,40 +365,97 @@ pub struct Scene {
     /// a value every vertex gets (`aTangent = [1, 0, 0]`, `MaterialId = 2`).
     #[serde(default)]
     pub attributes: toml::Table,
+    /// A course's own naming conventions (a file, or several, relative to the scene), searched
+    /// before the shipped ones: `conventions = "my-course.toml"`.
+    #[serde(default)]
+    pub conventions: Option<OneOrMore>,
+    /// The `conventions` files, read when the scene is.
+    #[serde(skip)]
+    pub conventions_loaded: Vec<Family>,
+    /// Uniforms from the command line (`--set NAME=VALUE`), over `[uniforms]`.
+    #[serde(skip)]
+    pub set: toml::Table,
+    /// The file had no `[[light]]`: it has the built-in scene's light.
+    #[serde(skip)]
+    pub light_defaulted: bool,
     /// Where the scene came from (for messages) and what relative paths are relative to.
     #[serde(skip)]
     pub source: Option<PathBuf>,
+}
+
+/// One path or a list of them.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(untagged)]
+pub enum OneOrMore {
+    One(PathBuf),
+    More(Vec<PathBuf>),
+}
+
+impl OneOrMore {
+    pub fn paths(&self) -> &[PathBuf] {
+        match self {
+            OneOrMore::One(p) => std::slice::from_ref(p),
+            OneOrMore::More(v) => v,
+        }
+    }
+}
+
+/// The built-in scene's texture: a checkerboard on unit 0.
+pub fn default_texture() -> TextureSpec {
+    TextureSpec {
+        unit: 0,
+        kind: "checkerboard".into(),
+        path: None,
+        paths: None,
+        size: Some([256, 256]),
+        squares: Some(16),
+        colors: Some([[0.95, 0.95, 0.9, 1.0], [0.25, 0.3, 0.55, 1.0]]),
+        linear: true,
+        mipmaps: true,
+    }
+}
+
+/// The sky a cube sampler reads when the scene gives its unit no cube map: blue overhead, pale at
+/// the horizon, brown below, tinted red toward +x and blue toward +z (so a mirrored lookup shows).
+pub fn default_sky(unit: u32) -> TextureSpec {
+    TextureSpec {
+        unit,
+        kind: "sky".into(),
+        path: None,
+        paths: None,
+        size: Some([64, 64]),
+        squares: None,
+        colors: Some([[0.25, 0.45, 0.85, 1.0], [0.85, 0.9, 0.95, 1.0]]),
+        linear: true,
+        mipmaps: false,
+    }
+}
+
+/// The built-in scene's light: white, directional, from the upper right front.
+pub fn default_light() -> Light {
+    Light {
+        kind: "directional".into(),
+        enabled: true,
+        color: [1.0, 1.0, 1.0],
+        ambient: [0.15, 0.15, 0.15],
+        direction: Some([0.5, 0.6, 1.0]),
+        position: None,
+        constant: 1.0,
+        linear: 0.0,
+        quadratic: 0.0,
+        spot_direction: None,
+        spot_cutoff: None,
+        spot_exponent: 0.0,
+    }
 }
 
 impl Scene {
     /// The built-in scene: a lit sphere, one directional light, a camera.
     pub fn default_scene() -> Scene {
         Scene {
-            lights: vec![Light {
-                kind: "directional".into(),
-                enabled: true,
-                color: [1.0, 1.0, 1.0],
-                ambient: [0.15, 0.15, 0.15],
-                direction: Some([0.5, 0.6, 1.0]),
-                position: None,
-                constant: 1.0,
-                linear: 0.0,
-                quadratic: 0.0,
-                spot_direction: None,
-                spot_cutoff: None,
-                spot_exponent: 0.0,
-            }],
+            lights: vec![default_light()],
             // Texture unit 0 holds a checkerboard, so textured programs show their texturing.
-            textures: vec![TextureSpec {
-                unit: 0,
-                kind: "checkerboard".into(),
-                path: None,
-                size: Some([256, 256]),
-                squares: Some(16),
-                colors: Some([[0.95, 0.95, 0.9, 1.0], [0.25, 0.3, 0.55, 1.0]]),
-                linear: true,
-                mipmaps: true,
-            }],
+            textures: vec![default_texture()],
             ..Scene::default()
         }
     }
@@ -403,12 +469,21 @@ impl Scene {
         Scene::parse(&text, path)
     }
 
-    /// Parses scene TOML; `path` names it in errors and anchors relative paths.
+    /// Parses scene TOML; `path` names it in errors and anchors relative paths. A scene without
+    /// `[[light]]` gets the built-in scene's light; its `conventions` files are read here.
     pub fn parse(text: &str, path: &Path) -> Result<Scene, SceneError> {
         let invalid = |message: String| SceneError::Invalid { path: path.display().to_string(), message };
         let mut s: Scene = toml::from_str(text).map_err(|e| invalid(e.to_string().trim_end().to_string()))?;
         s.source = Some(path.to_path_buf());
         s.validate().map_err(invalid)?;
+        if s.lights.is_empty() {
+            s.lights.push(default_light());
+            s.light_defaulted = true;
+        }
+        for rel in s.conventions.as_ref().map(OneOrMore::paths).unwrap_or_default() {
+            let family = Family::load(&s.resolve(rel)).map_err(|e| invalid(format!("`conventions` = \"{}\": {e}", rel.display())))?;
+            s.conventions_loaded.push(family);
+        }
         Ok(s)
     }
 
@@ -467,10 +542,19 @@ impl Scene {
         }
         for (i, t) in self.textures.iter().enumerate() {
             match t.kind.as_str() {
-                "checkerboard" => {}
+                "checkerboard" | "sky" => {}
                 "png" if t.path.is_none() => return Err(format!("`texture[{i}].path` is required for a png texture")),
                 "png" => {}
-                k => return Err(format!("`texture[{i}].kind` = \"{k}\" is not checkerboard or png")),
+                "cube" if t.paths.as_ref().is_none_or(|p| p.len() != 6) => {
+                    return Err(format!("`texture[{i}].paths` must name six PNG files for a cube texture (+X, -X, +Y, -Y, +Z, -Z)"));
+                }
+                "cube" => {}
+                k => return Err(format!("`texture[{i}].kind` = \"{k}\" is not checkerboard, png, cube or sky")),
+            }
+            if let (Some([w, h]), "sky") = (t.size, t.kind.as_str())
+                && w != h
+            {
+                return Err(format!("`texture[{i}].size` of a sky must be square (a cube map's faces are), found [{w}, {h}]"));
             }
             if t.unit >= TEXTURE_UNITS {
                 return Err(format!("`texture[{i}].unit` must be 0..{}, found {}", TEXTURE_UNITS - 1, t.unit));
@@ -546,12 +630,83 @@ impl Scene {
         }
     }
 
+    /// `--set NAME=VALUE`: a uniform by its GL name (`Lights[2].color=1,0,0`, `Shininess=64`,
+    /// `useTexture=true`, a sampler's unit `tex=1`), over `[uniforms]`. A value is numbers or
+    /// booleans separated by commas, optionally in brackets.
+    pub fn set_uniform(&mut self, assignment: &str) -> Result<(), String> {
+        let (name, value) = assignment.split_once('=').ok_or_else(|| format!("--set {assignment}: expected NAME=VALUE, e.g. Lights[2].color=1,0,0"))?;
+        let name = name.trim();
+        if name.is_empty() {
+            return Err(format!("--set {assignment}: the uniform's name is empty"));
+        }
+        let inner = value.trim().trim_start_matches('[').trim_end_matches(']');
+        let mut items = Vec::new();
+        for item in inner.split(',').map(str::trim) {
+            let v = match item {
+                "true" => toml::Value::Boolean(true),
+                "false" => toml::Value::Boolean(false),
+                _ => match (item.parse::<i64>(), item.parse::<f64>()) {
+                    (Ok(i), _) => toml::Value::Integer(i),
+                    (_, Ok(f)) if f.is_finite() => toml::Value::Float(f),
+                    _ => return Err(format!("--set {assignment}: `{item}` is not a finite number or a boolean")),
+                },
+            };
+            items.push(v);
+        }
+        let value = if items.len() == 1 { items.remove(0) } else { toml::Value::Array(items) };
+        self.set.insert(name.to_string(), value);
+        Ok(())
+    }
+
+    /// The textures a program is drawn with, and what was given by default: the scene's
+    /// `[[texture]]`s; a scene with none gives unit 0 the built-in scene's checkerboard when only
+    /// float 2D samplers read it (any other would not sample it); a unit only cube samplers read
+    /// that holds no texture, or the built-in checkerboard, gets a generated sky.
+    pub fn textures_for(&self, r: &glsl_run_front::Reflection) -> (Vec<TextureSpec>, Vec<String>) {
+        // The unit a sampler reads: its value in [uniforms] or --set, else the program's.
+        let unit_of = |t: &glsl_run_front::Texture| {
+            let given = self.set.get(&t.name).or_else(|| self.uniforms.get(&t.name)).and_then(toml::Value::as_integer);
+            given.and_then(|u| u32::try_from(u).ok()).unwrap_or(t.unit)
+        };
+        let readers = |unit: u32| r.textures.iter().filter(move |t| unit_of(t) == unit);
+        let float = |t: &glsl_run_front::Texture, dim: &str| t.dimension == dim && t.sample_type == "float" && !t.multisampled;
+        let mut specs = self.textures.clone();
+        let mut notes = Vec::new();
+        if specs.is_empty() && readers(0).next().is_some() && readers(0).all(|t| float(t, "2d")) {
+            specs.push(default_texture());
+            notes.push("unit 0 holds the built-in scene's checkerboard (the scene has no [[texture]])".to_string());
+        }
+        let mut units: Vec<u32> = r.textures.iter().map(unit_of).collect();
+        units.sort_unstable();
+        units.dedup();
+        for unit in units {
+            if !readers(unit).all(|t| float(t, "cube")) {
+                continue;
+            }
+            let here = specs.iter().position(|s| s.unit == unit);
+            if here.is_some_and(|i| specs[i] != default_texture()) {
+                continue;
+            }
+            specs.retain(|s| s.unit != unit);
+            specs.push(default_sky(unit));
+            let names: Vec<&str> = readers(unit).map(|t| t.name.as_str()).collect();
+            notes.push(format!("unit {unit} holds a generated sky for `{}` (no cube map on that unit)", names.join("`, `")));
+        }
+        (specs, notes)
+    }
+
     /// A path from the scene file, made relative to the scene's folder.
     pub fn resolve(&self, p: &Path) -> PathBuf {
         match self.source.as_ref().and_then(|s| s.parent()) {
             Some(dir) if p.is_relative() => dir.join(p),
             _ => p.to_path_buf(),
         }
+    }
+
+    /// The rotation part of the model matrix (`mesh.rotate`).
+    pub fn model_rotation(&self) -> Mat4 {
+        let r = Vec3::from(self.mesh.rotate) * (std::f32::consts::PI / 180.0);
+        Mat4::from_rotation_z(r.z) * Mat4::from_rotation_y(r.y) * Mat4::from_rotation_x(r.x)
     }
 
     /// Model, view and projection matrices (GL conventions: right-handed, clip z in [-1, 1]).
@@ -688,6 +843,36 @@ mod tests {
         }
         let e = error("[camera]\nkind = \"orthographic\"\nheight = 0\n");
         assert!(e.contains("`camera.height` must be > 0"), "{e}");
+    }
+
+    #[test]
+    fn cube_textures_need_six_faces_and_cube_samplers_get_a_sky() {
+        let e = error("[[texture]]\nunit = 0\nkind = \"cube\"\npaths = [\"a.png\"]\n");
+        assert!(e.contains("`texture[0].paths` must name six PNG files"), "{e}");
+        let e = error("[[texture]]\nunit = 0\nkind = \"sky\"\nsize = [64, 32]\n");
+        assert!(e.contains("must be square"), "{e}");
+        let e = error("[[texture]]\nunit = 0\nkind = \"skybox\"\n");
+        assert!(e.contains("is not checkerboard, png, cube or sky"), "{e}");
+        let reflect = |fs: &str| {
+            let vs = "#version 330\nin vec3 p;\nout vec3 d;\nvoid main() { d = p; gl_Position = vec4(p, 1.0); }\n";
+            let files = [glsl_run_front::SourceFile::new("t.vert", vs.to_string()), glsl_run_front::SourceFile::new("t.frag", fs.to_string())];
+            glsl_run_front::translate(&files, &[(glsl_run_front::Stage::Vertex, 0), (glsl_run_front::Stage::Fragment, 1)]).map(|t| t.reflection).unwrap()
+        };
+        let cube = reflect("#version 330\nin vec3 d;\nuniform samplerCube sky;\nout vec4 c;\nvoid main() { c = texture(sky, d); }\n");
+        // The built-in scene's checkerboard on unit 0 makes way for a sky; a scene's cube map stays.
+        let (specs, notes) = Scene::default_scene().textures_for(&cube);
+        assert_eq!(specs, [default_sky(0)]);
+        assert!(notes[0].contains("generated sky for `sky`"), "{notes:?}");
+        let given = Scene::parse("[[texture]]\nunit = 0\nkind = \"sky\"\nsize = [8, 8]\n", Path::new("s.toml")).unwrap();
+        assert_eq!(given.textures_for(&cube), (given.textures.clone(), vec![]));
+        // A 2D sampler on a scene without textures gets the checkerboard; a cube on unit 3 a sky.
+        let both = reflect(
+            "#version 330\nin vec3 d;\nuniform sampler2D a;\nuniform samplerCube b;\nout vec4 c;\nvoid main() { c = texture(a, d.xy) + texture(b, d); }\n",
+        );
+        let mut s = Scene::parse("", Path::new("s.toml")).unwrap();
+        s.set_uniform("b=3").unwrap();
+        let (specs, notes) = s.textures_for(&both);
+        assert_eq!(specs, [default_texture(), default_sky(3)], "{notes:?}");
     }
 
     #[test]
