@@ -44,14 +44,6 @@ const KNOWN: &[(&str, &str)] = &[
         "sem-clip-distance-vertex-only",
         "OpenGL FAILs, glsl-run PASSes: GL clips by gl_ClipDistance[i] only while GL_CLIP_DISTANCEi is enabled (GL 3.0 section 2.17) and the file enables none; Mesa 22.3's llvmpipe clips by every distance the vertex shader writes",
     ),
-    (
-        "fixme-sem-uniform-struct-mat2",
-        "glsl-run FAILs, OpenGL PASSes: mat2/mat3x2 members of a struct are refused: \"`mat2` member `m` of struct `S` is not supported\" (naga lays every struct out as std140, gfx-rs/wgpu#4376)",
-    ),
-    (
-        "fixme-sem-varying-struct-mat2",
-        "glsl-run FAILs, OpenGL PASSes: mat2/mat3x2 members of a struct are refused: \"`mat2` member `m` of struct `V` is not supported\" (naga lays every struct out as std140, gfx-rs/wgpu#4376)",
-    ),
 ];
 
 fn known(id: &str) -> Option<&'static str> {

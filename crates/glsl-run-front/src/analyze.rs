@@ -126,19 +126,6 @@ pub(crate) fn analyze<'a>(
 
 fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
     let file = s.file;
-    // Structs naga cannot lay out.
-    for item in &s.parsed.items {
-        if let Item::Struct { name, members, .. } = item {
-            for m in members {
-                if let GlType::Matrix { rows: 2, .. } = m.ty.base() {
-                    let d = Diagnostic::error(format!("`{}` member `{}` of struct `{name}` is not supported", m.ty.base(), m.name))
-                        .at(file, m.span, "2-row matrix in a struct")
-                        .note("naga lays out every struct as std140 and cannot place matCx2 there (gfx-rs/wgpu#4376); store the columns as vec2 members, or use the matrix outside a struct");
-                    diags.push(d);
-                }
-            }
-        }
-    }
     let mut bodies: Vec<Range<usize>> = Vec::new();
     let mut hidden: Vec<Name> = Vec::new();
     for item in &s.parsed.items {

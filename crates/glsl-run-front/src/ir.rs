@@ -164,6 +164,8 @@ impl Ctx<'_> {
             GlType::Scalar(Scalar::Bool) => (self.ty(TypeInner::Scalar(naga::Scalar::U32)), BOOL),
             GlType::Vector(Scalar::Bool, n) => (self.ty(TypeInner::Vector { size: vsize(*n)?, scalar: naga::Scalar::U32 }), BOOL),
             GlType::Scalar(_) | GlType::Vector(..) => (orig, SAME),
+            // A struct member declared `matCx4` for a `matCx2` (`rewrite.rs`): already std140's.
+            GlType::Matrix { rows: 2, .. } if matches!(self.module.types[orig].inner, TypeInner::Matrix { rows: VectorSize::Quad, .. }) => (orig, SAME),
             GlType::Matrix { cols, rows: 2, .. } => {
                 let v4 = self.ty(TypeInner::Vector { size: VectorSize::Quad, scalar: naga::Scalar::F32 });
                 let n = NonZeroU32::new(u32::from(*cols)).ok_or("empty matrix")?;

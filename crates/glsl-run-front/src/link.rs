@@ -716,12 +716,22 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
             match item {
                 Item::Var { quals, decls: ds, .. } if dir_ok(quals.storage()) => {
                     for d in ds {
-                        if let GlType::Struct(_) = d.ty.base() {
-                            let e = Diagnostic::error(format!("varying `{}` is a struct, which is not supported", d.name)).at(
+                        if let GlType::Struct(_) = d.ty.base()
+                            && s.version.number < 150
+                        {
+                            let e = Diagnostic::error(format!("varying `{}` is a struct, which needs GLSL 1.50", d.name)).at(
                                 s.file,
                                 d.span,
-                                "use an interface block or separate varyings",
+                                "struct inputs and outputs are GLSL 1.50's",
                             );
+                            diags.push(e);
+                            continue;
+                        }
+                        if let GlType::Struct(_) = d.ty.base()
+                            && d.ty.contains_bool(&s.parsed.structs)
+                        {
+                            let e =
+                                Diagnostic::error(format!("varying `{}` is a struct holding a bool", d.name)).at(s.file, d.span, "GLSL forbids bool varyings");
                             diags.push(e);
                             continue;
                         }

@@ -581,6 +581,8 @@ impl<'a> Planner<'_, 'a> {
             }
             ExprKind::Call { callee, args } => {
                 children.extend(ast.list(args).iter().copied());
+                // A struct with `matCx2` members stored as `matCx4`: those arguments converted.
+                needs |= padded_members(self.src, e).is_some();
                 match (callee, self.checked.reference(e)) {
                     (Callee::Name(tok), Ref::BuiltinCall(sig)) => {
                         let name = self.src.toks[tok as usize].text;
@@ -629,11 +631,14 @@ impl<'a> Planner<'_, 'a> {
             ExprKind::Index(b, i) => {
                 children.push(b);
                 children.push(i);
+                needs |= padded_matrix(self.src, e).is_some();
                 // `v.zyx[i]`: naga writes through no indexed swizzle (and reads are the same).
                 needs |= matches!(self.checked.reference(b), Ref::Swizzle(..));
             }
             ExprKind::Field { base, .. } => {
                 children.push(base);
+                // A `matCx2` struct member, declared `matCx4` for naga: converted at each use.
+                needs |= padded_matrix(self.src, e).is_some() || padded_array(self.src, e).is_some();
                 // One component of a matrix column (`m[1].y`): naga writes through none (it
                 // reads them, and swizzles of several components are written by statements).
                 needs |= column_swizzle(ast, self.checked, e).is_some_and(|c| c.2 == 1);
@@ -812,6 +817,62 @@ impl<'a> Planner<'_, 'a> {
 
 /// `m[i].yx`, a swizzle of a matrix column: the column (the `Index` expression), the
 /// components and how many.
+/// A struct member (or an element of an array member) of type `matCx2`, which the printer
+/// declares as `matCx4` (see `rewrite.rs`): its number of columns.
+pub(crate) fn padded_matrix(src: &StageSrc<'_>, e: ExprId) -> Option<u8> {
+    let ast = &src.parsed.ast;
+    let Some(GlType::Matrix { cols, rows: 2, double: false }) = src.checked.ty(e) else { return None };
+    let mut member = e;
+    if let ExprKind::Index(b, _) = ast.expr(e).kind
+        && matches!(src.checked.ty(b), Some(GlType::Array(..)))
+    {
+        member = b;
+    }
+    let ExprKind::Field { base, .. } = ast.expr(member).kind else { return None };
+    let Ref::Member(k) = src.checked.reference(member) else { return None };
+    let Some(GlType::Struct(name)) = src.checked.ty(base) else { return None };
+    let def = src.parsed.structs.get(name)?;
+    matches!(def.members.get(usize::from(k))?.ty.base(), GlType::Matrix { rows: 2, .. }).then_some(*cols)
+}
+
+/// How a `matCx2` struct member is stored: its columns, and its length if it is an array.
+pub(crate) type Padded = (u8, Option<u32>);
+
+fn padded_type(ty: &GlType) -> Option<Padded> {
+    match ty {
+        GlType::Matrix { cols, rows: 2, double: false } => Some((*cols, None)),
+        GlType::Array(e, n) => match **e {
+            GlType::Matrix { cols, rows: 2, double: false } => Some((cols, Some(*n))),
+            _ => None,
+        },
+        _ => None,
+    }
+}
+
+/// A struct member that is an array of `matCx2` (stored as an array of `matCx4`), read or
+/// written whole: its columns and length.
+pub(crate) fn padded_array(src: &StageSrc<'_>, e: ExprId) -> Option<(u8, u32)> {
+    let ast = &src.parsed.ast;
+    let ExprKind::Field { base, .. } = ast.expr(e).kind else { return None };
+    let Ref::Member(k) = src.checked.reference(e) else { return None };
+    let Some(GlType::Struct(name)) = src.checked.ty(base) else { return None };
+    match padded_type(&src.parsed.structs.get(name)?.members.get(usize::from(k))?.ty)? {
+        (cols, Some(n)) => Some((cols, n)),
+        _ => None,
+    }
+}
+
+/// A constructor of a struct that has `matCx2` members: which arguments are converted.
+pub(crate) fn padded_members(src: &StageSrc<'_>, e: ExprId) -> Option<Vec<Option<Padded>>> {
+    let Some(GlType::Struct(name)) = src.checked.ty(e) else { return None };
+    if src.checked.reference(e) != Ref::Construct {
+        return None;
+    }
+    let def = src.parsed.structs.get(name)?;
+    let members: Vec<Option<Padded>> = def.members.iter().map(|m| padded_type(&m.ty)).collect();
+    members.iter().any(Option::is_some).then_some(members)
+}
+
 pub(crate) fn column_swizzle(ast: &Ast, checked: &Checked<'_>, e: ExprId) -> Option<(ExprId, [u8; 4], u8)> {
     let ExprKind::Field { base, .. } = ast.expr(e).kind else { return None };
     let Ref::Swizzle(comps, n) = checked.reference(e) else { return None };

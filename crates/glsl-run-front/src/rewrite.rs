@@ -52,6 +52,9 @@ struct Emitter<'s, 'a, 'p, 'd> {
 
 /// One interface variable standing for (part of) a lowered varying.
 struct Lowered {
+    /// The private value is a `vec4` column of a `matCx4` standing for a `matCx2` struct
+    /// member; the interface variable its `vec2` (`.xy` out, `vec4(io, 0, 0)` in).
+    widen: bool,
     /// The private value, as GLSL: `TBN`, `vs_out . FragPos`, `vs_out . TBN [ 1 ]`.
     private: String,
     /// The interface variable.
@@ -93,7 +96,14 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                     self.p.out.t(name, *span);
                     self.p.out.t("{", *span);
                     for m in kept {
-                        self.p.range(m.ty_range.clone());
+                        if let GlType::Matrix { cols, rows: 2, double: false } = m.ty.base() {
+                            // naga lays every struct out as std140 and refuses matCx2 there
+                            // (gfx-rs/wgpu#4375): the member is a matCx4, whose columns have
+                            // std140's 16-byte stride; the printer converts at each use.
+                            self.p.out.t(&format!("mat{cols}x4"), m.span);
+                        } else {
+                            self.p.range(m.ty_range.clone());
+                        }
                         self.p.ident(&m.name, m.span);
                         self.p.range(m.arr.clone());
                         self.p.out.t(";", m.span);
@@ -172,6 +182,20 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                                 self.p.out.nl();
                                 let base = d.name.clone();
                                 self.lowered_columns(v, v.location, &base, &base, cols, rows, dir, d.span);
+                                continue;
+                            }
+                            if matches!(d.ty.base(), GlType::Struct(_) | GlType::Matrix { .. }) {
+                                // A struct varying (or an array of structs or matrices): a private
+                                // value, and one interface variable per leaf, copied in the wrappers.
+                                self.p.range(ty_range.clone());
+                                self.p.ident(&d.name, d.span);
+                                self.decl_dims(d);
+                                self.p.out.t(";", d.span);
+                                self.p.out.nl();
+                                let mut loc = v.location;
+                                let private =
+                                    if legacy::needs_rename(&d.name, self.p.src.version.number) { format!("{}_", d.name) } else { d.name.to_string() };
+                                self.leaf_varyings(v, None, &private, &format!("{}_glsl_run", d.name), &d.ty.clone(), &mut loc, dir, d.span);
                                 continue;
                             }
                             if matches!(d.ty.base(), GlType::Matrix { .. }) {
@@ -334,7 +358,7 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
             self.p.out.t(&io, span);
             self.p.out.t(";", span);
             self.p.out.nl();
-            self.lowered.push(Lowered { private: format!("{private} [ {c} ]"), io, span });
+            self.lowered.push(Lowered { widen: false, private: format!("{private} [ {c} ]"), io, span });
         }
     }
 
@@ -441,7 +465,30 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                 let members: Vec<(crate::types::Name, GlType)> =
                     self.p.src.parsed.structs.get(name).map(|d| d.members.iter().map(|m| (m.name.clone(), m.ty.clone())).collect()).unwrap_or_default();
                 for (mname, mty) in members {
-                    self.leaf_varyings(v, interp, &format!("{private} . {mname}"), &format!("{stem}_{mname}"), &mty, loc, dir, span);
+                    let (mprivate, mstem) = (format!("{private} . {mname}"), format!("{stem}_{mname}"));
+                    if let GlType::Matrix { cols, rows: 2, double: false } = mty.base() {
+                        // Stored as `matCx4` (see `Item::Struct`): each element's columns as vec2s.
+                        let elements: Vec<(String, String)> = match &mty {
+                            GlType::Array(_, n) => (0..*n).map(|k| (format!("{mprivate} [ {k} ]"), format!("{mstem}_{k}"))).collect(),
+                            _ => vec![(mprivate.clone(), mstem.clone())],
+                        };
+                        for (p, st) in elements {
+                            for c in 0..*cols {
+                                let io = format!("{st}_col{c}");
+                                self.layout_location(*loc, span);
+                                self.varying_quals(v, span);
+                                self.p.out.t(dir, span);
+                                self.p.out.t("vec2", span);
+                                self.p.out.t(&io, span);
+                                self.p.out.t(";", span);
+                                self.p.out.nl();
+                                self.lowered.push(Lowered { widen: true, private: format!("{p} [ {c} ]"), io, span });
+                                *loc += 1;
+                            }
+                        }
+                        continue;
+                    }
+                    self.leaf_varyings(v, interp, &mprivate, &mstem, &mty, loc, dir, span);
                 }
             }
             t => {
@@ -458,7 +505,7 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                 self.p.out.t(stem, span);
                 self.p.out.t(";", span);
                 self.p.out.nl();
-                self.lowered.push(Lowered { private: private.to_string(), io: stem.to_string(), span });
+                self.lowered.push(Lowered { widen: false, private: private.to_string(), io: stem.to_string(), span });
                 *loc += 1;
             }
         }
@@ -481,7 +528,11 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
         for l in &self.lowered {
             self.p.out.ts(&l.private, l.span);
             self.p.out.t("=", l.span);
-            self.p.out.t(&l.io, l.span);
+            if l.widen {
+                self.p.out.ts(&format!("vec4 ( {} , 0.0 , 0.0 )", l.io), l.span);
+            } else {
+                self.p.out.t(&l.io, l.span);
+            }
             self.p.out.t(";", l.span);
         }
         self.p.out.ts("glsl_run_main ( ) ;", span);
@@ -739,6 +790,9 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
             self.p.out.t(&l.io, l.span);
             self.p.out.t("=", l.span);
             self.p.out.ts(&l.private, l.span);
+            if l.widen {
+                self.p.out.ts(". xy", l.span);
+            }
             self.p.out.t(";", l.span);
         }
         self.p.out.ts("gl_Position . y = - gl_Position . y ; gl_Position . z = ( gl_Position . z + gl_Position . w ) * 0.5 ; }", span);

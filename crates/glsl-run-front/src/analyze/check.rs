@@ -758,6 +758,15 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 for (mty, mname, mdims) in &sd.members {
                     let mt = self.resolve_type(mty)?;
                     let mt = self.apply_dims(mt, mdims, None)?;
+                    if matches!(mt.base(), GlType::Matrix { rows: 2, .. }) {
+                        // Global structs' `matCx2` members are stored padded (`rewrite.rs`);
+                        // one declared in a body is printed as written, which naga refuses.
+                        self.error(
+                            self.tok_span(*mname),
+                            format!("`{}` member `{}` of a struct declared in a function is not supported", mt.base(), self.text(*mname)),
+                            "declare the struct at global scope",
+                        );
+                    }
                     members.push(Member { name: Name::new(self.text(*mname)), ty: mt });
                 }
                 let name = sd.name.map_or_else(|| format!("glsl_run_struct{k}"), |n| self.text(n).to_string());
