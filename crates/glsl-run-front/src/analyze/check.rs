@@ -1309,8 +1309,8 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
     }
 
     fn call(&mut self, e: ExprId, callee: Callee, args: List) -> Option<GlType> {
-        let arg_ids: Vec<ExprId> = self.ast.list(args).to_vec();
-        let arg_tys: Vec<Option<GlType>> = arg_ids.iter().map(|a| self.expr(*a)).collect();
+        let arg_ids: &[ExprId] = self.ast.list(args);
+        let arg_tys: smallvec::SmallVec<[Option<GlType>; 4]> = arg_ids.iter().map(|a| self.expr(*a)).collect();
         let span = self.span(e);
         let target = match callee {
             Callee::Type(t) => {
@@ -1336,16 +1336,16 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                     if arg_tys.iter().any(Option::is_none) {
                         return self.set(e, None, Ref::None);
                     }
-                    let tys: Vec<GlType> = arg_tys.into_iter().flatten().collect();
-                    return self.function_call(e, tok, &arg_ids, &tys);
+                    let tys: smallvec::SmallVec<[GlType; 4]> = arg_tys.into_iter().flatten().collect();
+                    return self.function_call(e, tok, arg_ids, &tys);
                 }
             }
         };
         if arg_tys.iter().any(Option::is_none) {
             return self.set(e, Some(target), Ref::Construct);
         }
-        let tys: Vec<GlType> = arg_tys.into_iter().flatten().collect();
-        if let Err(m) = self.constructor(&target, &arg_ids, &tys) {
+        let tys: smallvec::SmallVec<[GlType; 4]> = arg_tys.into_iter().flatten().collect();
+        if let Err(m) = self.constructor(&target, arg_ids, &tys) {
             self.error(span, m, format!("`{target}` constructor"));
         }
         self.set(e, Some(target), Ref::Construct)
@@ -1436,7 +1436,9 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         let name = self.text(tok);
         let span = self.span(e);
         // (exact, conversions, ret, reference, directions)
-        let mut candidates: Vec<(usize, GlType, Ref, Vec<Dir>)> = Vec::new();
+        // (cost in conversions, return type, what it calls); the directions are found once, for
+        // the one chosen.
+        let mut candidates: smallvec::SmallVec<[(usize, &GlType, Ref); 4]> = smallvec::SmallVec::new();
         let mut arity_ok = false;
         let visible = self.visible_items;
         // A subroutine uniform calls the function chosen for it (wherever it is declared).
@@ -1447,7 +1449,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             if params.len() == tys.len()
                 && let Some(c) = cost(tys, params.iter().map(|p| &p.ty).zip(dirs.iter().copied()), self.version)
             {
-                candidates.push((c, ret_ty.clone(), Ref::UserCall(item as u32), dirs));
+                candidates.push((c, ret_ty, Ref::UserCall(item as u32)));
                 arity_ok = true;
             } else {
                 let want: Vec<String> = params.iter().map(|p| p.ty.to_string()).collect();
@@ -1462,7 +1464,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 }
                 arity_ok = true;
                 if let Some(cost) = cost(tys, f.params.iter().map(|p| (&p.0, p.1)), self.version) {
-                    candidates.push((cost, f.ret.clone(), Ref::UserCall(f.item as u32), f.params.iter().map(|p| p.1).collect()));
+                    candidates.push((cost, f.ret, Ref::UserCall(f.item as u32)));
                 }
             }
         }
@@ -1476,8 +1478,8 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                     continue;
                 }
                 arity_ok = true;
-                let dirs: Vec<Dir> = (0..s.params.len()).map(|k| if s.outs & (1 << k) != 0 { Dir::Out } else { Dir::In }).collect();
-                let Some(c) = cost(tys, s.params.iter().zip(dirs.iter().copied()), self.version) else { continue };
+                let dirs = (0..s.params.len()).map(|k| if s.outs & (1 << k) != 0 { Dir::Out } else { Dir::In });
+                let Some(c) = cost(tys, s.params.iter().zip(dirs), self.version) else { continue };
                 let since = if self.bit_encoding && matches!(name, "floatBitsToInt" | "floatBitsToUint" | "intBitsToFloat" | "uintBitsToFloat") {
                     130
                 } else {
@@ -1492,15 +1494,15 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                     continue;
                 }
 
-                if candidates.iter().any(|(_, _, r, _)| matches!(r, Ref::UserCall(_))) && c == 0 {
+                if candidates.iter().any(|(_, _, r)| matches!(r, Ref::UserCall(_))) && c == 0 {
                     continue;
                 }
                 // `clamp(genType, genType, genType)` and `clamp(genType, float, float)` are
                 // one function when genType is `float`: the table lists it twice.
-                if candidates.iter().any(|(_, _, r, _)| matches!(r, Ref::BuiltinCall(o) if o.params == s.params)) {
+                if candidates.iter().any(|(_, _, r)| matches!(r, Ref::BuiltinCall(o) if o.params == s.params)) {
                     continue;
                 }
-                candidates.push((c, s.ret.clone(), Ref::BuiltinCall(s), dirs));
+                candidates.push((c, &s.ret, Ref::BuiltinCall(s)));
             }
         }
         if candidates.is_empty() {
@@ -1521,11 +1523,20 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             return self.set(e, None, Ref::None);
         }
         let best = candidates.iter().map(|c| c.0).min().unwrap_or(0);
-        let best_list: Vec<&(usize, GlType, Ref, Vec<Dir>)> = candidates.iter().filter(|c| c.0 == best).collect();
-        if best_list.len() > 1 && best > 0 && self.version < 400 {
+        let tied = candidates.iter().filter(|c| c.0 == best).count();
+        if tied > 1 && best > 0 && self.version < 400 {
             self.error(span, format!("the call of `{name}` is ambiguous: more than one overload takes these arguments after conversions"), "ambiguous");
         }
-        let (_, ret, r, dirs) = best_list[0].clone();
+        let Some(&(_, ret, r)) = candidates.iter().find(|c| c.0 == best) else { return self.set(e, None, Ref::None) };
+        let ret = ret.clone();
+        let dirs: smallvec::SmallVec<[Dir; 4]> = match r {
+            Ref::BuiltinCall(s) => (0..s.params.len()).map(|k| if s.outs & (1 << k) != 0 { Dir::Out } else { Dir::In }).collect(),
+            Ref::UserCall(item) => match self.parsed.items.get(item as usize) {
+                Some(Item::Function { params, .. }) => params.iter().map(|p| dir_of(self.toks, &p.quals)).collect(),
+                _ => smallvec::SmallVec::new(),
+            },
+            _ => smallvec::SmallVec::new(),
+        };
         // Deprecated in GLSL 1.30, removed from the core profile only in 4.20 (Mesa compiles
         // them under `#version 330 core`): a warning.
         if let Ref::BuiltinCall(s) = r

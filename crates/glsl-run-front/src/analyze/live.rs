@@ -105,7 +105,7 @@ pub(crate) fn liveness<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>) -> Opti
             graph.stmt(*body);
         }
     }
-    let mut live: HashSet<Value<'s>> = HashSet::default();
+    let mut live: HashSet<Value<'s>> = HashSet::with_capacity_and_hasher(graph.deps.len() + 8, Default::default());
     let mut work = vec![Value::Effect];
     for name in roots(src, outputs) {
         work.push(Value::Global(name));
@@ -186,7 +186,7 @@ fn roots<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>) -> Vec<&'s str> {
 struct Graph<'s, 'a> {
     src: &'s StageSrc<'a>,
     /// What each value was computed from (each write adds what it read and its control).
-    deps: HashMap<Value<'s>, Vec<Value<'s>>>,
+    deps: HashMap<Value<'s>, Values<'s>>,
     function: u32,
     /// The condition the statements being walked run under.
     control: Value<'s>,
@@ -402,10 +402,10 @@ impl<'s, 'a> Graph<'s, 'a> {
             }
             ExprKind::Field { base, .. } => self.read(base),
             ExprKind::Call { callee, args } => {
-                let args: Vec<ExprId> = ast.list(args).to_vec();
+                let args: &[ExprId] = ast.list(args);
                 match (callee, self.src.checked.reference(e)) {
-                    (Callee::Name(_), Ref::UserCall(f)) => self.user_call(f, &args),
-                    (Callee::Name(_), Ref::BuiltinCall(sig)) => self.builtin_call(sig, &args),
+                    (Callee::Name(_), Ref::UserCall(f)) => self.user_call(f, args),
+                    (Callee::Name(_), Ref::BuiltinCall(sig)) => self.builtin_call(sig, args),
                     _ => args.iter().flat_map(|&a| self.read(a)).collect(),
                 }
             }
