@@ -37,10 +37,6 @@ const SIZE: u32 = 128;
 const KNOWN: &[(&str, &str)] = &[
     ("corpus/point-sprite-particles", "gl_PointCoord on a triangle is undefined in GL; Mesa gives (0, 0), glsl-run the value of a one-pixel point, (0.5, 0.5)"),
     (
-        "fixme-sem-array-equality",
-        "glsl-run FAILs, OpenGL PASSes: `==`/`!=` on arrays works, but a struct with an array member cannot be constructed from an array value, `P(float[2](...), 3)`: naga lays the member out with std140's 16-byte stride (\"Composing 0's component type is not expected\")",
-    ),
-    (
         "sem-clip-distance-vertex-only",
         "OpenGL FAILs, glsl-run PASSes: GL clips by gl_ClipDistance[i] only while GL_CLIP_DISTANCEi is enabled (GL 3.0 section 2.17) and the file enables none; Mesa 22.3's llvmpipe clips by every distance the vertex shader writes",
     ),

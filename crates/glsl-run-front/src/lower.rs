@@ -581,8 +581,8 @@ impl<'a> Planner<'_, 'a> {
             }
             ExprKind::Call { callee, args } => {
                 children.extend(ast.list(args).iter().copied());
-                // A struct with `matCx2` members stored as `matCx4`: those arguments converted.
-                needs |= padded_members(self.src, e).is_some();
+                // A struct with members stored differently: those arguments converted.
+                needs |= stored_members(self.src, e).is_some();
                 match (callee, self.checked.reference(e)) {
                     (Callee::Name(tok), Ref::BuiltinCall(sig)) => {
                         let name = self.src.toks[tok as usize].text;
@@ -631,14 +631,14 @@ impl<'a> Planner<'_, 'a> {
             ExprKind::Index(b, i) => {
                 children.push(b);
                 children.push(i);
-                needs |= padded_matrix(self.src, e).is_some();
+                needs |= stored_value(self.src, e).is_some();
                 // `v.zyx[i]`: naga writes through no indexed swizzle (and reads are the same).
                 needs |= matches!(self.checked.reference(b), Ref::Swizzle(..));
             }
             ExprKind::Field { base, .. } => {
                 children.push(base);
-                // A `matCx2` struct member, declared `matCx4` for naga: converted at each use.
-                needs |= padded_matrix(self.src, e).is_some() || padded_array(self.src, e).is_some();
+                // A struct member stored differently (`Stored`): converted at each use.
+                needs |= stored_value(self.src, e).is_some() || stored_array(self.src, e).is_some();
                 // One component of a matrix column (`m[1].y`): naga writes through none (it
                 // reads them, and swizzles of several components are written by statements).
                 needs |= column_swizzle(ast, self.checked, e).is_some_and(|c| c.2 == 1);
@@ -817,59 +817,123 @@ impl<'a> Planner<'_, 'a> {
 
 /// `m[i].yx`, a swizzle of a matrix column: the column (the `Index` expression), the
 /// components and how many.
-/// A struct member (or an element of an array member) of type `matCx2`, which the printer
-/// declares as `matCx4` (see `rewrite.rs`): its number of columns.
-pub(crate) fn padded_matrix(src: &StageSrc<'_>, e: ExprId) -> Option<u8> {
-    let ast = &src.parsed.ast;
-    let Some(GlType::Matrix { cols, rows: 2, double: false }) = src.checked.ty(e) else { return None };
-    let mut member = e;
-    if let ExprKind::Index(b, _) = ast.expr(e).kind
-        && matches!(src.checked.ty(b), Some(GlType::Array(..)))
-    {
-        member = b;
-    }
-    let ExprKind::Field { base, .. } = ast.expr(member).kind else { return None };
-    let Ref::Member(k) = src.checked.reference(member) else { return None };
-    let Some(GlType::Struct(name)) = src.checked.ty(base) else { return None };
-    let def = src.parsed.structs.get(name)?;
-    matches!(def.members.get(usize::from(k))?.ty.base(), GlType::Matrix { rows: 2, .. }).then_some(*cols)
+/// How a struct member that naga cannot hold as GL lays it out is stored in the text naga gets
+/// (naga's GLSL frontend lays every struct out as std140: it refuses `matCx2` members, and gives
+/// scalar and 2-vector array members a 16-byte stride no value of their type has).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Stored {
+    /// `matCx2` as `matCx4` (std140's 16-byte columns).
+    Matrix { cols: u8 },
+    /// A scalar or 2-vector array element as a 4-vector (`float a[2]` as `vec4 a[2]`).
+    Widened { scalar: Scalar, comps: u8 },
 }
 
-/// How a `matCx2` struct member is stored: its columns, and its length if it is an array.
-pub(crate) type Padded = (u8, Option<u32>);
+impl Stored {
+    /// The type naga is given for one stored unit.
+    pub fn stored_type(self) -> String {
+        match self {
+            Stored::Matrix { cols } => format!("mat{cols}x4"),
+            Stored::Widened { scalar: Scalar::Int, .. } => "ivec4".into(),
+            Stored::Widened { scalar: Scalar::Uint, .. } => "uvec4".into(),
+            Stored::Widened { .. } => "vec4".into(),
+        }
+    }
 
-fn padded_type(ty: &GlType) -> Option<Padded> {
+    /// The GL type of one unit.
+    pub fn gl_type(self) -> String {
+        match self {
+            Stored::Matrix { cols } => format!("mat{cols}x2"),
+            Stored::Widened { scalar, comps: 1 } => GlType::Scalar(scalar).to_string(),
+            Stored::Widened { scalar, comps } => GlType::Vector(scalar, comps).to_string(),
+        }
+    }
+
+    /// What is written before and after a stored value to read the GL value.
+    pub fn unpack(self) -> (String, &'static str) {
+        match self {
+            Stored::Matrix { cols } => (format!("mat{cols}x2 ("), ")"),
+            Stored::Widened { comps: 1, .. } => ("(".into(), ") . x"),
+            Stored::Widened { .. } => ("(".into(), ") . xy"),
+        }
+    }
+
+    /// What is written before and after a GL value to store it (the padding 0).
+    pub fn pack(self) -> (String, &'static str) {
+        match self {
+            Stored::Matrix { cols } => (format!("mat{cols}x4 ("), ")"),
+            Stored::Widened { scalar, comps } => {
+                let suffix = match (scalar, comps) {
+                    (Scalar::Int, 1) => ", 0 , 0 , 0 )",
+                    (Scalar::Int, _) => ", 0 , 0 )",
+                    (Scalar::Uint, 1) => ", 0u , 0u , 0u )",
+                    (Scalar::Uint, _) => ", 0u , 0u )",
+                    (_, 1) => ", 0.0 , 0.0 , 0.0 )",
+                    _ => ", 0.0 , 0.0 )",
+                };
+                (format!("{} (", self.stored_type()), suffix)
+            }
+        }
+    }
+}
+
+/// How a struct member is stored: the unit, and the array length if it is an array of them.
+pub(crate) type StoredMember = (Stored, Option<u32>);
+
+/// How a struct member of GL type `ty` is stored (`None`: as written).
+pub(crate) fn stored_member(ty: &GlType) -> Option<StoredMember> {
+    let unit = |t: &GlType| match t {
+        GlType::Matrix { cols, rows: 2, double: false } => Some(Stored::Matrix { cols: *cols }),
+        _ => None,
+    };
     match ty {
-        GlType::Matrix { cols, rows: 2, double: false } => Some((*cols, None)),
-        GlType::Array(e, n) => match **e {
-            GlType::Matrix { cols, rows: 2, double: false } => Some((cols, Some(*n))),
+        GlType::Array(e, n) => match &**e {
+            GlType::Scalar(s @ (Scalar::Float | Scalar::Int | Scalar::Uint)) => Some((Stored::Widened { scalar: *s, comps: 1 }, Some(*n))),
+            GlType::Vector(s @ (Scalar::Float | Scalar::Int | Scalar::Uint), 2) => Some((Stored::Widened { scalar: *s, comps: 2 }, Some(*n))),
+            t => unit(t).map(|u| (u, Some(*n))),
+        },
+        t => unit(t).map(|u| (u, None)),
+    }
+}
+
+/// The member a field expression names, when it is stored differently (`stored_member`).
+fn stored_field(src: &StageSrc<'_>, e: ExprId) -> Option<StoredMember> {
+    let ExprKind::Field { base, .. } = src.parsed.ast.expr(e).kind else { return None };
+    let Ref::Member(k) = src.checked.reference(e) else { return None };
+    let Some(GlType::Struct(name)) = src.checked.ty(base) else { return None };
+    stored_member(&src.parsed.structs.get(name)?.members.get(usize::from(k))?.ty)
+}
+
+/// `e` is one stored unit: a `matCx2` member, or an element of a stored array member.
+pub(crate) fn stored_value(src: &StageSrc<'_>, e: ExprId) -> Option<Stored> {
+    match src.parsed.ast.expr(e).kind {
+        ExprKind::Field { .. } => match stored_field(src, e)? {
+            (u, None) => Some(u),
+            _ => None,
+        },
+        ExprKind::Index(b, _) => match stored_field(src, b)? {
+            (u, Some(_)) => Some(u),
             _ => None,
         },
         _ => None,
     }
 }
 
-/// A struct member that is an array of `matCx2` (stored as an array of `matCx4`), read or
-/// written whole: its columns and length.
-pub(crate) fn padded_array(src: &StageSrc<'_>, e: ExprId) -> Option<(u8, u32)> {
-    let ast = &src.parsed.ast;
-    let ExprKind::Field { base, .. } = ast.expr(e).kind else { return None };
-    let Ref::Member(k) = src.checked.reference(e) else { return None };
-    let Some(GlType::Struct(name)) = src.checked.ty(base) else { return None };
-    match padded_type(&src.parsed.structs.get(name)?.members.get(usize::from(k))?.ty)? {
-        (cols, Some(n)) => Some((cols, n)),
+/// `e` is a whole stored array member: its unit and length.
+pub(crate) fn stored_array(src: &StageSrc<'_>, e: ExprId) -> Option<(Stored, u32)> {
+    match stored_field(src, e)? {
+        (u, Some(n)) => Some((u, n)),
         _ => None,
     }
 }
 
-/// A constructor of a struct that has `matCx2` members: which arguments are converted.
-pub(crate) fn padded_members(src: &StageSrc<'_>, e: ExprId) -> Option<Vec<Option<Padded>>> {
+/// A constructor of a struct that has stored members: how each argument is converted.
+pub(crate) fn stored_members(src: &StageSrc<'_>, e: ExprId) -> Option<Vec<Option<StoredMember>>> {
     let Some(GlType::Struct(name)) = src.checked.ty(e) else { return None };
     if src.checked.reference(e) != Ref::Construct {
         return None;
     }
     let def = src.parsed.structs.get(name)?;
-    let members: Vec<Option<Padded>> = def.members.iter().map(|m| padded_type(&m.ty)).collect();
+    let members: Vec<Option<StoredMember>> = def.members.iter().map(|m| stored_member(&m.ty)).collect();
     members.iter().any(Option::is_some).then_some(members)
 }
 

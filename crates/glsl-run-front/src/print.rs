@@ -1053,39 +1053,52 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             self.out.ts(&text, self.ast().expr(e).span);
             return;
         }
-        // A `matCx2` struct member is stored as a `matCx4` (see `rewrite.rs`): read as its
-        // upper `matCx2` (GLSL's matrix-from-matrix constructor takes exactly that).
-        if let Some(cols) = lower::padded_matrix(self.src, e) {
+        // A struct member stored differently (`lower::Stored`, declared so in `rewrite.rs`):
+        // read as its GL value.
+        if let Some(unit) = lower::stored_value(self.src, e) {
             let span = self.ast().expr(e).span;
-            self.out.ts(&format!("mat{cols}x2 ("), span);
-            self.expr_node(e, false);
-            self.out.t(")", span);
+            let (before, after) = unit.unpack();
+            self.out.ts(&before, span);
+            self.stored_place(e);
+            self.out.ts(after, span);
             return;
         }
-        if let Some((cols, n)) = lower::padded_array(self.src, e) {
+        if let Some((unit, n)) = lower::stored_array(self.src, e) {
             let span = self.ast().expr(e).span;
-            self.convert_matrix_array(e, cols, n, "2", span);
+            self.out.ts(&format!("{} [ {n} ] (", unit.gl_type()), span);
+            let (before, after) = unit.unpack();
+            for k in 0..n {
+                if k > 0 {
+                    self.out.t(",", span);
+                }
+                self.out.ts(&before, span);
+                self.stored_place(e);
+                self.out.ts(&format!("[ {k} ]"), span);
+                self.out.ts(after, span);
+            }
+            self.out.t(")", span);
             return;
         }
         self.expr_node(e, operand);
     }
 
-    /// `( args )` of a constructor of a struct with `matCx2` members stored as `matCx4`, those
+    /// `( args )` of a constructor of a struct with members stored differently, those
     /// arguments converted; false (nothing written) for any other call.
-    fn padded_constructor_args(&mut self, e: ExprId, args: &[ExprId], span: Span) -> bool {
-        let Some(members) = lower::padded_members(self.src, e) else { return false };
+    fn stored_constructor_args(&mut self, e: ExprId, args: &[ExprId], span: Span) -> bool {
+        let Some(members) = lower::stored_members(self.src, e) else { return false };
         self.out.t("(", span);
         for (k, &a) in args.iter().enumerate() {
             if k > 0 {
                 self.out.t(",", span);
             }
             match members.get(k).copied().flatten() {
-                Some((cols, None)) => {
-                    self.out.ts(&format!("mat{cols}x4 ("), span);
+                Some((unit, None)) => {
+                    let (before, after) = unit.pack();
+                    self.out.ts(&before, span);
                     self.expr_top(a);
-                    self.out.t(")", span);
+                    self.out.ts(after, span);
                 }
-                Some((cols, Some(n))) => self.convert_matrix_array(a, cols, n, "4", span),
+                Some((unit, Some(n))) => self.packed_array(a, unit, n, span),
                 None => self.expr_top(a),
             }
         }
@@ -1093,40 +1106,35 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
         true
     }
 
-    /// An array of `n` matrices of `cols` columns, converted element by element to `rows` rows
-    /// (`"4"`: the stored form of a `matCx2` member, `"2"`: back): `matCxR[n](matCxR(a[0]), ...)`.
-    fn convert_matrix_array(&mut self, a: ExprId, cols: u8, n: u32, rows: &str, span: Span) {
-        self.out.ts(&format!("mat{cols}x{rows} [ {n} ] ("), span);
+    /// The GL array value `a` as a stored array member: `vec4[n](vec4(a[0], 0...), ...)`.
+    fn packed_array(&mut self, a: ExprId, unit: lower::Stored, n: u32, span: Span) {
+        self.out.ts(&format!("{} [ {n} ] (", unit.stored_type()), span);
+        let (before, after) = unit.pack();
         for k in 0..n {
             if k > 0 {
                 self.out.t(",", span);
             }
-            self.out.ts(&format!("mat{cols}x{rows} ("), span);
-            if rows == "2" {
-                self.padded_place(a);
-            } else {
-                self.expr(a);
-            }
-            self.out.ts(&format!("[ {k} ] )"), span);
+            self.out.ts(&before, span);
+            self.expr(a);
+            self.out.ts(&format!("[ {k} ]"), span);
+            self.out.ts(after, span);
         }
         self.out.t(")", span);
     }
 
-    /// An l-value that is, or is inside, a `matCx2` struct member stored as `matCx4`, written
-    /// as the place itself (no conversion on the way down).
-    fn padded_place(&mut self, e: ExprId) {
+    /// An l-value that is, or is inside, a struct member stored differently, written as the
+    /// place itself (no conversion on the way down).
+    fn stored_place(&mut self, e: ExprId) {
         let ast = self.ast();
         let ex = *ast.expr(e);
         match ex.kind {
-            ExprKind::Field { base, name }
-                if lower::padded_matrix(self.src, e).is_some() || lower::padded_array(self.src, e).is_some() || self.holds_padded(base) =>
-            {
-                self.padded_place(base);
+            ExprKind::Field { base, name } if self.holds_stored(e) => {
+                self.stored_place(base);
                 self.out.t(".", ex.span);
                 self.out.t(self.text(name), self.src.toks[name as usize].span);
             }
-            ExprKind::Index(b, i) if lower::padded_matrix(self.src, e).is_some() || self.holds_padded(b) => {
-                self.padded_place(b);
+            ExprKind::Index(b, i) if self.holds_stored(e) => {
+                self.stored_place(b);
                 self.out.t("[", ex.span);
                 self.expr_top(i);
                 self.out.t("]", ex.span);
@@ -1135,12 +1143,13 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
         }
     }
 
-    /// Whether `e` is a `matCx2` struct member stored as `matCx4`, or an element or column of one.
-    fn holds_padded(&self, e: ExprId) -> bool {
+    /// Whether `e` is a struct member stored differently, or an element, column or component
+    /// of one.
+    fn holds_stored(&self, e: ExprId) -> bool {
         let ast = self.ast();
         let mut x = e;
         loop {
-            if lower::padded_matrix(self.src, x).is_some() || lower::padded_array(self.src, x).is_some() {
+            if lower::stored_value(self.src, x).is_some() || lower::stored_array(self.src, x).is_some() {
                 return true;
             }
             match ast.expr(x).kind {
@@ -1150,27 +1159,23 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
         }
     }
 
-    /// `lhs op= rhs` where `lhs` is, or is inside, a `matCx2` member stored as `matCx4`: the
-    /// whole matrix stored as `matCx4(...)`, a column as a `vec4` (its padding 0), anything
-    /// smaller (a component) as it is.
-    fn padded_store(&mut self, lhs: ExprId, op: Option<BinOp>, rhs: ExprId, span: Span) {
+    /// `lhs op= rhs` where `lhs` is, or is inside, a struct member stored differently: a whole
+    /// unit (matrix, array element) packed, a whole array packed element by element, a column
+    /// of a stored matrix as a `vec4`, anything smaller (a component) as it is.
+    fn stored_store(&mut self, lhs: ExprId, op: Option<BinOp>, rhs: ExprId, span: Span) {
         let ast = self.ast();
         let column_of = match ast.expr(lhs).kind {
-            ExprKind::Index(b, _) => lower::padded_matrix(self.src, b),
-            _ => None,
+            ExprKind::Index(b, _) => matches!(lower::stored_value(self.src, b), Some(lower::Stored::Matrix { .. })),
+            _ => false,
         };
-        let whole = lower::padded_matrix(self.src, lhs);
-        if let (Some((cols, n)), None) = (lower::padded_array(self.src, lhs), op) {
-            self.out.t("(", span);
-            self.padded_place(lhs);
-            self.out.t("=", span);
-            self.convert_matrix_array(rhs, cols, n, "4", span);
+        self.out.t("(", span);
+        self.stored_place(lhs);
+        self.out.t("=", span);
+        if let (Some((unit, n)), None) = (lower::stored_array(self.src, lhs), op) {
+            self.packed_array(rhs, unit, n, span);
             self.out.t(")", span);
             return;
         }
-        self.out.t("(", span);
-        self.padded_place(lhs);
-        self.out.t("=", span);
         let value = |p: &mut Self| match op {
             None => p.expr(rhs),
             Some(o) => {
@@ -1181,11 +1186,12 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 p.out.t(")", span);
             }
         };
-        if let Some(cols) = whole {
-            self.out.ts(&format!("mat{cols}x4 ("), span);
+        if let Some(unit) = lower::stored_value(self.src, lhs) {
+            let (before, after) = unit.pack();
+            self.out.ts(&before, span);
             value(self);
-            self.out.t(")", span);
-        } else if column_of.is_some() {
+            self.out.ts(after, span);
+        } else if column_of {
             self.out.ts("vec4 (", span);
             value(self);
             self.out.ts(", 0.0 , 0.0 )", span);
@@ -1262,7 +1268,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 self.operand_splat(r, rt, lt, op);
                 self.out.t(")", span);
             }
-            ExprKind::Assign { op, lhs, rhs } if self.holds_padded(lhs) => self.padded_store(lhs, op, rhs, span),
+            ExprKind::Assign { op, lhs, rhs } if self.holds_stored(lhs) => self.stored_store(lhs, op, rhs, span),
             ExprKind::Assign { op, lhs, rhs } => {
                 self.out.ts(open, span);
                 self.expr(lhs);
@@ -1454,7 +1460,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 } else {
                     self.range(spec.toks.0 as usize..spec.toks.1 as usize);
                 }
-                if self.padded_constructor_args(e, &args_l, span) {
+                if self.stored_constructor_args(e, &args_l, span) {
                     return;
                 }
                 self.out.t("(", span);
@@ -1509,7 +1515,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                     },
                     _ => self.range(tok as usize..tok as usize + 1),
                 }
-                if self.padded_constructor_args(e, &args_l, span) {
+                if self.stored_constructor_args(e, &args_l, span) {
                     return;
                 }
                 self.out.t("(", span);

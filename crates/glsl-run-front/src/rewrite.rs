@@ -52,9 +52,10 @@ struct Emitter<'s, 'a, 'p, 'd> {
 
 /// One interface variable standing for (part of) a lowered varying.
 struct Lowered {
-    /// The private value is a `vec4` column of a `matCx4` standing for a `matCx2` struct
-    /// member; the interface variable its `vec2` (`.xy` out, `vec4(io, 0, 0)` in).
-    widen: bool,
+    /// The private value is stored wider than the interface variable (a `vec4` column of a
+    /// `matCx4` standing for a `matCx2` member: `Widened` with 2 components; a widened array
+    /// element): unpacked on the way out, packed on the way in.
+    widen: Option<crate::lower::Stored>,
     /// The private value, as GLSL: `TBN`, `vs_out . FragPos`, `vs_out . TBN [ 1 ]`.
     private: String,
     /// The interface variable.
@@ -96,16 +97,21 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                     self.p.out.t(name, *span);
                     self.p.out.t("{", *span);
                     for m in kept {
-                        if let GlType::Matrix { cols, rows: 2, double: false } = m.ty.base() {
-                            // naga lays every struct out as std140 and refuses matCx2 there
-                            // (gfx-rs/wgpu#4375): the member is a matCx4, whose columns have
-                            // std140's 16-byte stride; the printer converts at each use.
-                            self.p.out.t(&format!("mat{cols}x4"), m.span);
+                        if let Some((unit, len)) = crate::lower::stored_member(&m.ty) {
+                            // naga lays every struct out as std140: it refuses matCx2 members
+                            // (gfx-rs/wgpu#4375) and gives `float a[2]` a 16-byte stride no
+                            // float[2] value has. Stored as matCx4 / vec4 units, whose layout
+                            // is std140's; the printer converts at each use (`lower::Stored`).
+                            self.p.out.t(&unit.stored_type(), m.span);
+                            self.p.ident(&m.name, m.span);
+                            if let Some(n) = len {
+                                self.p.out.ts(&format!("[ {n} ]"), m.span);
+                            }
                         } else {
                             self.p.range(m.ty_range.clone());
+                            self.p.ident(&m.name, m.span);
+                            self.p.range(m.arr.clone());
                         }
-                        self.p.ident(&m.name, m.span);
-                        self.p.range(m.arr.clone());
                         self.p.out.t(";", m.span);
                     }
                     self.p.out.t("}", *span);
@@ -358,7 +364,7 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
             self.p.out.t(&io, span);
             self.p.out.t(";", span);
             self.p.out.nl();
-            self.lowered.push(Lowered { widen: false, private: format!("{private} [ {c} ]"), io, span });
+            self.lowered.push(Lowered { widen: None, private: format!("{private} [ {c} ]"), io, span });
         }
     }
 
@@ -466,25 +472,35 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                     self.p.src.parsed.structs.get(name).map(|d| d.members.iter().map(|m| (m.name.clone(), m.ty.clone())).collect()).unwrap_or_default();
                 for (mname, mty) in members {
                     let (mprivate, mstem) = (format!("{private} . {mname}"), format!("{stem}_{mname}"));
-                    if let GlType::Matrix { cols, rows: 2, double: false } = mty.base() {
-                        // Stored as `matCx4` (see `Item::Struct`): each element's columns as vec2s.
-                        let elements: Vec<(String, String)> = match &mty {
-                            GlType::Array(_, n) => (0..*n).map(|k| (format!("{mprivate} [ {k} ]"), format!("{mstem}_{k}"))).collect(),
-                            _ => vec![(mprivate.clone(), mstem.clone())],
+                    if let Some((unit, len)) = crate::lower::stored_member(&mty) {
+                        // Stored differently (see `Item::Struct`): each element (a matrix by
+                        // its columns) through an interface variable of the GL type.
+                        let elements: Vec<(String, String)> = match len {
+                            Some(n) => (0..n).map(|k| (format!("{mprivate} [ {k} ]"), format!("{mstem}_{k}"))).collect(),
+                            None => vec![(mprivate.clone(), mstem.clone())],
                         };
-                        for (p, st) in elements {
-                            for c in 0..*cols {
-                                let io = format!("{st}_col{c}");
-                                self.layout_location(*loc, span);
+                        let (units, io_type, widen): (Vec<(String, String)>, String, crate::lower::Stored) = match unit {
+                            crate::lower::Stored::Matrix { cols } => (
+                                elements.iter().flat_map(|(p, st)| (0..cols).map(move |c| (format!("{p} [ {c} ]"), format!("{st}_col{c}")))).collect(),
+                                "vec2".into(),
+                                crate::lower::Stored::Widened { scalar: crate::types::Scalar::Float, comps: 2 },
+                            ),
+                            w => (elements, w.gl_type(), w),
+                        };
+                        for (p, io) in units {
+                            self.layout_location(*loc, span);
+                            if io_type.starts_with('i') || io_type.starts_with('u') {
+                                self.p.out.t("flat", span);
+                            } else {
                                 self.varying_quals(v, span);
-                                self.p.out.t(dir, span);
-                                self.p.out.t("vec2", span);
-                                self.p.out.t(&io, span);
-                                self.p.out.t(";", span);
-                                self.p.out.nl();
-                                self.lowered.push(Lowered { widen: true, private: format!("{p} [ {c} ]"), io, span });
-                                *loc += 1;
                             }
+                            self.p.out.t(dir, span);
+                            self.p.out.t(&io_type, span);
+                            self.p.out.t(&io, span);
+                            self.p.out.t(";", span);
+                            self.p.out.nl();
+                            self.lowered.push(Lowered { widen: Some(widen), private: p, io, span });
+                            *loc += 1;
                         }
                         continue;
                     }
@@ -505,7 +521,7 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                 self.p.out.t(stem, span);
                 self.p.out.t(";", span);
                 self.p.out.nl();
-                self.lowered.push(Lowered { widen: false, private: private.to_string(), io: stem.to_string(), span });
+                self.lowered.push(Lowered { widen: None, private: private.to_string(), io: stem.to_string(), span });
                 *loc += 1;
             }
         }
@@ -528,8 +544,9 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
         for l in &self.lowered {
             self.p.out.ts(&l.private, l.span);
             self.p.out.t("=", l.span);
-            if l.widen {
-                self.p.out.ts(&format!("vec4 ( {} , 0.0 , 0.0 )", l.io), l.span);
+            if let Some(unit) = l.widen {
+                let (before, after) = unit.pack();
+                self.p.out.ts(&format!("{before} {} {after}", l.io), l.span);
             } else {
                 self.p.out.t(&l.io, l.span);
             }
@@ -789,9 +806,12 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
         for l in &self.lowered {
             self.p.out.t(&l.io, l.span);
             self.p.out.t("=", l.span);
-            self.p.out.ts(&l.private, l.span);
-            if l.widen {
-                self.p.out.ts(". xy", l.span);
+            match l.widen {
+                Some(unit) => {
+                    let (before, after) = unit.unpack();
+                    self.p.out.ts(&format!("{before} {} {after}", l.private), l.span);
+                }
+                None => self.p.out.ts(&l.private, l.span),
             }
             self.p.out.t(";", l.span);
         }
