@@ -231,26 +231,10 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, version: u32, diags: &mut Ve
             "the limit is reached here",
         );
         p.diags.push(d);
-        return Parsed {
-            items,
-            subroutines: std::mem::take(&mut p.subroutines),
-            anonymous_structs: std::mem::take(&mut p.anonymous),
-            ast: p.ast,
-            complexity: p.complexity,
-            structs: p.structs,
-            consts: p.consts,
-        };
+        return p.finish(items);
     }
     if !p.check_nesting() {
-        return Parsed {
-            items,
-            subroutines: std::mem::take(&mut p.subroutines),
-            anonymous_structs: std::mem::take(&mut p.anonymous),
-            ast: p.ast,
-            complexity: p.complexity,
-            structs: p.structs,
-            consts: p.consts,
-        };
+        return p.finish(items);
     }
     while p.pos < toks.len() {
         let start = p.pos;
@@ -270,15 +254,7 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, version: u32, diags: &mut Ve
             p.pos += 1;
         }
     }
-    Parsed {
-        items,
-        subroutines: std::mem::take(&mut p.subroutines),
-        anonymous_structs: std::mem::take(&mut p.anonymous),
-        ast: p.ast,
-        complexity: p.complexity,
-        structs: p.structs,
-        consts: p.consts,
-    }
+    p.finish(items)
 }
 
 type PResult<T> = Result<T, (Span, String, String)>;
@@ -307,6 +283,19 @@ struct Parser<'t, 'a, 'd> {
 }
 
 impl<'a> Parser<'_, 'a, '_> {
+    /// The parsed stage: `items` and what the parser gathered.
+    fn finish(self, items: Vec<Item>) -> Parsed {
+        Parsed {
+            items,
+            subroutines: self.subroutines,
+            anonymous_structs: self.anonymous,
+            ast: self.ast,
+            complexity: self.complexity,
+            structs: self.structs,
+            consts: self.consts,
+        }
+    }
+
     /// Bounds everything naga's recursive parser recurses on: bracket nesting, control
     /// statements nested without braces (`if (a) if (b) ...`) and `else if` chains.
     fn check_nesting(&mut self) -> bool {

@@ -711,20 +711,7 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
             for v in self.p.plan.varyings.iter().filter(|v| !v.builtin && v.vs.is_none()) {
                 let Some(fs_side) = &v.fs else { continue };
                 let span = fs_side.span;
-                self.layout_location(v.location, span);
-                self.varying_quals(v, span);
-                self.p.out.t("out", span);
-                let name = format!("glsl_run_unwritten_{}", v.name);
-                if let GlType::Array(e, n) = &v.ty {
-                    self.p.out.t(&e.to_string(), span);
-                    self.p.out.t(&name, span);
-                    self.p.out.ts(&format!("[ {n} ]"), span);
-                } else {
-                    self.p.out.t(&v.ty.name(), span);
-                    self.p.out.t(&name, span);
-                }
-                self.p.out.t(";", span);
-                self.p.out.nl();
+                self.interface_varying(v, "out", &format!("glsl_run_unwritten_{}", v.name), span);
             }
             for name in legacy::IGNORED_VS_OUTPUTS {
                 if src.builtins_used.contains_key(name) {
@@ -739,19 +726,7 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
         for v in self.p.plan.varyings.iter().filter(|v| v.builtin) {
             let name = if stage == Stage::Vertex { v.name.clone() } else { v.fs_name.clone() };
             let span = use_span(&name);
-            self.layout_location(v.location, span);
-            self.varying_quals(v, span);
-            self.p.out.t(if stage == Stage::Vertex { "out" } else { "in" }, span);
-            if let GlType::Array(e, n) = &v.ty {
-                self.p.out.t(&e.to_string(), span);
-                self.p.out.t(&name, span);
-                self.p.out.ts(&format!("[ {n} ]"), span);
-            } else {
-                self.p.out.t(&v.ty.name(), span);
-                self.p.out.t(&name, span);
-            }
-            self.p.out.t(";", span);
-            self.p.out.nl();
+            self.interface_varying(v, if stage == Stage::Vertex { "out" } else { "in" }, &name, span);
         }
         if stage == Stage::Fragment {
             for o in self.p.plan.outputs.iter().filter(|o| o.builtin) {
@@ -787,6 +762,23 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
             self.p.out.ts("float glsl_run_PointSize ;", span);
             self.p.out.nl();
         }
+    }
+
+    /// `layout(location = L) [qualifiers] in|out T name[N];` for a varying the plan placed.
+    fn interface_varying(&mut self, v: &crate::link::PVarying, dir: &str, name: &str, span: Span) {
+        self.layout_location(v.location, span);
+        self.varying_quals(v, span);
+        self.p.out.t(dir, span);
+        if let GlType::Array(e, n) = &v.ty {
+            self.p.out.t(&e.to_string(), span);
+            self.p.out.t(name, span);
+            self.p.out.ts(&format!("[ {n} ]"), span);
+        } else {
+            self.p.out.t(&v.ty.name(), span);
+            self.p.out.t(name, span);
+        }
+        self.p.out.t(";", span);
+        self.p.out.nl();
     }
 
     fn vertex_wrapper(&mut self) {
