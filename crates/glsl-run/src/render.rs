@@ -137,14 +137,9 @@ fn run_inner(args: Args) -> Result<u8> {
     }
     let output = args.output.clone().unwrap_or_else(|| PathBuf::from(format!("{}.png", resolved.program)));
     let t = Instant::now();
-    let options = glsl_run_front::Options { subroutines: args.shaders.subroutines.clone(), ..Default::default() };
-    let translation = match glsl_run_front::translate_with(&files, &stages, options) {
-        Ok(mut t) => {
-            t.warnings.splice(0..0, pre);
-            t
-        }
-        Err(mut f) => {
-            f.diagnostics.splice(0..0, pre);
+    let translation = match crate::shaders::translate_program(&files, &stages, pre, args.shaders.options()) {
+        Ok(t) => t,
+        Err(f) => {
             print_diags(&f.diagnostics, &files, args.format, None);
             return Ok(1);
         }
@@ -198,9 +193,8 @@ fn run_inner(args: Args) -> Result<u8> {
     let mut code = 0;
     if args.check_nonfinite {
         let t = Instant::now();
-        let checked =
-            glsl_run_front::translate_with(&files, &stages, glsl_run_front::Options { check_nonfinite: true, subroutines: args.shaders.subroutines.clone() })
-                .map_err(|f| anyhow::anyhow!("the checked program does not translate:\n{}", glsl_run_front::render_text(&f.diagnostics, &files)))?;
+        let checked = glsl_run_front::translate_with(&files, &stages, glsl_run_front::Options { check_nonfinite: true, ..args.shaders.options() })
+            .map_err(|f| anyhow::anyhow!("the checked program does not translate:\n{}", glsl_run_front::render_text(&f.diagnostics, &files)))?;
         let found = glsl_run_render::check_nonfinite(&gpu, &checked, &scene, Some(&img))?;
         steps.push(("non-finite check", t.elapsed()));
         match found {

@@ -373,6 +373,33 @@ pub struct ShaderArgs {
     pub subroutines: Vec<(String, String)>,
 }
 
+impl ShaderArgs {
+    /// The front end's options these arguments choose (the subroutine choices).
+    pub fn options(&self) -> glsl_run_front::Options {
+        glsl_run_front::Options { subroutines: self.subroutines.clone(), ..Default::default() }
+    }
+}
+
+/// Translates a loaded program with `options`; the warnings of reading it (`reading`: bytes
+/// that are not UTF-8) come before the translation's own diagnostics, on either side.
+pub fn translate_program(
+    files: &[glsl_run_front::SourceFile],
+    stages: &[(glsl_run_front::Stage, glsl_run_front::FileId)],
+    reading: Vec<glsl_run_front::Diagnostic>,
+    options: glsl_run_front::Options,
+) -> Result<glsl_run_front::Translation, glsl_run_front::Failed> {
+    match glsl_run_front::translate_with(files, stages, options) {
+        Ok(mut t) => {
+            t.warnings.splice(0..0, reading);
+            Ok(t)
+        }
+        Err(mut f) => {
+            f.diagnostics.splice(0..0, reading);
+            Err(f)
+        }
+    }
+}
+
 /// `UNIFORM=FUNCTION`, both GLSL identifiers.
 fn subroutine_choice(text: &str) -> Result<(String, String), String> {
     let ident = |s: &str| s.chars().next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_') && s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');

@@ -107,15 +107,9 @@ fn run_inner(args: Args) -> Result<u8> {
         print_diags(&pre, &files, args.format, None);
         return Ok(1);
     }
-    let options = glsl_run_front::Options { subroutines: args.shaders.subroutines.clone(), ..Default::default() };
-    let t = match glsl_run_front::translate_with(&files, &stages, options) {
-        Ok(mut t) => {
-            // Warnings about the reading (bytes that are not UTF-8) come first.
-            t.warnings.splice(0..0, pre);
-            t
-        }
-        Err(mut f) => {
-            f.diagnostics.splice(0..0, pre);
+    let t = match crate::shaders::translate_program(&files, &stages, pre, args.shaders.options()) {
+        Ok(t) => t,
+        Err(f) => {
             print_diags(&f.diagnostics, &files, args.format, None);
             // What naga refused, to look at (and to report: such an error is glsl-run's bug).
             if args.emit_glsl && args.format == Format::Text {

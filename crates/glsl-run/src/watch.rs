@@ -76,14 +76,9 @@ fn once(gpu: &Gpu, args: &Args, output: &std::path::Path) {
         eprintln!("[{stamp}] not rendered: fix the errors above (keeping the last picture)");
         return;
     }
-    let options = glsl_run_front::Options { subroutines: args.shaders.subroutines.clone(), ..Default::default() };
-    let t = match glsl_run_front::translate_with(&files, &stages, options) {
-        Ok(mut t) => {
-            t.warnings.splice(0..0, pre);
-            t
-        }
-        Err(mut f) => {
-            f.diagnostics.splice(0..0, pre);
+    let t = match crate::shaders::translate_program(&files, &stages, pre, args.shaders.options()) {
+        Ok(t) => t,
+        Err(f) => {
             print_diags(&f.diagnostics, &files, Format::Text, None);
             eprintln!("[{stamp}] not rendered: fix the errors above (keeping the last picture)");
             return;
