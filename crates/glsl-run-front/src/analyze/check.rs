@@ -149,6 +149,8 @@ pub(crate) struct Checker<'s, 'a, 'd> {
     compat: bool,
     /// `GL_ARB_shader_bit_encoding` is enabled: its functions before GLSL 3.30.
     bit_encoding: bool,
+    /// The extensions the stage enables (`#extension ...: enable`).
+    extensions: &'s [&'static str],
     file: FileId,
     diags: &'d mut Vec<Diagnostic>,
     out: Checked<'a>,
@@ -213,6 +215,14 @@ pub(crate) struct Dialect<'e> {
     pub subroutines: &'e [(String, String)],
 }
 
+fn interp_name(i: crate::parse::Interp) -> &'static str {
+    match i {
+        crate::parse::Interp::Smooth => "smooth",
+        crate::parse::Interp::Flat => "flat",
+        crate::parse::Interp::NoPerspective => "noperspective",
+    }
+}
+
 /// Runs the analysis of one stage.
 pub(crate) fn check<'a>(toks: &[Tok<'a>], parsed: &Parsed, dialect: &Dialect<'_>, file: FileId, diags: &mut Vec<Diagnostic>) -> Checked<'a> {
     let Dialect { stage, version, compat, extensions, subroutines } = *dialect;
@@ -225,6 +235,7 @@ pub(crate) fn check<'a>(toks: &[Tok<'a>], parsed: &Parsed, dialect: &Dialect<'_>
         version,
         compat,
         bit_encoding: extensions.contains(&"GL_ARB_shader_bit_encoding"),
+        extensions,
         file,
         diags,
         out: Checked {
@@ -259,6 +270,7 @@ pub(crate) fn check<'a>(toks: &[Tok<'a>], parsed: &Parsed, dialect: &Dialect<'_>
         ),
     );
     c.subroutine_choices(subroutines);
+    c.qualifier_gates();
     c.items();
     c.undefined_functions();
     c.out
@@ -394,6 +406,90 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
 
     /// A name from the parsed program as a token's text (the same bytes, with the stage's
     /// lifetime): the first identifier token spelled so.
+    /// The version (or extension) each global declaration's qualifiers need, as Mesa gates
+    /// them: global `in`/`out` from 1.30 (`attribute`/`varying` before), interpolation
+    /// qualifiers from 1.30, `centroid` and `invariant` from 1.20, layout qualifiers from 1.40,
+    /// `layout(location)` on vertex inputs and fragment outputs from 3.30 (or
+    /// GL_ARB_explicit_attrib_location), `layout(binding)` from 4.20 (or
+    /// GL_ARB_shading_language_420pack), `origin_upper_left`/`pixel_center_integer` from 1.50
+    /// (or GL_ARB_fragment_coord_conventions), uniform blocks from 1.40 (or
+    /// GL_ARB_uniform_buffer_object), `in`/`out` blocks from 1.50.
+    fn qualifier_gates(&mut self) {
+        let v = self.version;
+        let has = |e: &str| self.extensions.contains(&e);
+        let (explicit_location, pack420, coord_conventions, ubo) = (
+            v >= 330 || has("GL_ARB_explicit_attrib_location") || has("GL_ARB_separate_shader_objects"),
+            v >= 420 || has("GL_ARB_shading_language_420pack"),
+            v >= 150 || has("GL_ARB_fragment_coord_conventions"),
+            v >= 140 || has("GL_ARB_uniform_buffer_object"),
+        );
+        let mut errors: Vec<(Span, String, &'static str)> = Vec::new();
+        for item in &self.parsed.items {
+            let (quals, block) = match item {
+                Item::Var { quals, .. } => (quals, false),
+                Item::Block { quals, .. } => (quals, true),
+                _ => continue,
+            };
+            let whole = quals.span.unwrap_or_default();
+            let storage = quals.storage();
+            if let Some((s, span)) = quals.storage
+                && matches!(s, Storage::In | Storage::Out)
+                && v < 130
+            {
+                errors.push((
+                    span,
+                    format!("a global `{}` needs GLSL 1.30", if s == Storage::In { "in" } else { "out" }),
+                    "use `attribute` or `varying` before 1.30",
+                ));
+            }
+            if block {
+                match storage {
+                    Some(Storage::Uniform) if !ubo => errors.push((whole, "uniform blocks need GLSL 1.40".into(), "or GL_ARB_uniform_buffer_object")),
+                    Some(Storage::In | Storage::Out) if v < 150 => errors.push((whole, "`in`/`out` interface blocks need GLSL 1.50".into(), "interface block")),
+                    _ => {}
+                }
+            }
+            if let Some((i, span)) = quals.interp
+                && v < 130
+            {
+                errors.push((span, format!("`{}` needs GLSL 1.30", interp_name(i)), "interpolation qualifier"));
+            }
+            if quals.centroid && v < 120 {
+                errors.push((whole, "`centroid` needs GLSL 1.20".into(), "qualifier"));
+            }
+            if quals.invariant && v < 120 {
+                errors.push((whole, "`invariant` needs GLSL 1.20".into(), "qualifier"));
+            }
+            for l in &quals.layout {
+                let name = l.name.as_str();
+                let allowed = match name {
+                    "location" => {
+                        let interface = matches!((self.stage, storage), (Stage::Vertex, Some(Storage::In)) | (Stage::Fragment, Some(Storage::Out)));
+                        if interface { explicit_location } else { v >= 410 || has("GL_ARB_separate_shader_objects") || has("GL_ARB_explicit_uniform_location") }
+                    }
+                    "binding" => pack420,
+                    "origin_upper_left" | "pixel_center_integer" => coord_conventions,
+                    _ => v >= 140 || ubo || explicit_location,
+                };
+                if !allowed {
+                    let need = match name {
+                        "location" if matches!((self.stage, storage), (Stage::Vertex, Some(Storage::In)) | (Stage::Fragment, Some(Storage::Out))) => {
+                            "GLSL 3.30 (or GL_ARB_explicit_attrib_location)"
+                        }
+                        "location" => "GLSL 4.10 (or GL_ARB_separate_shader_objects)",
+                        "binding" => "GLSL 4.20 (or GL_ARB_shading_language_420pack)",
+                        "origin_upper_left" | "pixel_center_integer" => "GLSL 1.50 (or GL_ARB_fragment_coord_conventions)",
+                        _ => "GLSL 1.40",
+                    };
+                    errors.push((l.span, format!("`layout({name})` here needs {need}"), "layout qualifier"));
+                }
+            }
+        }
+        for (span, message, label) in errors {
+            self.error(span, message, label);
+        }
+    }
+
     /// GLSL 4.00's subroutines, lowered as the program will run them: each subroutine uniform
     /// calls one function of its type, the one the scene names (`choices`), or the first of
     /// that type the program declares (with a warning: GL leaves an unset one undefined).
@@ -997,6 +1093,9 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 let tr = self.expr(rhs);
                 self.lvalue(lhs, "an assignment");
                 let (tl, tr) = (tl?, tr?);
+                if matches!(tl, GlType::Array(..)) && self.version < 120 {
+                    self.error(ex.span, "assigning a whole array needs GLSL 1.20", "array assignment");
+                }
                 match op {
                     None => {
                         self.convert_to(rhs, &tr, &tl, "the assigned value");
