@@ -331,6 +331,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                         }
                         let value = self.parsed.consts.get(d.name.as_str());
                         let name: &'a str = self.intern(&d.name);
+                        self.global_name_rules(name, &d.ty, d.span);
                         self.globals.insert(name, GlobalVar { ty: d.ty.clone(), storage: quals.storage(), item: k, value });
                     }
                 }
@@ -366,6 +367,23 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                     }
                     self.out.param_dirs.insert(k as u32, dirs.clone());
                     let fname: &'a str = self.intern(name);
+                    if fname.starts_with("gl_") {
+                        self.error(*name_span, format!("`{fname}`: names starting with `gl_` are reserved"), "reserved name");
+                    } else if self.globals.contains_key(fname) {
+                        self.error(*name_span, format!("`{fname}` is already declared as a variable"), "a function of the same name");
+                    }
+                    // A definition repeats its prototype's parameter qualifiers.
+                    if block.is_some()
+                        && let Some(proto) =
+                            self.functions.get(fname).and_then(|l| l.iter().find(|f| f.params.iter().map(|p| &p.0).eq(params.iter().map(|p| &p.ty))))
+                        && proto.params.iter().map(|p| p.1).ne(dirs.iter().copied())
+                    {
+                        self.error(
+                            *name_span,
+                            format!("the parameters of `{fname}` have other qualifiers than in its prototype"),
+                            "in/out/inout as declared before",
+                        );
+                    }
                     let sig: Vec<(GlType, Dir)> = params.iter().zip(&dirs).map(|(p, d)| (p.ty.clone(), *d)).collect();
                     let list = self.functions.entry(fname).or_default();
                     if !list.iter().any(|f| f.params.iter().map(|p| &p.0).eq(sig.iter().map(|p| &p.0))) {
@@ -613,8 +631,37 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         let start = self.marks.last().copied().unwrap_or(0);
         if self.scope[start..].iter().any(|(n, _)| *n == name) {
             self.error(span, format!("`{name}` is already declared in this scope"), "declared again here");
+        } else if self.marks.len() == 1 && self.params.iter().any(|(n, _, _)| *n == name) {
+            // A function's parameters and the top of its body are one scope (GLSL 1.30
+            // section 4.2; Mesa applies it to every version).
+            self.error(span, format!("`{name}` is a parameter of this function"), "declared again here");
+        }
+        if name.starts_with("gl_") {
+            self.error(span, format!("`{name}`: names starting with `gl_` are reserved"), "reserved name");
         }
         self.scope.push((name, sym));
+    }
+
+    /// A global's name: not another global's, a function's or a struct's of the stage, and not
+    /// starting with `gl_` unless it redeclares that built-in with its own type.
+    fn global_name_rules(&mut self, name: &'a str, ty: &GlType, span: Span) {
+        if name.starts_with("gl_") {
+            match builtins::variable(name, self.stage, 8) {
+                Some(b) if b.ty.base() != ty.base() && !matches!(b.ty, GlType::Array(..)) => {
+                    self.error(span, format!("`{name}` is redeclared as `{ty}`; it is `{}`", b.ty), "another type");
+                }
+                Some(_) => {}
+                None => self.error(span, format!("`{name}`: names starting with `gl_` are reserved"), "reserved name"),
+            }
+            return;
+        }
+        if self.globals.contains_key(name) {
+            self.error(span, format!("`{name}` is already declared at global scope"), "declared again here");
+        } else if self.functions.contains_key(name) {
+            self.error(span, format!("`{name}` is already declared as a function"), "a variable of the same name");
+        } else if self.parsed.structs.contains_key(name) {
+            self.error(span, format!("`{name}` is already declared as a struct"), "a variable of the same name");
+        }
     }
 
     fn stmt(&mut self, s: StmtId) {
@@ -677,6 +724,17 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                     match cs.kind {
                         StmtKind::Case(e) => {
                             let t = self.expr(e);
+                            if self.version < 400
+                                && let (Some(lt), Some(st)) = (&t, &ty)
+                                && lt != st
+                                && matches!(lt, GlType::Scalar(Scalar::Int | Scalar::Uint))
+                            {
+                                self.error(
+                                    self.span(e),
+                                    format!("a `case` label of type `{lt}` in a `switch` on `{st}` (the types must match before GLSL 4.00)"),
+                                    "label type",
+                                );
+                            }
                             let label = match self.const_value(e).and_then(|v| v.data.first().copied()) {
                                 Some(Num::I(v)) => Some(v),
                                 Some(Num::U(v)) => Some(v as i64),
@@ -1046,6 +1104,12 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             ExprKind::Float { double, value } => {
                 if double && self.version < 400 {
                     self.error(ex.span, "the `lf` suffix needs GLSL 4.00", "double literal");
+                }
+                if let Some(t) = self.toks.get(ex.toks.0 as usize)
+                    && !t.text.contains(['.', 'e', 'E'])
+                    && !t.text.starts_with("0x")
+                {
+                    self.error(ex.span, format!("`{}` is no number: a float suffix needs a point or an exponent", t.text), "write `1.0` or `1.0f`");
                 }
                 let t = self.set(e, Some(GlType::Scalar(if double { Scalar::Double } else { Scalar::Float })), Ref::None);
                 // `1e39` is +∞ as a float.
