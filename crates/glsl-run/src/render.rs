@@ -1,7 +1,7 @@
 //! `glsl-run render`: a program drawn on a scene (or the built-in lit sphere) to a PNG, with a
 //! report of which uniforms were filled from where.
 
-use crate::shaders::{LoadedProgram, ShaderArgs, load_program, resolve};
+use crate::shaders::{LoadedProgram, Resolved, ShaderArgs, load_program, resolve};
 use crate::translate::{Format, print_diags};
 use anyhow::{Context, Result, bail};
 
@@ -93,6 +93,29 @@ pub fn parse_size(s: &str) -> Result<(u32, u32)> {
     Ok((w, h))
 }
 
+/// The scene a program is drawn on (by `render` and `watch`), and where it came from.
+pub struct ChosenScene {
+    pub scene: Scene,
+    /// The scene file `scenes/lecture-scenes.toml` maps the lecture program to, when that picked it.
+    pub lecture_scene: Option<PathBuf>,
+}
+
+/// The `--scene` file; without one, the scene `scenes/lecture-scenes.toml` maps a program under
+/// `shaders-glsl/lecture/` to, else the built-in lit sphere; then every `--set NAME=VALUE` over it.
+pub fn choose_scene(scene_file: Option<&Path>, resolved: &Resolved, assignments: &[String]) -> Result<ChosenScene> {
+    let (mut scene, lecture_scene) = match scene_file {
+        Some(p) => (Scene::load(p)?, None),
+        None => match resolved.shaders.iter().find_map(|n| glsl_run_render::reference::lecture_scene_of(Path::new(&n.path)).transpose()).transpose()? {
+            Some((s, file)) => (s, Some(file)),
+            None => (Scene::default_scene(), None),
+        },
+    };
+    for a in assignments {
+        scene.set_uniform(a).map_err(anyhow::Error::msg)?;
+    }
+    Ok(ChosenScene { scene, lecture_scene })
+}
+
 pub fn run(args: Args) -> u8 {
     crate::exit_code(run_inner(args), 2)
 }
@@ -111,20 +134,7 @@ fn run_inner(args: Args) -> Result<u8> {
         print_diags(&pre, &files, args.format, None);
         return Ok(1);
     }
-    let mut picked = None;
-    let mut scene = match &args.scene {
-        Some(p) => Scene::load(p)?,
-        None => match resolved.shaders.iter().find_map(|n| glsl_run_render::reference::lecture_scene_of(Path::new(&n.path)).transpose()).transpose()? {
-            Some((s, file)) => {
-                picked = Some(file);
-                s
-            }
-            None => Scene::default_scene(),
-        },
-    };
-    for s in &args.set {
-        scene.set_uniform(s).map_err(anyhow::Error::msg)?;
-    }
+    let ChosenScene { mut scene, lecture_scene: picked } = choose_scene(args.scene.as_deref(), &resolved, &args.set)?;
     if let Some(s) = &args.size {
         let (w, h) = parse_size(s)?;
         scene.window.size = [w, h];

@@ -2,12 +2,11 @@
 //! is saved, print the diagnostics at their lines, keep the last good picture, never exit on a
 //! shader error. The files are polled (every 200 ms) for a new modification time or size.
 
-use crate::render::BackendArg;
+use crate::render::{BackendArg, ChosenScene, choose_scene};
 use crate::shaders::{LoadedProgram, ShaderArgs, load_program, resolve};
 use crate::translate::{Format, print_diags};
 use anyhow::Result;
 use glsl_run_gpu::Gpu;
-use glsl_run_scene::Scene;
 use std::path::PathBuf;
 use std::time::{Duration, SystemTime};
 
@@ -15,9 +14,14 @@ use std::time::{Duration, SystemTime};
 pub struct Args {
     #[command(flatten)]
     shaders: ShaderArgs,
-    /// Scene file (TOML), watched too; without it, the built-in lit sphere.
+    /// Scene file (TOML), watched too; without it, the scene `scenes/lecture-scenes.toml` maps a
+    /// lecture program to (watched too), else a lit sphere with one directional light.
     #[arg(long, value_name = "SCENE")]
     scene: Option<PathBuf>,
+    /// A uniform's value by its GL name, over the scene and the conventions (repeatable):
+    /// `--set Shininess=64 --set Lights[2].color=1,0,0 --set useTexture=true`.
+    #[arg(long, value_name = "NAME=VALUE")]
+    set: Vec<String>,
     /// Output PNG [default: <program name>.png].
     #[arg(short, long, value_name = "PNG")]
     output: Option<PathBuf>,
@@ -34,12 +38,19 @@ pub fn run(args: Args) -> u8 {
 }
 
 fn run_inner(args: Args) -> Result<u8> {
-    let gpu = Gpu::new(args.backend.choice())?;
     let resolved = resolve(&args.shaders)?;
+    // A malformed --set would fail every render: said once, before watching.
+    for a in &args.set {
+        glsl_run_scene::Scene::default_scene().set_uniform(a).map_err(anyhow::Error::msg)?;
+    }
+    let gpu = Gpu::new(args.backend.choice())?;
     let output = args.output.clone().unwrap_or_else(|| PathBuf::from(format!("{}.png", resolved.program)));
     let mut watched: Vec<PathBuf> = resolved.shaders.iter().filter(|n| n.path != "-").map(|n| PathBuf::from(&n.path)).collect();
     if let Some(s) = &args.scene {
         watched.push(s.clone());
+    } else if let Ok(ChosenScene { lecture_scene: Some(file), .. }) = choose_scene(None, &resolved, &[]) {
+        eprintln!("scenes/lecture-scenes.toml maps this lecture program to {}; --scene draws it on another", file.display());
+        watched.push(file);
     }
     eprintln!(
         "watching {} (Ctrl-C stops); the picture goes to {}",
@@ -60,8 +71,14 @@ fn run_inner(args: Args) -> Result<u8> {
 /// One translate and render; every failure is printed, none ends the watch.
 fn once(gpu: &Gpu, args: &Args, output: &std::path::Path) {
     let stamp = chrono_free_time();
-    let loaded = resolve(&args.shaders).and_then(|r| load_program(&r));
-    let LoadedProgram { files, stages, reading: pre, notes } = match loaded {
+    let resolved = match resolve(&args.shaders) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("[{stamp}] error: {e:#} (keeping the last picture)");
+            return;
+        }
+    };
+    let LoadedProgram { files, stages, reading: pre, notes } = match load_program(&resolved) {
         Ok(x) => x,
         Err(e) => {
             eprintln!("[{stamp}] error: {e:#} (keeping the last picture)");
@@ -85,15 +102,12 @@ fn once(gpu: &Gpu, args: &Args, output: &std::path::Path) {
         }
     };
     print_diags(&t.warnings, &files, Format::Text, None);
-    let scene = match &args.scene {
-        Some(p) => match Scene::load(p) {
-            Ok(s) => s,
-            Err(e) => {
-                eprintln!("[{stamp}] error: {e} (keeping the last picture)");
-                return;
-            }
-        },
-        None => Scene::default_scene(),
+    let scene = match choose_scene(args.scene.as_deref(), &resolved, &args.set) {
+        Ok(chosen) => chosen.scene,
+        Err(e) => {
+            eprintln!("[{stamp}] error: {e:#} (keeping the last picture)");
+            return;
+        }
     };
     match glsl_run_render::render(gpu, &t, &scene, &mut Default::default()) {
         Ok((img, _)) => match img.write_png(output) {

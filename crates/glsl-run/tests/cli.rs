@@ -493,3 +493,52 @@ fn watch_rerenders_on_save_and_survives_a_shader_error() {
     let _ = child.kill();
     let _ = child.wait();
 }
+
+/// Starts `glsl-run watch` with `args`, waits for its first picture and stops it; its stderr up to then.
+fn watch_first_picture(args: &[&str]) -> String {
+    use std::io::{BufRead, BufReader};
+    let mut child = bin().env("XDG_RUNTIME_DIR", xdg()).arg("watch").args(args).stdout(Stdio::null()).stderr(Stdio::piped()).spawn().expect("start watch");
+    let mut seen = String::new();
+    for l in BufReader::new(child.stderr.take().expect("stderr")).lines() {
+        let l = l.expect("line");
+        seen.push_str(&l);
+        seen.push('\n');
+        if l.contains("rendered →") || l.contains("error") {
+            break;
+        }
+    }
+    let _ = child.kill();
+    let _ = child.wait();
+    seen
+}
+
+#[test]
+fn watch_takes_the_lecture_scene_and_set_as_render_does() {
+    let d = tmpdir("watch-scene");
+    let fog = d.join("fog.png");
+    let seen = watch_first_picture(&["shaders-glsl/lecture/fog-exp.vert", "shaders-glsl/lecture/fog-exp.frag", "-o", &fog.to_string_lossy()]);
+    assert!(seen.contains("rendered →") && seen.contains("scenes/fog.toml") && seen.contains("lecture-scenes.toml"), "{seen}");
+    assert!(seen.contains("watching") && seen.contains("scenes/fog.toml"), "the mapped scene is watched too: {seen}");
+    // The clear colour of the fog scene, not the built-in one's.
+    assert_eq!(glsl_run_image::Image::read_png(&fog).expect("png").pixel(0, 0)[0], 153);
+
+    let red = d.join("red.png");
+    let seen = watch_first_picture(&[
+        "shaders-glsl/lecture/directional-light",
+        "--set",
+        "LightColor=1,0,0",
+        "--set",
+        "Ambient=[0, 0, 0]",
+        "-o",
+        &red.to_string_lossy(),
+    ]);
+    assert!(seen.contains("rendered →"), "{seen}");
+    let img = glsl_run_image::Image::read_png(&red).expect("png");
+    let p = img.pixel(img.width / 2, img.height * 7 / 16);
+    assert!(p[0] > 40 && p[1] == 0 && p[2] == 0, "lit by red only: {p:?}");
+
+    // A malformed --set is said once, before watching, and ends it.
+    let o = bin().env("XDG_RUNTIME_DIR", xdg()).args(["watch", "shaders-glsl/lecture/directional-light", "--set", "LightColor=1,x,0"]).output().expect("run");
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
+    assert!(text(&o.stderr).contains("`x` is not a finite number"), "{}", text(&o.stderr));
+}
