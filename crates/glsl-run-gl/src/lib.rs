@@ -253,6 +253,8 @@ struct Block {
 pub struct GlTarget {
     pub width: u32,
     pub height: u32,
+    /// Colour draw buffers (fragment output locations 0..outputs).
+    pub outputs: u32,
     fbo: glow::Framebuffer,
     resolve: Option<(glow::Framebuffer, glow::Renderbuffer)>,
     buffers: Vec<glow::Renderbuffer>,
@@ -391,6 +393,12 @@ impl Gl {
     }
 
     pub fn target(&mut self, width: u32, height: u32, samples: u32, depth: bool, compat: bool) -> Result<GlTarget, GlError> {
+        self.target_with_outputs(width, height, samples, depth, compat, 1)
+    }
+
+    /// A framebuffer with `outputs` colour draw buffers (`COLOR_ATTACHMENT0..`, all drawn to:
+    /// fragment output location N goes to draw buffer N), for programs with several outputs.
+    pub fn target_with_outputs(&mut self, width: u32, height: u32, samples: u32, depth: bool, compat: bool, outputs: u32) -> Result<GlTarget, GlError> {
         self.make_current(compat)?;
         let gl = self.ctx();
         unsafe {
@@ -408,7 +416,12 @@ impl Gl {
                 gl.framebuffer_renderbuffer(glow::FRAMEBUFFER, attachment, glow::RENDERBUFFER, Some(r));
                 Ok(r)
             };
-            buffers.push(rb(glow::RGBA8, glow::COLOR_ATTACHMENT0)?);
+            let outputs = outputs.max(1);
+            let attachments: Vec<u32> = (0..outputs).map(|i| glow::COLOR_ATTACHMENT0 + i).collect();
+            for &a in &attachments {
+                buffers.push(rb(glow::RGBA8, a)?);
+            }
+            gl.draw_buffers(&attachments);
             if depth {
                 buffers.push(rb(glow::DEPTH_COMPONENT32F, glow::DEPTH_ATTACHMENT)?);
             }
@@ -426,7 +439,7 @@ impl Gl {
             } else {
                 None
             };
-            Ok(GlTarget { width, height, fbo, resolve, buffers, compat })
+            Ok(GlTarget { width, height, outputs, fbo, resolve, buffers, compat })
         }
     }
 
@@ -722,6 +735,15 @@ impl Gl {
 
     /// Reads the colour buffer (resolved) as an upright image.
     pub fn read(&mut self, t: &GlTarget) -> Result<Image, GlError> {
+        self.read_output(t, 0)
+    }
+
+    /// Reads draw buffer `location` (what fragment output `location` wrote), resolved, as an
+    /// upright image.
+    pub fn read_output(&mut self, t: &GlTarget, location: u32) -> Result<Image, GlError> {
+        if location >= t.outputs {
+            return Err(GlError::Call(format!("the framebuffer has {} draw buffer(s); there is no draw buffer {location}", t.outputs)));
+        }
         self.make_current(t.compat)?;
         let gl = self.ctx();
         let mut rows = vec![0u8; (t.width * t.height * 4) as usize];
@@ -729,6 +751,7 @@ impl Gl {
             let src = match &t.resolve {
                 Some((f, _)) => {
                     gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(t.fbo));
+                    gl.read_buffer(glow::COLOR_ATTACHMENT0 + location);
                     gl.bind_framebuffer(glow::DRAW_FRAMEBUFFER, Some(*f));
                     let (w, h) = (t.width as i32, t.height as i32);
                     gl.blit_framebuffer(0, 0, w, h, 0, 0, w, h, glow::COLOR_BUFFER_BIT, glow::NEAREST);
@@ -737,6 +760,7 @@ impl Gl {
                 None => t.fbo,
             };
             gl.bind_framebuffer(glow::FRAMEBUFFER, Some(src));
+            gl.read_buffer(if t.resolve.is_some() { glow::COLOR_ATTACHMENT0 } else { glow::COLOR_ATTACHMENT0 + location });
             gl.pixel_store_i32(glow::PACK_ALIGNMENT, 1);
             gl.read_pixels(0, 0, t.width as i32, t.height as i32, glow::RGBA, glow::UNSIGNED_BYTE, glow::PixelPackData::Slice(Some(&mut rows)));
         }

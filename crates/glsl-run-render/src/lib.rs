@@ -254,11 +254,20 @@ pub fn gl_values(p: &Prepared) -> Vec<(String, UniformValue)> {
 
 /// The same draw on the platform's OpenGL, from the original GLSL sources.
 pub fn render_gl(gl: &mut glsl_run_gl::Gl, vs: &str, fs: &str, p: &Prepared) -> Result<Image, RenderError> {
+    let mut images = render_gl_outputs(gl, vs, fs, p, &[0])?;
+    images.pop().ok_or_else(|| RenderError::Other("OpenGL read no picture".into()))
+}
+
+/// [`render_gl`] reading the draw buffers of the fragment output `locations` (one picture each, in
+/// that order): the framebuffer has a draw buffer for every location the program writes.
+pub fn render_gl_outputs(gl: &mut glsl_run_gl::Gl, vs: &str, fs: &str, p: &Prepared, locations: &[u32]) -> Result<Vec<Image>, RenderError> {
     let e = |e: glsl_run_gl::GlError| RenderError::Other(e.to_string());
     let prog = gl.program(vs, fs).map_err(e)?;
-    let target = gl.target(p.width, p.height, p.samples, true, prog.compat()).map_err(e)?;
+    let written = p.program.reflection.fragment_outputs.iter().map(|o| o.location + 1).max().unwrap_or(1);
+    let outputs = locations.iter().map(|l| l + 1).max().unwrap_or(1).max(written);
+    let target = gl.target_with_outputs(p.width, p.height, p.samples, true, prog.compat(), outputs).map_err(e)?;
     let mut textures = Vec::new();
-    let draw = |gl: &mut glsl_run_gl::Gl, textures: &mut Vec<(u32, glsl_run_gl::GlTexture)>| -> Result<Image, RenderError> {
+    let draw = |gl: &mut glsl_run_gl::Gl, textures: &mut Vec<(u32, glsl_run_gl::GlTexture)>| -> Result<Vec<Image>, RenderError> {
         for (unit, d) in &p.textures {
             textures.push((*unit, gl.texture(d, prog.compat()).map_err(e)?));
         }
@@ -266,7 +275,7 @@ pub fn render_gl(gl: &mut glsl_run_gl::Gl, vs: &str, fs: &str, p: &Prepared) -> 
         let values = gl_values(p);
         gl.clear(&target, Some(p.clear), Some(1.0)).map_err(e)?;
         gl.draw(&target, &prog, &p.input, &values, &units, p.state).map_err(e)?;
-        gl.read(&target).map_err(e)
+        locations.iter().map(|&l| gl.read_output(&target, l).map_err(e)).collect()
     };
     let img = draw(gl, &mut textures);
     gl.delete_target(target);
@@ -293,9 +302,41 @@ pub fn render(gpu: &Gpu, t: &glsl_run_front::Translation, scene: &Scene, steps: 
     Ok(r)
 }
 
+/// [`render`] reading the fragment output `locations` (one picture each, in that order; 0 is
+/// the colour buffer). Outputs other than 0 are read from a single-sampled target only.
+pub fn render_outputs(
+    gpu: &Gpu,
+    t: &glsl_run_front::Translation,
+    scene: &Scene,
+    locations: &[u32],
+    steps: &mut Steps,
+) -> Result<(Vec<Image>, Prepared), RenderError> {
+    let s = Instant::now();
+    let program = Arc::new(Program::new(gpu, t)?);
+    let shaders = s.elapsed();
+    let r = render_program_outputs(gpu, program, scene, locations, steps)?;
+    if let Some(step) = steps.0.iter_mut().rev().find(|(n, _)| *n == "pipeline and upload") {
+        step.1 += shaders;
+    }
+    Ok(r)
+}
+
 /// [`render`] of a program already on the device (drawing one program on several scenes
 /// compiles its pipelines once).
 pub fn render_program(gpu: &Gpu, program: Arc<Program>, scene: &Scene, steps: &mut Steps) -> Result<(Image, Prepared), RenderError> {
+    let (mut images, p) = render_program_outputs(gpu, program, scene, &[0], steps)?;
+    let img = images.pop().ok_or_else(|| RenderError::Other("the render read no picture".into()))?;
+    Ok((img, p))
+}
+
+/// [`render_outputs`] of a program already on the device.
+pub fn render_program_outputs(
+    gpu: &Gpu,
+    program: Arc<Program>,
+    scene: &Scene,
+    locations: &[u32],
+    steps: &mut Steps,
+) -> Result<(Vec<Image>, Prepared), RenderError> {
     let s = Instant::now();
     let mut p = prepare_program(gpu, program, scene)?;
     let mut target = p.target(gpu)?;
@@ -306,9 +347,9 @@ pub fn render_program(gpu: &Gpu, program: Arc<Program>, scene: &Scene, steps: &m
     gpu.wait();
     steps.0.push(("draw", s.elapsed()));
     let s = Instant::now();
-    let img = target.read(gpu)?;
+    let images = locations.iter().map(|&l| target.read_output(gpu, l)).collect::<Result<Vec<_>, _>>()?;
     steps.0.push(("readback", s.elapsed()));
-    Ok((img, p))
+    Ok((images, p))
 }
 
 /// Where a draw produced NaN or infinite colours (see [`check_nonfinite`]).

@@ -25,6 +25,10 @@ pub struct Args {
     /// Output PNG [default: <program name>.png].
     #[arg(short, long, value_name = "PNG")]
     output: Option<PathBuf>,
+    /// Which fragment output's picture is written and compared, by location (programs with several
+    /// outputs, G-buffers): N, or `all` for one PNG per output, `<output>.out<N>.png` [default: 0].
+    #[arg(long, value_name = "N|all")]
+    fragment_output: Option<String>,
     /// Window size, e.g. 512x512 (overrides the scene's).
     #[arg(long, value_name = "WxH")]
     size: Option<String>,
@@ -116,6 +120,28 @@ pub fn choose_scene(scene_file: Option<&Path>, resolved: &Resolved, assignments:
     Ok(ChosenScene { scene, lecture_scene })
 }
 
+/// `--fragment-output`: one location, or every location the program writes.
+#[derive(Clone, Copy)]
+enum FragmentOutputChoice {
+    Location(u32),
+    All,
+}
+
+fn parse_fragment_output(s: &str) -> Result<FragmentOutputChoice> {
+    if s.trim() == "all" {
+        return Ok(FragmentOutputChoice::All);
+    }
+    let n = s.trim().parse().with_context(|| format!("--fragment-output {s}: expected a location (0, 1, ...) or `all`"))?;
+    Ok(FragmentOutputChoice::Location(n))
+}
+
+/// `pic.png` → `pic.out1.png`: the PNG of fragment output `location` under `--fragment-output all`.
+fn numbered(path: &Path, location: u32) -> PathBuf {
+    let stem = path.file_stem().map_or_else(|| "out".to_string(), |s| s.to_string_lossy().into_owned());
+    let ext = path.extension().map_or_else(|| "png".to_string(), |s| s.to_string_lossy().into_owned());
+    path.with_file_name(format!("{stem}.out{location}.{ext}"))
+}
+
 pub fn run(args: Args) -> u8 {
     crate::exit_code(run_inner(args), 2)
 }
@@ -146,6 +172,7 @@ fn run_inner(args: Args) -> Result<u8> {
         scene.window.samples = Some(n);
     }
     let output = args.output.clone().unwrap_or_else(|| PathBuf::from(format!("{}.png", resolved.program)));
+    let chosen_outputs = args.fragment_output.as_deref().map(parse_fragment_output).transpose()?;
     let t = Instant::now();
     let translation = match crate::shaders::translate_program(&files, &stages, pre, args.shaders.options()) {
         Ok(t) => t,
@@ -162,14 +189,57 @@ fn run_inner(args: Args) -> Result<u8> {
     let gpu = Gpu::new(args.backend.choice())?;
     steps.push(("startup (device)", t.elapsed()));
     let [w, h] = scene.window.size;
+    // The fragment output locations read back, each with the PNG it goes to.
+    let pictures: Vec<(u32, PathBuf)> = match chosen_outputs {
+        None => vec![(0, output.clone())],
+        Some(chosen) => {
+            let mut written: Vec<u32> = translation.reflection.fragment_outputs.iter().map(|o| o.location).collect();
+            written.sort_unstable();
+            written.dedup();
+            let listed = written.iter().map(u32::to_string).collect::<Vec<_>>().join(", ");
+            let locations = match chosen {
+                FragmentOutputChoice::All if written.is_empty() => bail!("--fragment-output all: the program writes no fragment output"),
+                FragmentOutputChoice::All => written.clone(),
+                FragmentOutputChoice::Location(n) if written.contains(&n) => vec![n],
+                FragmentOutputChoice::Location(n) if written.is_empty() => bail!("--fragment-output {n}: the program writes no fragment output"),
+                FragmentOutputChoice::Location(n) => {
+                    bail!("--fragment-output {n}: the program writes no fragment output at location {n}; it writes location(s) {listed}")
+                }
+            };
+            if locations.iter().any(|&l| l != 0) && scene.window.samples.unwrap_or(1) != 1 {
+                bail!(
+                    "--fragment-output: outputs other than 0 are read from a single-sampled picture only; the scene has samples = {}: add --samples 1",
+                    scene.window.samples.unwrap_or(1)
+                );
+            }
+            match chosen {
+                FragmentOutputChoice::All => locations.iter().map(|&l| (l, numbered(&output, l))).collect(),
+                FragmentOutputChoice::Location(_) => locations.iter().map(|&l| (l, output.clone())).collect(),
+            }
+        }
+    };
+    let locations: Vec<u32> = pictures.iter().map(|(l, _)| *l).collect();
     let mut rsteps = glsl_run_render::Steps::default();
-    let (img, p) = glsl_run_render::render(&gpu, &translation, &scene, &mut rsteps)?;
+    let (images, p) = glsl_run_render::render_outputs(&gpu, &translation, &scene, &locations, &mut rsteps)?;
     steps.extend(rsteps.0);
     let t = Instant::now();
-    img.write_png(&output)?;
+    for ((_, path), img) in pictures.iter().zip(&images) {
+        img.write_png(path)?;
+    }
     steps.push(("PNG write", t.elapsed()));
+    let Some(img) = images.first() else { bail!("the render read no picture") };
     if !args.quiet {
-        eprintln!("rendered {} ({} triangles, {w}×{h}) on {} ({}) → {}", scene.name(), p.triangles, gpu.info.name, gpu.info.backend, output.display());
+        let written = pictures
+            .iter()
+            .map(|(l, path)| if chosen_outputs.is_some() { format!("{} (fragment output {l})", path.display()) } else { path.display().to_string() });
+        eprintln!(
+            "rendered {} ({} triangles, {w}×{h}) on {} ({}) → {}",
+            scene.name(),
+            p.triangles,
+            gpu.info.name,
+            gpu.info.backend,
+            written.collect::<Vec<_>>().join(", ")
+        );
         if picked.is_some() {
             eprintln!("  (scenes/lecture-scenes.toml maps this lecture program to its scene; --scene draws it on another)");
         }
@@ -205,7 +275,7 @@ fn run_inner(args: Args) -> Result<u8> {
         let t = Instant::now();
         let checked = glsl_run_front::translate_with(&files, &stages, glsl_run_front::Options { check_nonfinite: true, ..args.shaders.options() })
             .map_err(|f| anyhow::anyhow!("the checked program does not translate:\n{}", glsl_run_front::render_text(&f.diagnostics, &files)))?;
-        let found = glsl_run_render::check_nonfinite(&gpu, &checked, &scene, Some(&img))?;
+        let found = glsl_run_render::check_nonfinite(&gpu, &checked, &scene, Some(img))?;
         steps.push(("non-finite check", t.elapsed()));
         match found {
             None => println!("non-finite check: the program writes no float colour output"),
@@ -244,24 +314,28 @@ fn run_inner(args: Args) -> Result<u8> {
         let fs = files.iter().zip(&stages).find(|(_, s)| s.0 == glsl_run_front::Stage::Fragment).map(|(f, _)| f.text.clone());
         let (Some(vs), Some(fs)) = (vs, fs) else { bail!("--compare-gl needs a vertex and a fragment shader") };
         let t = Instant::now();
-        let reference = glsl_run_render::render_gl(&mut gl, &vs, &fs, &p)?;
+        let references = glsl_run_render::render_gl_outputs(&mut gl, &vs, &fs, &p, &locations)?;
         steps.push(("OpenGL reference", t.elapsed()));
-        let d = glsl_run_image::compare(&img, &reference).context("image sizes differ")?;
-        let verdict = if d.max_neighbourhood <= args.max_diff { "same" } else { "DIFFERENT" };
-        println!(
-            "{verdict}: glsl-run vs {} ({}): max {} /255, RMSE {:.3}, {} pixels differ by more than 1/255, max after 3×3 neighbourhood {} /255 (allowed {})",
-            gl.renderer, gl.version, d.max, d.rmse, d.pixels_over_1, d.max_neighbourhood, args.max_diff
-        );
-        if let Some(out) = &args.gl_out {
-            reference.write_png(out)?;
-        }
-        if let Some(out) = &args.diff_out
-            && let Some(h) = glsl_run_image::heat_map(&img, &reference, 16)
-        {
-            h.write_png(out)?;
-        }
-        if d.max_neighbourhood > args.max_diff {
-            code = 1;
+        let all = matches!(chosen_outputs, Some(FragmentOutputChoice::All));
+        for ((&location, img), reference) in locations.iter().zip(&images).zip(&references) {
+            let d = glsl_run_image::compare(img, reference).context("image sizes differ")?;
+            let verdict = if d.max_neighbourhood <= args.max_diff { "same" } else { "DIFFERENT" };
+            let which = if chosen_outputs.is_some() { format!(" (fragment output {location}, draw buffer {location})") } else { String::new() };
+            println!(
+                "{verdict}{which}: glsl-run vs {} ({}): max {} /255, RMSE {:.3}, {} pixels differ by more than 1/255, max after 3×3 neighbourhood {} /255 (allowed {})",
+                gl.renderer, gl.version, d.max, d.rmse, d.pixels_over_1, d.max_neighbourhood, args.max_diff
+            );
+            if let Some(out) = &args.gl_out {
+                reference.write_png(&if all { numbered(out, location) } else { out.clone() })?;
+            }
+            if let Some(out) = &args.diff_out
+                && let Some(h) = glsl_run_image::heat_map(img, reference, 16)
+            {
+                h.write_png(&if all { numbered(out, location) } else { out.clone() })?;
+            }
+            if d.max_neighbourhood > args.max_diff {
+                code = 1;
+            }
         }
     }
     if args.timings {

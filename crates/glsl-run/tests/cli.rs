@@ -542,3 +542,58 @@ fn watch_takes_the_lecture_scene_and_set_as_render_does() {
     assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
     assert!(text(&o.stderr).contains("`x` is not a finite number"), "{}", text(&o.stderr));
 }
+
+#[test]
+fn fragment_output_picks_which_output_is_written_and_compared() {
+    let d = tmpdir("render-fragment-output");
+    let (vs, fs) = (d.join("gbuffer.vert"), d.join("gbuffer.frag"));
+    std::fs::write(&vs, "#version 330 core\nin vec3 VertexPosition;\nuniform mat4 MVP;\nvoid main() { gl_Position = MVP * vec4(VertexPosition, 1.0); }\n")
+        .expect("write");
+    std::fs::write(
+        &fs,
+        "#version 330 core\nlayout(location = 0) out vec4 Albedo;\nlayout(location = 1) out vec4 Normal;\n\
+         void main() { Albedo = vec4(1.0, 0.0, 0.0, 1.0); Normal = vec4(0.0, 0.0, 1.0, 1.0); }\n",
+    )
+    .expect("write");
+    let (vs, fs) = (vs.to_string_lossy().into_owned(), fs.to_string_lossy().into_owned());
+    let centre = |png: &Path| glsl_run_image::Image::read_png(png).expect("png").pixel(16, 16);
+
+    let one = d.join("one.png");
+    let o = render(&[&vs, &fs, "--size", "32x32", "--fragment-output", "1", "-o", &one.to_string_lossy()]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert!(text(&o.stderr).contains("one.png (fragment output 1)"), "{}", text(&o.stderr));
+    assert_eq!(centre(&one), [0, 0, 255, 255]);
+
+    let all = d.join("all.png");
+    let o = render(&[&vs, &fs, "--size", "32x32", "--fragment-output", "all", "-o", &all.to_string_lossy()]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert_eq!(centre(&d.join("all.out0.png")), [255, 0, 0, 255]);
+    assert_eq!(centre(&d.join("all.out1.png")), [0, 0, 255, 255]);
+    assert!(!all.exists(), "with `all` every picture is numbered");
+
+    for (choice, words) in
+        [("2", vec!["--fragment-output 2", "no fragment output at location 2", "location(s) 0, 1"]), ("x", vec!["--fragment-output x", "expected a location"])]
+    {
+        let o = render(&[&vs, &fs, "--size", "16x16", "--fragment-output", choice, "-o", &d.join("bad.png").to_string_lossy()]);
+        assert_eq!(o.status.code(), Some(2), "{choice}: {}", text(&o.stderr));
+        let err = text(&o.stderr);
+        assert!(words.iter().all(|w| err.contains(w)), "{choice}: {err}");
+    }
+    let o = render(&[&vs, &fs, "--size", "16x16", "--samples", "4", "--fragment-output", "1", "-o", &d.join("bad.png").to_string_lossy()]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
+    assert!(text(&o.stderr).contains("--samples 1"), "{}", text(&o.stderr));
+    assert!(!d.join("bad.png").exists());
+
+    // OpenGL's draw buffer 1 against glsl-run's output 1: the same blue, where output 0 is red.
+    let gl = d.join("gl.png");
+    let o = render(&[&vs, &fs, "--size", "32x32", "--fragment-output", "all", "-o", &all.to_string_lossy(), "--compare-gl", "--gl-out", &gl.to_string_lossy()]);
+    if text(&o.stderr).contains("--compare-gl needs OpenGL") {
+        eprintln!("no OpenGL here: the comparison is not checked");
+        return;
+    }
+    assert_eq!(o.status.code(), Some(0), "{}{}", text(&o.stdout), text(&o.stderr));
+    let out = text(&o.stdout);
+    assert!(out.contains("same (fragment output 0, draw buffer 0)") && out.contains("same (fragment output 1, draw buffer 1)"), "{out}");
+    assert_eq!(centre(&d.join("gl.out0.png")), [255, 0, 0, 255]);
+    assert_eq!(centre(&d.join("gl.out1.png")), [0, 0, 255, 255]);
+}
