@@ -1105,9 +1105,9 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 if double && self.version < 400 {
                     self.error(ex.span, "the `lf` suffix needs GLSL 4.00", "double literal");
                 }
-                if let Some(t) = self.toks.get(ex.toks.0 as usize)
+                // The literal's own token (its range includes parentheses around it).
+                if let Some(t) = self.toks.get(ex.toks.0 as usize..ex.toks.1 as usize).and_then(|ts| ts.iter().find(|t| t.kind == crate::lex::Kind::Float))
                     && !t.text.contains(['.', 'e', 'E'])
-                    && !t.text.starts_with("0x")
                 {
                     self.error(ex.span, format!("`{}` is no number: a float suffix needs a point or an exponent", t.text), "write `1.0` or `1.0f`");
                 }
