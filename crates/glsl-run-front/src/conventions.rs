@@ -6,6 +6,11 @@
 pub(crate) const DEFAULT_BLOCK_BINDING: [u32; 2] = [0, 1];
 /// The first binding of named uniform blocks, then textures and samplers.
 pub(crate) const FIRST_BLOCK_BINDING: u32 = 2;
+/// Inter-stage locations every WebGPU adapter has (`maxInterStageShaderVariables`): a program
+/// whose varyings need more is packed into vec4s, as GL packs them (`link::pack_varyings`).
+pub(crate) const INTER_STAGE_LOCATIONS: u32 = 16;
+/// The name of packed varying slot `L`.
+pub(crate) const PACKED_VARYING: &str = "glsl_run_packed";
 
 /// The texture and sampler bindings a combined sampler `flat` is split into.
 pub(crate) fn sampler_binding_names(flat: &str) -> (String, String) {

@@ -124,6 +124,30 @@ pub(crate) struct PVarying {
     pub fs: Option<Side>,
 }
 
+/// One location of packed varyings: a `vec4` (or, for flat values, a `uvec4` holding their
+/// bits), and the pieces in it.
+#[derive(Clone, Debug)]
+pub(crate) struct PackedSlot {
+    pub location: u32,
+    /// Flat, any scalar kind, as `uvec4` bits; else `vec4` with this interpolation.
+    pub bits: bool,
+    pub interp: Interp,
+    pub sampling: &'static str,
+    pub parts: Vec<PackedPart>,
+}
+
+/// A varying (or one element of an array varying) in a packed slot.
+#[derive(Clone, Debug)]
+pub(crate) struct PackedPart {
+    /// Index in `Plan::varyings`.
+    pub varying: usize,
+    pub element: Option<u32>,
+    /// First component in the slot, and how many.
+    pub offset: u8,
+    pub comps: u8,
+    pub scalar: Scalar,
+}
+
 #[derive(Clone, Debug)]
 pub(crate) struct POutput {
     pub name: Name,
@@ -141,6 +165,8 @@ pub(crate) struct Plan {
     pub blocks: Vec<PBlock>,
     pub attributes: Vec<PAttr>,
     pub varyings: Vec<PVarying>,
+    /// Varyings packed into vec4 slots (empty: each varying has locations of its own).
+    pub packed: Vec<PackedSlot>,
     pub outputs: Vec<POutput>,
     pub inactive: Vec<String>,
 }
@@ -917,7 +943,64 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
             v.location = allocate(&mut used, v.slots);
         }
     }
+    plan.packed = pack_varyings(&list);
     plan.varyings = list;
+}
+
+/// GL packs varyings into vec4s (GLSL 4.10 section 4.3.4's "shared" components; the 64
+/// components GL 3.x guarantees), WebGPU gives each its own locations, of which an adapter
+/// need have only 16. A program that needs more is packed here: each scalar or vector (each
+/// element of an array) goes to the first slot of its kind with room — smooth, noperspective
+/// or centroid floats per interpolation, and every flat value as the bits of a `uvec4`.
+/// Programs with blocks, matrices, structs, built-in varyings or explicit locations keep
+/// their locations (no packing).
+fn pack_varyings(list: &[PVarying]) -> Vec<PackedSlot> {
+    let needed = list.iter().map(|v| v.location + v.slots).max().unwrap_or(0);
+    let explicit = |v: &PVarying| v.vs.as_ref().and_then(|s| s.location).or(v.fs.as_ref().and_then(|s| s.location)).is_some();
+    let leaf = |t: &GlType| match t {
+        GlType::Scalar(s) if *s != Scalar::Bool && *s != Scalar::Double => Some((*s, 1u8)),
+        GlType::Vector(s, n) if *s != Scalar::Bool && *s != Scalar::Double => Some((*s, *n)),
+        _ => None,
+    };
+    let packable = |v: &PVarying| {
+        !v.builtin
+            && !v.is_block
+            && !explicit(v)
+            && v.vs.is_some()
+            && v.fs.is_some()
+            && leaf(match &v.ty {
+                GlType::Array(e, _) => e,
+                t => t,
+            })
+            .is_some()
+    };
+    if needed <= crate::conventions::INTER_STAGE_LOCATIONS || !list.iter().all(packable) {
+        return Vec::new();
+    }
+    let mut slots: Vec<PackedSlot> = Vec::new();
+    let mut used: Vec<u8> = Vec::new();
+    for (k, v) in list.iter().enumerate() {
+        let (elem, count) = match &v.ty {
+            GlType::Array(e, n) => (&**e, Some(*n)),
+            t => (t, None),
+        };
+        let Some((scalar, comps)) = leaf(elem) else { return Vec::new() };
+        let bits = v.interp == Interp::Flat;
+        for element in count.map_or(vec![None], |n| (0..n).map(Some).collect()) {
+            let fits = |s: &PackedSlot, u: u8| s.bits == bits && s.interp == v.interp && s.sampling == v.sampling && u + comps <= 4;
+            let at = match slots.iter().zip(&used).position(|(s, &u)| fits(s, u)) {
+                Some(i) => i,
+                None => {
+                    slots.push(PackedSlot { location: slots.len() as u32, bits, interp: v.interp, sampling: v.sampling, parts: Vec::new() });
+                    used.push(0);
+                    slots.len() - 1
+                }
+            };
+            slots[at].parts.push(PackedPart { varying: k, element, offset: used[at], comps, scalar });
+            used[at] += comps;
+        }
+    }
+    slots
 }
 
 fn interp_name(i: Interp) -> &'static str {

@@ -180,6 +180,15 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                         }
                         for d in decls {
                             let Some(v) = self.p.plan.varying(stage, &d.name) else { continue };
+                            if !self.p.plan.packed.is_empty() {
+                                // Packed (see `packed_varyings`): a private value here.
+                                self.p.range(ty_range.clone());
+                                self.p.ident(&d.name, d.span);
+                                self.decl_dims(d);
+                                self.p.out.t(";", d.span);
+                                self.p.out.nl();
+                                continue;
+                            }
                             if let GlType::Matrix { cols, rows, .. } = d.ty {
                                 // WGSL passes no matrices between stages: one vector per column.
                                 self.p.range(ty_range.clone());
@@ -310,6 +319,7 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
         self.default_block();
         self.samplers();
         self.legacy_decls();
+        self.packed_varyings();
         let main_span = self.p.out.main_span.unwrap_or_default();
         self.p.helpers(main_span);
         let wrapped_main = stage == Stage::Vertex || !self.lowered.is_empty() || !self.wide_outputs.is_empty() || self.p.plan.nonfinite.is_some();
@@ -761,6 +771,63 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
             let span = use_span("gl_PointSize");
             self.p.out.ts("float glsl_run_PointSize ;", span);
             self.p.out.nl();
+        }
+    }
+
+    /// The packed varying slots (`link::pack_varyings`): one `vec4`/`uvec4` interface variable
+    /// per slot, and per piece a copy from (vertex stage, after `main`) or to (fragment stage,
+    /// before it) the private value, flat values through their bits.
+    fn packed_varyings(&mut self) {
+        let stage = self.p.src.stage;
+        let dir = if stage == Stage::Vertex { "out" } else { "in" };
+        let version = self.p.src.version.number;
+        let slots = self.p.plan.packed.clone();
+        for slot in &slots {
+            let Some(first) = slot.parts.first().and_then(|p| self.p.plan.varyings.get(p.varying)) else { continue };
+            let side = if stage == Stage::Vertex { first.vs.as_ref() } else { first.fs.as_ref() };
+            let span = side.map_or(Span::default(), |s| s.span);
+            let io = format!("{}_{}", crate::conventions::PACKED_VARYING, slot.location);
+            self.layout_location(slot.location, span);
+            if slot.bits {
+                self.p.out.t("flat", span);
+            } else {
+                if slot.interp != Interp::Smooth {
+                    self.p.out.t(interp_word(slot.interp), span);
+                }
+                if slot.sampling != "center" {
+                    self.p.out.t(slot.sampling, span);
+                }
+            }
+            self.p.out.t(dir, span);
+            self.p.out.t(if slot.bits { "uvec4" } else { "vec4" }, span);
+            self.p.out.t(&io, span);
+            self.p.out.t(";", span);
+            self.p.out.nl();
+            for part in &slot.parts {
+                let Some(v) = self.p.plan.varyings.get(part.varying) else { continue };
+                let name = if stage == Stage::Vertex { v.name.as_str() } else { v.fs_name.as_str() };
+                let base = if legacy::needs_rename(name, version) { format!("{name}_") } else { name.to_string() };
+                let private = match part.element {
+                    Some(k) => format!("{base} [ {k} ]"),
+                    None => base,
+                };
+                let piece = format!("{io} . {}", &"xyzw"[part.offset as usize..(part.offset + part.comps) as usize]);
+                let n = part.comps;
+                let (to_bits, from_bits) = match (slot.bits, part.scalar) {
+                    (false, _) | (true, crate::types::Scalar::Uint) => (String::new(), String::new()),
+                    (true, crate::types::Scalar::Float) => ("floatBitsToUint".into(), "uintBitsToFloat".into()),
+                    (true, crate::types::Scalar::Int) => {
+                        (if n == 1 { "uint".into() } else { format!("uvec{n}") }, if n == 1 { "int".into() } else { format!("ivec{n}") })
+                    }
+                    (true, _) => (String::new(), String::new()),
+                };
+                let wrap = |f: &str, x: &str| if f.is_empty() { x.to_string() } else { format!("{f} ( {x} )") };
+                if stage == Stage::Vertex {
+                    self.lowered.push(Lowered { widen: None, private: wrap(&to_bits, &private), io: piece, span });
+                } else {
+                    self.lowered.push(Lowered { widen: None, private, io: wrap(&from_bits, &piece), span });
+                }
+            }
         }
     }
 
