@@ -600,6 +600,14 @@ pub fn mesh_of(scene: &Scene) -> Result<Mesh, SceneError> {
         "torus" => {
             mesh::torus(m.major_radius.unwrap_or(0.7), m.minor_radius.unwrap_or(0.3), m.segments.unwrap_or(DEFAULT_SEGMENTS), m.rings.unwrap_or(DEFAULT_RINGS))
         }
+        "torus-knot" => mesh::torus_knot(
+            m.major_radius.unwrap_or(0.55),
+            m.minor_radius.unwrap_or(0.18),
+            m.p.unwrap_or(2),
+            m.q.unwrap_or(3),
+            m.segments.unwrap_or(crate::KNOT_SEGMENTS),
+            m.rings.unwrap_or(DEFAULT_RINGS),
+        ),
         "plane" => mesh::plane(m.size.unwrap_or(2.0), m.subdivisions.unwrap_or(DEFAULT_SUBDIVISIONS)),
         _ => {
             let rel = m.path.clone().unwrap_or_default();

@@ -45,6 +45,8 @@ pub const TEXTURE_UNITS: u32 = 32;
 
 /// The tessellation a built-in mesh gets when the scene gives none.
 pub(crate) const DEFAULT_SEGMENTS: u32 = 64;
+/// Segments along a torus knot when the scene gives none (it winds around several times).
+pub(crate) const KNOT_SEGMENTS: u32 = 256;
 pub(crate) const DEFAULT_RINGS: u32 = 32;
 pub(crate) const DEFAULT_SUBDIVISIONS: u32 = 1;
 
@@ -85,13 +87,16 @@ impl Default for Window {
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct MeshSpec {
-    /// triangle, quad, cube, uv-sphere, torus, plane or obj.
+    /// triangle, quad, cube, uv-sphere, torus, torus-knot, plane or obj.
     pub kind: String,
     pub segments: Option<u32>,
     pub rings: Option<u32>,
     pub radius: Option<f32>,
     pub major_radius: Option<f32>,
     pub minor_radius: Option<f32>,
+    /// For `torus-knot`: how often the tube winds around the axis (`p`) and through the hole (`q`).
+    pub p: Option<u32>,
+    pub q: Option<u32>,
     pub size: Option<f32>,
     pub subdivisions: Option<u32>,
     /// For `obj`: the file, relative to the scene file.
@@ -125,6 +130,12 @@ impl MeshSpec {
             "uv-sphere" => grid(at_least("segments", segments, 3)?, at_least("rings", rings, 2)?),
             // The tube's cross-section needs three rings to enclose anything.
             "torus" => grid(at_least("segments", segments, 3)?, at_least("rings", rings, 3)?),
+            // Along the knot, enough segments for its turns; around the tube as a torus.
+            "torus-knot" => {
+                at_least("p", self.p.unwrap_or(2), 1)?;
+                at_least("q", self.q.unwrap_or(3), 1)?;
+                grid(at_least("segments", self.segments.unwrap_or(KNOT_SEGMENTS), 3)?, at_least("rings", rings, 3)?)
+            }
             "plane" => {
                 let n = at_least("subdivisions", self.subdivisions.unwrap_or(DEFAULT_SUBDIVISIONS), 1)?;
                 grid(n, n)
@@ -143,13 +154,13 @@ impl MeshSpec {
 
     fn validate(&self) -> Result<(), String> {
         match self.kind.as_str() {
-            "triangle" | "quad" | "cube" | "plane" | "uv-sphere" | "torus" => {}
+            "triangle" | "quad" | "cube" | "plane" | "uv-sphere" | "torus" | "torus-knot" => {}
             "obj" => {
                 if self.path.is_none() {
                     return Err("`mesh.path` is required for `kind = \"obj\"`".into());
                 }
             }
-            k => return Err(format!("`mesh.kind` = \"{k}\" is not one of triangle, quad, cube, uv-sphere, torus, plane, obj")),
+            k => return Err(format!("`mesh.kind` = \"{k}\" is not one of triangle, quad, cube, uv-sphere, torus, torus-knot, plane, obj")),
         }
         self.built_in_vertices().map(|_| ())
     }
@@ -168,6 +179,8 @@ impl Default for MeshSpec {
             radius: Some(1.0),
             major_radius: None,
             minor_radius: None,
+            p: None,
+            q: None,
             size: None,
             subdivisions: None,
             path: None,
@@ -807,6 +820,8 @@ mod tests {
             ("kind = \"uv-sphere\"\nsegments = 2", "`mesh.segments` must be at least 3"),
             ("kind = \"uv-sphere\"\nrings = 1", "`mesh.rings` must be at least 2"),
             ("kind = \"torus\"\nsegments = 0", "`mesh.segments` must be at least 3"),
+            ("kind = \"torus-knot\"\np = 0", "`mesh.p` must be at least 1"),
+            ("kind = \"torus-knot\"\nrings = 2", "`mesh.rings` must be at least 3"),
             ("kind = \"torus\"\nrings = 2", "`mesh.rings` must be at least 3"),
             ("kind = \"plane\"\nsubdivisions = 0", "`mesh.subdivisions` must be at least 1"),
         ] {

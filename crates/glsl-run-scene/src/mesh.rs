@@ -168,6 +168,43 @@ pub fn torus(major: f32, minor: f32, segments: u32, rings: u32) -> Mesh {
     m
 }
 
+/// A (p, q) torus knot (the tube winds `p` times around the axis and `q` times through the
+/// hole), the shape books render beside the teapot: a tube of radius `tube` along the curve
+/// ((2 + cos(q t/p)) cos t, (2 + cos(q t/p)) sin t, sin(q t/p)) · radius / 2, t in [0, 2πp];
+/// `segments` along the curve, `rings` around the tube. Each ring's frame comes from the curve's
+/// direction and the sum of two nearby points (as three.js builds it), so it turns smoothly.
+pub fn torus_knot(radius: f32, tube: f32, p: u32, q: u32, segments: u32, rings: u32) -> Mesh {
+    let (pf, qf) = (p.max(1) as f32, q.max(1) as f32);
+    let curve = |t: f32| {
+        let c = (qf / pf * t).cos();
+        Vec3::new((2.0 + c) * t.cos(), (2.0 + c) * t.sin(), (qf / pf * t).sin()) * (radius * 0.5)
+    };
+    let mut m = Mesh::default();
+    for i in 0..=segments {
+        let u = i as f32 / segments as f32;
+        let t = u * pf * std::f32::consts::TAU;
+        let (p1, p2) = (curve(t), curve(t + 0.01));
+        let along = p2 - p1;
+        let b = along.cross(p2 + p1).normalize_or_zero();
+        let n = b.cross(along).normalize_or_zero();
+        for j in 0..=rings {
+            let v = j as f32 / rings as f32;
+            let a = v * std::f32::consts::TAU;
+            let out = (n * -a.cos() + b * a.sin()).normalize_or_zero();
+            m.push(p1 + out * tube, out, [u * pf, v]);
+        }
+    }
+    let row = rings + 1;
+    for i in 0..segments {
+        for j in 0..rings {
+            let a = i * row + j;
+            let b = a + row;
+            m.indices.extend_from_slice(&[a, b, a + 1, a + 1, b, b + 1]);
+        }
+    }
+    m
+}
+
 /// A square of edge `size` in the y = 0 plane facing +y, split into `subdivisions`² quads.
 pub fn plane(size: f32, subdivisions: u32) -> Mesh {
     let mut m = Mesh::default();
@@ -270,6 +307,24 @@ mod tests {
         assert!(outward_ccw(&cube(1.0)));
         assert!(outward_ccw(&uv_sphere(1.0, 16, 8)));
         assert_eq!(uv_sphere(1.0, 32, 16).triangles(), 32 * 16 * 2 - 2 * 32);
+    }
+
+    #[test]
+    fn torus_knot_faces_wind_counter_clockwise_along_their_normals() {
+        let m = torus_knot(0.55, 0.18, 2, 3, 128, 12);
+        assert_eq!(m.positions.len(), 129 * 13);
+        assert_eq!(m.triangles(), 128 * 12 * 2);
+        for t in m.indices.chunks_exact(3) {
+            let p = |k: u32| Vec3::from(m.positions[k as usize]);
+            let face = (p(t[1]) - p(t[0])).cross(p(t[2]) - p(t[0]));
+            let normal: Vec3 = t.iter().map(|&k| Vec3::from(m.normals[k as usize])).sum();
+            assert!(face.length() < 1e-9 || face.dot(normal) > 0.0, "triangle {t:?} winds against its normals");
+        }
+        for n in &m.normals {
+            assert!((Vec3::from(*n).length() - 1.0).abs() < 1e-4, "{n:?}");
+        }
+        // Within the unit sphere the built-in camera frames.
+        assert!(m.positions.iter().all(|p| Vec3::from(*p).length() < 1.1));
     }
 
     #[test]

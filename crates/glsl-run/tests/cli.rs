@@ -254,6 +254,17 @@ fn render_writes_a_png_on_the_default_scene() {
 }
 
 #[test]
+fn render_the_torus_knot_scene() {
+    // The built-in (2, 3) torus knot: 256 segments × 24 rings, two triangles each.
+    let d = tmpdir("render-knot");
+    let out = d.join("k.png");
+    let o = render(&["shaders-glsl/lecture/blinn-phong", "--scene", "scenes/torus-knot.toml", "--size", "64x64", "-o", &out.to_string_lossy()]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert!(text(&o.stderr).contains("12288 triangles"), "{}", text(&o.stderr));
+    assert!(out.is_file());
+}
+
+#[test]
 fn render_an_obj_mesh_with_msaa() {
     let d = tmpdir("render-obj");
     let out = d.join("t.png");
