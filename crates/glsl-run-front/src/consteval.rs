@@ -163,6 +163,23 @@ impl Eval<'_, '_, '_> {
     fn peek(&self) -> Option<&str> {
         self.toks.get(self.pos).map(|t| t.text)
     }
+    /// A call's arguments after its `(`, up to and including the `)`.
+    fn arguments(&mut self) -> EvalResult<Vec<Value>> {
+        let mut args = Vec::new();
+        if self.peek() != Some(")") {
+            loop {
+                args.push(self.expr(0)?);
+                if self.peek() == Some(",") {
+                    self.pos += 1;
+                    continue;
+                }
+                break;
+            }
+        }
+        self.expect(")")?;
+        Ok(args)
+    }
+
     fn expect(&mut self, s: &str) -> EvalResult<()> {
         if self.peek() == Some(s) {
             self.pos += 1;
@@ -295,18 +312,7 @@ impl Eval<'_, '_, '_> {
                         self.expect("]")?;
                     }
                     self.expect("(")?;
-                    let mut args = Vec::new();
-                    if self.peek() != Some(")") {
-                        loop {
-                            args.push(self.expr(0)?);
-                            if self.peek() == Some(",") {
-                                self.pos += 1;
-                                continue;
-                            }
-                            break;
-                        }
-                    }
-                    self.expect(")")?;
+                    let args = self.arguments()?;
                     if let Some(n) = sized {
                         let n = n.unwrap_or(args.len() as u32);
                         if args.len() as u32 != n {
@@ -328,18 +334,7 @@ impl Eval<'_, '_, '_> {
                 }
                 if self.peek() == Some("(") && !self.env.contains_key(&*text) {
                     self.pos += 1;
-                    let mut args = Vec::new();
-                    if self.peek() != Some(")") {
-                        loop {
-                            args.push(self.expr(0)?);
-                            if self.peek() == Some(",") {
-                                self.pos += 1;
-                                continue;
-                            }
-                            break;
-                        }
-                    }
-                    self.expect(")")?;
+                    let args = self.arguments()?;
                     let ty = builtin_result(&text, &args).ok_or_else(|| (span, format!("`{text}(...)` is not a constant glsl-run can evaluate here")))?;
                     return builtin(&text, &ty, &args).ok_or_else(|| (span, format!("`{text}(...)` is not a constant glsl-run can evaluate here")));
                 }

@@ -1065,18 +1065,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
         }
         if let Some((unit, n)) = lower::stored_array(self.src, e) {
             let span = self.ast().expr(e).span;
-            self.out.ts(&format!("{} [ {n} ] (", unit.gl_type()), span);
-            let (before, after) = unit.unpack();
-            for k in 0..n {
-                if k > 0 {
-                    self.out.t(",", span);
-                }
-                self.out.ts(&before, span);
-                self.stored_place(e);
-                self.out.ts(&format!("[ {k} ]"), span);
-                self.out.ts(after, span);
-            }
-            self.out.t(")", span);
+            self.array_by_element(&unit.gl_type(), n, unit.unpack(), |p| p.stored_place(e), span);
             return;
         }
         self.expr_node(e, operand);
@@ -1108,14 +1097,19 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
 
     /// The GL array value `a` as a stored array member: `vec4[n](vec4(a[0], 0...), ...)`.
     fn packed_array(&mut self, a: ExprId, unit: lower::Stored, n: u32, span: Span) {
-        self.out.ts(&format!("{} [ {n} ] (", unit.stored_type()), span);
-        let (before, after) = unit.pack();
+        self.array_by_element(&unit.stored_type(), n, unit.pack(), |p| p.expr(a), span);
+    }
+
+    /// `T[n](before array[0] after, ...)`: an array built element by element from another,
+    /// `array` writing the other (an operand).
+    fn array_by_element(&mut self, element_type: &str, n: u32, (before, after): (String, &str), array: impl Fn(&mut Self), span: Span) {
+        self.out.ts(&format!("{element_type} [ {n} ] ("), span);
         for k in 0..n {
             if k > 0 {
                 self.out.t(",", span);
             }
             self.out.ts(&before, span);
-            self.expr(a);
+            array(self);
             self.out.ts(&format!("[ {k} ]"), span);
             self.out.ts(after, span);
         }

@@ -164,25 +164,6 @@ fn qualifies(l: &Light, p: Pick) -> bool {
     }
 }
 
-/// What a light the scene does not have reads as: off, no colour, and an attenuation that
-/// divides by 1 (not by 0, which would write NaNs where the program adds the light in anyway).
-fn off_light() -> Light {
-    Light {
-        kind: "directional".into(),
-        enabled: false,
-        color: [0.0; 3],
-        ambient: [0.0; 3],
-        direction: Some([0.0; 3]),
-        position: None,
-        constant: 1.0,
-        linear: 0.0,
-        quadratic: 0.0,
-        spot_direction: None,
-        spot_cutoff: None,
-        spot_exponent: 0.0,
-    }
-}
-
 /// The fog a program reading fog values gets when the scene has none.
 fn default_fog() -> Fog {
     Fog { mode: "linear".into(), density: 0.35, start: 1.0, end: 5.0, color: [0.6, 0.6, 0.65] }
@@ -351,7 +332,7 @@ impl Ctx<'_> {
                 (Raw::Int(n as i32), format!("{n} light(s) of the scene"), false)
             }
             Quantity::Light(v) => {
-                let off = off_light();
+                let off = crate::off_light();
                 let (what, l, missing) = match self.pick(rule_light, index) {
                     Some((i, l)) => (format!("light {i} ({})", l.kind), l, false),
                     None => ("no such light in the scene: off".to_string(), &off, true),

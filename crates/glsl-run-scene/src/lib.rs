@@ -446,12 +446,18 @@ pub fn default_sky(unit: u32) -> TextureSpec {
 
 /// The built-in scene's light: white, directional, from the upper right front.
 pub fn default_light() -> Light {
+    Light { enabled: true, color: [1.0, 1.0, 1.0], ambient: [0.15, 0.15, 0.15], direction: Some([0.5, 0.6, 1.0]), ..off_light() }
+}
+
+/// What a light the scene does not have reads as: off, no colour, and an attenuation that
+/// divides by 1 (not by 0, which would write NaNs where the program adds the light in anyway).
+pub(crate) fn off_light() -> Light {
     Light {
         kind: "directional".into(),
-        enabled: true,
-        color: [1.0, 1.0, 1.0],
-        ambient: [0.15, 0.15, 0.15],
-        direction: Some([0.5, 0.6, 1.0]),
+        enabled: false,
+        color: [0.0; 3],
+        ambient: [0.0; 3],
+        direction: Some([0.0; 3]),
         position: None,
         constant: 1.0,
         linear: 0.0,

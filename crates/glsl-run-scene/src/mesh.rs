@@ -56,6 +56,19 @@ impl Mesh {
             .collect()
     }
 
+    /// Two triangles per cell of a (`segments` + 1) × (`rings` + 1) vertex grid laid out ring
+    /// by ring (the torus and the torus knot), counter-clockwise seen along the normals.
+    fn grid_indices(&mut self, segments: u32, rings: u32) {
+        let row = rings + 1;
+        for i in 0..segments {
+            for j in 0..rings {
+                let a = i * row + j;
+                let b = a + row;
+                self.indices.extend_from_slice(&[a, b, a + 1, a + 1, b, b + 1]);
+            }
+        }
+    }
+
     fn push(&mut self, p: Vec3, n: Vec3, uv: [f32; 2]) -> u32 {
         self.positions.push(p.to_array());
         self.normals.push(n.to_array());
@@ -157,14 +170,7 @@ pub fn torus(major: f32, minor: f32, segments: u32, rings: u32) -> Mesh {
             m.push(centre + n * minor, n, [u, v]);
         }
     }
-    let row = rings + 1;
-    for i in 0..segments {
-        for j in 0..rings {
-            let a = i * row + j;
-            let b = a + row;
-            m.indices.extend_from_slice(&[a, b, a + 1, a + 1, b, b + 1]);
-        }
-    }
+    m.grid_indices(segments, rings);
     m
 }
 
@@ -194,14 +200,7 @@ pub fn torus_knot(radius: f32, tube: f32, p: u32, q: u32, segments: u32, rings: 
             m.push(p1 + out * tube, out, [u * pf, v]);
         }
     }
-    let row = rings + 1;
-    for i in 0..segments {
-        for j in 0..rings {
-            let a = i * row + j;
-            let b = a + row;
-            m.indices.extend_from_slice(&[a, b, a + 1, a + 1, b, b + 1]);
-        }
-    }
+    m.grid_indices(segments, rings);
     m
 }
 

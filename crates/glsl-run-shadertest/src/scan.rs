@@ -253,43 +253,35 @@ pub fn strtof_hex(s: &str) -> Option<(f32, usize)> {
     Some((v as f32, at + used))
 }
 
-/// piglit's `parse_floats`: up to `n` floats, stopping at the first text that is not one; the
-/// values read and the text after them.
-pub fn parse_floats(s: &str, n: usize) -> (Vec<f32>, &str) {
+/// Up to `n` values read one after another by `read` (a value and the bytes it used), stopping
+/// at the first text that is not one; the values and the text after them.
+fn read_up_to<T>(s: &str, n: usize, read: impl Fn(&str) -> Option<(T, usize)>) -> (Vec<T>, &str) {
     let mut out = Vec::with_capacity(n);
     let mut rest = s;
     while out.len() < n {
-        let Some((v, used)) = strtof_hex(rest) else { break };
+        let Some((v, used)) = read(rest) else { break };
         out.push(v);
         rest = rest.get(used..).unwrap_or_default();
     }
     (out, rest)
 }
 
+/// piglit's `parse_floats`: up to `n` floats, stopping at the first text that is not one; the
+/// values read and the text after them.
+pub fn parse_floats(s: &str, n: usize) -> (Vec<f32>, &str) {
+    read_up_to(s, n, strtof_hex)
+}
+
 /// piglit's `parse_ints`: up to `n` integers read by `strtoll` in base 0 (`0x1f`, `017` octal,
 /// `-3`), each stored into a C `int` (its low 32 bits, as every C compiler piglit runs on does).
 pub fn parse_ints(s: &str, n: usize) -> (Vec<i32>, &str) {
-    let mut out = Vec::with_capacity(n);
-    let mut rest = s;
-    while out.len() < n {
-        let Some((v, used)) = strtoll(rest, 0) else { break };
-        out.push(v as i32);
-        rest = rest.get(used..).unwrap_or_default();
-    }
-    (out, rest)
+    read_up_to(s, n, |rest| strtoll(rest, 0).map(|(v, used)| (v as i32, used)))
 }
 
 /// piglit's `parse_uints`: up to `n` integers read by `strtoul` in base 0, each stored into a C
 /// `unsigned` (its low 32 bits: `-1` is 4294967295).
 pub fn parse_uints(s: &str, n: usize) -> (Vec<u32>, &str) {
-    let mut out = Vec::with_capacity(n);
-    let mut rest = s;
-    while out.len() < n {
-        let Some((v, used)) = strtoull(rest, 0) else { break };
-        out.push(v as u32);
-        rest = rest.get(used..).unwrap_or_default();
-    }
-    (out, rest)
+    read_up_to(s, n, |rest| strtoull(rest, 0).map(|(v, used)| (v as u32, used)))
 }
 
 /// One conversion `sscanf` made.
