@@ -16,11 +16,13 @@ pub(crate) struct Out {
     pub main_span: Option<Span>,
     /// The text does not end a line: the next token needs a space before it.
     mid_line: bool,
+    /// `Options::check_nonfinite`: the stage's sites, in the order of their ids.
+    pub sites: Vec<crate::nonfinite::FoundSite>,
 }
 
 impl Out {
     pub fn with_capacity(n: usize) -> Out {
-        Out { text: String::with_capacity(n), map: Vec::with_capacity(n / 4), main_span: None, mid_line: false }
+        Out { text: String::with_capacity(n), map: Vec::with_capacity(n / 4), main_span: None, mid_line: false, sites: Vec::new() }
     }
 
     /// Writes one token that stands for `span` in the user's file (a token holds no newline).

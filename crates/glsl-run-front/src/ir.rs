@@ -929,6 +929,54 @@ pub(crate) fn block_fixes<'p>(s: &'p crate::analyze::StageSrc<'_>, plan: &'p cra
     fixes
 }
 
+/// `Options::check_nonfinite`: the site buffer's words made `atomic<u32>` (its loads become
+/// `atomicLoad`s) and the one store of the record function (`nonfinite::SITE_OR`) an
+/// `atomicOr`: naga's GLSL frontend has no atomics, so the printer writes a plain store there.
+/// A stage without the buffer is left as it is.
+pub(crate) fn atomic_site_words(module: &mut Module) -> Result<(), String> {
+    use crate::nonfinite::{SITE_BLOCK, SITE_OR};
+    let Some(global) = module.global_variables.iter().find(|(_, g)| module.types[g.ty].name.as_deref() == Some(SITE_BLOCK)).map(|(h, _)| h) else {
+        return Ok(());
+    };
+    let block_ty = module.global_variables[global].ty;
+    let TypeInner::Struct { members, span } = module.types[block_ty].inner.clone() else { return Err("the site buffer is not a block".into()) };
+    let [member] = members.as_slice() else { return Err("the site buffer has more than one member".into()) };
+    let TypeInner::Array { size, stride, .. } = module.types[member.ty].inner else { return Err("the site buffer's member is not an array".into()) };
+    let atomic = module.types.insert(Type { name: None, inner: TypeInner::Atomic(naga::Scalar::U32) }, Span::UNDEFINED);
+    let array = module.types.insert(Type { name: None, inner: TypeInner::Array { base: atomic, size, stride } }, Span::UNDEFINED);
+    let words = StructMember { ty: array, ..member.clone() };
+    let atomic_block =
+        module.types.insert(Type { name: Some("glsl_run_sites".into()), inner: TypeInner::Struct { members: vec![words], span } }, Span::UNDEFINED);
+    module.global_variables[global].ty = atomic_block;
+    let Some((_, record)) = module.functions.iter_mut().find(|(_, f)| f.name.as_deref() == Some(SITE_OR)) else {
+        return Err("the site record function is missing".into());
+    };
+    // The store into the buffer (the others copy the parameters into locals).
+    let into_buffer = |mut e: Handle<Expression>| loop {
+        match record.expressions[e] {
+            Expression::Access { base, .. } | Expression::AccessIndex { base, .. } => e = base,
+            Expression::GlobalVariable(g) => return g == global,
+            _ => return false,
+        }
+    };
+    let buffer_stores: Vec<usize> =
+        record.body.iter().enumerate().filter(|(_, st)| matches!(st, Statement::Store { pointer, .. } if into_buffer(*pointer))).map(|(k, _)| k).collect();
+    let mut stores = 0;
+    for (k, statement) in record.body.iter_mut().enumerate() {
+        if !buffer_stores.contains(&k) {
+            continue;
+        }
+        if let Statement::Store { pointer, value } = *statement {
+            *statement = Statement::Atomic { pointer, fun: naga::AtomicFunction::InclusiveOr, value, result: None };
+            stores += 1;
+        }
+    }
+    if stores != 1 {
+        return Err(format!("the site record function has {stores} stores, not one"));
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use crate::{SourceFile, Stage, translate};

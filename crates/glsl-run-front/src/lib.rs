@@ -37,11 +37,13 @@ pub use consteval::{Num, Value};
 pub use conventions::FRAGMENT_PRELUDE;
 pub use diag::{Diagnostic, FileId, Label, Severity, render_json, render_text};
 pub use lex::{Token, TokenKind, tokens};
-pub use nonfinite::Suspect;
+pub use nonfinite::{MAX_SITES, SITE_HEADER_WORDS, Suspect};
 pub use parse::Interp;
 pub use pipeline::{Failed, MAX_ERRORS, Options, StageOutput, Timings, Translation, translate, translate_with};
 pub use pp::{Profile, SUPPORTED_VERSIONS};
-pub use reflect::{Attribute, Conventions, FragmentOutput, Locations, Reflection, Texture, Uniform, UniformBuffer, UniformLocation, Varying};
+pub use reflect::{
+    Attribute, Conventions, FragmentOutput, Locations, Reflection, SiteTrace, Texture, TracedSite, Uniform, UniformBuffer, UniformLocation, Varying,
+};
 /// The JSON value type of reflection defaults.
 pub use serde_json::Value as JsonValue;
 pub use source::{MAX_SOURCE_BYTES, SourceFile, Span, Stage};

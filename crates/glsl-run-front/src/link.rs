@@ -160,6 +160,10 @@ pub(crate) struct POutput {
 pub(crate) struct Plan {
     /// The location of the NaN/infinity check output (`Options::check_nonfinite`).
     pub nonfinite: Option<u32>,
+    /// `Options::check_nonfinite`: the binding of the storage buffer the sites record into
+    /// (`nonfinite.rs`), and the id of the first site of the stage being written.
+    pub site_binding: Option<u32>,
+    pub site_base: u32,
     pub uniforms: Vec<PUniform>,
     pub samplers: Vec<PSampler>,
     pub blocks: Vec<PBlock>,

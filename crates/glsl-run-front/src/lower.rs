@@ -29,6 +29,7 @@ use crate::analyze::StageSrc;
 use crate::analyze::check::{Checked, Dir, Ref};
 use crate::ast::{Ast, BinOp, Callee, Cond, ExprId, ExprKind, StmtId, StmtKind, UnOp};
 use crate::hash::{FxHashMap as HashMap, FxHashSet as HashSet};
+use crate::nonfinite::{FoundSite, MAX_SITES, site_kind};
 use crate::parse::{Item, Storage};
 use crate::types::{GlType, Name, Scalar};
 
@@ -81,6 +82,10 @@ pub(crate) struct Lowering {
     pub fn_order: Vec<usize>,
     /// Function items that need a `return` at the end of their body.
     pub add_return: HashSet<usize>,
+    /// `Options::check_nonfinite`: the sites (`nonfinite.rs`) in the code that runs, in the
+    /// order of their ids, and each site's id by its expression.
+    pub sites: Vec<FoundSite>,
+    pub site_ids: HashMap<ExprId, u32>,
 }
 
 impl Lowering {
@@ -130,10 +135,14 @@ struct Planner<'s, 'a> {
     out: Lowering,
     /// Enclosing loops and switches while walking a function: `true` for a lowered switch.
     breakables: Vec<(StmtId, bool)>,
+    /// `Options::check_nonfinite`: the id the stage's first site gets (ids are the program's),
+    /// while walking code that runs (not constant expressions).
+    trace: Option<u32>,
+    tracing: bool,
 }
 
 /// Decides what the printer rewrites in the stage.
-pub(crate) fn plan(src: &StageSrc<'_>) -> Lowering {
+pub(crate) fn plan(src: &StageSrc<'_>, trace: Option<u32>) -> Lowering {
     let ast = &src.parsed.ast;
     let mut p = Planner {
         src,
@@ -148,8 +157,12 @@ pub(crate) fn plan(src: &StageSrc<'_>) -> Lowering {
             moved_inits: HashSet::default(),
             fn_order: Vec::new(),
             add_return: HashSet::default(),
+            sites: Vec::new(),
+            site_ids: HashMap::default(),
         },
         breakables: Vec::new(),
+        trace,
+        tracing: false,
     };
     // A struct type declared without a name: its `struct` keyword stands for the type in the
     // declarations that use it, written as the name the parser gave it.
@@ -164,7 +177,9 @@ pub(crate) fn plan(src: &StageSrc<'_>) -> Lowering {
     for (k, item) in src.parsed.items.iter().enumerate() {
         match item {
             Item::Function { block: Some(b), ret_ty, .. } => {
+                p.tracing = trace.is_some();
                 p.stmt(*b);
+                p.tracing = false;
                 if *ret_ty != GlType::Void && !ends_in_return(ast, *b) {
                     p.out.add_return.insert(k);
                 }
@@ -215,6 +230,33 @@ impl<'a> Planner<'_, 'a> {
 
     fn has(&self, e: ExprId, flag: u8) -> bool {
         self.out.expr_has(e, flag)
+    }
+
+    /// Makes `e` a site of the NaN/infinity trace (written as a call of its own function) if it
+    /// is one and runs. `a /= b` is one where `a` is a variable or a swizzle of one (written
+    /// `a = site ( a , b )`).
+    fn site(&mut self, e: ExprId) -> bool {
+        let Some(base) = self.trace else { return false };
+        if !self.tracing || base as usize + self.out.sites.len() >= MAX_SITES {
+            return false;
+        }
+        let Some(kind) = site_kind(self.src, e) else { return false };
+        if let ExprKind::Assign { lhs, .. } = self.ast.expr(e).kind {
+            let plain = |x: ExprId| {
+                matches!(self.ast.expr(x).kind, ExprKind::Ident(_)) && matches!(self.checked.reference(x), Ref::Local(_) | Ref::Param(_) | Ref::Global)
+            };
+            let place = match self.ast.expr(lhs).kind {
+                ExprKind::Ident(_) => plain(lhs),
+                ExprKind::Field { base, .. } => plain(base) && matches!(self.checked.reference(lhs), Ref::Swizzle(..)),
+                _ => false,
+            };
+            if !place || stored_value(self.src, lhs).is_some() {
+                return false;
+            }
+        }
+        self.out.site_ids.insert(e, base + self.out.sites.len() as u32);
+        self.out.sites.push(FoundSite { expr: e, kind });
+        true
     }
 
     /// Locals that naga would confuse: one hiding a local or parameter of an enclosing scope
@@ -359,6 +401,9 @@ impl<'a> Planner<'_, 'a> {
             StmtKind::Expr(e) => direct(self, e, &mut needs, &mut hoists),
             StmtKind::Decl(d) => {
                 let decl = &ast.decls[d as usize];
+                // A `const` initializer is a constant expression: nothing to trace in it.
+                let tracing = self.tracing;
+                self.tracing &= !decl.is_const;
                 for v in &decl.vars {
                     if let Some(i) = v.init {
                         direct(self, i, &mut needs, &mut hoists);
@@ -371,6 +416,7 @@ impl<'a> Planner<'_, 'a> {
                 // A redeclaration that sizes an earlier local is written as an assignment.
                 let first = self.checked.decl_locals.get(d as usize).copied().unwrap_or(0);
                 needs |= (0..decl.vars.len() as u32).any(|k| self.checked.redeclared.contains_key(&(first + k)));
+                self.tracing = tracing;
             }
             StmtKind::Block(list) => {
                 for &c in ast.list(list) {
@@ -398,7 +444,9 @@ impl<'a> Planner<'_, 'a> {
                 self.breakables.pop();
             }
             StmtKind::Case(e) => {
+                let tracing = std::mem::replace(&mut self.tracing, false);
                 self.expr(e);
+                self.tracing = tracing;
             }
             StmtKind::Default | StmtKind::Break | StmtKind::Discard | StmtKind::Empty => {}
             StmtKind::Continue => {
@@ -658,6 +706,7 @@ impl<'a> Planner<'_, 'a> {
             effects |= self.has(c, EFFECTS);
             has_hoist |= self.has(c, HAS_HOIST);
         }
+        needs |= self.site(e);
         // Hoisting.
         let mut hoist = false;
         match ex.kind {

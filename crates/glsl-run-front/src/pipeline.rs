@@ -3,13 +3,15 @@
 //! and the WGSL writer; the reflection is built from the link plan and the std140 layouts.
 
 use crate::analyze::{self, StageSrc};
+use crate::conventions::FIRST_BLOCK_BINDING;
 use crate::conventions::FRAGMENT_PRELUDE;
 use crate::diag::{Diagnostic, FileId};
 use crate::ir::block_fixes;
 use crate::naga_diag::{map_error, parse_message, validation_diagnostic};
-use crate::nonfinite::{Suspect, suspects};
+use crate::nonfinite::{MAX_SITES, SITE_HEADER_WORDS, Suspect, suspects};
 use crate::reflect::Reflection;
 use crate::reflect::build_reflection;
+use crate::reflect::{SiteTrace, TracedSite};
 use crate::source::{MAX_SOURCE_BYTES, SourceFile, Span, Stage};
 use crate::types::{GlType, Scalar, output_components, output_slots};
 use crate::{conventions, emit, ir, limits, link, parse, rewrite};
@@ -218,7 +220,20 @@ fn translate_here(files: &[SourceFile], stages: &[(Stage, FileId)], options: Opt
     if diags.iter().any(Diagnostic::is_error) {
         return Err(Failed { diagnostics: diags, ..Failed::default() });
     }
-    let outs: Vec<emit::Out> = srcs.iter().map(|s| rewrite::emit(s, &plan, &mut diags)).collect();
+    if options.check_nonfinite {
+        // After every binding the link gave (uniform blocks, then textures and samplers).
+        let last = plan.blocks.iter().map(|b| b.binding).chain(plan.samplers.iter().map(|s| s.sampler_binding)).max();
+        plan.site_binding = Some(last.map_or(FIRST_BLOCK_BINDING, |b| b + 1));
+    }
+    let mut outs: Vec<emit::Out> = Vec::with_capacity(srcs.len());
+    for s in &srcs {
+        plan.site_base = outs.iter().map(|o| o.sites.len() as u32).sum();
+        outs.push(rewrite::emit(s, &plan, &mut diags));
+    }
+    let site_count: usize = outs.iter().map(|o| o.sites.len()).sum();
+    if site_count >= MAX_SITES {
+        diags.push(Diagnostic::warning(format!("the NaN/infinity check records the first {MAX_SITES} sites of the program; the others run unchecked")));
+    }
     if diags.iter().any(Diagnostic::is_error) {
         return Err(Failed { diagnostics: diags, ..Failed::default() });
     }
@@ -227,7 +242,10 @@ fn translate_here(files: &[SourceFile], stages: &[(Stage, FileId)], options: Opt
     let fixes: Vec<Vec<ir::BlockFix<'_>>> = srcs.iter().map(|s| block_fixes(s, &plan)).collect();
     let layouts: Vec<(Stage, Vec<ir::BlockLayout>)> = srcs.iter().zip(&fixes).map(|(s, f)| (s.stage, ir::block_layouts(f))).collect();
     let version = srcs.iter().map(|s| s.version.number).max().unwrap_or(110);
-    let reflection = build_reflection(&srcs, &plan, &layouts, version);
+    let mut reflection = build_reflection(&srcs, &plan, &layouts, version);
+    if let Some(binding) = plan.site_binding.filter(|_| site_count > 0) {
+        reflection.site_trace = Some(site_trace(&srcs, &outs, files, binding));
+    }
     timings.rewrite = t0.elapsed();
 
     let big = srcs.iter().any(|s| s.parsed.complexity.max_statement > SMALL_STATEMENT || s.parsed.complexity.max_nesting > SMALL_NESTING);
@@ -251,6 +269,66 @@ fn translate_here(files: &[SourceFile], stages: &[(Stage, FileId)], options: Opt
     }
     let suspects = if options.check_nonfinite { suspects(&srcs) } else { Vec::new() };
     Ok(Translation { stages: stage_outs, reflection, warnings: diags, timings, suspects })
+}
+
+/// The sites the program records (`nonfinite.rs`), for the reflection: where each is in the
+/// user's files, and whether its value can reach an output.
+fn site_trace(srcs: &[StageSrc<'_>], outs: &[emit::Out], files: &[SourceFile], binding: u32) -> SiteTrace {
+    let mut sites = Vec::new();
+    let mut stages = Vec::new();
+    for (s, out) in srcs.iter().zip(outs) {
+        if !out.sites.is_empty() {
+            stages.push(s.stage);
+        }
+        let reaching = crate::analyze::live::reaching_sites(s, &out.sites.iter().map(|f| f.expr).collect::<Vec<_>>());
+        for (k, site) in out.sites.iter().enumerate() {
+            let file = &files[s.file];
+            let ast = &s.parsed.ast;
+            let span = ast.expr(site.expr).span;
+            // An operator's site is at the operator (`a / b / c` has two), a call's at its name.
+            let at = match ast.expr(site.expr).kind {
+                crate::ast::ExprKind::Binary(_, l, _) | crate::ast::ExprKind::Assign { lhs: l, .. } => {
+                    s.toks.get(ast.expr(l).toks.1 as usize).map_or(span.start, |t| t.span.start)
+                }
+                _ => span.start,
+            };
+            let (line, column) = file.line_col(at);
+            sites.push(TracedSite {
+                id: sites.len() as u32,
+                stage: s.stage,
+                file: file.name.clone(),
+                line: line as u32,
+                column: column as u32,
+                what: site.kind.what().to_string(),
+                text: without_outer_parentheses(&file.text.get(span.range()).unwrap_or("").split_whitespace().collect::<Vec<_>>().join(" ")).to_string(),
+                why: site.kind.why().to_string(),
+                reaches_output: reaching.get(k).copied().unwrap_or(true),
+            });
+        }
+    }
+    SiteTrace { group: 0, binding, stages, header_words: SITE_HEADER_WORDS, sites }
+}
+
+/// `(a / b)` as `a / b` (an expression's span holds the parentheses around it), once or more.
+fn without_outer_parentheses(text: &str) -> &str {
+    let mut t = text.trim();
+    while let Some(inner) = t.strip_prefix('(').and_then(|x| x.strip_suffix(')')) {
+        // The first `(` must close at the last `)`: `(a) / (b)` keeps its parentheses.
+        let mut depth = 0i32;
+        let closes_at_end = inner.chars().all(|c| {
+            depth += match c {
+                '(' => 1,
+                ')' => -1,
+                _ => 0,
+            };
+            depth >= 0
+        });
+        if !closes_at_end || depth != 0 {
+            break;
+        }
+        t = inner.trim();
+    }
+    t
 }
 
 type NagaHalf = (Vec<StageOutput>, bool);
@@ -295,7 +373,7 @@ fn naga_half(
             continue;
         }
         let t = Instant::now();
-        match ir::fix_uniform_blocks(&mut module, fixes, lay) {
+        match ir::fix_uniform_blocks(&mut module, fixes, lay).and_then(|()| ir::atomic_site_words(&mut module)) {
             Ok(()) => {}
             Err(msg) => {
                 let span = plan.stage_uniforms(s.stage).next().and_then(|u| u.decl(s.stage)).map_or(Span::default(), |d| d.span);

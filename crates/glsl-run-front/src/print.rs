@@ -24,6 +24,7 @@ use crate::legacy;
 use crate::lex::Kind;
 use crate::link::Plan;
 use crate::lower::{self, EFFECTS, HAS_HOIST, HOIST, Helper, LOWER_DO, LOWER_LOOP, LOWER_STEP, LOWER_SWITCH, Lowering, NEEDS, STMT_HOISTS, SWITCH_CONTINUES};
+use crate::nonfinite::{self, SITE_BLOCK, SITE_WORDS};
 use crate::parse::{self, Item, Storage};
 use crate::source::Span;
 use crate::types::{GlType, Name, SamplerType, Scalar};
@@ -81,7 +82,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
         Printer {
             src,
             plan,
-            low: lower::plan(src),
+            low: lower::plan(src, plan.site_binding.map(|_| plan.site_base)),
             out: Out::with_capacity(src.toks.len() * 8 + 512),
             diags,
             sampler_params: HashMap::default(),
@@ -136,6 +137,69 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             let text = self.helper_text(&h);
             self.out.ts(&text, span);
             self.out.nl();
+        }
+        self.site_functions(span);
+    }
+
+    /// `Options::check_nonfinite`: the storage buffer the sites record into, the record
+    /// itself, and one function per site (`nonfinite.rs`).
+    fn site_functions(&mut self, span: Span) {
+        let Some(binding) = self.plan.site_binding.filter(|_| !self.low.sites.is_empty()) else { return };
+        let mut text = format!("layout ( std430 , set = 0 , binding = {binding} ) buffer {SITE_BLOCK} {{ uint {SITE_WORDS} [ ] ; }} ;\n");
+        text.push_str(&nonfinite::bad_functions());
+        text.push_str(&nonfinite::note_function(self.src.stage == crate::source::Stage::Fragment));
+        for site in &self.low.sites {
+            let ast = self.ast();
+            let e = site.expr;
+            let args: Vec<ExprId> = match ast.expr(e).kind {
+                ExprKind::Binary(_, l, r) | ExprKind::Assign { lhs: l, rhs: r, .. } => vec![l, r],
+                ExprKind::Call { args, .. } => ast.list(args).to_vec(),
+                _ => continue,
+            };
+            let types: Option<Vec<&GlType>> = args.iter().map(|&a| self.ty(a)).collect();
+            let result = match ast.expr(e).kind {
+                ExprKind::Assign { lhs, .. } => self.ty(lhs),
+                _ => self.ty(e),
+            };
+            let (Some(types), Some(result), Some(&id)) = (types, result, self.low.site_ids.get(&e)) else { continue };
+            // A site GL folds to an infinity or a NaN returns that value (as its bits).
+            let folded = self.src.checked.nonfinite.get(&e).and_then(value_text);
+            text.push_str(&nonfinite::site_function(id, site.kind, &types, result, folded.as_deref()));
+        }
+        for line in text.lines() {
+            self.out.ts(line, span);
+            self.out.nl();
+        }
+    }
+
+    /// A site of the NaN/infinity trace, as a call of its function: `a / b` as
+    /// `glsl_run_site_N ( a , b )`, `a /= b` as `( a = glsl_run_site_N ( a , b ) )`.
+    fn site_call(&mut self, e: ExprId, id: u32) {
+        let ast = self.ast();
+        let ex = *ast.expr(e);
+        let span = ex.span;
+        let name = format!("glsl_run_site_{id}");
+        let args: Vec<ExprId> = match ex.kind {
+            ExprKind::Binary(_, l, r) | ExprKind::Assign { lhs: l, rhs: r, .. } => vec![l, r],
+            ExprKind::Call { args, .. } => ast.list(args).to_vec(),
+            _ => Vec::new(),
+        };
+        if let ExprKind::Assign { lhs, .. } = ex.kind {
+            self.out.t("(", span);
+            self.expr(lhs);
+            self.out.t("=", span);
+        }
+        self.out.t(&name, span);
+        self.out.t("(", span);
+        for (k, &a) in args.iter().enumerate() {
+            if k > 0 {
+                self.out.t(",", span);
+            }
+            self.expr_top(a);
+        }
+        self.out.t(")", span);
+        if matches!(ex.kind, ExprKind::Assign { .. }) {
+            self.out.t(")", span);
         }
     }
 
@@ -1049,7 +1113,9 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             self.range(ex.toks.0 as usize..ex.toks.1 as usize);
             return;
         }
-        if let Some(text) = self.src.checked.nonfinite.get(&e).and_then(value_text) {
+        if !self.low.site_ids.contains_key(&e)
+            && let Some(text) = self.src.checked.nonfinite.get(&e).and_then(value_text)
+        {
             self.out.ts(&text, self.ast().expr(e).span);
             return;
         }
@@ -1197,6 +1263,10 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
 
     /// Writes expression `e` node by node.
     fn expr_node(&mut self, e: ExprId, operand: bool) {
+        if let Some(&id) = self.low.site_ids.get(&e) {
+            self.site_call(e, id);
+            return;
+        }
         let ast = self.ast();
         let ex = *ast.expr(e);
         let span = ex.span;

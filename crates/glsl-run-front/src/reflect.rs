@@ -31,6 +31,47 @@ pub struct Reflection {
     /// whether the program's colour outputs held a NaN (red = 1) or an infinity (green = 1).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub nonfinite_output: Option<u32>,
+    /// With `check_nonfinite`: the sites where the program may compute a NaN or an infinity,
+    /// each recording per pixel (or vertex) into one storage buffer.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub site_trace: Option<SiteTrace>,
+}
+
+/// The storage buffer the sites of `Options::check_nonfinite` record into, and the sites.
+///
+/// The buffer is `u32` words: a header of `header_words` the host writes (target width, height,
+/// vertices recorded, words per bit plane `P` = sites / 32 rounded up, the first word of the
+/// fragment records, the first word of the vertex records), then per pixel (`y * width + x`, GL's
+/// bottom-left origin) two bit planes of `P` words: bit `id` of the first is set where site `id`'s
+/// own condition held (the fault starts there), of the second where a NaN or an infinity entered
+/// it; then the same per vertex (by `gl_VertexID`).
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct SiteTrace {
+    pub group: u32,
+    pub binding: u32,
+    /// The stages that record (a vertex stage needs writable storage in vertex shaders).
+    pub stages: Vec<Stage>,
+    pub header_words: u32,
+    pub sites: Vec<TracedSite>,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct TracedSite {
+    pub id: u32,
+    pub stage: Stage,
+    /// Where it is in the user's file (line and column from 1).
+    pub file: String,
+    pub line: u32,
+    pub column: u32,
+    /// `/`, `pow`, `normalize`, ...
+    pub what: String,
+    /// The expression as the user wrote it (white space collapsed).
+    pub text: String,
+    /// When GLSL leaves it undefined.
+    pub why: String,
+    /// Whether its value can reach an output (a colour, `gl_Position`, a varying the fragment
+    /// stage reads, a `discard`): where not, a NaN there cannot change the picture.
+    pub reaches_output: bool,
 }
 
 /// The places of one uniform, one per stage that uses it.

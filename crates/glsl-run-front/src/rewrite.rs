@@ -35,7 +35,9 @@ pub(crate) fn emit(src: &StageSrc<'_>, plan: &Plan, diags: &mut Vec<Diagnostic>)
         _ => None,
     });
     e.stage();
-    e.p.out
+    let mut out = e.p.out;
+    out.sites = std::mem::take(&mut e.p.low.sites);
+    out
 }
 
 struct Emitter<'s, 'a, 'p, 'd> {

@@ -39,6 +39,8 @@ enum Value<'a> {
     Control(u32),
     /// What always counts: `discard`, stores the analysis cannot follow.
     Effect,
+    /// The value of a site of the NaN/infinity check (`nonfinite.rs`), by expression.
+    Site(ExprId),
 }
 
 /// What an expression's value is computed from: most have a few sources.
@@ -65,6 +67,23 @@ pub(crate) struct Liveness<'s> {
 /// The liveness of the stage's globals; `None` when the stage was not fully checked (an
 /// error elsewhere), where nothing can be dropped.
 pub(crate) fn liveness<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>) -> Option<Liveness<'s>> {
+    let (graph, live) = live_values(src, outputs, &[])?;
+    let written = graph.deps.keys().filter_map(|v| if let Value::Global(n) = v { Some(*n) } else { None }).collect();
+    Some(Liveness { live: live.into_iter().filter_map(|v| if let Value::Global(n) = v { Some(n) } else { None }).collect(), written })
+}
+
+/// For each of `sites` (expressions of the stage), whether its value can reach one of the
+/// stage's outputs (every output counts); all true when the stage was not fully checked.
+pub(crate) fn reaching_sites(src: &StageSrc<'_>, sites: &[ExprId]) -> Vec<bool> {
+    match live_values(src, &Outputs::All, sites) {
+        Some((_, live)) => sites.iter().map(|&e| live.contains(&Value::Site(e))).collect(),
+        None => vec![true; sites.len()],
+    }
+}
+
+/// The dependence graph of the stage (sites as values of their own) and the values the
+/// outputs depend on.
+fn live_values<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>, sites: &[ExprId]) -> Option<(Graph<'s, 's>, HashSet<Value<'s>>)> {
     let ast = &src.parsed.ast;
     if src.checked.refs.len() < ast.exprs.len() {
         return None;
@@ -79,6 +98,7 @@ pub(crate) fn liveness<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>) -> Opti
         called: vec![main],
         called_set: HashSet::default(),
         definitions: HashMap::default(),
+        sites: sites.iter().copied().collect(),
     };
     graph.called_set.insert(main);
     // Global initializers that are not constant run before `main`.
@@ -118,8 +138,7 @@ pub(crate) fn liveness<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>) -> Opti
             work.extend(deps.iter().copied().filter(|d| !live.contains(d)));
         }
     }
-    let written = graph.deps.keys().filter_map(|v| if let Value::Global(n) = v { Some(*n) } else { None }).collect();
-    Some(Liveness { live: live.into_iter().filter_map(|v| if let Value::Global(n) = v { Some(n) } else { None }).collect(), written })
+    Some((graph, live))
 }
 
 /// The item that defines the function at item `f`: `f` itself, or for a prototype the
@@ -196,6 +215,8 @@ struct Graph<'s, 'a> {
     called_set: HashSet<u32>,
     /// `definition` of each function item called, found once.
     definitions: HashMap<u32, u32>,
+    /// Sites of the NaN/infinity check, followed as values of their own.
+    sites: HashSet<ExprId>,
 }
 
 impl<'s, 'a> Graph<'s, 'a> {
@@ -354,6 +375,23 @@ impl<'s, 'a> Graph<'s, 'a> {
 
     /// What the value of `e` is computed from; the writes inside it are recorded.
     fn read(&mut self, e: ExprId) -> Values<'s> {
+        if self.sites.is_empty() || !self.sites.contains(&e) {
+            return self.read_value(e);
+        }
+        let site = Value::Site(e);
+        if let ExprKind::Assign { lhs, rhs, .. } = self.src.parsed.ast.expr(e).kind {
+            // `a /= b`: the site reads `b` and `a`, and is stored into `a`.
+            let read = self.read(rhs);
+            self.depend(site, read);
+            let target = self.store(lhs, smallvec::smallvec![site], true);
+            return smallvec::smallvec![target];
+        }
+        let read = self.read_value(e);
+        self.depend(site, read);
+        smallvec::smallvec![site]
+    }
+
+    fn read_value(&mut self, e: ExprId) -> Values<'s> {
         let ast = &self.src.parsed.ast;
         let kind = ast.expr(e).kind;
         match kind {

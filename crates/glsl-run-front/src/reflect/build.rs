@@ -372,6 +372,7 @@ pub(crate) fn build_reflection(srcs: &[StageSrc<'_>], plan: &link::Plan, layouts
             pipeline_front_face: "cw".into(),
         },
         nonfinite_output: plan.nonfinite,
+        site_trace: None,
     }
 }
 
