@@ -19,9 +19,52 @@ pub struct Target {
     msaa: Option<OnDevice<wgpu::Texture>>,
     depth: Option<OnDevice<wgpu::Texture>>,
     extra: Vec<OnDevice<wgpu::Texture>>,
+    /// The records of the NaN/infinity sites (`Reflection::site_trace`), made by the first draw
+    /// of a program that has sites.
+    sites: Option<SiteBuffer>,
     /// A clear not yet done: the next draw does it as its pass's load operation (one pass and
     /// one submission per frame); a read does it first.
     pending: std::cell::Cell<Option<Clear>>,
+}
+
+/// The storage buffer the sites of a checked program record into (its layout:
+/// `glsl_run_front::SiteTrace`).
+struct SiteBuffer {
+    buffer: OnDevice<wgpu::Buffer>,
+    planes: u32,
+    vertices: u32,
+    words: u64,
+}
+
+/// What the sites recorded, read back from a target (see `glsl_run_front::SiteTrace`): per
+/// pixel (row 0 at the bottom, GL's way) and per vertex, two bit planes of `planes` words.
+#[derive(Clone, Debug)]
+pub struct SiteRecords {
+    pub width: u32,
+    pub height: u32,
+    pub planes: u32,
+    pub vertices: u32,
+    pub fragment: Vec<u32>,
+    pub vertex: Vec<u32>,
+}
+
+impl SiteRecords {
+    /// Whether site `id` recorded its own condition (`origin`) or an entering NaN/infinity
+    /// (`!origin`) at pixel (x, y) (GL's bottom-left origin).
+    pub fn at_pixel(&self, id: u32, origin: bool, x: u32, y: u32) -> bool {
+        let base = (y * self.width + x) as usize * 2 * self.planes as usize;
+        self.bit(&self.fragment, base, id, origin)
+    }
+
+    pub fn at_vertex(&self, id: u32, origin: bool, v: u32) -> bool {
+        let base = v as usize * 2 * self.planes as usize;
+        self.bit(&self.vertex, base, id, origin)
+    }
+
+    fn bit(&self, words: &[u32], base: usize, id: u32, origin: bool) -> bool {
+        let plane = if origin { 0 } else { self.planes as usize };
+        words.get(base + plane + (id / 32) as usize).is_some_and(|w| w & (1 << (id % 32)) != 0)
+    }
 }
 
 /// Colour and depth values to clear to.
@@ -62,11 +105,81 @@ impl Target {
             )
         })?;
         let (color, msaa, depth) = (held.keep(color), msaa.map(|t| held.keep(t)), depth.map(|t| held.keep(t)));
-        Ok(Target { width, height, samples, color, msaa, depth, extra: Vec::new(), pending: std::cell::Cell::new(None) })
+        Ok(Target { width, height, samples, color, msaa, depth, extra: Vec::new(), sites: None, pending: std::cell::Cell::new(None) })
     }
 
     pub fn has_depth(&self) -> bool {
         self.depth.is_some()
+    }
+
+    /// The site buffer for `program`, made (zeroed, its header written) on first use: records
+    /// for every pixel and for the first `vertices` vertices.
+    fn site_buffer(&mut self, held: &Held<'_>, program: &Program, vertices: u32) -> Result<Option<OnDevice<wgpu::Buffer>>, GpuError> {
+        let Some(trace) = &program.reflection.site_trace else { return Ok(None) };
+        let planes = (trace.sites.len() as u32).div_ceil(32).max(1);
+        if let Some(b) = &self.sites
+            && b.planes >= planes
+        {
+            return Ok(Some(b.buffer.clone()));
+        }
+        let header = u64::from(trace.header_words);
+        let fragment_words = u64::from(self.width) * u64::from(self.height) * 2 * u64::from(planes);
+        let vertex_words = u64::from(vertices) * 2 * u64::from(planes);
+        let words = header + fragment_words + vertex_words;
+        let max = held.device().limits().max_storage_buffer_binding_size;
+        if words * 4 > max {
+            return Err(GpuError::Input(format!(
+                "the NaN/infinity records of {} sites at {}×{} need {} MiB, more than this adapter's storage buffers hold ({} MiB): check a smaller window",
+                trace.sites.len(),
+                self.width,
+                self.height,
+                (words * 4) >> 20,
+                max >> 20
+            )));
+        }
+        let mut contents = vec![0u32; words as usize];
+        let head = [self.width, self.height, vertices, planes, trace.header_words, (header + fragment_words) as u32];
+        contents[..head.len()].copy_from_slice(&head);
+        let bytes: Vec<u8> = contents.iter().flat_map(|w| w.to_le_bytes()).collect();
+        let buffer = held.checked("site buffer", || {
+            held.device().create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("glsl-run sites"),
+                contents: &bytes,
+                usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+            })
+        })?;
+        let buffer = held.keep(buffer);
+        self.sites = Some(SiteBuffer { buffer: buffer.clone(), planes, vertices, words });
+        Ok(Some(buffer))
+    }
+
+    /// What the sites of the programs drawn into this target recorded (`None`: no draw had sites).
+    pub fn read_sites(&self, gpu: &Gpu) -> Result<Option<SiteRecords>, GpuError> {
+        let Some(sites) = &self.sites else { return Ok(None) };
+        let held = gpu.device.hold();
+        let bytes = sites.words * 4;
+        let buf = held.checked("read-back", || {
+            held.device().create_buffer(&wgpu::BufferDescriptor {
+                label: Some("glsl-run site read-back"),
+                size: bytes,
+                usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+                mapped_at_creation: false,
+            })
+        })?;
+        let mut enc = held.device().create_command_encoder(&Default::default());
+        enc.copy_buffer_to_buffer(&sites.buffer, 0, &buf, 0, bytes);
+        held.queue().submit([enc.finish()]);
+        let words = map_read(&held, &buf, |data| data.chunks_exact(4).map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect::<Vec<u32>>())?;
+        let header = words.get(4).copied().unwrap_or(0) as usize;
+        let vertex_start = words.get(5).copied().unwrap_or(0) as usize;
+        Ok(Some(SiteRecords {
+            width: self.width,
+            height: self.height,
+            planes: sites.planes,
+            vertices: sites.vertices,
+            fragment: words.get(header..vertex_start).unwrap_or_default().to_vec(),
+            vertex: words.get(vertex_start..).unwrap_or_default().to_vec(),
+        }))
     }
 
     fn extra_views(&mut self, held: &Held<'_>, n: u32) -> Result<Vec<wgpu::TextureView>, GpuError> {
@@ -136,29 +249,38 @@ impl Target {
             wgpu::Extent3d { width: self.width, height: self.height, depth_or_array_layers: 1 },
         );
         held.queue().submit([enc.finish()]);
-        let slice = buf.slice(..);
-        let (tx, rx) = std::sync::mpsc::channel();
-        slice.map_async(wgpu::MapMode::Read, move |r| {
-            let _ = tx.send(r);
-        });
-        held.wait_idle().map_err(|e| GpuError::Rejected { what: "read-back".into(), why: e.to_string() })?;
-        // Blocking: on a backend that is not serialised another thread's poll may be the one that
-        // runs this callback, a moment after our own wait returns.
-        match rx.recv() {
-            Ok(Ok(())) => {}
-            Ok(Err(e)) => return Err(GpuError::Rejected { what: "read-back".into(), why: e.to_string() }),
-            Err(_) => return Err(GpuError::Rejected { what: "read-back".into(), why: "the map callback never ran".into() }),
-        }
-        let data = slice.get_mapped_range().map_err(|e| GpuError::Rejected { what: "read-back".into(), why: e.to_string() })?;
         let row = self.width as usize * 4;
-        let mut rows = Vec::with_capacity(row * self.height as usize);
-        for r in 0..self.height as usize {
-            rows.extend_from_slice(&data[r * bpr as usize..r * bpr as usize + row]);
-        }
-        drop(data);
-        buf.unmap();
+        let rows = map_read(held, &buf, |data| {
+            let mut rows = Vec::with_capacity(row * self.height as usize);
+            for r in 0..self.height as usize {
+                rows.extend_from_slice(&data[r * bpr as usize..r * bpr as usize + row]);
+            }
+            rows
+        })?;
         Ok(Image::from_bottom_up(self.width, self.height, &rows))
     }
+}
+
+/// Maps a read-back buffer, waits, and hands its bytes to `read`.
+fn map_read<T>(held: &Held<'_>, buf: &wgpu::Buffer, read: impl FnOnce(&[u8]) -> T) -> Result<T, GpuError> {
+    let slice = buf.slice(..);
+    let (tx, rx) = std::sync::mpsc::channel();
+    slice.map_async(wgpu::MapMode::Read, move |r| {
+        let _ = tx.send(r);
+    });
+    held.wait_idle().map_err(|e| GpuError::Rejected { what: "read-back".into(), why: e.to_string() })?;
+    // Blocking: on a backend that is not serialised another thread's poll may be the one that
+    // runs this callback, a moment after our own wait returns.
+    match rx.recv() {
+        Ok(Ok(())) => {}
+        Ok(Err(e)) => return Err(GpuError::Rejected { what: "read-back".into(), why: e.to_string() }),
+        Err(_) => return Err(GpuError::Rejected { what: "read-back".into(), why: "the map callback never ran".into() }),
+    }
+    let data = slice.get_mapped_range().map_err(|e| GpuError::Rejected { what: "read-back".into(), why: e.to_string() })?;
+    let out = read(&data);
+    drop(data);
+    buf.unmap();
+    Ok(out)
 }
 
 /// Vertex data on the device, ready to draw with one program (see [`Gpu::upload`]).
@@ -166,6 +288,8 @@ pub struct Uploaded {
     buffers: OnDevice<Vec<wgpu::Buffer>>,
     indices: Option<(OnDevice<wgpu::Buffer>, u32)>,
     count: u32,
+    /// The vertices in the buffers (what an index can name).
+    vertices: u32,
     topology: Topology,
 }
 
@@ -340,7 +464,7 @@ impl Gpu {
             )),
             _ => None,
         };
-        Ok(Uploaded { buffers: held.keep(buffers), indices, count, topology })
+        Ok(Uploaded { buffers: held.keep(buffers), indices, count, vertices: input.count, topology })
     }
 
     /// Clears the colour and/or depth buffer (GL's `glClear` with the current clear values).
@@ -414,7 +538,8 @@ impl Gpu {
         let held = self.device.hold();
         let key = PipelineKey { topology: mesh.topology, depth: target.depth.as_ref().map(|_| state.depth_test), samples: target.samples, cull: state.cull };
         let pipeline = program.pipeline(&held, key)?;
-        let bind = self.bind_group(&held, program, uniforms, units)?;
+        let sites = target.site_buffer(&held, program, mesh.vertices)?;
+        let bind = self.bind_group(&held, program, uniforms, units, sites.as_ref())?;
         let extra = target.extra_views(&held, program.extra_targets())?;
         let view = target.color.create_view(&Default::default());
         let msaa_view = target.msaa.as_ref().map(|t| t.create_view(&Default::default()));
@@ -489,7 +614,14 @@ impl Gpu {
         Ok(())
     }
 
-    fn bind_group(&self, held: &Held<'_>, program: &Program, uniforms: &mut Uniforms, units: &TextureUnits) -> Result<OnDevice<wgpu::BindGroup>, GpuError> {
+    fn bind_group(
+        &self,
+        held: &Held<'_>,
+        program: &Program,
+        uniforms: &mut Uniforms,
+        units: &TextureUnits,
+        sites: Option<&OnDevice<wgpu::Buffer>>,
+    ) -> Result<OnDevice<wgpu::BindGroup>, GpuError> {
         let r = &program.reflection;
         // Device buffers are made once and rewritten only when a value changed.
         let fresh = uniforms.cache.as_ref().is_none_or(|c| c.buffers.len() != uniforms.buffers.len());
@@ -559,7 +691,9 @@ impl Gpu {
         // made at its address while the cached bind group refers to it.
         let key: Vec<(OnDevice<wgpu::TextureView>, OnDevice<wgpu::Sampler>)> = views.iter().map(|(_, v, _, s, _)| (v.clone(), s.clone())).collect();
         let Some(cache) = uniforms.cache.as_mut() else { return Err(GpuError::Input("internal error: no uniform buffers".into())) };
+        // A checked program's bind group holds its target's site buffer: made for each draw.
         if let Some((id, k, bg)) = &cache.bind
+            && sites.is_none()
             && *id == program.id
             && k.len() == key.len()
             && k.iter().zip(&key).all(|(a, b)| OnDevice::same(&a.0, &b.0) && OnDevice::same(&a.1, &b.1))
@@ -576,6 +710,9 @@ impl Gpu {
             if !*ms {
                 entries.push(wgpu::BindGroupEntry { binding: *sb, resource: wgpu::BindingResource::Sampler(sampler) });
             }
+        }
+        if let (Some(buffer), Some(trace)) = (sites, &r.site_trace) {
+            entries.push(wgpu::BindGroupEntry { binding: trace.binding, resource: buffer.as_entire_binding() });
         }
         let bg = held.keep(held.checked("bind group", || {
             held.device().create_bind_group(&wgpu::BindGroupDescriptor { label: Some("glsl-run"), layout: &program.on_device.bind_layout, entries: &entries })

@@ -21,7 +21,7 @@ mod serial;
 mod texture;
 mod uniforms;
 
-pub use draw::{Target, Uploaded};
+pub use draw::{SiteRecords, Target, Uploaded};
 pub use glsl_run_inputs::{Cull, DrawState, Filter, TextureDesc, TextureDim, Topology, UniformValue, VertexAttribute, VertexInput, VertexValues, Wrap};
 pub use program::Program;
 pub use texture::{Texture, TextureUnits};
@@ -151,7 +151,8 @@ impl Gpu {
         let limits = adapter.limits();
         // gl_PrimitiveID in a fragment shader (WGSL's `primitive_index`) where the adapter has it
         // (Vulkan: the geometry-shader feature); elsewhere wgpu refuses such a shader by name.
-        let optional_features = wgpu::Features::PRIMITIVE_INDEX;
+        // Vertex-stage storage writes: the NaN/infinity check of vertex shaders.
+        let optional_features = wgpu::Features::PRIMITIVE_INDEX | wgpu::Features::VERTEX_WRITABLE_STORAGE;
         let desc = wgpu::DeviceDescriptor {
             label: Some("glsl-run"),
             required_features: adapter.features() & optional_features,

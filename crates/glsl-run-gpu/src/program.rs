@@ -158,6 +158,19 @@ impl Program {
                 entries.push(wgpu::BindGroupLayoutEntry { binding: tx.sampler_binding, visibility, ty: wgpu::BindingType::Sampler(st), count: None });
             }
         }
+        if let Some(trace) = &reflection.site_trace {
+            if trace.stages.contains(&Stage::Vertex) && !held.device().features().contains(wgpu::Features::VERTEX_WRITABLE_STORAGE) {
+                return Err(GpuError::Input(
+                    "this adapter cannot write storage buffers from vertex shaders, which the NaN/infinity check of the vertex stage needs".into(),
+                ));
+            }
+            entries.push(wgpu::BindGroupLayoutEntry {
+                binding: trace.binding,
+                visibility: stages_visibility(&trace.stages),
+                ty: wgpu::BindingType::Buffer { ty: wgpu::BufferBindingType::Storage { read_only: false }, has_dynamic_offset: false, min_binding_size: None },
+                count: None,
+            });
+        }
         let bind_layout = held.checked("bind group layout", || {
             held.device().create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: Some("glsl-run group 0"), entries: &entries })
         })?;

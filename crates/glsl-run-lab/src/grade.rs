@@ -79,6 +79,8 @@ pub fn grade(gpu: &Gpu, lab: &Lab, references: &[Image], entry: &Entry, images: 
     timings.push(("pipeline and upload".into(), s.elapsed().as_secs_f64()));
     let mut items = Vec::new();
     let mut any_nonfinite = false;
+    // The sites where a NaN or an infinity started, over the scenes: (pixels, line).
+    let mut started_sites: Vec<(usize, String)> = Vec::new();
     let (mut nonfinite_time, mut diff_time) = (0.0, 0.0);
     for (k, (scene, reference)) in lab.scenes.iter().zip(references).enumerate() {
         let mut item = ItemResult {
@@ -132,6 +134,15 @@ pub fn grade(gpu: &Gpu, lab: &Lab, references: &[Image], entry: &Entry, images: 
             continue;
         };
         let bad_pixels = nonfinite.as_ref().map_or(0, |n| n.nan + n.inf);
+        if let Some(n) = nonfinite.as_ref().filter(|n| n.failed()) {
+            for f in n.sites.iter().filter(|f| f.started() && f.site.reaches_output) {
+                let line = site_line(f);
+                match started_sites.iter_mut().find(|(_, l)| *l == line) {
+                    Some(entry) => entry.0 += f.pixels + f.vertices,
+                    None => started_sites.push((f.pixels + f.vertices, line)),
+                }
+            }
+        }
         let file = format!("{id}-{k}.png");
         write_png(&img, images, &file)?;
         item.image = Some(format!("images/{file}"));
@@ -175,7 +186,7 @@ pub fn grade(gpu: &Gpu, lab: &Lab, references: &[Image], entry: &Entry, images: 
     let s = Instant::now();
     let vertex = stages.iter().find(|(st, _)| *st == Stage::Vertex).map(|(_, i)| files[*i].clone());
     let fragment = stages.iter().find(|(st, _)| *st == Stage::Fragment).map(|(_, i)| files[*i].clone());
-    let shaders = glsl_run_shadertest::Shaders { vertex, fragment };
+    let shaders = glsl_run_shadertest::Shaders { vertex, fragment, check_nonfinite: false };
     for test in &lab.shader_tests {
         let r = glsl_run_shadertest::run_text_with(gpu, &test.name, &test.text, &shaders);
         let passed = r.probes_passed.min(test.probes);
@@ -202,7 +213,11 @@ pub fn grade(gpu: &Gpu, lab: &Lab, references: &[Image], entry: &Entry, images: 
     timings.push((".shader_test files".into(), s.elapsed().as_secs_f64()));
     timings.push(("non-finite check".into(), nonfinite_time));
     timings.push(("diff and PNG".into(), diff_time));
-    let suspects = if any_nonfinite {
+    started_sites.sort_by_key(|s| std::cmp::Reverse(s.0));
+    let nonfinite_site = started_sites.first().map(|(_, l)| l.clone());
+    let suspects = if !started_sites.is_empty() {
+        started_sites.iter().skip(1).take(11).map(|(_, l)| l.clone()).collect()
+    } else if any_nonfinite {
         checked
             .suspects
             .iter()
@@ -226,6 +241,7 @@ pub fn grade(gpu: &Gpu, lab: &Lab, references: &[Image], entry: &Entry, images: 
         items,
         matched,
         diagnostics: None,
+        nonfinite_site,
         suspects,
         timings,
         peak_memory_mib: None,
@@ -258,7 +274,7 @@ pub fn render_references(gpu: &Gpu, lab: &Lab) -> Result<Vec<Image>, crate::LabE
     }
     let vertex = stages.iter().find(|(st, _)| *st == Stage::Vertex).map(|(_, i)| files[*i].clone());
     let fragment = stages.iter().find(|(st, _)| *st == Stage::Fragment).map(|(_, i)| files[*i].clone());
-    let shaders = glsl_run_shadertest::Shaders { vertex, fragment };
+    let shaders = glsl_run_shadertest::Shaders { vertex, fragment, check_nonfinite: false };
     for test in &lab.shader_tests {
         let r = glsl_run_shadertest::run_text_with(gpu, &test.name, &test.text, &shaders);
         if !matches!(r.outcome, glsl_run_shadertest::Outcome::Pass) {
@@ -266,4 +282,17 @@ pub fn render_references(gpu: &Gpu, lab: &Lab) -> Result<Vec<Image>, crate::LabE
         }
     }
     Ok(out)
+}
+
+/// A site where a NaN or an infinity started, for the feedback:
+/// `blinn-phong.frag:31:22: pow(NdotH, Shininess) — 812 pixels, first at (40, 12): pow(x, y) is undefined ...`.
+fn site_line(f: &glsl_run_render::SiteFinding) -> String {
+    let s = &f.site;
+    let place = match (f.first_pixel, f.first_vertex) {
+        (Some((x, y)), _) => format!("{} pixels, first at ({x}, {y})", f.pixels),
+        (_, Some(v)) => format!("{} vertices, first vertex {v}", f.vertices),
+        _ => String::new(),
+    };
+    let file = std::path::Path::new(&s.file).file_name().map_or(s.file.clone(), |n| n.to_string_lossy().into_owned());
+    format!("{file}:{}:{}: {} — {place}: {}", s.line, s.column, s.text, s.why)
 }

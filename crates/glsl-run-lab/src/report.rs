@@ -251,8 +251,12 @@ pub fn gradescope(lab: &Lab, r: &SubmissionResult) -> serde_json::Value {
         output.push_str("\n\n");
         output.push_str(d);
     }
+    if let Some(site) = &r.nonfinite_site {
+        output.push_str("\n\nwhere the NaN or infinity starts:\n");
+        output.push_str(site);
+    }
     if !r.suspects.is_empty() {
-        output.push_str("\n\nwhere the NaN or infinity may come from:\n");
+        output.push_str(if r.nonfinite_site.is_some() { "\n\nother places where one started:\n" } else { "\n\nwhere the NaN or infinity may come from:\n" });
         output.push_str(&r.suspects.join("\n"));
     }
     serde_json::json!({ "score": round3(r.points), "output": output, "tests": tests, "visibility": "visible", "stdout_visibility": "hidden" })

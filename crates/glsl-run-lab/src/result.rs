@@ -189,6 +189,10 @@ pub struct SubmissionResult {
     pub matched: Vec<String>,
     /// Compiler diagnostics with source lines (the first few, then a count).
     pub diagnostics: Option<String>,
+    /// The site where a NaN or an infinity started in the most pixels, when one did where its
+    /// value reaches an output (`blinn-phong.frag:31:22: pow(NdotH, Shininess) — 812 pixels, ...`).
+    #[serde(default)]
+    pub nonfinite_site: Option<String>,
     /// Where a NaN or an infinity may come from, when a picture held one
     /// (`blinn-phong.frag:31:22: pow — pow(x, y) is undefined for x < 0, ...`).
     pub suspects: Vec<String>,
@@ -233,6 +237,7 @@ impl SubmissionResult {
             items,
             matched: Vec::new(),
             diagnostics,
+            nonfinite_site: None,
             suspects: Vec::new(),
             timings: Vec::new(),
             peak_memory_mib: None,

@@ -363,6 +363,130 @@ pub struct NonFinite {
     /// Red where a NaN was written, yellow where an infinity was, magenta where both; elsewhere
     /// the picture, dimmed.
     pub mask: Image,
+    /// The sites that recorded something (`glsl_run_front::SiteTrace`), the most pixels (then
+    /// vertices) first.
+    pub sites: Vec<SiteFinding>,
+    /// The checked program's own picture (colour output 0, single-sampled): the same bits as the
+    /// program's without the check, on the same backend.
+    pub picture: Option<Image>,
+}
+
+impl NonFinite {
+    /// Whether the check should fail: a NaN or an infinity was written, or a site's fault
+    /// started where its value can reach an output (masked here, or computed finite by this
+    /// driver, but a driver that propagates NaN writes it).
+    pub fn failed(&self) -> bool {
+        self.nan + self.inf > 0 || self.sites.iter().any(|s| s.started() && s.site.reaches_output)
+    }
+}
+
+/// What one site recorded in a draw.
+#[derive(Clone, Debug)]
+pub struct SiteFinding {
+    pub site: glsl_run_front::TracedSite,
+    /// Pixels (fragment sites) or vertices (vertex sites) where the site's own condition held:
+    /// where a fault starts. The same on every driver: decided from the site's arguments.
+    pub pixels: usize,
+    pub vertices: usize,
+    /// The first such pixel in reading order (image coordinates, top-left origin), or vertex.
+    pub first_pixel: Option<(u32, u32)>,
+    pub first_vertex: Option<u32>,
+    /// Of those pixels, the ones where a colour output was a NaN or an infinity.
+    pub reached: usize,
+    /// Pixels (or vertices) where a NaN or an infinity entered the site while no site's own
+    /// condition held there: it came from an input (a uniform, attribute or texture value) or
+    /// an operation no site checks (`*`, `+` overflowing).
+    pub entered_from_outside: usize,
+    /// A fragment site's pixels: red where it started, orange where a NaN entered it from
+    /// outside; elsewhere the picture, dimmed.
+    pub mask: Option<Image>,
+}
+
+impl SiteFinding {
+    /// Whether a fault started at this site.
+    pub fn started(&self) -> bool {
+        self.pixels + self.vertices > 0
+    }
+}
+
+/// The picture dimmed to a quarter (the background of the masks), or black.
+fn dimmed(picture: Option<&Image>, w: u32, h: u32) -> Image {
+    match picture {
+        Some(pic) if pic.width == w && pic.height == h => {
+            let mut m = pic.clone();
+            for px in m.data.chunks_exact_mut(4) {
+                for c in &mut px[..3] {
+                    *c /= 4;
+                }
+                px[3] = 255;
+            }
+            m
+        }
+        _ => Image::new(w, h, [0, 0, 0, 255]),
+    }
+}
+
+/// The sites' findings from their records; `output_bad` tells, per image pixel (top-left
+/// origin, row-major), whether a colour output was a NaN or an infinity.
+fn site_findings(trace: &glsl_run_front::SiteTrace, records: &glsl_run_gpu::SiteRecords, output_bad: &[bool], picture: Option<&Image>) -> Vec<SiteFinding> {
+    let (w, h) = (records.width, records.height);
+    let ids: Vec<u32> = trace.sites.iter().map(|s| s.id).collect();
+    // Where any site's own condition held (a NaN entering a site there came from that one).
+    let started_anywhere = |gl_x: u32, gl_y: u32| ids.iter().any(|&id| records.at_pixel(id, true, gl_x, gl_y));
+    let started_at_vertex = |v: u32| ids.iter().any(|&id| records.at_vertex(id, true, v));
+    let mut out: Vec<SiteFinding> = Vec::new();
+    for site in &trace.sites {
+        let mut f =
+            SiteFinding { site: site.clone(), pixels: 0, vertices: 0, first_pixel: None, first_vertex: None, reached: 0, entered_from_outside: 0, mask: None };
+        match site.stage {
+            glsl_run_front::Stage::Fragment => {
+                let mut mask: Option<Image> = None;
+                // Reading order: image rows from the top, which are GL's rows from the bottom.
+                for y in 0..h {
+                    let gl_y = h - 1 - y;
+                    for x in 0..w {
+                        let origin = records.at_pixel(site.id, true, x, gl_y);
+                        let entered = !origin && records.at_pixel(site.id, false, x, gl_y) && !started_anywhere(x, gl_y);
+                        if !(origin || entered) {
+                            continue;
+                        }
+                        let m = mask.get_or_insert_with(|| dimmed(picture, w, h));
+                        if origin {
+                            f.pixels += 1;
+                            f.first_pixel.get_or_insert((x, y));
+                            f.reached += usize::from(output_bad.get((y * w + x) as usize).copied().unwrap_or(false));
+                            m.set_pixel(x, y, [255, 0, 0, 255]);
+                        } else {
+                            f.entered_from_outside += 1;
+                            m.set_pixel(x, y, [255, 140, 0, 255]);
+                        }
+                    }
+                }
+                f.mask = mask;
+            }
+            glsl_run_front::Stage::Vertex => {
+                for v in 0..records.vertices {
+                    if records.at_vertex(site.id, true, v) {
+                        f.vertices += 1;
+                        f.first_vertex.get_or_insert(v);
+                    } else if records.at_vertex(site.id, false, v) && !started_at_vertex(v) {
+                        f.entered_from_outside += 1;
+                    }
+                }
+                // A vertex site reaches the pixels through the varyings: every bad output counts.
+                if f.vertices > 0 {
+                    f.reached = output_bad.iter().filter(|b| **b).count();
+                }
+            }
+        }
+        if f.started() || f.entered_from_outside > 0 {
+            out.push(f);
+        }
+    }
+    out.sort_by(|a, b| {
+        (b.pixels + b.vertices).cmp(&(a.pixels + a.vertices)).then(b.entered_from_outside.cmp(&a.entered_from_outside)).then(a.site.id.cmp(&b.site.id))
+    });
+    out
 }
 
 /// Draws the program again with every float colour output checked before it is written
@@ -381,25 +505,27 @@ pub fn check_nonfinite_program(gpu: &Gpu, checked: Arc<Program>, scene: &Scene, 
     let Some(loc) = checked.reflection.nonfinite_output else { return Ok(None) };
     let mut scene = scene.clone();
     scene.window.samples = Some(1);
+    let trace = checked.reflection.site_trace.clone();
     let mut p = prepare_program(gpu, checked, &scene)?;
     let mut target = p.target(gpu)?;
     p.frame(gpu, &mut target)?;
     gpu.wait();
     let flags = target.read_output(gpu, loc)?;
+    let records = target.read_sites(gpu)?;
+    let own = target.read(gpu)?;
+    let sites = trace.as_ref().zip(records.as_ref());
+    let mut found = nonfinite_findings(&flags, sites, picture);
+    found.picture = Some(own);
+    Ok(Some(found))
+}
+
+/// The non-finite check's findings from what a checked program's draws recorded: `flags`, its
+/// extra output (`Reflection::nonfinite_output`: red where a colour output was a NaN, green where
+/// an infinity), and the sites' records. `picture` (the normal render) is dimmed under the masks.
+pub fn nonfinite_findings(flags: &Image, sites: Option<(&glsl_run_front::SiteTrace, &glsl_run_gpu::SiteRecords)>, picture: Option<&Image>) -> NonFinite {
     let (w, h) = (flags.width, flags.height);
-    let mut mask = match picture {
-        Some(pic) if pic.width == w && pic.height == h => {
-            let mut m = pic.clone();
-            for px in m.data.chunks_exact_mut(4) {
-                for c in &mut px[..3] {
-                    *c /= 4;
-                }
-                px[3] = 255;
-            }
-            m
-        }
-        _ => Image::new(w, h, [0, 0, 0, 255]),
-    };
+    let mut mask = dimmed(picture, w, h);
+    let mut output_bad = vec![false; (w * h) as usize];
     let (mut nan, mut inf) = (0, 0);
     let mut bounds: Option<(u32, u32, u32, u32)> = None;
     for y in 0..h {
@@ -411,6 +537,7 @@ pub fn check_nonfinite_program(gpu: &Gpu, checked: Arc<Program>, scene: &Scene, 
             }
             nan += usize::from(n);
             inf += usize::from(f);
+            output_bad[(y * w + x) as usize] = true;
             bounds = Some(match bounds {
                 None => (x, y, x, y),
                 Some((x0, y0, x1, y1)) => (x0.min(x), y0.min(y), x1.max(x), y1.max(y)),
@@ -423,7 +550,11 @@ pub fn check_nonfinite_program(gpu: &Gpu, checked: Arc<Program>, scene: &Scene, 
             mask.data[i..i + 4].copy_from_slice(&c);
         }
     }
-    Ok(Some(NonFinite { nan, inf, bounds, mask }))
+    let sites = match sites {
+        Some((trace, records)) => site_findings(trace, records, &output_bad, picture),
+        None => Vec::new(),
+    };
+    NonFinite { nan, inf, bounds, mask, sites, picture: None }
 }
 
 /// The reference renders pinned in `snapshots/render/`: each lecture program on its scene

@@ -20,7 +20,7 @@ mod scan;
 pub use limits::{Limit, Limits};
 pub use parse::{ShaderTest, parse};
 
-use glsl_run_front::{SourceFile, Stage, render_text, translate};
+use glsl_run_front::{SourceFile, Stage, render_text};
 use glsl_run_gpu::{
     DrawState, Gpu, Program, Target, TextureDesc, TextureDim, TextureUnits, Topology, UniformValue, Uniforms, VertexAttribute, VertexInput, VertexValues, Wrap,
 };
@@ -55,6 +55,18 @@ const MAX_TEXTURE_BYTES: usize = 4 * 4 * (MAX_SIZE as usize) * (MAX_SIZE as usiz
 pub struct Shaders {
     pub vertex: Option<SourceFile>,
     pub fragment: Option<SourceFile>,
+    /// Run the program as `Options::check_nonfinite` translates it: the result's `nonfinite`
+    /// holds what its sites and outputs recorded.
+    pub check_nonfinite: bool,
+}
+
+/// What a checked program's draws recorded (see `Shaders::check_nonfinite`).
+#[derive(Clone, Debug)]
+pub struct NonFiniteRecords {
+    /// The extra output: red where a colour output was a NaN, green where an infinity.
+    pub flags: Image,
+    /// The sites and their records, when the program has sites.
+    pub sites: Option<(glsl_run_front::SiteTrace, glsl_run_gpu::SiteRecords)>,
 }
 
 /// How many `probe` commands the `[test]` section of a file's text has (a lab can refuse a file
@@ -100,6 +112,8 @@ pub struct FileResult {
     pub diagnostics: Option<String>,
     /// The framebuffer after the last command.
     pub image: Option<Image>,
+    /// With `Shaders::check_nonfinite`: what the checked program recorded.
+    pub nonfinite: Option<NonFiniteRecords>,
 }
 
 /// GLSL versions glsl-run runs, as `[require]` compares them, and the GL version it stands for.
@@ -427,6 +441,10 @@ pub trait Api {
     /// `Ok(false)`: there is no program (a file without shaders).
     fn draw(&mut self, input: &VertexInput, state: DrawState) -> Result<bool, String>;
     fn read(&mut self) -> Result<Image, String>;
+    /// What a checked program recorded (`Shaders::check_nonfinite`); `None` when it was not checked.
+    fn nonfinite(&mut self) -> Result<Option<NonFiniteRecords>, String> {
+        Ok(None)
+    }
     /// The fixed-function projection matrix (column-major) from now on, as `ortho` and
     /// `frustum` load it; the model-view matrix stays the identity, as shader_runner leaves it.
     fn projection(&mut self, matrix: [f32; 16]) -> Result<(), String>;
@@ -495,6 +513,18 @@ impl Api for WgpuApi<'_> {
     }
     fn read(&mut self) -> Result<Image, String> {
         self.target.read(self.gpu).map_err(|e| e.to_string())
+    }
+    fn nonfinite(&mut self) -> Result<Option<NonFiniteRecords>, String> {
+        let Some((program, _)) = &self.program else { return Ok(None) };
+        let Some(location) = program.reflection.nonfinite_output else { return Ok(None) };
+        let flags = match self.target.read_output(self.gpu, location) {
+            Ok(f) => f,
+            // No draw wrote it (a file that only clears and probes).
+            Err(_) => return Ok(None),
+        };
+        let records = self.target.read_sites(self.gpu).map_err(|e| e.to_string())?;
+        let sites = program.reflection.site_trace.clone().zip(records);
+        Ok(Some(NonFiniteRecords { flags, sites }))
     }
 }
 
@@ -1054,14 +1084,16 @@ impl FileResult {
             inactive: Vec::new(),
             diagnostics: None,
             image: None,
+            nonfinite: None,
         }
     }
 }
 
 /// Compiles a program's two stages (as [`sources`] gives them) and puts them on the device, with
 /// GL's initial uniform state.
-fn build_program(gpu: &Gpu, name: &str, files: &[SourceFile; 2]) -> Result<(Program, Uniforms), Box<FileResult>> {
-    let tr = match translate(files, &[(Stage::Vertex, 0), (Stage::Fragment, 1)]) {
+fn build_program(gpu: &Gpu, name: &str, files: &[SourceFile; 2], check_nonfinite: bool) -> Result<(Program, Uniforms), Box<FileResult>> {
+    let options = glsl_run_front::Options { check_nonfinite, ..Default::default() };
+    let tr = match glsl_run_front::translate_with(files, &[(Stage::Vertex, 0), (Stage::Fragment, 1)], options) {
         Ok(t) => t,
         Err(f) => {
             let text = render_text(&f.diagnostics, files);
@@ -1191,7 +1223,7 @@ pub fn run_text_with(gpu: &Gpu, name: &str, text: &str, shaders: &Shaders) -> Fi
     };
     let program = match sources(name, text, &c.t, shaders, c.req.glsl) {
         None => None,
-        Some(files) => match build_program(gpu, name, &files) {
+        Some(files) => match build_program(gpu, name, &files, shaders.check_nonfinite) {
             Ok(p) => Some(p),
             Err(r) => return *r,
         },
@@ -1271,6 +1303,10 @@ fn execute(api: Box<dyn Api + '_>, name: &str, c: Checked) -> FileResult {
     // The last read-back, moved into the result (read now if no probe has read it).
     if r.framebuffer().is_ok() {
         r.result.image = r.image.take();
+    }
+    match r.api.nonfinite() {
+        Ok(n) => r.result.nonfinite = n,
+        Err(e) => r.result.failures.push(format!("non-finite check: {e}")),
     }
     r.result
 }

@@ -83,7 +83,7 @@ fn replacement_sources_take_the_place_of_the_sections() {
     assert_eq!(run_text_with(&g, "lab.shader_test", LAB_TEST, &Shaders::default()).outcome, own.outcome);
     // The student's shader, compiled as its own file: the line that looks like a section
     // header is a comment line of the student's source.
-    let student = Shaders { vertex: None, fragment: Some(SourceFile::new("blinn-phong.frag", STUDENT_FRAG)) };
+    let student = Shaders { vertex: None, fragment: Some(SourceFile::new("blinn-phong.frag", STUDENT_FRAG)), check_nonfinite: false };
     let r = run_text_with(&g, "lab.shader_test", LAB_TEST, &student);
     assert_eq!((r.outcome.clone(), r.probes_passed), (Outcome::Pass, 2), "{}", outcome(&r));
 }
@@ -94,7 +94,8 @@ fn a_vertex_replacement_replaces_the_passthrough() {
     // Half-size rect: the corners keep the clear colour (blue), the centre is green.
     let vs = "#version 130\nin vec4 piglit_vertex;\nvoid main() { gl_Position = vec4(piglit_vertex.xy * 0.5, 0.0, 1.0); }\n";
     let text = LAB_TEST.replace("relative probe rgb (0.0, 0.0) (0.0, 1.0, 0.0)", "relative probe rgb (0.0, 0.0) (0.0, 0.0, 1.0)");
-    let both = Shaders { vertex: Some(SourceFile::new("half.vert", vs)), fragment: Some(SourceFile::new("blinn-phong.frag", STUDENT_FRAG)) };
+    let both =
+        Shaders { vertex: Some(SourceFile::new("half.vert", vs)), fragment: Some(SourceFile::new("blinn-phong.frag", STUDENT_FRAG)), check_nonfinite: false };
     let r = run_text_with(&g, "lab.shader_test", &text, &both);
     assert_eq!((r.outcome.clone(), r.probes_passed), (Outcome::Pass, 2), "{}", outcome(&r));
 }
@@ -107,7 +108,7 @@ fn diagnostics_name_the_replacement_and_its_lines() {
         bad.push_str("// padding\n");
     }
     bad.push_str("void main() {\n    c = vec4(colr, 1.0);\n}\n");
-    let student = Shaders { vertex: None, fragment: Some(SourceFile::new("blinn-phong.frag", bad)) };
+    let student = Shaders { vertex: None, fragment: Some(SourceFile::new("blinn-phong.frag", bad)), check_nonfinite: false };
     let r = run_text_with(&g, "lab.shader_test", LAB_TEST, &student);
     assert_eq!(r.outcome.word(), "FAIL", "{}", outcome(&r));
     assert!(r.outcome.reason().contains("blinn-phong.frag:21:14"), "{}", outcome(&r));
@@ -115,7 +116,12 @@ fn diagnostics_name_the_replacement_and_its_lines() {
     // A replacement for a file with no shader sections gives it a program (fixed-function
     // vertex processing feeds it).
     let bare = "[test]\nclear color 0 0 1 1\nclear\ndraw rect -1 -1 2 2\nprobe all rgba 0 1 0 1\n";
-    let r = run_text_with(&g, "bare.shader_test", bare, &Shaders { vertex: None, fragment: Some(SourceFile::new("blinn-phong.frag", STUDENT_FRAG)) });
+    let r = run_text_with(
+        &g,
+        "bare.shader_test",
+        bare,
+        &Shaders { vertex: None, fragment: Some(SourceFile::new("blinn-phong.frag", STUDENT_FRAG)), check_nonfinite: false },
+    );
     assert_eq!(r.outcome, Outcome::Pass, "{}", outcome(&r));
 }
 

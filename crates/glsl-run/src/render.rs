@@ -276,36 +276,17 @@ fn run_inner(args: Args) -> Result<u8> {
         let checked = glsl_run_front::translate_with(&files, &stages, glsl_run_front::Options { check_nonfinite: true, ..args.shaders.options() })
             .map_err(|f| anyhow::anyhow!("the checked program does not translate:\n{}", glsl_run_front::render_text(&f.diagnostics, &files)))?;
         let found = glsl_run_render::check_nonfinite(&gpu, &checked, &scene, Some(img))?;
-        steps.push(("non-finite check", t.elapsed()));
         match found {
             None => println!("non-finite check: the program writes no float colour output"),
-            Some(nf) if nf.nan + nf.inf == 0 => println!("non-finite check: no NaN or infinite colour in any of the {} pixels", w * h),
             Some(nf) => {
-                code = 1;
                 let mask = args.nonfinite_mask.clone().unwrap_or_else(|| output.with_extension("nonfinite.png"));
-                nf.mask.write_png(&mask)?;
-                let (x0, y0, x1, y1) = nf.bounds.unwrap_or_default();
-                println!(
-                    "NON-FINITE: {} pixels wrote a NaN and {} an infinity, within x {x0}..={x1}, y {y0}..={y1} (image coordinates, top-left origin); mask (red NaN, yellow infinity) → {}",
-                    nf.nan,
-                    nf.inf,
-                    mask.display()
-                );
-                if checked.suspects.is_empty() {
-                    println!("  the program has no call GLSL leaves undefined; look at values read from uniforms and textures");
-                } else {
-                    println!("  likely causes (GLSL leaves these undefined):");
-                    for sp in checked.suspects.iter().take(12) {
-                        let f = &files[sp.file];
-                        let (l, c) = f.line_col(sp.span.start);
-                        println!("    {}:{l}:{c}: `{}`: {}", f.name, sp.what, sp.why);
-                    }
-                    if checked.suspects.len() > 12 {
-                        println!("    … and {} more", checked.suspects.len() - 12);
-                    }
+                if nf.failed() {
+                    code = 1;
                 }
+                report_nonfinite(&nf, w * h, &mask, checked.reflection.site_trace.is_some())?;
             }
         }
+        steps.push(("non-finite check", t.elapsed()));
     }
     if args.compare_gl {
         let mut gl = glsl_run_gl::Gl::new()
@@ -346,4 +327,71 @@ fn run_inner(args: Args) -> Result<u8> {
         eprintln!("  {:<20} {:>9.3} ms", "total", t0.elapsed().as_secs_f64() * 1e3);
     }
     Ok(code)
+}
+
+/// The non-finite check's report: what the outputs held, then the sites where a NaN or an
+/// infinity starts, ranked by the pixels (or vertices) where it started, each at the user's
+/// `file:line:column` with its first pixel and a mask (`<mask>.site<N>.png`).
+fn report_nonfinite(nf: &glsl_run_render::NonFinite, pixels: u32, mask: &std::path::Path, traced: bool) -> Result<()> {
+    if nf.nan + nf.inf > 0 {
+        nf.mask.write_png(mask)?;
+        let (x0, y0, x1, y1) = nf.bounds.unwrap_or_default();
+        println!(
+            "NON-FINITE: {} pixels wrote a NaN and {} an infinity, within x {x0}..={x1}, y {y0}..={y1} (image coordinates, top-left origin); mask (red NaN, yellow infinity) → {}",
+            nf.nan,
+            nf.inf,
+            mask.display()
+        );
+    } else {
+        println!("non-finite check: no NaN or infinite colour in any of the {pixels} pixels");
+    }
+    let started: Vec<&glsl_run_render::SiteFinding> = nf.sites.iter().filter(|s| s.started()).collect();
+    if !traced {
+        return Ok(());
+    }
+    if started.is_empty() {
+        println!("  no checked site (/, pow, normalize, sqrt, log, ...) met its undefined case");
+    } else {
+        println!("  where a NaN or an infinity starts (GLSL leaves these undefined), most pixels first:");
+    }
+    for (rank, f) in started.iter().enumerate() {
+        let s = &f.site;
+        let place = match (f.first_pixel, f.first_vertex) {
+            (Some((x, y)), _) => format!("{} pixels, first at ({x}, {y})", f.pixels),
+            (_, Some(v)) => format!("{} vertices, first vertex {v}", f.vertices),
+            _ => String::new(),
+        };
+        let verdict = if f.reached > 0 {
+            format!("reached a colour output in {} pixels", f.reached)
+        } else if s.reaches_output {
+            "no NaN or infinity reached a colour output on this driver (masked, e.g. by min()/clamp(), or computed finite here); its value reaches an output, so a driver that propagates NaN writes it".to_string()
+        } else {
+            "its value reaches no output: it cannot change the picture".to_string()
+        };
+        let site_mask = match &f.mask {
+            Some(m) => {
+                let path = numbered_site_mask(mask, s.id);
+                m.write_png(&path)?;
+                format!("; mask → {}", path.display())
+            }
+            None => String::new(),
+        };
+        println!("  {}. {}:{}:{}: `{}` ({} stage): {place}; {verdict}{site_mask}", rank + 1, s.file, s.line, s.column, s.text, s.stage.name());
+        println!("     {}", s.why);
+    }
+    for f in nf.sites.iter().filter(|s| s.entered_from_outside > 0) {
+        let s = &f.site;
+        let unit = if s.stage == glsl_run_front::Stage::Vertex { "vertices" } else { "pixels" };
+        println!(
+            "  {}:{}:{}: `{}`: a NaN or an infinity entered it in {} {unit} where no checked site started one: it came from an input (a uniform, attribute or texture value) or from an unchecked overflow (`*`, `+`)",
+            s.file, s.line, s.column, s.text, f.entered_from_outside
+        );
+    }
+    Ok(())
+}
+
+/// `out.nonfinite.png` → `out.nonfinite.site3.png`.
+fn numbered_site_mask(mask: &std::path::Path, id: u32) -> std::path::PathBuf {
+    let stem = mask.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    mask.with_file_name(format!("{stem}.site{id}.png"))
 }

@@ -32,6 +32,41 @@ pub struct Args {
     /// 8-bit steps.
     #[arg(long, default_value_t = 2)]
     max_diff: u8,
+    /// Run each program checked for NaN and infinity (as `render --check-nonfinite`): every site
+    /// where GLSL leaves a result undefined (`/` by zero, `pow`, `normalize`, `sqrt`, ...) records
+    /// where its undefined case happened. A file fails when a colour output held a NaN or an
+    /// infinity, or a site's fault started where its value reaches an output; the sites are
+    /// listed under it, most pixels first.
+    #[arg(long)]
+    check_nonfinite: bool,
+}
+
+/// `--check-nonfinite`: the file's sites that started a fault, as report lines, and whether the
+/// check fails the file.
+fn nonfinite_lines(r: &FileResult) -> (Vec<String>, bool) {
+    let Some(n) = &r.nonfinite else { return (Vec::new(), false) };
+    let found = glsl_run_render::nonfinite_findings(&n.flags, n.sites.as_ref().map(|(t, s)| (t, s)), r.image.as_ref());
+    let mut lines = Vec::new();
+    if found.nan + found.inf > 0 {
+        lines.push(format!("{} pixels wrote a NaN and {} an infinity", found.nan, found.inf));
+    }
+    for f in found.sites.iter().filter(|f| f.started()) {
+        let s = &f.site;
+        let place = match (f.first_pixel, f.first_vertex) {
+            (Some((x, y)), _) => format!("{} pixels, first at ({x}, {y}) from the top left", f.pixels),
+            (_, Some(v)) => format!("{} vertices, first vertex {v}", f.vertices),
+            _ => String::new(),
+        };
+        let verdict = if f.reached > 0 {
+            "reached a colour output"
+        } else if s.reaches_output {
+            "masked on this driver; a driver that propagates NaN writes it"
+        } else {
+            "reaches no output"
+        };
+        lines.push(format!("{}:{}:{}: `{}`: {place}; {verdict} ({})", s.file, s.line, s.column, s.text, s.why));
+    }
+    (lines, found.failed())
 }
 
 /// The OpenGL side of `--compare-gl` for one file.
@@ -147,7 +182,7 @@ fn run_inner(args: Args) -> Result<u8> {
         for _ in 0..jobs {
             let tx = tx.clone();
             let (gpu, files, next) = (&gpu, &files, &next);
-            let (compare, max_diff) = (args.compare_gl, args.max_diff);
+            let (compare, max_diff, check_nonfinite) = (args.compare_gl, args.max_diff, args.check_nonfinite);
             s.spawn(move || {
                 // GL contexts belong to a thread: one per worker, made on first use.
                 let mut gl: Option<Result<glsl_run_gl::Gl, String>> = None;
@@ -157,7 +192,19 @@ fn run_inner(args: Args) -> Result<u8> {
                     // The workers share one device; on wgpu's GL backend `glsl-run-gpu`
                     // serialises their GPU calls itself, so a loaded machine slows a batch down
                     // and nothing more. The catch is a last resort for a bug, reported per file.
-                    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| run_file(gpu, f))).unwrap_or_else(|_| {
+                    let run = || {
+                        if !check_nonfinite {
+                            return run_file(gpu, f);
+                        }
+                        match std::fs::read(f) {
+                            Ok(bytes) => {
+                                let shaders = glsl_run_shadertest::Shaders { check_nonfinite: true, ..Default::default() };
+                                glsl_run_shadertest::run_text_with(gpu, &f.display().to_string(), &String::from_utf8_lossy(&bytes), &shaders)
+                            }
+                            Err(e) => FileResult::new(&f.display().to_string(), Outcome::Fail(format!("cannot read the file: {e}"))),
+                        }
+                    };
+                    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(run)).unwrap_or_else(|_| {
                         FileResult::new(&f.display().to_string(), Outcome::Fail("internal error: the runner panicked; please report this file".into()))
                     });
                     let mut r = r;
@@ -176,7 +223,11 @@ fn run_inner(args: Args) -> Result<u8> {
         let mut pending: BTreeMap<usize, FileResult> = BTreeMap::new();
         for (i, r) in rx {
             pending.insert(i, r);
-            while let Some(r) = pending.remove(&printed) {
+            while let Some(mut r) = pending.remove(&printed) {
+                let (site_lines, nonfinite_failed) = nonfinite_lines(&r);
+                if nonfinite_failed && r.outcome == Outcome::Pass {
+                    r.outcome = Outcome::Fail(format!("non-finite check: {}", site_lines.first().map_or("", String::as_str)));
+                }
                 match r.outcome {
                     Outcome::Pass => pass += 1,
                     Outcome::Fail(_) => fail += 1,
@@ -192,8 +243,17 @@ fn run_inner(args: Args) -> Result<u8> {
                         if let (Outcome::Fail(_), Some(d)) = (&r.outcome, &r.diagnostics) {
                             write!(out, "{d}")?;
                         }
+                        for l in &site_lines {
+                            writeln!(out, "  non-finite: {l}")?;
+                        }
                     }
-                    Format::Json => json_rows.push(json(&r)),
+                    Format::Json => {
+                        let mut row = json(&r);
+                        if args.check_nonfinite {
+                            row["nonfinite"] = serde_json::json!(site_lines);
+                        }
+                        json_rows.push(row);
+                    }
                 }
                 results[printed] = Some(r);
                 printed += 1;

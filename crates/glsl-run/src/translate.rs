@@ -24,6 +24,12 @@ pub struct Args {
     /// Print the GLSL 4.50 that glsl-run hands to naga instead of WGSL (for debugging).
     #[arg(long)]
     emit_glsl: bool,
+    /// Translate the program as `render --check-nonfinite` runs it: every site where GLSL leaves
+    /// the result undefined (`/` by zero, `pow`, `normalize`, `sqrt`, ...) checked and recorded
+    /// into a storage buffer (listed in the reflection's `site_trace`), and the colour outputs
+    /// checked for NaN and infinity
+    #[arg(long)]
+    check_nonfinite: bool,
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -107,7 +113,8 @@ fn run_inner(args: Args) -> Result<u8> {
         print_diags(&pre, &files, args.format, None);
         return Ok(1);
     }
-    let t = match crate::shaders::translate_program(&files, &stages, pre, args.shaders.options()) {
+    let options = glsl_run_front::Options { check_nonfinite: args.check_nonfinite, ..args.shaders.options() };
+    let t = match crate::shaders::translate_program(&files, &stages, pre, options) {
         Ok(t) => t,
         Err(f) => {
             print_diags(&f.diagnostics, &files, args.format, None);
