@@ -33,6 +33,7 @@ fn main() -> Result<()> {
         ["bench", "growth"] => bench_growth(),
         ["hard-cases"] => hard_cases(),
         ["bench", "grade"] => bench_grade(),
+        ["bench", "nonfinite"] => bench_nonfinite(),
         ["bench-point", seg, rings, size, backend, frames] => bench_point(seg.parse()?, rings.parse()?, size.parse()?, backend, frames.parse()?),
         ["profile-translate", name, secs] => {
             // A loop to attach a profiler to: translate one lecture program for `secs` seconds.
@@ -50,7 +51,7 @@ fn main() -> Result<()> {
             Ok(())
         }
         _ => {
-            eprintln!("usage: cargo xtask bench [translate|render|growth|grade] | hard-cases | bless-render");
+            eprintln!("usage: cargo xtask bench [translate|render|growth|grade|nonfinite] | hard-cases | bless-render");
             bail!("unknown xtask command: {args:?}")
         }
     }
@@ -342,6 +343,62 @@ fn bench_grade() -> Result<()> {
     Ok(())
 }
 
+/// The cost of `render --check-nonfinite`: each lecture program's frame time with every site
+/// checked and recorded (and the outputs checked) against the plain program's, on the built-in
+/// scene at 512×512, single-sampled, interleaved in one run on each backend.
+fn bench_nonfinite() -> Result<()> {
+    println!("\nnon-finite check: frame time (clear + draw, waited for; median of 60) of each lecture program translated");
+    println!("with `check_nonfinite` (every site checked and recorded in a storage buffer, outputs checked) against the plain program,");
+    println!("on the built-in sphere (3968 triangles) at 512×512, single-sampled\n");
+    println!("| backend | program | sites (vertex + fragment) | plain | checked | ratio |");
+    println!("|---|---|---:|---:|---:|---:|");
+    let mut keep = Vec::new();
+    for backend in ["vulkan", "gl"] {
+        let Ok(gpu) = glsl_run_gpu::Gpu::new(backend_named(backend)) else {
+            println!("| {backend} | (not available) | | | | |");
+            continue;
+        };
+        let mut ratios = Vec::new();
+        for (name, files, stages) in lecture_programs()? {
+            let plain = translate(&files, &stages).map_err(|f| anyhow::anyhow!("{name}: {:?}", f.diagnostics))?;
+            let options = glsl_run_front::Options { check_nonfinite: true, ..Default::default() };
+            let checked = glsl_run_front::translate_with(&files, &stages, options).map_err(|f| anyhow::anyhow!("{name}: {:?}", f.diagnostics))?;
+            let mut scene = sphere_scene(64, 32, 512);
+            scene.window.samples = Some(1);
+            let mut p = glsl_run_render::prepare(&gpu, &plain, &scene).map_err(|e| anyhow::anyhow!("{e}"))?;
+            let mut c = glsl_run_render::prepare(&gpu, &checked, &scene).map_err(|e| anyhow::anyhow!("{e}"))?;
+            let mut tp = p.target(&gpu).map_err(|e| anyhow::anyhow!("{e}"))?;
+            let mut tc = c.target(&gpu).map_err(|e| anyhow::anyhow!("{e}"))?;
+            let (mut a, mut b) = (Vec::new(), Vec::new());
+            for _ in 0..6 {
+                a.extend(frame_times(&gpu, &mut p, &mut tp, 10)?);
+                b.extend(frame_times(&gpu, &mut c, &mut tc, 10)?);
+            }
+            let (ma, mb) = (median(a), median(b));
+            let ratio = mb.as_secs_f64() / ma.as_secs_f64();
+            ratios.push(ratio);
+            let sites = checked.reflection.site_trace.as_ref().map_or((0, 0), |t| {
+                let v = t.sites.iter().filter(|s| s.stage == Stage::Vertex).count();
+                (v, t.sites.len() - v)
+            });
+            println!(
+                "| {backend} | {name} | {} + {} | {:.2} ms | {:.2} ms | {ratio:.2} |",
+                sites.0,
+                sites.1,
+                ma.as_secs_f64() * 1e3,
+                mb.as_secs_f64() * 1e3
+            );
+        }
+        let worst = ratios.iter().copied().fold(0.0f64, f64::max);
+        let mean = ratios.iter().sum::<f64>() / ratios.len().max(1) as f64;
+        println!("| {backend} | all | | | | mean {mean:.2}, worst {worst:.2} |");
+        keep.push(gpu);
+    }
+    // See bench_render: the GL backend's device must outlive everything else.
+    std::mem::forget(keep);
+    Ok(())
+}
+
 /// The numerical hard cases (`tests/hard-cases/cases.toml`) on every backend, as a table.
 fn hard_cases() -> Result<()> {
     let r = root();
@@ -363,6 +420,13 @@ fn hard_cases() -> Result<()> {
         print!("{}", glsl_run_bench::hard_cases::markdown(&rows, &device, gl_name.as_deref()));
         let worse: Vec<&str> = rows.iter().filter(|r| r.worse_than_gl(1.0)).map(|r| r.case.name.as_str()).collect();
         println!("\nworse than OpenGL by more than 1/255: {}", if worse.is_empty() { "none".to_string() } else { worse.join(", ") });
+        let faults = glsl_run_bench::hard_cases::load_faults(&dir.join("cases.toml")).map_err(|e| anyhow::anyhow!("{e}"))?;
+        let mut fault_rows = Vec::new();
+        for f in &faults {
+            fault_rows.push((f.clone(), glsl_run_bench::hard_cases::run_fault(&gpu, &r, &dir, f).map_err(|e| anyhow::anyhow!("{e}"))?));
+        }
+        println!("\n#### fragile sites ({backend} backend)\n");
+        print!("{}", glsl_run_bench::hard_cases::fault_markdown(&fault_rows, &device));
         // See bench_render: the GL backend's device must outlive the native GL context.
         std::mem::forget(gpu);
     }

@@ -405,7 +405,10 @@ fn check_nonfinite_finds_the_division_by_zero_and_names_it() {
     let s = text(&o.stdout);
     assert_eq!(o.status.code(), Some(1), "{s}{}", text(&o.stderr));
     assert!(s.contains("NON-FINITE:") && s.contains("an infinity"), "{s}");
-    assert!(s.contains("tests/nonfinite/spot-falloff.frag:17:43: `/`"), "{s}");
+    assert!(s.contains("tests/nonfinite/spot-falloff.frag:17:43: `(cosAngle - OuterCos) / (InnerCos - OuterCos)` (fragment stage)"), "{s}");
+    assert!(s.contains("reached a colour output"), "{s}");
+    let site_mask = glsl_run_image::Image::read_png(&d.join("spot.nonfinite.site3.png")).expect("the site's mask");
+    assert!(site_mask.data.chunks_exact(4).any(|p| p == [255, 0, 0, 255]));
     let mask = glsl_run_image::Image::read_png(&d.join("spot.nonfinite.png")).expect("the mask");
     // Yellow (infinity) pixels on the sphere, dimmed picture elsewhere.
     assert!(mask.data.chunks_exact(4).any(|p| p == [255, 255, 0, 255]));

@@ -106,7 +106,9 @@ fn the_sample_lab_gives_each_submission_its_verdict() {
     assert!(sub("frank-syntax-error")["items"][0]["message"].as_str().is_some_and(|m| m.starts_with("blinn-phong.frag:20:5:")));
     assert!(sub("frank-syntax-error")["diagnostics"].as_str().is_some_and(|m| m.contains("20 │     float specular")));
     assert!(sub("heidi-nan")["items"][0]["nonfinite_pixels"].as_u64().is_some_and(|n| n > 1000));
-    assert!(sub("heidi-nan")["suspects"].as_array().is_some_and(|a| !a.is_empty()));
+    // The site where the NaN starts, at the student's line and column.
+    let heidi_site = sub("heidi-nan")["nonfinite_site"].as_str().map(str::to_string).unwrap_or_default();
+    assert!(heidi_site.starts_with("blinn-phong.frag:23:19: sqrt(-1.0 - diffuse) — ") && heidi_site.contains("pixels, first at ("), "{heidi_site}");
     assert!(
         sub("ivan-missing-file")["items"][0]["message"]
             .as_str()
@@ -149,7 +151,7 @@ fn the_sample_lab_gives_each_submission_its_verdict() {
     assert!(dave_page.contains("dave-phong") && !dave_page.contains("alice-correct") && !dave_page.contains("carol-light-sign"));
     assert!(dave_page.contains("data:image/png;base64,") && dave_page.contains("class=\"box\""));
     let heidi_page = page("heidi-nan");
-    assert!(heidi_page.contains("Where the NaN or infinity may come from") && heidi_page.contains("NaN (red)"), "{heidi_page}");
+    assert!(heidi_page.contains("Where the NaN or infinity starts") && heidi_page.contains("sqrt(-1.0 - diffuse)") && heidi_page.contains("NaN (red)"), "{heidi_page}");
     // The page as a person sees it: headless Chromium's screenshot shows the pictures.
     let shot = d.path().join("report-screenshot.png");
     let c = Command::new("chromium")

@@ -1,0 +1,8 @@
+// site: pow(Normal.x, 0.5)
+#version 330 core
+in vec3 Normal;
+in vec4 Position;
+out vec4 FragColor;
+void main() {
+    FragColor = vec4(vec3(pow(Normal.x, 0.5)), 1.0);
+}
