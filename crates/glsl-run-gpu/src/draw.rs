@@ -19,6 +19,9 @@ pub struct Target {
     msaa: Option<OnDevice<wgpu::Texture>>,
     depth: Option<OnDevice<wgpu::Texture>>,
     extra: Vec<OnDevice<wgpu::Texture>>,
+    /// A multisampled target's extra attachments resolved (what `read_output` reads), one per
+    /// entry of `extra`; empty when single-sampled.
+    extra_resolved: Vec<OnDevice<wgpu::Texture>>,
     /// The records of the NaN/infinity sites (`Reflection::site_trace`), made by the first draw
     /// of a program that has sites.
     sites: Option<SiteBuffer>,
@@ -105,7 +108,18 @@ impl Target {
             )
         })?;
         let (color, msaa, depth) = (held.keep(color), msaa.map(|t| held.keep(t)), depth.map(|t| held.keep(t)));
-        Ok(Target { width, height, samples, color, msaa, depth, extra: Vec::new(), sites: None, pending: std::cell::Cell::new(None) })
+        Ok(Target {
+            width,
+            height,
+            samples,
+            color,
+            msaa,
+            depth,
+            extra: Vec::new(),
+            extra_resolved: Vec::new(),
+            sites: None,
+            pending: std::cell::Cell::new(None),
+        })
     }
 
     pub fn has_depth(&self) -> bool {
@@ -182,27 +196,38 @@ impl Target {
         }))
     }
 
-    fn extra_views(&mut self, held: &Held<'_>, n: u32) -> Result<Vec<wgpu::TextureView>, GpuError> {
-        while (self.extra.len() as u32) < n {
-            let texture = held.checked("framebuffer", || {
+    /// Views of the first `n` extra colour attachments (fragment outputs 1..=n), each with the
+    /// single-sampled texture it resolves into when the target is multisampled.
+    fn extra_views(&mut self, held: &Held<'_>, n: u32) -> Result<Vec<(wgpu::TextureView, Option<wgpu::TextureView>)>, GpuError> {
+        let make = |samples: u32, label: &str| {
+            held.checked("framebuffer", || {
                 held.device().create_texture(&wgpu::TextureDescriptor {
-                    label: Some("glsl-run extra colour"),
+                    label: Some(label),
                     size: wgpu::Extent3d { width: self.width, height: self.height, depth_or_array_layers: 1 },
                     mip_level_count: 1,
-                    sample_count: self.samples,
+                    sample_count: samples,
                     dimension: wgpu::TextureDimension::D2,
                     format: wgpu::TextureFormat::Rgba8Unorm,
-                    usage: if self.samples == 1 {
+                    usage: if samples == 1 {
                         wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC
                     } else {
                         wgpu::TextureUsages::RENDER_ATTACHMENT
                     },
                     view_formats: &[],
                 })
-            })?;
+            })
+        };
+        while (self.extra.len() as u32) < n {
+            let texture = make(self.samples, "glsl-run extra colour")?;
+            if self.samples > 1 {
+                let resolved = make(1, "glsl-run extra colour, resolved")?;
+                self.extra_resolved.push(held.keep(resolved));
+            }
             self.extra.push(held.keep(texture));
         }
-        Ok(self.extra.iter().take(n as usize).map(|t| t.create_view(&Default::default())).collect())
+        Ok((0..n as usize)
+            .map(|k| (self.extra[k].create_view(&Default::default()), self.extra_resolved.get(k).map(|t| t.create_view(&Default::default()))))
+            .collect())
     }
 
     /// Reads the colour buffer back as an upright image (the one place GL's bottom-up rows are
@@ -219,11 +244,10 @@ impl Target {
         if location == 0 {
             return self.read(gpu);
         }
-        if self.samples != 1 {
-            return Err(GpuError::Input("only a single-sampled target's extra outputs can be read".into()));
-        }
+        // A multisampled target's outputs are read where they were resolved.
+        let attachments = if self.samples == 1 { &self.extra } else { &self.extra_resolved };
         let t =
-            self.extra.get(location as usize - 1).ok_or_else(|| GpuError::Input(format!("no draw has written fragment output {location} to this target")))?;
+            attachments.get(location as usize - 1).ok_or_else(|| GpuError::Input(format!("no draw has written fragment output {location} to this target")))?;
         let held = gpu.device.hold();
         flush_clear(&held, self);
         self.read_texture(&held, t)
@@ -565,12 +589,12 @@ impl Gpu {
                 resolve_target: resolve,
                 ops: wgpu::Operations { load: color_load, store: wgpu::StoreOp::Store },
             })];
-            for (i, e) in extra.iter().enumerate() {
+            for (i, (e, resolved)) in extra.iter().enumerate() {
                 let present = program.reflection.fragment_outputs.iter().any(|o| o.location == i as u32 + 1);
                 colors.push(present.then_some(wgpu::RenderPassColorAttachment {
                     view: e,
                     depth_slice: None,
-                    resolve_target: None,
+                    resolve_target: resolved.as_ref(),
                     // Kept: `Target::read_output` reads them (the non-finite check). glClear
                     // clears every draw buffer; the non-finite flags start at zero.
                     ops: wgpu::Operations {

@@ -206,12 +206,6 @@ fn run_inner(args: Args) -> Result<u8> {
                     bail!("--fragment-output {n}: the program writes no fragment output at location {n}; it writes location(s) {listed}")
                 }
             };
-            if locations.iter().any(|&l| l != 0) && scene.window.samples.unwrap_or(1) != 1 {
-                bail!(
-                    "--fragment-output: outputs other than 0 are read from a single-sampled picture only; the scene has samples = {}: add --samples 1",
-                    scene.window.samples.unwrap_or(1)
-                );
-            }
             match chosen {
                 FragmentOutputChoice::All => locations.iter().map(|&l| (l, numbered(&output, l))).collect(),
                 FragmentOutputChoice::Location(_) => locations.iter().map(|&l| (l, output.clone())).collect(),

@@ -593,10 +593,13 @@ fn fragment_output_picks_which_output_is_written_and_compared() {
         let err = text(&o.stderr);
         assert!(words.iter().all(|w| err.contains(w)), "{choice}: {err}");
     }
-    let o = render(&[&vs, &fs, "--size", "16x16", "--samples", "4", "--fragment-output", "1", "-o", &d.join("bad.png").to_string_lossy()]);
-    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
-    assert!(text(&o.stderr).contains("--samples 1"), "{}", text(&o.stderr));
     assert!(!d.join("bad.png").exists());
+    // Multisampled: output 1 is resolved as output 0 is, and compared with GL's draw buffer 1.
+    let msaa = d.join("msaa.png");
+    let o = render(&[&vs, &fs, "--size", "32x32", "--samples", "4", "--fragment-output", "1", "-o", &msaa.to_string_lossy(), "--compare-gl"]);
+    assert_eq!(o.status.code(), Some(0), "{}{}", text(&o.stdout), text(&o.stderr));
+    assert!(text(&o.stdout).starts_with("same (fragment output 1, draw buffer 1)"), "{}", text(&o.stdout));
+    assert_eq!(centre(&msaa), [0, 0, 255, 255]);
 
     // OpenGL's draw buffer 1 against glsl-run's output 1: the same blue, where output 0 is red.
     let gl = d.join("gl.png");

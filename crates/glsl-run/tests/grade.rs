@@ -151,7 +151,10 @@ fn the_sample_lab_gives_each_submission_its_verdict() {
     assert!(dave_page.contains("dave-phong") && !dave_page.contains("alice-correct") && !dave_page.contains("carol-light-sign"));
     assert!(dave_page.contains("data:image/png;base64,") && dave_page.contains("class=\"box\""));
     let heidi_page = page("heidi-nan");
-    assert!(heidi_page.contains("Where the NaN or infinity starts") && heidi_page.contains("sqrt(-1.0 - diffuse)") && heidi_page.contains("NaN (red)"), "{heidi_page}");
+    assert!(
+        heidi_page.contains("Where the NaN or infinity starts") && heidi_page.contains("sqrt(-1.0 - diffuse)") && heidi_page.contains("NaN (red)"),
+        "{heidi_page}"
+    );
     // The page as a person sees it: headless Chromium's screenshot shows the pictures.
     let shot = d.path().join("report-screenshot.png");
     let c = Command::new("chromium")
