@@ -34,6 +34,9 @@ struct LabSection {
     /// of theirs: a path, or `{ file = "...", points = 2 }`.
     #[serde(default)]
     shader_tests: Vec<ShaderTestEntry>,
+    /// The course's own naming conventions (a file or several, relative to the lab), read for
+    /// every scene after the scene's own `conventions` and before the shipped ones.
+    conventions: Option<glsl_run_scene::OneOrMore>,
 }
 
 #[derive(Clone, Debug, serde::Deserialize)]
@@ -199,10 +202,17 @@ impl Lab {
             let p = reference_file(&reference, *st);
             confine(&folder, p.strip_prefix(&folder).unwrap_or(&p), "lab.reference").map_err(invalid)?;
         }
+        let mut course_conventions = Vec::new();
+        for rel in lab.conventions.as_ref().map(glsl_run_scene::OneOrMore::paths).unwrap_or_default() {
+            let p = confine(&folder, rel, "lab.conventions").map_err(invalid)?;
+            let family = glsl_run_scene::Family::load(&p).map_err(|e| invalid(format!("`lab.conventions` = \"{}\": {e}", rel.display())))?;
+            course_conventions.push(family);
+        }
         let mut scenes = Vec::new();
         for s in &f.scenes {
             let p = confine(&folder, &s.file, "scene.file").map_err(invalid)?;
             let mut scene = Scene::load(&p).map_err(|e| invalid(e.to_string()))?;
+            scene.conventions_loaded.extend(course_conventions.iter().cloned());
             if let Some(size) = lab.size {
                 scene.window.size = size;
             }

@@ -104,3 +104,23 @@ fn tests_may_carry_points() {
     assert_eq!(l.shader_tests[0].points, 3.0);
     assert_eq!(l.max_points(), 7.0);
 }
+
+#[test]
+fn a_course_conventions_file_serves_every_scene() {
+    let d = tempfile::tempdir().expect("tempdir");
+    let lab = copy_lab(d.path());
+    let names = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/programs/conventions/attributes-avertexposition.names.toml");
+    std::fs::copy(names, lab.join("course.toml")).expect("copy");
+    edited(&lab, "size = [256, 256]", "size = [256, 256]\nconventions = \"course.toml\"");
+    let l = Lab::load(&lab.join("lab.toml")).expect("lab");
+    for s in &l.scenes {
+        assert!(s.scene.conventions_loaded.iter().any(|f| f.name == "webgl-lessons"), "{}", s.name);
+    }
+    // Confined to the lab like every other path, and read at load time.
+    edited(&lab, "conventions = \"course.toml\"", "conventions = \"../../../etc/passwd\"");
+    let e = Lab::load(&lab.join("lab.toml")).expect_err("outside");
+    assert!(e.to_string().contains("outside the lab folder"), "{e}");
+    edited(&lab, "conventions = \"../../../etc/passwd\"", "conventions = \"scenes/front-light.toml\"");
+    let e = Lab::load(&lab.join("lab.toml")).expect_err("not a conventions file");
+    assert!(e.to_string().contains("lab.conventions"), "{e}");
+}
