@@ -122,17 +122,41 @@ pub fn choose_scene(scene_file: Option<&Path>, resolved: &Resolved, assignments:
 
 /// `--fragment-output`: one location, or every location the program writes.
 #[derive(Clone, Copy)]
-enum FragmentOutputChoice {
+pub(crate) enum FragmentOutputChoice {
     Location(u32),
     All,
 }
 
-fn parse_fragment_output(s: &str) -> Result<FragmentOutputChoice> {
+pub(crate) fn parse_fragment_output(s: &str) -> Result<FragmentOutputChoice> {
     if s.trim() == "all" {
         return Ok(FragmentOutputChoice::All);
     }
     let n = s.trim().parse().with_context(|| format!("--fragment-output {s}: expected a location (0, 1, ...) or `all`"))?;
     Ok(FragmentOutputChoice::Location(n))
+}
+
+/// The fragment output locations `--fragment-output` reads back, each with the PNG it goes to
+/// (`None`: output 0 to `output`); a location the program does not write is an error that lists
+/// the ones it writes.
+pub(crate) fn output_pictures(reflection: &glsl_run_front::Reflection, chosen: Option<FragmentOutputChoice>, output: &Path) -> Result<Vec<(u32, PathBuf)>> {
+    let Some(chosen) = chosen else { return Ok(vec![(0, output.to_path_buf())]) };
+    let mut written: Vec<u32> = reflection.fragment_outputs.iter().map(|o| o.location).collect();
+    written.sort_unstable();
+    written.dedup();
+    let listed = written.iter().map(u32::to_string).collect::<Vec<_>>().join(", ");
+    let locations = match chosen {
+        FragmentOutputChoice::All if written.is_empty() => bail!("--fragment-output all: the program writes no fragment output"),
+        FragmentOutputChoice::All => written.clone(),
+        FragmentOutputChoice::Location(n) if written.contains(&n) => vec![n],
+        FragmentOutputChoice::Location(n) if written.is_empty() => bail!("--fragment-output {n}: the program writes no fragment output"),
+        FragmentOutputChoice::Location(n) => {
+            bail!("--fragment-output {n}: the program writes no fragment output at location {n}; it writes location(s) {listed}")
+        }
+    };
+    Ok(match chosen {
+        FragmentOutputChoice::All => locations.iter().map(|&l| (l, numbered(output, l))).collect(),
+        FragmentOutputChoice::Location(_) => locations.iter().map(|&l| (l, output.to_path_buf())).collect(),
+    })
 }
 
 /// `pic.png` → `pic.out1.png`: the PNG of fragment output `location` under `--fragment-output all`.
@@ -190,28 +214,7 @@ fn run_inner(args: Args) -> Result<u8> {
     steps.push(("startup (device)", t.elapsed()));
     let [w, h] = scene.window.size;
     // The fragment output locations read back, each with the PNG it goes to.
-    let pictures: Vec<(u32, PathBuf)> = match chosen_outputs {
-        None => vec![(0, output.clone())],
-        Some(chosen) => {
-            let mut written: Vec<u32> = translation.reflection.fragment_outputs.iter().map(|o| o.location).collect();
-            written.sort_unstable();
-            written.dedup();
-            let listed = written.iter().map(u32::to_string).collect::<Vec<_>>().join(", ");
-            let locations = match chosen {
-                FragmentOutputChoice::All if written.is_empty() => bail!("--fragment-output all: the program writes no fragment output"),
-                FragmentOutputChoice::All => written.clone(),
-                FragmentOutputChoice::Location(n) if written.contains(&n) => vec![n],
-                FragmentOutputChoice::Location(n) if written.is_empty() => bail!("--fragment-output {n}: the program writes no fragment output"),
-                FragmentOutputChoice::Location(n) => {
-                    bail!("--fragment-output {n}: the program writes no fragment output at location {n}; it writes location(s) {listed}")
-                }
-            };
-            match chosen {
-                FragmentOutputChoice::All => locations.iter().map(|&l| (l, numbered(&output, l))).collect(),
-                FragmentOutputChoice::Location(_) => locations.iter().map(|&l| (l, output.clone())).collect(),
-            }
-        }
-    };
+    let pictures = output_pictures(&translation.reflection, chosen_outputs, &output)?;
     let locations: Vec<u32> = pictures.iter().map(|(l, _)| *l).collect();
     let mut rsteps = glsl_run_render::Steps::default();
     let (images, p) = glsl_run_render::render_outputs(&gpu, &translation, &scene, &locations, &mut rsteps)?;

@@ -25,6 +25,10 @@ pub struct Args {
     /// Output PNG [default: <program name>.png].
     #[arg(short, long, value_name = "PNG")]
     output: Option<PathBuf>,
+    /// The picture of fragment output location N (programs with several outputs) instead of
+    /// output 0; `all`: one PNG per location the program writes (<out>.out<N>.png)
+    #[arg(long, value_name = "N|all")]
+    fragment_output: Option<String>,
     #[arg(long, value_enum, default_value = "auto")]
     backend: BackendArg,
 }
@@ -39,6 +43,8 @@ pub fn run(args: Args) -> u8 {
 
 fn run_inner(args: Args) -> Result<u8> {
     let resolved = resolve(&args.shaders)?;
+    // Said once, before watching (which locations exist is checked at each render).
+    args.fragment_output.as_deref().map(crate::render::parse_fragment_output).transpose()?;
     // A malformed --set would fail every render: said once, before watching.
     for a in &args.set {
         glsl_run_scene::Scene::default_scene().set_uniform(a).map_err(anyhow::Error::msg)?;
@@ -109,11 +115,24 @@ fn once(gpu: &Gpu, args: &Args, output: &std::path::Path) {
             return;
         }
     };
-    match glsl_run_render::render(gpu, &t, &scene, &mut Default::default()) {
-        Ok((img, _)) => match img.write_png(output) {
-            Ok(()) => eprintln!("[{stamp}] rendered → {}", output.display()),
-            Err(e) => eprintln!("[{stamp}] error: {e}"),
-        },
+    let chosen = args.fragment_output.as_deref().and_then(|s| crate::render::parse_fragment_output(s).ok());
+    let pictures = match crate::render::output_pictures(&t.reflection, chosen, output) {
+        Ok(p) => p,
+        Err(e) => {
+            eprintln!("[{stamp}] error: {e:#} (keeping the last picture)");
+            return;
+        }
+    };
+    let locations: Vec<u32> = pictures.iter().map(|(l, _)| *l).collect();
+    match glsl_run_render::render_outputs(gpu, &t, &scene, &locations, &mut Default::default()) {
+        Ok((images, _)) => {
+            for ((_, path), img) in pictures.iter().zip(&images) {
+                match img.write_png(path) {
+                    Ok(()) => eprintln!("[{stamp}] rendered → {}", path.display()),
+                    Err(e) => eprintln!("[{stamp}] error: {e}"),
+                }
+            }
+        }
         Err(e) => eprintln!("[{stamp}] error: {e} (keeping the last picture)"),
     }
 }

@@ -601,6 +601,12 @@ fn fragment_output_picks_which_output_is_written_and_compared() {
     assert!(text(&o.stdout).starts_with("same (fragment output 1, draw buffer 1)"), "{}", text(&o.stdout));
     assert_eq!(centre(&msaa), [0, 0, 255, 255]);
 
+    // watch writes the chosen output too.
+    let watched = d.join("watched.png");
+    let seen = watch_first_picture(&[&vs, &fs, "--fragment-output", "1", "-o", &watched.to_string_lossy()]);
+    assert!(seen.contains("rendered →"), "{seen}");
+    assert_eq!(glsl_run_image::Image::read_png(&watched).expect("png").pixel(256, 256), [0, 0, 255, 255]);
+
     // OpenGL's draw buffer 1 against glsl-run's output 1: the same blue, where output 0 is red.
     let gl = d.join("gl.png");
     let o = render(&[&vs, &fs, "--size", "32x32", "--fragment-output", "all", "-o", &all.to_string_lossy(), "--compare-gl", "--gl-out", &gl.to_string_lossy()]);
