@@ -288,11 +288,7 @@ pub fn render_references(gpu: &Gpu, lab: &Lab) -> Result<Vec<Image>, crate::LabE
 /// `blinn-phong.frag:31:22: pow(NdotH, Shininess) — 812 pixels, first at (40, 12): pow(x, y) is undefined ...`.
 fn site_line(f: &glsl_run_render::SiteFinding) -> String {
     let s = &f.site;
-    let place = match (f.first_pixel, f.first_vertex) {
-        (Some((x, y)), _) => format!("{} pixels, first at ({x}, {y})", f.pixels),
-        (_, Some(v)) => format!("{} vertices, first vertex {v}", f.vertices),
-        _ => String::new(),
-    };
+    let place = f.place();
     let file = std::path::Path::new(&s.file).file_name().map_or(s.file.clone(), |n| n.to_string_lossy().into_owned());
     format!("{file}:{}:{}: {} — {place}: {}", s.line, s.column, s.text, s.why)
 }

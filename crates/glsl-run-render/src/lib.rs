@@ -407,6 +407,16 @@ impl SiteFinding {
     pub fn started(&self) -> bool {
         self.pixels + self.vertices > 0
     }
+
+    /// Where it started, for a report: `812 pixels, first at (40, 12)` (image coordinates, from
+    /// the top left) or `4 vertices, first vertex 0`.
+    pub fn place(&self) -> String {
+        match (self.first_pixel, self.first_vertex) {
+            (Some((x, y)), _) => format!("{} pixels, first at ({x}, {y})", self.pixels),
+            (_, Some(v)) => format!("{} vertices, first vertex {v}", self.vertices),
+            _ => String::new(),
+        }
+    }
 }
 
 /// The picture dimmed to a quarter (the background of the masks), or black.

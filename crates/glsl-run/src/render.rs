@@ -353,11 +353,7 @@ fn report_nonfinite(nf: &glsl_run_render::NonFinite, pixels: u32, mask: &std::pa
     }
     for (rank, f) in started.iter().enumerate() {
         let s = &f.site;
-        let place = match (f.first_pixel, f.first_vertex) {
-            (Some((x, y)), _) => format!("{} pixels, first at ({x}, {y})", f.pixels),
-            (_, Some(v)) => format!("{} vertices, first vertex {v}", f.vertices),
-            _ => String::new(),
-        };
+        let place = f.place();
         let verdict = if f.reached > 0 {
             format!("reached a colour output in {} pixels", f.reached)
         } else if s.reaches_output {

@@ -52,11 +52,7 @@ fn nonfinite_lines(r: &FileResult) -> (Vec<String>, bool) {
     }
     for f in found.sites.iter().filter(|f| f.started()) {
         let s = &f.site;
-        let place = match (f.first_pixel, f.first_vertex) {
-            (Some((x, y)), _) => format!("{} pixels, first at ({x}, {y}) from the top left", f.pixels),
-            (_, Some(v)) => format!("{} vertices, first vertex {v}", f.vertices),
-            _ => String::new(),
-        };
+        let place = f.place();
         let verdict = if f.reached > 0 {
             "reached a colour output"
         } else if s.reaches_output {
