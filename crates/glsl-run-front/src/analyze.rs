@@ -93,6 +93,7 @@ pub(crate) fn analyze<'a>(
     // After a preprocessor error the token stream is incomplete: parsing it would only add
     // errors that are consequences of the first.
     let pp_failed = diags.iter().filter(|d| d.is_error()).count() > before;
+    reserved_words(&pre, file, diags);
     let parsed = if pp_failed { parse::parse(&[], file, pre.version.number, diags) } else { parse::parse(&pre.toks, file, pre.version.number, diags) };
     let mut s = StageSrc {
         stage,
@@ -122,6 +123,21 @@ pub(crate) fn analyze<'a>(
     }
     scan(&mut s, diags);
     s
+}
+
+/// Words GLSL reserves for future use (`lex::reserved_word`) may not appear in a shader: as
+/// Mesa's lexer does, the first use of each is an error.
+fn reserved_words(pre: &pp::Preprocessed<'_>, file: FileId, diags: &mut Vec<Diagnostic>) {
+    let mut seen: smallvec::SmallVec<[&str; 4]> = smallvec::SmallVec::new();
+    for t in pre.toks.iter().filter(|t| t.is_ident()) {
+        if crate::lex::reserved_word(t.text, pre.version.number, &pre.extensions) && !seen.contains(&t.text) {
+            seen.push(t.text);
+            let d = Diagnostic::error(format!("illegal use of reserved word `{}`", t.text))
+                .at(file, t.span, "reserved")
+                .note(format!("GLSL {} reserves `{}` for future use: choose another name", pre.version.number, t.text));
+            diags.push(d);
+        }
+    }
 }
 
 fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {

@@ -102,6 +102,37 @@ impl Sink for Vec<RawTok> {
 }
 
 /// Lexes a whole file. Errors are pushed to `diags`; lexing always reaches the end.
+/// Whether `word` is reserved for future use in desktop GLSL `version` (with `extensions`
+/// enabled), so that a shader may not use it at all: the words of GLSL 1.10 section 3.6 and its
+/// successors, with the versions Mesa's lexer gives them (a word a later version makes a keyword
+/// is reserved until then). Keywords and type names of the version are not reserved words.
+pub(crate) fn reserved_word(word: &str, version: u32, extensions: &[&str]) -> bool {
+    let ext = |e: &str| extensions.contains(&e);
+    match word {
+        "asm" | "class" | "union" | "enum" | "typedef" | "template" | "this" | "goto" | "inline" | "noinline" | "public" | "static" | "extern" | "external"
+        | "interface" | "long" | "short" | "half" | "fixed" | "input" | "output" | "hvec2" | "hvec3" | "hvec4" | "fvec2" | "fvec3" | "fvec4"
+        | "sampler3DRect" | "sizeof" | "cast" | "namespace" | "using" => true,
+        "unsigned" => !ext("GL_EXT_gpu_shader4"),
+        "packed" => version < 140 && !ext("GL_ARB_uniform_buffer_object"),
+        "switch" | "default" => version < 130,
+        "volatile" => version < 420 && !ext("GL_ARB_shader_image_load_store") && !ext("GL_ARB_shader_storage_buffer_object"),
+        "lowp" | "mediump" | "highp" | "precision" => version == 120,
+        "common" | "partition" | "active" | "superp" | "filter" | "image1DShadow" | "image2DShadow" | "image1DArrayShadow" | "image2DArrayShadow" => {
+            version >= 130
+        }
+        "samplerBuffer" => (130..140).contains(&version),
+        "row_major" => (130..140).contains(&version) && !ext("GL_ARB_uniform_buffer_object"),
+        _ if version >= 130 && version < 420 && !ext("GL_ARB_shader_image_load_store") => is_image_type(word),
+        _ => false,
+    }
+}
+
+/// `image2D`, `iimageCube`, `uimage2DMSArray`, ...: image types, keywords from GLSL 4.20.
+fn is_image_type(word: &str) -> bool {
+    let rest = word.strip_prefix('i').or_else(|| word.strip_prefix('u')).unwrap_or(word);
+    matches!(rest.strip_prefix("image"), Some("1D" | "2D" | "3D" | "2DRect" | "Cube" | "Buffer" | "1DArray" | "2DArray" | "CubeArray" | "2DMS" | "2DMSArray"))
+}
+
 pub(crate) fn lex(text: &str, file: FileId, diags: &mut Vec<Diagnostic>) -> Vec<RawTok> {
     let mut toks = Vec::with_capacity(text.len() / 4);
     lex_into(text, file, diags, &mut toks);

@@ -885,16 +885,22 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
         list.push(v);
     }
     // Interpolation, as GL 3.30/4.10 requires: the same qualifier in both stages, and `flat`
-    // for integer fragment inputs.
+    // for integer fragment inputs. Before GLSL 4.40 the qualifiers are compared as written, so
+    // `smooth` and none differ (measured: Mesa refuses `smooth out` with a plain `in`); the
+    // members of blocks only when both give one.
+    let written = |i: Option<Interp>| i.map_or_else(|| "no interpolation qualifier".to_string(), |i| format!("`{}`", interp_name(i)));
     for v in &mut list {
         let (vi, fi) = (v.vs.as_ref().and_then(|s| s.interp), v.fs.as_ref().and_then(|s| s.interp));
-        if let (Some(a), Some(b)) = (vi, fi)
-            && a != b
-            && let (Some(vsd), Some(fsd)) = (&v.vs, &v.fs)
-        {
-            let e = Diagnostic::error(format!("varying `{}` has different interpolation qualifiers in the two shaders", v.name))
-                .at(fsd.file, fsd.span, format!("`{}` in the fragment shader", interp_name(b)))
-                .also(vsd.file, vsd.span, format!("`{}` in the vertex shader", interp_name(a)));
+        let differ = if v.is_block || v.builtin { vi.is_some() && fi.is_some() && vi != fi } else { vi != fi };
+        if differ && let (Some(vsd), Some(fsd)) = (&v.vs, &v.fs) {
+            let e = Diagnostic::error(format!(
+                "varying `{}`: the vertex shader output specifies {}, the fragment shader input {}; before GLSL 4.40 they must be the same",
+                v.name,
+                written(vi),
+                written(fi)
+            ))
+            .at(fsd.file, fsd.span, format!("{} in the fragment shader", written(fi)))
+            .also(vsd.file, vsd.span, format!("{} in the vertex shader", written(vi)));
             diags.push(e);
         }
         v.interp = fi.or(vi).unwrap_or(Interp::Smooth);

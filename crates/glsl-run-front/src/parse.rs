@@ -942,6 +942,15 @@ impl<'a> Parser<'_, 'a, '_> {
             out.push(Item::Function { ret: ty_range, name, name_span, params, body, block, ret_ty: ty });
             return Ok(());
         }
+        // `float;`: the grammar allows a declaration that declares nothing (GLSL 3.30 section 9,
+        // `single_declaration: fully_specified_type`); Mesa warns, the tokens are dropped.
+        if self.peek() == Some(";") {
+            let span = self.toks.get(self.pos).map_or(Span::default(), |t| t.span);
+            self.diags.push(Diagnostic::warning("empty declaration: it declares nothing").at(self.file, span, "no name before `;`"));
+            self.pos += 1;
+            out.push(Item::Ignored);
+            return Ok(());
+        }
         // Variable declarations.
         let mut decls = smallvec::SmallVec::new();
         loop {
