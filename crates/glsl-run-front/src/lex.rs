@@ -122,7 +122,7 @@ pub(crate) fn reserved_word(word: &str, version: u32, extensions: &[&str]) -> bo
         }
         "samplerBuffer" => (130..140).contains(&version),
         "row_major" => (130..140).contains(&version) && !ext("GL_ARB_uniform_buffer_object"),
-        _ if version >= 130 && version < 420 && !ext("GL_ARB_shader_image_load_store") => is_image_type(word),
+        _ if (130..420).contains(&version) && !ext("GL_ARB_shader_image_load_store") => is_image_type(word),
         _ => false,
     }
 }
