@@ -318,6 +318,10 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                             let got = self.expr(init);
                             if let Some(got) = got {
                                 self.convert_to(init, &got, &want, &format!("the initializer of `{}`", d.name));
+                                if quals.storage() == Some(Storage::Const) && !self.is_constant(init) {
+                                    let why = if self.version < 120 { " (before GLSL 1.20 a built-in function call is not one)" } else { "" };
+                                    self.error(self.span(init), format!("the initializer of const `{}` is not a constant expression{why}", d.name), "not constant");
+                                }
                             }
                             if let Some(v) = self.const_value(init) {
                                 if is_nonfinite(&v) {
@@ -1019,7 +1023,8 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 self.convert_to(init, got, ty, &format!("the initializer of `{n}`"));
                 if decl.is_const {
                     if !self.is_constant(init) {
-                        self.error(self.span(init), format!("the initializer of const `{n}` is not a constant expression"), "not constant");
+                        let why = if self.version < 120 { " (before GLSL 1.20 a built-in function call is not one)" } else { "" };
+                        self.error(self.span(init), format!("the initializer of const `{n}` is not a constant expression{why}"), "not constant");
                     } else {
                         value = self.const_value(init).and_then(|v| crate::consteval::convert_implicit(&v, ty, &self.parsed.structs));
                         if let Some(v) = value.as_ref().filter(|v| is_nonfinite(v)) {
