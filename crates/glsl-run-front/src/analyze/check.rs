@@ -1695,6 +1695,28 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         if tied > 1 && best > 0 && self.version < 400 {
             self.error(span, format!("the call of `{name}` is ambiguous: more than one overload takes these arguments after conversions"), "ambiguous");
         }
+        // GLSL 4.00 section 6.1: a function is a better match than another when no argument
+        // converts worse for it and one converts better (an exact match beats a conversion); the
+        // call is ambiguous unless one is better than every other.
+        if self.version >= 400 && candidates.len() > 1 && best > 0 {
+            let exact = |r: &Ref| -> smallvec::SmallVec<[bool; 4]> {
+                let params: Vec<&GlType> = match r {
+                    Ref::BuiltinCall(s) => s.params.iter().collect(),
+                    Ref::UserCall(item) => {
+                        self.functions.get(name).and_then(|l| l.iter().find(|f| f.item == *item as usize)).map(|f| f.params.iter().map(|p| &p.0).collect()).unwrap_or_default()
+                    }
+                    _ => Vec::new(),
+                };
+                tys.iter().zip(params).map(|(a, p)| a == p).collect()
+            };
+            let exactness: Vec<smallvec::SmallVec<[bool; 4]>> = candidates.iter().map(|c| exact(&c.2)).collect();
+            let better = |a: &[bool], b: &[bool]| a.iter().zip(b).all(|(x, y)| *x || !*y) && a.iter().zip(b).any(|(x, y)| *x && !*y);
+            let one_best = (0..candidates.len()).any(|i| (0..candidates.len()).all(|j| i == j || better(&exactness[i], &exactness[j])));
+            if !one_best {
+                let list: Vec<String> = tys.iter().map(|t| t.to_string()).collect();
+                self.error(span, format!("the call `{name}({})` is ambiguous: no overload is a better match than every other (GLSL 4.00 section 6.1)", list.join(", ")), "ambiguous");
+            }
+        }
         let Some(&(_, ret, r)) = candidates.iter().find(|c| c.0 == best) else { return self.set(e, None, Ref::None) };
         let ret = ret.clone();
         let dirs: smallvec::SmallVec<[Dir; 4]> = match r {
