@@ -204,6 +204,15 @@ pub(crate) fn plan(src: &StageSrc<'_>, trace: Option<u32>) -> Lowering {
     p.out
 }
 
+/// An integer `/` or `%` by a literal zero (`1 / 0`): GL leaves the value undefined, naga's
+/// constant evaluator refuses it, so the divisor is written through a function
+/// (`glsl_run_opaque`), which naga does not evaluate at compile time.
+pub(crate) fn zero_divisor(src: &StageSrc<'_>, op: BinOp, r: ExprId) -> bool {
+    matches!(op, BinOp::Div | BinOp::Mod)
+        && matches!(src.parsed.ast.expr(r).kind, ExprKind::Int { value: 0, .. })
+        && src.checked.ty(r).is_some_and(|t| matches!(t.scalar(), Some(Scalar::Int | Scalar::Uint)))
+}
+
 /// Whether every path through `s` ends in `return` or `discard` (so nothing falls off the end).
 fn ends_in_return(ast: &Ast, s: StmtId) -> bool {
     match ast.stmt(s).kind {
@@ -602,6 +611,11 @@ impl<'a> Planner<'_, 'a> {
                 children.push(l);
                 children.push(r);
                 needs |= self.binary_needs(op, l, r);
+                if zero_divisor(self.src, op, r) {
+                    needs = true;
+                    let ty = self.ty(r).cloned().unwrap_or(GlType::INT);
+                    self.helper(Helper { builtin: "opaque", ty, ty2: None });
+                }
                 if matches!(op, BinOp::Eq | BinOp::Ne)
                     && let Some(t @ (GlType::Struct(_) | GlType::Array(..))) = self.ty(l)
                 {

@@ -212,6 +212,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
         let comps = ["x", "y", "z", "w"];
         match h.builtin {
             "modf" => format!("{t} glsl_run_modf ( {t} x , out {t} i ) {{ i = trunc ( x ) ; return x - i ; }}"),
+            "opaque" => format!("{t} glsl_run_opaque ( {t} x ) {{ return x ; }}"),
             "frexp" => {
                 let it = if n == 1 { "int".to_string() } else { format!("ivec{n}") };
                 if n == 1 {
@@ -1329,7 +1330,13 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 self.out.t("(", span);
                 self.operand_splat(l, lt, rt, op);
                 self.out.t(op.text(), span);
-                self.operand_splat(r, rt, lt, op);
+                if lower::zero_divisor(self.src, op, r) {
+                    self.out.ts("glsl_run_opaque (", span);
+                    self.expr_top(r);
+                    self.out.t(")", span);
+                } else {
+                    self.operand_splat(r, rt, lt, op);
+                }
                 self.out.t(")", span);
             }
             ExprKind::Assign { op, lhs, rhs } if self.holds_stored(lhs) => self.stored_store(lhs, op, rhs, span),
