@@ -204,6 +204,16 @@ pub(crate) fn plan(src: &StageSrc<'_>, trace: Option<u32>) -> Lowering {
     p.out
 }
 
+/// Whether a matrix constructor's arguments (of these types) are pieces naga does not take:
+/// vectors that are not whole columns of `rows` components, or vectors mixed with scalars
+/// (`mat2(vec4)`, `mat3(vec2, float, vec3, vec3)`). One scalar (the diagonal), one matrix,
+/// all columns or all scalars it takes.
+pub(crate) fn matrix_from_pieces(args: &[Option<&GlType>], rows: u8) -> bool {
+    let vector = |t: &Option<&GlType>| matches!(t, Some(GlType::Vector(..)));
+    let column = |t: &Option<&GlType>| matches!(t, Some(GlType::Vector(_, n)) if *n == rows);
+    args.iter().any(vector) && !args.iter().all(column)
+}
+
 /// An integer `/` or `%` by a literal zero (`1 / 0`): GL leaves the value undefined, naga's
 /// constant evaluator refuses it, so the divisor is written through a function
 /// (`glsl_run_opaque`), which naga does not evaluate at compile time.
@@ -679,6 +689,12 @@ impl<'a> Planner<'_, 'a> {
                             && s != a
                         {
                             needs = true;
+                        }
+                        // A matrix from vectors that are not its columns (`mat2(vec4)`): naga
+                        // builds one from columns or from scalars only (written as scalars).
+                        if let Some(GlType::Matrix { rows, .. }) = self.ty(e) {
+                            let tys: smallvec::SmallVec<[Option<&GlType>; 4]> = args_l.iter().map(|&a| self.ty(a)).collect();
+                            needs |= matrix_from_pieces(&tys, *rows);
                         }
                         // A vector from a matrix, or from pieces of another scalar kind: naga
                         // composes neither (each piece is converted, a matrix taken apart).

@@ -1514,6 +1514,32 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
         }
     }
 
+    /// A matrix constructor's arguments as scalars (`mat2(v)` as `mat2(float((v).x), ...)`);
+    /// each argument is pure (written once per component).
+    fn matrix_pieces(&mut self, args: &[ExprId], span: Span) {
+        let mut first = true;
+        for &a in args {
+            let count = match self.ty(a) {
+                Some(GlType::Vector(_, k)) => *k,
+                _ => 1,
+            };
+            let vector = matches!(self.ty(a), Some(GlType::Vector(..)));
+            for k in 0..count {
+                if !first {
+                    self.out.t(",", span);
+                }
+                first = false;
+                self.out.ts("float ( (", span);
+                self.expr_top(a);
+                self.out.t(")", span);
+                if vector {
+                    self.out.ts(&format!(". {}", ["x", "y", "z", "w"][k as usize]), span);
+                }
+                self.out.t(")", span);
+            }
+        }
+    }
+
     /// A call written node by node: a constructor, a user function, a built-in (maybe
     /// rewritten).
     fn call(&mut self, e: ExprId) {
@@ -1544,6 +1570,11 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                     self.out.t("(", span);
                     self.expr_top(args_l[0]);
                     self.out.t(")", span);
+                } else if let Some(GlType::Matrix { rows, .. }) = self.ty(e).cloned()
+                    && lower::matrix_from_pieces(&args_l.iter().map(|&a| self.ty(a)).collect::<Vec<_>>(), rows)
+                    && !args_l.iter().any(|&a| self.low.expr_has(a, EFFECTS))
+                {
+                    self.matrix_pieces(&args_l, span);
                 } else if let Some(GlType::Vector(s, n)) = self.ty(e).cloned()
                     && (args_l.iter().any(|&a| matches!(self.ty(a), Some(GlType::Matrix { .. })))
                         || (args_l.len() > 1 && args_l.iter().any(|&a| matches!(self.ty(a), Some(GlType::Vector(k, _)) if *k != s))))

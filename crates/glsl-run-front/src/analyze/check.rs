@@ -320,7 +320,11 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                                 self.convert_to(init, &got, &want, &format!("the initializer of `{}`", d.name));
                                 if quals.storage() == Some(Storage::Const) && !self.is_constant(init) {
                                     let why = if self.version < 120 { " (before GLSL 1.20 a built-in function call is not one)" } else { "" };
-                                    self.error(self.span(init), format!("the initializer of const `{}` is not a constant expression{why}", d.name), "not constant");
+                                    self.error(
+                                        self.span(init),
+                                        format!("the initializer of const `{}` is not a constant expression{why}", d.name),
+                                        "not constant",
+                                    );
                                 }
                             }
                             if let Some(v) = self.const_value(init) {
@@ -1702,9 +1706,12 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             let exact = |r: &Ref| -> smallvec::SmallVec<[bool; 4]> {
                 let params: Vec<&GlType> = match r {
                     Ref::BuiltinCall(s) => s.params.iter().collect(),
-                    Ref::UserCall(item) => {
-                        self.functions.get(name).and_then(|l| l.iter().find(|f| f.item == *item as usize)).map(|f| f.params.iter().map(|p| &p.0).collect()).unwrap_or_default()
-                    }
+                    Ref::UserCall(item) => self
+                        .functions
+                        .get(name)
+                        .and_then(|l| l.iter().find(|f| f.item == *item as usize))
+                        .map(|f| f.params.iter().map(|p| &p.0).collect())
+                        .unwrap_or_default(),
                     _ => Vec::new(),
                 };
                 tys.iter().zip(params).map(|(a, p)| a == p).collect()
@@ -1714,7 +1721,11 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             let one_best = (0..candidates.len()).any(|i| (0..candidates.len()).all(|j| i == j || better(&exactness[i], &exactness[j])));
             if !one_best {
                 let list: Vec<String> = tys.iter().map(|t| t.to_string()).collect();
-                self.error(span, format!("the call `{name}({})` is ambiguous: no overload is a better match than every other (GLSL 4.00 section 6.1)", list.join(", ")), "ambiguous");
+                self.error(
+                    span,
+                    format!("the call `{name}({})` is ambiguous: no overload is a better match than every other (GLSL 4.00 section 6.1)", list.join(", ")),
+                    "ambiguous",
+                );
             }
         }
         let Some(&(_, ret, r)) = candidates.iter().find(|c| c.0 == best) else { return self.set(e, None, Ref::None) };
