@@ -892,9 +892,11 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
     for v in &mut list {
         let (vi, fi) = (v.vs.as_ref().and_then(|s| s.interp), v.fs.as_ref().and_then(|s| s.interp));
         let differ = if v.is_block || v.builtin { vi.is_some() && fi.is_some() && vi != fi } else { vi != fi };
+        // An integer input without `flat` gets the error that says so (below), not this one.
+        let differ = differ && !(v.ty.needs_flat() && fi != Some(Interp::Flat));
         if differ && let (Some(vsd), Some(fsd)) = (&v.vs, &v.fs) {
             let e = Diagnostic::error(format!(
-                "varying `{}`: the vertex shader output specifies {}, the fragment shader input {}; before GLSL 4.40 they must be the same",
+                "varying `{}` has different interpolation qualifiers in the two shaders: the vertex shader output specifies {}, the fragment shader input {} (before GLSL 4.40 they must be the same)",
                 v.name,
                 written(vi),
                 written(fi)
