@@ -381,13 +381,7 @@ fn bench_nonfinite() -> Result<()> {
                 let v = t.sites.iter().filter(|s| s.stage == Stage::Vertex).count();
                 (v, t.sites.len() - v)
             });
-            println!(
-                "| {backend} | {name} | {} + {} | {:.2} ms | {:.2} ms | {ratio:.2} |",
-                sites.0,
-                sites.1,
-                ma.as_secs_f64() * 1e3,
-                mb.as_secs_f64() * 1e3
-            );
+            println!("| {backend} | {name} | {} + {} | {:.2} ms | {:.2} ms | {ratio:.2} |", sites.0, sites.1, ma.as_secs_f64() * 1e3, mb.as_secs_f64() * 1e3);
         }
         let worst = ratios.iter().copied().fold(0.0f64, f64::max);
         let mean = ratios.iter().sum::<f64>() / ratios.len().max(1) as f64;
