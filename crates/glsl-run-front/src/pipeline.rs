@@ -13,7 +13,12 @@ use crate::reflect::build_reflection;
 use crate::source::{MAX_SOURCE_BYTES, SourceFile, Span, Stage};
 use crate::types::{GlType, Scalar, output_components, output_slots};
 use crate::{conventions, emit, ir, limits, link, parse, rewrite};
-use std::time::{Duration, Instant};
+use std::time::Duration;
+// `std::time::Instant` panics on wasm32-unknown-unknown (glsl-run-web); web-time's reads the page's clock.
+#[cfg(not(target_arch = "wasm32"))]
+use std::time::Instant;
+#[cfg(target_arch = "wasm32")]
+use web_time::Instant;
 
 /// One translated stage.
 #[derive(Debug)]
