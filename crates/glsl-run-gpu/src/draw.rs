@@ -117,6 +117,26 @@ impl Target {
     }
 
     fn read_texture(&self, held: &Held<'_>, texture: &wgpu::Texture) -> Result<Image, GpuError> {
+        let (buf, bpr) = self.copy_to_readback(held, texture)?;
+        let slice = buf.slice(..);
+        let (tx, rx) = std::sync::mpsc::channel();
+        slice.map_async(wgpu::MapMode::Read, move |r| {
+            let _ = tx.send(r);
+        });
+        held.wait_idle().map_err(|e| GpuError::Rejected { what: "read-back".into(), why: e.to_string() })?;
+        // Blocking: on a backend that is not serialised another thread's poll may be the one that
+        // runs this callback, a moment after our own wait returns.
+        match rx.recv() {
+            Ok(Ok(())) => {}
+            Ok(Err(e)) => return Err(GpuError::Rejected { what: "read-back".into(), why: e.to_string() }),
+            Err(_) => return Err(GpuError::Rejected { what: "read-back".into(), why: "the map callback never ran".into() }),
+        }
+        self.image_from_readback(&buf, bpr)
+    }
+
+    /// Copies `texture` into a new mappable buffer (rows padded to 256 bytes: the row pitch is
+    /// returned with it) and submits the copy.
+    pub(crate) fn copy_to_readback(&self, held: &Held<'_>, texture: &wgpu::Texture) -> Result<(wgpu::Buffer, u32), GpuError> {
         let bpr = (self.width * 4).div_ceil(256) * 256;
         let buf = held.checked("read-back", || {
             held.device().create_buffer(&wgpu::BufferDescriptor {
@@ -136,19 +156,12 @@ impl Target {
             wgpu::Extent3d { width: self.width, height: self.height, depth_or_array_layers: 1 },
         );
         held.queue().submit([enc.finish()]);
+        Ok((buf, bpr))
+    }
+
+    /// The upright image in a mapped read-back buffer (rows `bpr` bytes apart), which is unmapped.
+    pub(crate) fn image_from_readback(&self, buf: &wgpu::Buffer, bpr: u32) -> Result<Image, GpuError> {
         let slice = buf.slice(..);
-        let (tx, rx) = std::sync::mpsc::channel();
-        slice.map_async(wgpu::MapMode::Read, move |r| {
-            let _ = tx.send(r);
-        });
-        held.wait_idle().map_err(|e| GpuError::Rejected { what: "read-back".into(), why: e.to_string() })?;
-        // Blocking: on a backend that is not serialised another thread's poll may be the one that
-        // runs this callback, a moment after our own wait returns.
-        match rx.recv() {
-            Ok(Ok(())) => {}
-            Ok(Err(e)) => return Err(GpuError::Rejected { what: "read-back".into(), why: e.to_string() }),
-            Err(_) => return Err(GpuError::Rejected { what: "read-back".into(), why: "the map callback never ran".into() }),
-        }
         let data = slice.get_mapped_range().map_err(|e| GpuError::Rejected { what: "read-back".into(), why: e.to_string() })?;
         let row = self.width as usize * 4;
         let mut rows = Vec::with_capacity(row * self.height as usize);
@@ -158,6 +171,19 @@ impl Target {
         drop(data);
         buf.unmap();
         Ok(Image::from_bottom_up(self.width, self.height, &rows))
+    }
+
+    /// In a browser: [`Target::read`], awaited on the browser's event loop (a map there
+    /// completes only once the page's code has returned to it).
+    #[cfg(target_arch = "wasm32")]
+    pub async fn read_in_browser(&self, gpu: &Gpu) -> Result<Image, GpuError> {
+        let (buf, bpr) = {
+            let held = gpu.device.hold();
+            flush_clear(&held, self);
+            self.copy_to_readback(&held, &self.color)?
+        };
+        crate::browser::mapped(&buf).await.map_err(|why| GpuError::Rejected { what: "read-back".into(), why })?;
+        self.image_from_readback(&buf, bpr)
     }
 }
 

@@ -14,7 +14,14 @@
 //! A `Gpu` may be shared by threads. On wgpu's GL backend their calls are serialised inside
 //! this crate (see `serial.rs`): every method that reaches wgpu, and every drop of a type that
 //! holds wgpu objects, takes the device's lock itself, so no caller can get it wrong.
+//!
+//! Compiled for `wasm32` (glsl-run-web), the same types run on the browser's WebGPU: the device
+//! comes from `Gpu::in_browser`, a read-back is awaited (`Target::read_in_browser`) and error
+//! scopes are settled after the frame (`Gpu::settle`), since nothing may block there
+//! (`browser.rs`).
 
+#[cfg(target_arch = "wasm32")]
+mod browser;
 mod draw;
 mod program;
 mod serial;
@@ -67,6 +74,7 @@ pub enum GpuError {
     OutOfMemory { what: String },
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 fn backends(choice: BackendChoice) -> wgpu::Backends {
     match choice {
         BackendChoice::Auto => wgpu::Backends::VULKAN | wgpu::Backends::GL,
@@ -75,6 +83,7 @@ fn backends(choice: BackendChoice) -> wgpu::Backends {
     }
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 fn instance(choice: BackendChoice) -> wgpu::Instance {
     let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
     desc.backends = backends(choice);
@@ -94,6 +103,7 @@ fn info_of(a: &wgpu::Adapter) -> AdapterInfo {
 }
 
 /// Every adapter wgpu finds on the Vulkan and GL backends.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn adapters() -> Vec<AdapterInfo> {
     let inst = instance(BackendChoice::Auto);
     pollster::block_on(inst.enumerate_adapters(wgpu::Backends::VULKAN | wgpu::Backends::GL)).iter().map(info_of).collect()
@@ -125,7 +135,8 @@ pub struct Gpu {
 impl Gpu {
     /// Opens a device. `Auto` prefers a hardware GPU; on a machine with only Mesa's CPU drivers it
     /// takes llvmpipe through wgpu's GL backend, which renders the lecture scenes faster than
-    /// lavapipe (see README, "Rendering speed"), then lavapipe.
+    /// lavapipe (see README, "Rendering speed"), then lavapipe. (In a browser: `Gpu::in_browser`.)
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn new(choice: BackendChoice) -> Result<Gpu, GpuError> {
         let inst = instance(choice);
         let all = pollster::block_on(inst.enumerate_adapters(backends(choice)));
@@ -147,6 +158,11 @@ impl Gpu {
             };
             return Err(GpuError::NoAdapter { which });
         };
+        pollster::block_on(Gpu::open(adapter))
+    }
+
+    /// A device on `adapter` with every limit it has (the native adapters and the browser's).
+    async fn open(adapter: wgpu::Adapter) -> Result<Gpu, GpuError> {
         let info = info_of(&adapter);
         let limits = adapter.limits();
         // gl_PrimitiveID in a fragment shader (WGSL's `primitive_index`) where the adapter has it
@@ -160,8 +176,7 @@ impl Gpu {
             memory_hints: wgpu::MemoryHints::Performance,
             trace: wgpu::Trace::Off,
         };
-        let (device, queue) =
-            pollster::block_on(adapter.request_device(&desc)).map_err(|e| GpuError::Device { adapter: info.name.clone(), why: e.to_string() })?;
+        let (device, queue) = adapter.request_device(&desc).await.map_err(|e| GpuError::Device { adapter: info.name.clone(), why: e.to_string() })?;
         // Errors are caught with error scopes where they can occur; anything else is reported,
         // never a panic.
         device.on_uncaptured_error(Arc::new(|e| eprintln!("glsl-run: unexpected wgpu error: {e}")));
@@ -202,7 +217,9 @@ impl Drop for Gpu {
 impl Held<'_> {
     /// Runs `f` inside an out-of-memory and a validation error scope: running out of memory
     /// becomes `GpuError::OutOfMemory` (what a validation error that follows from it is
-    /// reported as too), any other wgpu error `GpuError::Rejected`.
+    /// reported as too), any other wgpu error `GpuError::Rejected`. In a browser the scopes'
+    /// answers arrive on its event loop: they are kept and `Gpu::settle` reports them.
+    #[cfg(not(target_arch = "wasm32"))]
     pub(crate) fn checked<T>(&self, what: &str, f: impl FnOnce() -> T) -> Result<T, GpuError> {
         let memory = self.device().push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         let validation = self.device().push_error_scope(wgpu::ErrorFilter::Validation);

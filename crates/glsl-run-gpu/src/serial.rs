@@ -90,18 +90,35 @@ pub(crate) struct Serialised {
     device: wgpu::Device,
     queue: wgpu::Queue,
     serial: Serial,
+    /// In a browser: the error scopes `Held::checked` popped, whose answers are still to come
+    /// (`Gpu::settle` awaits them).
+    #[cfg(target_arch = "wasm32")]
+    unsettled: Mutex<Vec<crate::browser::Unsettled>>,
 }
 
 impl Serialised {
     /// `serialise`: the device is on wgpu's GL backend.
     pub(crate) fn new(device: wgpu::Device, queue: wgpu::Queue, serialise: bool) -> Serialised {
-        Serialised { device, queue, serial: Serial::new(serialise) }
+        Serialised {
+            device,
+            queue,
+            serial: Serial::new(serialise),
+            #[cfg(target_arch = "wasm32")]
+            unsettled: Mutex::new(Vec::new()),
+        }
     }
 
     /// The device and queue, with this device's lock held (GL) until the [`Held`] is dropped.
     pub(crate) fn hold(&self) -> Held<'_> {
         let guard = self.serial.lock();
-        Held { device: &self.device, queue: &self.queue, serial: &self.serial, _guard: guard }
+        Held {
+            device: &self.device,
+            queue: &self.queue,
+            serial: &self.serial,
+            #[cfg(target_arch = "wasm32")]
+            unsettled: &self.unsettled,
+            _guard: guard,
+        }
     }
 
     /// The device's limits (wgpu-core keeps them: no hal call, no lock).
@@ -116,6 +133,8 @@ pub(crate) struct Held<'g> {
     device: &'g wgpu::Device,
     queue: &'g wgpu::Queue,
     serial: &'g Serial,
+    #[cfg(target_arch = "wasm32")]
+    unsettled: &'g Mutex<Vec<crate::browser::Unsettled>>,
     _guard: Option<ReentrantMutexGuard<'g, ()>>,
 }
 
@@ -126,6 +145,12 @@ impl<'g> Held<'g> {
 
     pub(crate) fn queue(&self) -> &'g wgpu::Queue {
         self.queue
+    }
+
+    /// The error scopes popped in a browser and not yet settled.
+    #[cfg(target_arch = "wasm32")]
+    pub(crate) fn unsettled(&self) -> &'g Mutex<Vec<crate::browser::Unsettled>> {
+        self.unsettled
     }
 
     /// Keeps `value` (a wgpu object, or a struct of them) so that its drop is serialised too.

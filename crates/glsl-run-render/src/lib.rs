@@ -240,6 +240,7 @@ impl Prepared {
     }
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 /// The uniform values of a prepared draw, by GL name, for OpenGL; a compatibility program's
 /// matrix built-ins come from the fixed-function matrix stacks, which these also fill.
 pub fn gl_values(p: &Prepared) -> Vec<(String, UniformValue)> {
@@ -252,12 +253,14 @@ pub fn gl_values(p: &Prepared) -> Vec<(String, UniformValue)> {
     values
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 /// The same draw on the platform's OpenGL, from the original GLSL sources.
 pub fn render_gl(gl: &mut glsl_run_gl::Gl, vs: &str, fs: &str, p: &Prepared) -> Result<Image, RenderError> {
     let mut images = render_gl_outputs(gl, vs, fs, p, &[0])?;
     images.pop().ok_or_else(|| RenderError::Other("OpenGL read no picture".into()))
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 /// [`render_gl`] reading the draw buffers of the fragment output `locations` (one picture each, in
 /// that order): the framebuffer has a draw buffer for every location the program writes.
 pub fn render_gl_outputs(gl: &mut glsl_run_gl::Gl, vs: &str, fs: &str, p: &Prepared, locations: &[u32]) -> Result<Vec<Image>, RenderError> {
