@@ -9,6 +9,8 @@
 //! - `bench translate` — per lecture program: median time of the whole translation, of naga's
 //!   own share (parse + validate + WGSL write of the GLSL glsl-run hands it, run here on its own),
 //!   and their ratio (target ≤ 1.2, and under 1 ms per program). Ratios are measured in one run.
+//! - `web` — the static page (glsl-run in a browser) into `target/web/` (`$CARGO_TARGET_DIR/web/`):
+//!   `glsl_run_web::page::build`, which the browser test runs too.
 
 use anyhow::{Context, Result, bail};
 use glsl_run_front::{SourceFile, Stage, translate};
@@ -32,6 +34,7 @@ fn main() -> Result<()> {
         ["bench", "render"] => bench_render(),
         ["bench", "growth"] => bench_growth(),
         ["hard-cases"] => hard_cases(),
+        ["web"] => web(),
         ["bench", "grade"] => bench_grade(),
         ["bench-point", seg, rings, size, backend, frames] => bench_point(seg.parse()?, rings.parse()?, size.parse()?, backend, frames.parse()?),
         ["profile-translate", name, secs] => {
@@ -50,10 +53,22 @@ fn main() -> Result<()> {
             Ok(())
         }
         _ => {
-            eprintln!("usage: cargo xtask bench [translate|render|growth|grade] | hard-cases | bless-render");
+            eprintln!("usage: cargo xtask bench [translate|render|growth|grade] | hard-cases | bless-render | web");
             bail!("unknown xtask command: {args:?}")
         }
     }
+}
+
+/// `cargo xtask web`: builds the page and says where it is and what it weighs.
+fn web() -> Result<()> {
+    let root = root().canonicalize()?;
+    let built = glsl_run_web::page::build(&root, &glsl_run_web::page::target_dir(&root))?;
+    for (step, took) in &built.steps {
+        println!("{step:<22} {:>6.1} s", took.as_secs_f64());
+    }
+    println!(".wasm: {} bytes, {} gzipped", built.wasm_bytes, built.wasm_gzip_bytes);
+    println!("open file://{}", built.dir.join("index.html").display());
+    Ok(())
 }
 
 /// The device the reference images are rendered on: lavapipe (Vulkan), as in CI, when present.
