@@ -32,8 +32,9 @@
     const mark = marks || {};
     let html = "";
     for (let i = 1; i <= n; i++) {
-      const cls = mark[i] ? ` class="${mark[i]}"` : "";
-      html += `<span data-line="${i}"${cls}>${i}</span>`;
+      const m = mark[i];
+      const attrs = m ? ` class="${m.severity}" title="${esc(m.messages.join("\n"))}"` : "";
+      html += `<span data-line="${i}"${attrs}>${i}</span>`;
     }
     gutter.innerHTML = html;
     gutter.scrollTop = editors[which].scrollTop;
@@ -140,8 +141,9 @@
     for (const d of diags) {
       const which = editorOf(d.file);
       if (which && d.line) {
-        const old = marks[which][d.line];
-        if (old !== "error") marks[which][d.line] = d.severity === "error" ? "error" : "warning";
+        const m = (marks[which][d.line] = marks[which][d.line] || { severity: "warning", messages: [] });
+        if (d.severity === "error") m.severity = "error";
+        m.messages.push(`${d.severity}: ${d.message}`);
       }
       const li = document.createElement("li");
       li.className = d.severity;

@@ -13,10 +13,14 @@ use std::path::Path;
 
 /// What the scene editor shows for the built-in scene (a lit sphere, one directional light, a
 /// checkerboard on unit 0): the CLI's `Scene::default_scene`, which a text with no keys draws.
-pub const BUILT_IN_SCENE_TEXT: &str = "# The built-in scene: a lit sphere, one white directional light from the upper\n\
-# right front, a checkerboard on texture unit 0. Add keys to change it (README, \"Scenes\"):\n\
-# [window] size, clear; [mesh] kind = \"uv-sphere\" | \"cube\" | \"plane\" | \"torus\" | \"torus-knot\" | \"teapot\"...;\n\
-# [camera] eye, target; [[light]] kind, direction or position, color, ambient; [material]; [fog].\n";
+pub const BUILT_IN_SCENE_TEXT: &str = "# The built-in scene: a lit sphere, one white directional\n\
+# light from the upper right front, a checkerboard on texture\n\
+# unit 0. Keys change it (README, \"Scenes\"), for example:\n\
+#   [mesh]\n\
+#   kind = \"torus\"   # uv-sphere cube plane quad torus torus-knot\n\
+#   [[light]]\n\
+#   kind = \"point\"\n\
+#   position = [1.0, 1.5, 2.0]\n";
 
 /// The scene editor's text and the name its errors call it by.
 #[derive(Clone, Debug)]
@@ -62,7 +66,7 @@ pub fn scene_from_text(scene: &SceneText<'_>, settings: &Settings) -> Result<Sce
     if s.mesh.path.is_some() || s.mesh.kind == "obj" {
         return Err(invalid(
             scene.name,
-            "`mesh` names an .obj file, and this page has no files: use a built-in mesh (uv-sphere, cube, plane, torus, torus-knot, teapot...)",
+            "`mesh` names an .obj file, and this page has no files: use a built-in mesh (uv-sphere, cube, plane, quad, torus, torus-knot)",
         ));
     }
     if let Some((i, t)) = s.textures.iter().enumerate().find(|(_, t)| t.kind == "png" || t.kind == "cube") {

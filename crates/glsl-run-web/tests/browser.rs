@@ -91,14 +91,51 @@ fn the_page_draws_every_lecture_program_as_the_cli_does_and_shows_errors_at_thei
         }
     }
 
-    // The README's screenshot: the directional-light program as the page first shows it.
+    // The README's screenshot: the directional-light program as the page first shows it, the
+    // whole page (editors, picture, diagnostics, uniform sources, sliders).
     browser.page.eval("glslRun.show('directional-light').then(() => true)", 60).unwrap();
-    let shot = browser.page.call("Page.captureScreenshot", json!({ "format": "png" }), 60).unwrap();
+    let metrics = browser.page.call("Page.getLayoutMetrics", json!({}), 10).unwrap();
+    let (width, height) = (metrics["cssContentSize"]["width"].as_f64().unwrap_or(1400.0), metrics["cssContentSize"]["height"].as_f64().unwrap_or(1100.0));
+    let clip = json!({ "x": 0, "y": 0, "width": width, "height": height, "scale": 1 });
+    let shot = browser.page.call("Page.captureScreenshot", json!({ "format": "png", "clip": clip, "captureBeyondViewport": true }), 60).unwrap();
     let png = base64::engine::general_purpose::STANDARD.decode(shot["data"].as_str().unwrap()).unwrap();
     std::fs::write(out.join("browser.png"), &png).unwrap();
     if std::env::var_os("GLSL_RUN_BLESS_SCREENSHOT").is_some() {
         std::fs::write(root.join("docs/browser.png"), &png).unwrap();
     }
+
+    // Orbit: a drag across the picture turns the camera, and the picture with it.
+    let still = browser.page.eval("glslRun.canvasPixels()", 10).unwrap();
+    let r = browser
+        .page
+        .eval("(() => { const r = document.getElementById('picture').getBoundingClientRect(); return [r.left + r.width / 2, r.top + r.height / 2]; })()", 10)
+        .unwrap();
+    let (x, y) = (r[0].as_f64().unwrap(), r[1].as_f64().unwrap());
+    let mouse = |kind: &str, x: f64, buttons: u32| json!({ "type": kind, "x": x, "y": y, "button": "left", "buttons": buttons, "clickCount": 1 });
+    browser.page.call("Input.dispatchMouseEvent", mouse("mousePressed", x, 1), 10).unwrap();
+    for step in 1..=6 {
+        browser.page.call("Input.dispatchMouseEvent", mouse("mouseMoved", x + 15.0 * f64::from(step), 1), 10).unwrap();
+    }
+    browser.page.call("Input.dispatchMouseEvent", mouse("mouseReleased", x + 90.0, 0), 10).unwrap();
+    let orbited = browser.page.eval("glslRun.idle().then(() => ({ orbit: glslRun.state.settings.orbit, pixels: glslRun.canvasPixels() }))", 60).unwrap();
+    assert!(orbited["orbit"][0].as_f64().unwrap_or(0.0) != 0.0, "the drag set no orbit: {}", orbited["orbit"]);
+    assert_ne!(orbited["pixels"], still, "the picture did not turn with the camera");
+
+    // A slider: the light's red turned off takes the red out of the lit sphere.
+    let slid = browser
+        .page
+        .eval(
+            "(async () => { const s = document.querySelector('#sliders input[data-path=\"light.0.color.0\"]'); if (!s) return null; \
+             s.value = 0; s.dispatchEvent(new Event('input')); await glslRun.idle(); return glslRun.canvasPixels(); })()",
+            60,
+        )
+        .unwrap();
+    let red = |v: &Value| -> u64 {
+        let data = base64::engine::general_purpose::STANDARD.decode(v.as_str().unwrap_or_default()).unwrap_or_default();
+        data.chunks_exact(4).map(|p| u64::from(p[0])).sum()
+    };
+    assert!(slid.is_string(), "no slider for light 0's red");
+    assert!(red(&slid) < red(&orbited["pixels"]) * 9 / 10, "the light's red slider did not take red out of the picture");
 
     // A student types a mistake: the diagnostic appears at its line, the last picture stays.
     let fragment = &presets.iter().find(|p| p.name == "directional-light").unwrap().fragment;
@@ -184,6 +221,7 @@ impl Browser {
                 "--disable-component-update",
                 "--disable-sync",
                 "--remote-debugging-port=0",
+                "--hide-scrollbars",
                 "--window-size=1400,1100",
             ])
             .arg(format!("--user-data-dir={}", profile.path().display()))
