@@ -103,19 +103,34 @@ pub async fn render(
     settings: String,
 ) -> Frame {
     let mut report = RenderReport::default();
-    let pixels = match render_into(&mut report, ProgramText { vertex_name, vertex, fragment_name, fragment }, &scene_name, &scene, &settings).await {
-        Ok(pixels) => pixels,
-        Err(message) => {
-            report.error = Some(message);
-            Vec::new()
+    let pixels = match GPU.with(|g| g.borrow().clone()) {
+        None => Err("no WebGPU device: open_device first".to_string()),
+        Some(gpu) => {
+            let drawn = render_into(&gpu, &mut report, ProgramText { vertex_name, vertex, fragment_name, fragment }, &scene_name, &scene, &settings).await;
+            // Every error scope this render opened is answered here, whether it got to its
+            // picture or not: none is left to be blamed on the next render.
+            match (drawn, gpu.settle().await) {
+                (_, Err(e)) => Err(e.to_string()),
+                (drawn, Ok(())) => drawn,
+            }
         }
     };
+    let pixels = pixels.unwrap_or_else(|message| {
+        report.error = Some(message);
+        Vec::new()
+    });
     report.picture = !pixels.is_empty();
     Frame { pixels, report: serde_json::to_string(&report).unwrap_or_default() }
 }
 
-async fn render_into(report: &mut RenderReport, program: ProgramText, scene_name: &str, scene_text: &str, settings: &str) -> Result<Vec<u8>, String> {
-    let gpu = GPU.with(|g| g.borrow().clone()).ok_or("no WebGPU device: open_device first")?;
+async fn render_into(
+    gpu: &Gpu,
+    report: &mut RenderReport,
+    program: ProgramText,
+    scene_name: &str,
+    scene_text: &str,
+    settings: &str,
+) -> Result<Vec<u8>, String> {
     let settings: Settings =
         if settings.trim().is_empty() { Settings::default() } else { serde_json::from_str(settings).map_err(|e| format!("settings: {e}"))? };
     let scene = scene_from_text(&SceneText { name: scene_name, text: scene_text }, &settings).map_err(|e| e.to_string());
@@ -129,8 +144,8 @@ async fn render_into(report: &mut RenderReport, program: ProgramText, scene_name
     let scene = scene?;
     let Some(translation) = translation else { return Ok(Vec::new()) };
     let t = Instant::now();
-    let gpu_program = Program::new(&gpu, &translation).map_err(|e| e.to_string())?;
-    let mut prepared = glsl_run_render::prepare_program(&gpu, Arc::new(gpu_program), &scene).map_err(|e| e.to_string())?;
+    let gpu_program = Program::new(gpu, &translation).map_err(|e| e.to_string())?;
+    let mut prepared = glsl_run_render::prepare_program(gpu, Arc::new(gpu_program), &scene).map_err(|e| e.to_string())?;
     report.sources = prepared.report.filled.iter().filter(|f| !f.light_off).map(|f| Source { name: f.name.clone(), source: f.source.clone() }).collect();
     report.unfilled = prepared
         .report
@@ -143,10 +158,9 @@ async fn render_into(report: &mut RenderReport, program: ProgramText, scene_name
         .collect();
     report.notes = prepared.texture_notes.clone();
     report.notes.extend(prepared.report.lights_off.iter().map(|l| format!("{l}: the scene has no such light, so it is off")));
-    let mut target = prepared.target(&gpu).map_err(|e| e.to_string())?;
-    prepared.frame(&gpu, &mut target).map_err(|e| e.to_string())?;
-    let image = target.read_in_browser(&gpu).await.map_err(|e| e.to_string())?;
-    gpu.settle().await.map_err(|e| e.to_string())?;
+    let mut target = prepared.target(gpu).map_err(|e| e.to_string())?;
+    prepared.frame(gpu, &mut target).map_err(|e| e.to_string())?;
+    let image = target.read_in_browser(gpu).await.map_err(|e| e.to_string())?;
     report.draw_ms = t.elapsed().as_secs_f64() * 1e3;
     (report.width, report.height) = (image.width, image.height);
     Ok(image.data)

@@ -91,6 +91,18 @@ fn the_page_draws_every_lecture_program_as_the_cli_does_and_shows_errors_at_thei
         }
     }
 
+    // `translate` alone: the WGSL and reflection the CLI's `translate` writes, byte for byte.
+    for p in presets.iter().filter(|p| ["multi-light", "textured"].contains(&p.name.as_str())) {
+        let args = json!([p.vertex_name, p.vertex, p.fragment_name, p.fragment]);
+        let web = browser.page.eval(&format!("JSON.parse(wasm_bindgen.translate(...{args}))"), 30).unwrap();
+        let program =
+            ProgramText { vertex_name: p.vertex_name.clone(), vertex: p.vertex.clone(), fragment_name: p.fragment_name.clone(), fragment: p.fragment.clone() };
+        let native = serde_json::to_value(translate_program(&program).1).unwrap();
+        for key in ["ok", "vertex_wgsl", "fragment_wgsl", "reflection"] {
+            assert_eq!(web[key], native[key], "{}: the page's `translate` differs in {key}", p.name);
+        }
+    }
+
     // The README's screenshot: the directional-light program as the page first shows it, the
     // whole page (editors, picture, diagnostics, uniform sources, sliders).
     browser.page.eval("glslRun.show('directional-light').then(() => true)", 60).unwrap();
