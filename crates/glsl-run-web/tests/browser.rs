@@ -103,6 +103,16 @@ fn the_page_draws_every_lecture_program_as_the_cli_does_and_shows_errors_at_thei
         }
     }
 
+    // A statement of more than 400 tokens goes to naga on a 1 GiB-stack thread natively; a
+    // browser starts no thread, so such a program is an error there, never a crash of the page.
+    let long = format!("#version 330 core\nout vec4 FragColor;\nvoid main() {{ FragColor = vec4({}); }}\n", vec!["0.001"; 300].join(" + "));
+    let args = json!(["t.vert", "#version 330 core\nin vec4 P;\nvoid main() { gl_Position = P; }\n", "t.frag", long]);
+    let deep = browser.page.eval(&format!("JSON.parse(wasm_bindgen.translate(...{args}))"), 30).unwrap();
+    assert_eq!(deep["ok"], false, "{deep}");
+    assert!(deep["text"].as_str().unwrap_or_default().contains("cannot start a thread for naga"), "{}", deep["text"]);
+    let again = browser.page.eval("glslRun.show('phong').then(s => s.report.picture)", 60).unwrap();
+    assert_eq!(again, true, "the page draws after a program it could not translate");
+
     // The README's screenshot: the directional-light program as the page first shows it, the
     // whole page (editors, picture, diagnostics, uniform sources, sliders).
     browser.page.eval("glslRun.show('directional-light').then(() => true)", 60).unwrap();
