@@ -13,13 +13,13 @@ pub(crate) mod live;
 pub(crate) mod ops;
 
 use crate::diag::{Diagnostic, FileId};
-use crate::hash::{FxHashMap as HashMap, FxHashSet as HashSet};
 use crate::legacy;
 use crate::lex::Kind;
 use crate::parse::{self, Item, Parsed, Storage};
 use crate::pp::{self, Profile, Tok, Version};
 use crate::source::{SourceFile, Span, Stage};
 use crate::types::{GlType, Name};
+use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
 use std::collections::BTreeMap;
 use std::ops::Range;
 

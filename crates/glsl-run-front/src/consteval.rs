@@ -6,11 +6,11 @@
 //! arithmetic operators, comparisons, swizzles and constant indexing: what initializers in
 //! course shaders use. Anything else is an error naming the token, never a guess.
 
-use crate::hash::FxHashMap;
 use crate::lex::Kind;
 use crate::pp::Tok;
 use crate::source::Span;
 use crate::types::{GlType, Scalar, Structs};
+use rustc_hash::FxHashMap;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Num {

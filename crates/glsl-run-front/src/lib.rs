@@ -15,7 +15,6 @@ mod consteval;
 mod conventions;
 mod diag;
 mod emit;
-mod hash;
 mod ir;
 mod legacy;
 mod lex;

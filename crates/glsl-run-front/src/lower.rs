@@ -28,7 +28,7 @@
 use crate::analyze::StageSrc;
 use crate::analyze::check::{Checked, Dir, Ref};
 use crate::ast::{Ast, BinOp, Callee, Cond, ExprId, ExprKind, StmtId, StmtKind, UnOp};
-use crate::hash::{FxHashMap as HashMap, FxHashSet as HashSet};
+use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
 use crate::nonfinite::{FoundSite, MAX_SITES, site_kind};
 use crate::parse::{Item, Storage};
 use crate::types::{GlType, Name, Scalar};

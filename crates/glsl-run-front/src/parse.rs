@@ -10,11 +10,11 @@ mod body;
 use crate::ast::{Ast, StmtId};
 use crate::consteval::{self, Env, Value};
 use crate::diag::{Diagnostic, FileId};
-use crate::hash::FxHashMap as HashMap;
 use crate::lex::Kind;
 use crate::pp::Tok;
 use crate::source::Span;
 use crate::types::{GlType, Member, Name, StructDef, Structs};
+use rustc_hash::FxHashMap as HashMap;
 use std::ops::Range;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

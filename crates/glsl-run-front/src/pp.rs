@@ -7,9 +7,9 @@
 //! follows the C rules: a macro is not expanded again inside its own expansion (hide sets).
 
 use crate::diag::{Diagnostic, FileId};
-use crate::hash::FxHashMap as HashMap;
 use crate::lex::{self, Kind, RawTok};
 use crate::source::{SourceFile, Span};
+use rustc_hash::FxHashMap as HashMap;
 use std::collections::VecDeque;
 
 /// A token after preprocessing. Its text is the user's (a slice of the file) or, for the few

@@ -19,7 +19,7 @@ use crate::consteval;
 use crate::conventions::sampler_binding_names;
 use crate::diag::Diagnostic;
 use crate::emit::Out;
-use crate::hash::FxHashMap as HashMap;
+use rustc_hash::FxHashMap as HashMap;
 use crate::legacy;
 use crate::lex::Kind;
 use crate::link::Plan;

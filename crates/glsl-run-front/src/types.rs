@@ -5,7 +5,7 @@
 //! the generated WGSL holds. `ir.rs` builds the second from the first and checks that the two
 //! agree byte for byte.
 
-use crate::hash::FxHashMap;
+use rustc_hash::FxHashMap;
 use std::fmt;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

@@ -13,7 +13,7 @@ use super::ops;
 use crate::ast::{Ast, BinOp, Callee, Cond, ExprId, ExprKind, List, StmtId, StmtKind, TypeBase, TypeSpec, UnOp};
 use crate::consteval::{Num, Value};
 use crate::diag::{Diagnostic, FileId};
-use crate::hash::{FxHashMap as HashMap, FxHashSet as HashSet};
+use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
 use crate::parse::{Item, Parsed, Storage};
 use crate::pp::Tok;
 use crate::source::{Span, Stage};

@@ -19,9 +19,9 @@ use super::StageSrc;
 use super::builtins::Sig;
 use super::check::{Dir, Ref};
 use crate::ast::{Callee, Cond, ExprId, ExprKind, StmtId, StmtKind, UnOp};
-use crate::hash::{FxHashMap as HashMap, FxHashSet as HashSet};
 use crate::parse::{Item, Storage};
 use crate::source::Stage;
+use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
 
 /// A value the analysis follows.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
