@@ -101,6 +101,7 @@ pub(crate) fn texture_call(name: &str) -> Option<(&'static str, bool)> {
         "shadow2D" => ("texture", true),
         "shadow2DProj" => ("textureProj", true),
         "shadow2DLod" => ("textureLod", true),
+        "shadow2DProjLod" => ("textureProjLod", true),
         _ => return None,
     })
 }

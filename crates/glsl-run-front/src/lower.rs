@@ -14,6 +14,11 @@
 //!   `noise*`, the extended-integer functions), unary minus on `uint`, `%` between a vector and a
 //!   scalar, `==`/`!=` on structs and arrays, `.length()`, `gl_Max*` and `gl_DepthRange`,
 //!   unsized array constructors, a swizzle indexed as an l-value, a vector built from one `bool`;
+//! - **rewritten lookups**: a vertex shader's lookups without a level (`texture`, `texture2D`,
+//!   `textureProj`, `textureOffset`: level 0, as GL reads there), the bias of 1D and depth
+//!   lookups (their textures have one level here), `texelFetchOffset` (the offset added to the
+//!   coordinate: naga drops it), `bitCount` of unsigned values (an `int`, as GLSL says), and
+//!   lookup offsets that are constant expressions but not literals (written as their values);
 //! - **lowered statements**: `switch` with fall-through, `default` before the end, declarations
 //!   or `continue` in its body (an if-chain in a one-pass loop); `do`-`while` whose body
 //!   continues (a first-pass flag); loops whose condition declares a variable or is hoisted;
@@ -28,10 +33,11 @@
 use crate::analyze::StageSrc;
 use crate::analyze::check::{Checked, Dir, Ref};
 use crate::ast::{Ast, BinOp, Callee, Cond, ExprId, ExprKind, StmtId, StmtKind, UnOp};
-use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
 use crate::nonfinite::{FoundSite, MAX_SITES, site_kind};
 use crate::parse::{Item, Storage};
-use crate::types::{GlType, Name, Scalar};
+use crate::source::Stage;
+use crate::types::{Dim, GlType, Name, SampleKind, Scalar};
+use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
 
 /// Expression flags.
 pub(crate) const NEEDS: u8 = 1;
@@ -105,8 +111,68 @@ pub(crate) fn rewritten_builtin(name: &str, arg_types: &[Option<&GlType>]) -> bo
         "modf" | "frexp" | "isnan" | "isinf" | "matrixCompMult" | "outerProduct" | "noise1" | "noise2" | "noise3" | "noise4" | "uaddCarry" | "usubBorrow"
         | "umulExtended" | "imulExtended" => true,
         "dot" | "normalize" | "reflect" | "refract" | "faceforward" => first_scalar,
+        // naga drops `texelFetchOffset`'s offset (WGSL's `textureLoad` has none): the offset is
+        // added to the coordinate, which is what GL's lookup does.
+        "texelFetchOffset" => true,
+        // GLSL's `bitCount` gives signed integers for unsigned arguments; naga's the argument's type.
+        "bitCount" => matches!(arg_types.first(), Some(Some(t)) if t.scalar() == Some(Scalar::Uint)),
         _ => false,
     }
+}
+
+/// A texture lookup written for naga as another call than the user's.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct LookupRewrite {
+    /// The function naga is given.
+    pub name: &'static str,
+    /// `vec4(vec3(...), 1.0)` around it (the pre-1.30 `shadow2D*`, which return a `vec4`).
+    pub wrap: bool,
+    /// Arguments inserted before the user's argument `k`: a vertex shader's implicit lookups
+    /// (`texture`, `texture2D`, `textureProj`, `textureOffset`) read the base level in GL
+    /// (there are no derivatives outside the fragment stage), and WGSL allows only explicit
+    /// levels there: level `0.0`, or zero gradients where naga has no explicit level
+    /// (`sampler2DArrayShadow`, which it reads at level 0 for any gradient).
+    pub inserted: Option<(usize, &'static str)>,
+    /// The bias left out: WebGPU's 1D textures have one level, and so does every depth
+    /// texture glsl-run binds, so a bias cannot change the level read; WGSL has no biased 1D
+    /// or depth lookup.
+    pub drop_bias: bool,
+}
+
+/// How the built-in lookup `name` with these argument types is written for naga, when not as
+/// the user wrote it (beyond the renames of `legacy::texture_call`).
+pub(crate) fn lookup_rewrite(name: &str, arg_types: &[Option<&GlType>], stage: Stage) -> Option<LookupRewrite> {
+    let Some(Some(GlType::Sampler(st))) = arg_types.first() else { return None };
+    let (modern, wrap) = match crate::legacy::texture_call(name) {
+        Some(renamed) => renamed,
+        None => (static_lookup_name(name)?, false),
+    };
+    let depth = st.kind == SampleKind::Depth;
+    // Arguments before the optional bias.
+    let plain_arity = match modern {
+        "texture" if depth && st.dim == Dim::Cube && st.array => return None,
+        "texture" | "textureProj" => 2,
+        "textureOffset" | "textureProjOffset" => 3,
+        _ => return None,
+    };
+    let biased = arg_types.len() > plain_arity;
+    if stage == Stage::Vertex && !biased {
+        let array_depth = depth && st.array;
+        let (explicit, inserted) = match (modern, array_depth) {
+            ("texture", false) => ("textureLod", "0.0"),
+            ("textureProj", false) => ("textureProjLod", "0.0"),
+            ("textureOffset", false) => ("textureLodOffset", "0.0"),
+            ("textureProjOffset", _) => ("textureProjLodOffset", "0.0"),
+            ("texture", true) => ("textureGrad", "vec2 ( 0.0 ) , vec2 ( 0.0 )"),
+            _ => ("textureGradOffset", "vec2 ( 0.0 ) , vec2 ( 0.0 )"),
+        };
+        return Some(LookupRewrite { name: explicit, wrap, inserted: Some((2, inserted)), drop_bias: false });
+    }
+    (biased && (st.dim == Dim::D1 || depth)).then_some(LookupRewrite { name: modern, wrap, inserted: None, drop_bias: true })
+}
+
+fn static_lookup_name(name: &str) -> Option<&'static str> {
+    ["texture", "textureProj", "textureOffset", "textureProjOffset"].into_iter().find(|n| *n == name)
 }
 
 /// Whether the built-in `name` needs a helper function (and is not rewritten inline).
@@ -604,6 +670,7 @@ impl<'a> Planner<'_, 'a> {
         let mut children: smallvec::SmallVec<[ExprId; 4]> = smallvec::SmallVec::new();
         // A constant GL folds to an infinity or a NaN: written as its bits.
         needs |= !self.checked.nonfinite.is_empty() && self.checked.nonfinite.contains_key(&e);
+        needs |= !self.checked.offsets.is_empty() && self.checked.offsets.contains_key(&e);
         match ex.kind {
             ExprKind::Ident(_) => {
                 if let Ref::Builtin = self.checked.reference(e) {
@@ -659,6 +726,7 @@ impl<'a> Planner<'_, 'a> {
                     (Callee::Name(tok), Ref::BuiltinCall(sig)) => {
                         let name = self.src.toks[tok as usize].text;
                         let tys: smallvec::SmallVec<[Option<&GlType>; 4]> = ast.list(args).iter().map(|&a| self.checked.ty(a)).collect();
+                        needs |= lookup_rewrite(name, &tys, self.src.stage).is_some();
                         if rewritten_builtin(name, &tys) {
                             needs = true;
                             if helper_builtin(name) {

@@ -19,7 +19,6 @@ use crate::consteval;
 use crate::conventions::sampler_binding_names;
 use crate::diag::Diagnostic;
 use crate::emit::Out;
-use rustc_hash::FxHashMap as HashMap;
 use crate::legacy;
 use crate::lex::Kind;
 use crate::link::Plan;
@@ -28,6 +27,7 @@ use crate::nonfinite::{self, SITE_BLOCK, SITE_WORDS};
 use crate::parse::{self, Item, Storage};
 use crate::source::Span;
 use crate::types::{GlType, Name, SamplerType, Scalar};
+use rustc_hash::FxHashMap as HashMap;
 use std::ops::Range;
 
 /// An octal integer literal (`017`): naga's lexer would read it as decimal.
@@ -1115,7 +1115,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             return;
         }
         if !self.low.site_ids.contains_key(&e)
-            && let Some(text) = self.src.checked.nonfinite.get(&e).and_then(value_text)
+            && let Some(text) = self.src.checked.nonfinite.get(&e).or_else(|| self.src.checked.offsets.get(&e)).and_then(value_text)
         {
             self.out.ts(&text, self.ast().expr(e).span);
             return;
@@ -1595,6 +1595,31 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                             self.rewritten_builtin(e, name, &args_l, span);
                             return;
                         }
+                        if let Some(rw) = lower::lookup_rewrite(name, &tys, self.src.stage) {
+                            if rw.wrap {
+                                self.out.ts("vec4 ( vec3 (", name_span);
+                            }
+                            self.out.t(rw.name, name_span);
+                            self.out.t("(", span);
+                            let given = if rw.drop_bias { &args_l[..args_l.len() - 1] } else { &args_l[..] };
+                            match rw.inserted {
+                                Some((k, inserted)) if k <= given.len() => {
+                                    self.args(&given[..k], None, span);
+                                    self.out.t(",", span);
+                                    self.out.ts(inserted, span);
+                                    if k < given.len() {
+                                        self.out.t(",", span);
+                                        self.args(&given[k..], None, span);
+                                    }
+                                }
+                                _ => self.args(given, None, span),
+                            }
+                            self.out.t(")", span);
+                            if rw.wrap {
+                                self.out.ts(") , 1.0 )", span);
+                            }
+                            return;
+                        }
                         if let Some((new, wrap)) = legacy::texture_call(name) {
                             if wrap {
                                 self.out.ts("vec4 ( vec3 (", name_span);
@@ -1670,6 +1695,39 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                         self.out.ts(&format!(") & uvec{n} ( 2147483647u ) , uvec{n} ( 2139095040u ) )"), span);
                     }
                 }
+            }
+            "texelFetchOffset" if args.len() == 4 => {
+                self.out.t("texelFetch", span);
+                self.out.t("(", span);
+                self.args(&args[..1], None, span);
+                self.out.ts(", (", span);
+                self.args(&args[1..2], None, span);
+                // An array's layer is not offset.
+                let widen = match (self.ty(args[1]), self.ty(args[3])) {
+                    (Some(GlType::Vector(_, p)), Some(GlType::Vector(_, o))) if p > o => Some(*p),
+                    (Some(GlType::Vector(_, p)), Some(GlType::Scalar(_))) => Some(*p),
+                    _ => None,
+                };
+                self.out.ts(") + (", span);
+                if let Some(p) = widen {
+                    self.out.ts(&format!("ivec{p} ("), span);
+                }
+                self.args(&args[3..4], None, span);
+                if widen.is_some() {
+                    self.out.ts(", 0 )", span);
+                }
+                self.out.ts(") ,", span);
+                self.args(&args[2..3], None, span);
+                self.out.t(")", span);
+            }
+            "bitCount" => {
+                let to = match n {
+                    Some(n) => format!("ivec{n}"),
+                    None => "int".to_string(),
+                };
+                self.out.ts(&format!("{to} ( bitCount ("), span);
+                self.expr_top(args[0]);
+                self.out.ts(") )", span);
             }
             "dot" => {
                 self.out.t("(", span);

@@ -153,7 +153,7 @@ impl GlType {
             "2DMSArray" => return Some(Err("multisampled array textures have no WebGPU equivalent")),
             _ => return None,
         };
-        if shadow && (kind != SampleKind::Float || ms) {
+        if shadow && (kind != SampleKind::Float || ms || dim == Dim::D3) {
             return None;
         }
         if shadow && dim == Dim::D1 {

@@ -337,11 +337,13 @@ fn size_size(s: &SamplerType) -> u8 {
     base + u8::from(s.array)
 }
 
+/// The components of a lookup's offset, of its gradients (`textureGrad`) and of
+/// `textureQueryLod`'s coordinate: a cube's gradients are 3D (cubes take no offset).
 fn offset_size(s: &SamplerType) -> u8 {
     match s.dim {
         Dim::D1 => 1,
-        Dim::D2 | Dim::Cube => 2,
-        Dim::D3 => 3,
+        Dim::D2 => 2,
+        Dim::D3 | Dim::Cube => 3,
     }
 }
 
@@ -476,9 +478,11 @@ fn textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
 fn legacy_textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
     let f = |n: u8| vec_of(Scalar::Float, n);
     let v4 = GlType::Vector(Scalar::Float, 4);
+    // `sampler1DShadow` is refused where it is declared (WebGPU has no 1D depth textures); its
+    // lookups still type-check, so that the declaration's reason is the one error shown.
     let sampler = |k: &str| match GlType::sampler_from_keyword(k) {
         Some(Ok(s)) => GlType::Sampler(s),
-        _ => GlType::Sampler(SamplerType { kind: SampleKind::Float, dim: Dim::D1, array: false, multisampled: false }),
+        _ => GlType::Sampler(SamplerType { kind: SampleKind::Depth, dim: Dim::D1, array: false, multisampled: false }),
     };
     let fs = Some(Stage::Fragment);
     let vs = Some(Stage::Vertex);
@@ -530,6 +534,9 @@ fn legacy_textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
     add(t, "texture2DGradARB", vec![s2.clone(), f(2), f(2), f(2)], v4.clone(), 110, None, true);
     add(t, "texture2DLod", vec![s2, f(2), GlType::FLOAT], v4, 110, fs, true);
 }
+
+#[cfg(test)]
+mod every_builtin;
 
 #[cfg(test)]
 mod tests {

@@ -13,11 +13,11 @@ use super::ops;
 use crate::ast::{Ast, BinOp, Callee, Cond, ExprId, ExprKind, List, StmtId, StmtKind, TypeBase, TypeSpec, UnOp};
 use crate::consteval::{Num, Value};
 use crate::diag::{Diagnostic, FileId};
-use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
 use crate::parse::{Item, Parsed, Storage};
 use crate::pp::Tok;
 use crate::source::{Span, Stage};
-use crate::types::{GlType, Member, Name, Scalar, StructDef, Structs};
+use crate::types::{GlType, Member, Name, SampleKind, Scalar, StructDef, Structs};
+use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
 use std::collections::BTreeMap;
 
 /// What a name, call or field refers to.
@@ -103,6 +103,24 @@ pub(crate) struct Checked<'a> {
     /// `1.0 / 0.0`, the initializers of such constants): GL folds them to that value, naga
     /// refuses to, so they are written as their bits.
     pub nonfinite: HashMap<ExprId, Value>,
+    /// The offsets of `*Offset` lookups (constant expressions), by expression: naga takes
+    /// only literals there, so they are written as their values.
+    pub offsets: HashMap<ExprId, Value>,
+}
+
+/// The argument of a `*Offset` lookup that is its offset.
+fn offset_argument(name: &str) -> Option<usize> {
+    match name {
+        "textureOffset" | "textureProjOffset" => Some(2),
+        "textureLodOffset" | "textureProjLodOffset" | "texelFetchOffset" => Some(3),
+        "textureGradOffset" | "textureProjGradOffset" => Some(4),
+        _ => None,
+    }
+}
+
+/// Lookups that sample (filter) rather than fetch a texel.
+fn filtered_lookup(name: &str) -> bool {
+    name.starts_with("texture") && !matches!(name, "textureSize" | "textureQueryLevels" | "textureSamples")
 }
 
 /// Whether a constant holds an infinity or a NaN.
@@ -1750,6 +1768,9 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 .note("use the GLSL 1.30 names (`texture`, `textureProj`, `textureLod`, ...)");
             self.diags.push(d);
         }
+        if let Ref::BuiltinCall(s) = r {
+            self.builtin_limits(name, s, args, tok);
+        }
         for (a, d) in args.iter().zip(&dirs) {
             if matches!(d, Dir::Out | Dir::InOut) {
                 self.lvalue(*a, &format!("an `out` argument of `{name}`"));
@@ -1764,6 +1785,41 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             self.prototype_calls.push((callee as usize, span, self.dead_branch));
         }
         self.set(e, Some(ret), r)
+    }
+
+    /// Built-in calls GL compiles that WGSL (or naga, which glsl-run translates through) cannot
+    /// run, refused here in GLSL's words; and the offsets of the `*Offset` lookups, which must
+    /// be constant expressions and which naga takes only as literals (`offsets` holds their
+    /// values, written in their place).
+    fn builtin_limits(&mut self, name: &str, sig: &Sig, args: &[ExprId], tok: u32) {
+        let at = self.tok_span(tok);
+        if let Some(k) = offset_argument(name)
+            && let Some(&offset) = args.get(k)
+        {
+            let span = self.ast.expr(offset).span;
+            if !self.is_constant(offset) {
+                self.error(span, format!("the offset of `{name}` must be a constant expression"), "not a constant expression");
+            } else if let Some(v) = self.const_value(offset) {
+                self.out.offsets.insert(offset, v);
+            }
+        }
+        let why = match (name, sig.params.first()) {
+            ("interpolateAtCentroid" | "interpolateAtSample" | "interpolateAtOffset", _) => {
+                "WGSL interpolates a fragment input only where its declaration says (`centroid`, `sample` or the pixel centre), not at a point chosen in code"
+            }
+            ("textureGather" | "textureGatherOffset" | "textureGatherOffsets", _) => {
+                "glsl-run translates through naga's GLSL front end, which has no `textureGather`"
+            }
+            ("textureQueryLod" | "textureQueryLOD", _) => "WGSL has no query of the level of detail a lookup would use",
+            (_, Some(GlType::Sampler(st))) if matches!(st.kind, SampleKind::Int | SampleKind::Uint) && filtered_lookup(name) => {
+                "WGSL filters only float textures: read an integer texture with `texelFetch`"
+            }
+            _ => return,
+        };
+        let d = Diagnostic::error(format!("`{name}` is not supported by glsl-run")).at(self.file, at, "not supported").note(why);
+        if self.reported.insert(at) {
+            self.diags.push(d);
+        }
     }
 
     fn closest_function(&self, name: &str) -> Option<&'a str> {
