@@ -74,7 +74,22 @@ fn every_builtin_overload_translates_or_is_refused_before_naga() {
             let text = program(name, sig, stage);
             let files = [SourceFile::new("call.glsl".to_string(), text.clone())];
             match crate::translate(&files, &[(stage, 0)]) {
-                Ok(_) => translated += 1,
+                Ok(t) => {
+                    translated += 1;
+                    // The WGSL must read back as wgpu reads it (naga's writer can write
+                    // functions WGSL does not have).
+                    for out in &t.stages {
+                        let read = naga::front::wgsl::parse_str(&out.wgsl).map_err(|e| e.message().to_string()).and_then(|m| {
+                            naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
+                                .validate(&m)
+                                .map(|_| ())
+                                .map_err(|e| e.as_inner().to_string())
+                        });
+                        if let Err(e) = read {
+                            leaks.push(format!("{stage} {name}: the WGSL written does not read back: {e}\n{text}"));
+                        }
+                    }
+                }
                 Err(f) if f.naga_glsl.is_empty() => {
                     refused += 1;
                     if std::env::var_os("GLSL_RUN_LIST_REFUSED").is_some() {
