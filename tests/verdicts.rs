@@ -237,3 +237,75 @@ fn bless_mesa_markers() {
         }
     }
 }
+
+/// Every operator on every pair of basic types and every one-argument constructor, in GLSL
+/// 1.20 and 4.00 fragment shaders (the programs of the front end's `every_operator` test),
+/// compiled by glsl-run and by live Mesa: prints how many agree and the operations on which they
+/// differ, grouped. A measurement over some 33,000 programs (a few minutes), not a check:
+/// `cargo test -p glsl-run-tests --test verdicts operations -- --ignored --nocapture`.
+#[test]
+#[ignore = "a measurement against live Mesa over some 33,000 generated programs"]
+fn generated_operations_against_mesa() {
+    const TYPES: &[&str] = &[
+        "float", "vec2", "vec3", "vec4", "int", "ivec2", "ivec3", "ivec4", "uint", "uvec2", "uvec3", "uvec4", "bool", "bvec2", "bvec3", "bvec4", "mat2",
+        "mat3", "mat4", "mat2x3", "mat3x2", "mat2x4", "mat4x3",
+    ];
+    const BINARY: &[&str] = &["+", "-", "*", "/", "%", "<<", ">>", "&", "|", "^", "&&", "||", "^^", "<", ">", "<=", ">=", "==", "!="];
+    const ASSIGNING: &[&str] = &["+=", "-=", "*=", "/=", "%=", "<<=", ">>=", "&=", "|=", "^="];
+    const UNARY: &[&str] = &["-", "+", "!", "~", "++", "--"];
+    let value = |ty: &str| match ty {
+        "bool" => "true".to_string(),
+        "uint" => "3u".to_string(),
+        "int" => "3".to_string(),
+        "float" => "1.5".to_string(),
+        t => format!("{t}(1)"),
+    };
+    let mut gl = gl();
+    let (mut agree, mut total) = (0usize, 0usize);
+    let mut differ: BTreeMap<String, Vec<String>> = BTreeMap::new();
+    for version in [120u32, 400] {
+        let (out, write) = if version >= 130 { ("out vec4 colour;\n", "colour") } else { ("", "gl_FragColor") };
+        let mut cases: Vec<(String, String, String, String)> = Vec::new();
+        for ta in TYPES {
+            for op in UNARY {
+                let st = if matches!(*op, "++" | "--") { format!("{op}a; a{op};") } else { format!("{ta} r = {op}a;") };
+                cases.push((format!("{op}{ta}"), ta.to_string(), "float".into(), st));
+            }
+            for tb in TYPES {
+                for op in BINARY.iter().chain(ASSIGNING) {
+                    cases.push((format!("{ta} {op} {tb}"), ta.to_string(), tb.to_string(), format!("a {op} b;")));
+                }
+                cases.push((format!("{ta}({tb})"), ta.to_string(), tb.to_string(), format!("{ta} r = {ta}(b);")));
+                cases.push((format!("{ta} = {tb}"), ta.to_string(), tb.to_string(), "a = b;".into()));
+            }
+        }
+        for (what, ta, tb, st) in cases {
+            let text = format!(
+                "#version {version}\n{out}uniform float z;\nvoid main()\n{{\n    {ta} a = {};\n    {tb} b = {};\n    {st}\n    {write} = vec4(z);\n}}\n",
+                value(&ta),
+                value(&tb)
+            );
+            let files = [glsl_run_front::SourceFile::new("op.frag".to_string(), text.clone())];
+            let ours = translate(&files, &[(Stage::Fragment, 0)]);
+            let vs = format!("#version {version}\nvoid main() {{ gl_Position = vec4(0.0); }}\n");
+            let theirs = gl.program(&vs, &text).map(|_| ()).map_err(|e| e.to_string());
+            total += 1;
+            if ours.is_ok() == theirs.is_ok() {
+                agree += 1;
+                continue;
+            }
+            let key = match (&ours, &theirs) {
+                (Ok(_), Err(e)) => format!("{version}: glsl-run accepts, Mesa rejects: {}", e.lines().find(|l| l.contains("error")).unwrap_or("").trim()),
+                (Err(f), _) => {
+                    format!("{version}: Mesa accepts, glsl-run rejects: {}", f.diagnostics.iter().find(|d| d.is_error()).map_or("", |d| d.message.as_str()))
+                }
+                _ => unreachable!(),
+            };
+            differ.entry(key).or_default().push(what);
+        }
+    }
+    println!("generated operations: {agree} of {total} verdicts agree with Mesa");
+    for (key, whats) in &differ {
+        println!("{} × {key}\n    {}", whats.len(), whats.iter().take(12).cloned().collect::<Vec<_>>().join("; "));
+    }
+}

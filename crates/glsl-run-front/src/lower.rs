@@ -175,6 +175,19 @@ fn static_lookup_name(name: &str) -> Option<&'static str> {
     ["texture", "textureProj", "textureOffset", "textureProjOffset"].into_iter().find(|n| *n == name)
 }
 
+/// A constructor of one argument that drops components and converts their kind (`float(bvec2)`,
+/// `vec2(bvec3)`), which naga does not compile: how many components it keeps (written as a
+/// swizzle of the argument before the conversion).
+pub(crate) fn narrowing_conversion(result: Option<&GlType>, arg: Option<&GlType>, args: usize) -> Option<u8> {
+    let (Some(result), Some(GlType::Vector(from, m))) = (result, arg) else { return None };
+    let (to, n) = match result {
+        GlType::Scalar(s) => (*s, 1),
+        GlType::Vector(s, n) => (*s, *n),
+        _ => return None,
+    };
+    (args == 1 && to != *from && n < *m).then_some(n)
+}
+
 /// Whether the built-in `name` needs a helper function (and is not rewritten inline).
 fn helper_builtin(name: &str) -> bool {
     matches!(
@@ -758,6 +771,10 @@ impl<'a> Planner<'_, 'a> {
                         {
                             needs = true;
                         }
+                        needs |= narrowing_conversion(self.ty(e), args_l.first().and_then(|&a| self.ty(a)), args_l.len()).is_some();
+                        needs |= args_l.len() == 1
+                            && matches!(self.ty(e), Some(GlType::Matrix { .. }))
+                            && matches!(self.ty(args_l[0]), Some(GlType::Scalar(Scalar::Bool)));
                         // A matrix from vectors that are not its columns (`mat2(vec4)`): naga
                         // builds one from columns or from scalars only (written as scalars).
                         if let Some(GlType::Matrix { rows, .. }) = self.ty(e) {

@@ -1570,6 +1570,19 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                     self.out.t("(", span);
                     self.expr_top(args_l[0]);
                     self.out.t(")", span);
+                } else if let Some(keep) = lower::narrowing_conversion(self.ty(e), self.ty(args_l[0]), args_l.len()) {
+                    // `float(bvec2)`, `vec2(bvec3)`: the components kept, then converted.
+                    self.out.t("(", span);
+                    self.expr_top(args_l[0]);
+                    self.out.ts(&format!(") . {}", &"xyzw"[..keep as usize]), span);
+                } else if args_l.len() == 1
+                    && matches!(self.ty(e), Some(GlType::Matrix { .. }))
+                    && matches!(self.ty(args_l[0]), Some(GlType::Scalar(Scalar::Bool)))
+                {
+                    // A matrix from one `bool`: its diagonal, the bool converted first.
+                    self.out.ts("float (", span);
+                    self.expr_top(args_l[0]);
+                    self.out.t(")", span);
                 } else if let Some(GlType::Matrix { rows, .. }) = self.ty(e).cloned()
                     && lower::matrix_from_pieces(&args_l.iter().map(|&a| self.ty(a)).collect::<Vec<_>>(), rows)
                     && !args_l.iter().any(|&a| self.low.expr_has(a, EFFECTS))

@@ -262,6 +262,9 @@ pub(crate) fn swizzle(text: &str, size: u8) -> Result<([u8; 4], u8), String> {
 }
 
 #[cfg(test)]
+mod every_operator;
+
+#[cfg(test)]
 mod tests {
     use super::*;
 
