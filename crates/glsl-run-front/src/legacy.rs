@@ -97,7 +97,7 @@ pub(crate) fn texture_call(name: &str) -> Option<(&'static str, bool)> {
         "texture1DProj" | "texture2DProj" | "texture3DProj" => ("textureProj", false),
         "texture1DLod" | "texture2DLod" | "texture3DLod" | "textureCubeLod" => ("textureLod", false),
         "texture1DProjLod" | "texture2DProjLod" | "texture3DProjLod" => ("textureProjLod", false),
-        "texture2DGrad" | "texture2DGradARB" => ("textureGrad", false),
+        "texture2DGradARB" => ("textureGrad", false),
         "shadow2D" => ("texture", true),
         "shadow2DProj" => ("textureProj", true),
         "shadow2DLod" => ("textureLod", true),

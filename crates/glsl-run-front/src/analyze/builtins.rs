@@ -415,7 +415,10 @@ fn textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
             add(t, "texture", vec![st.clone(), f(4), GlType::FLOAT], result.clone(), 400, None, false);
         } else {
             add(t, "texture", vec![st.clone(), p.clone()], result.clone(), since, None, false);
-            add(t, "texture", vec![st.clone(), p.clone(), GlType::FLOAT], result.clone(), since, fs, false);
+            // No bias for sampler2DArrayShadow (GLSL 4.10 section 8.9.2 lists none).
+            if !(shadow && s.array) {
+                add(t, "texture", vec![st.clone(), p.clone(), GlType::FLOAT], result.clone(), since, fs, false);
+            }
         }
         let projectable = !s.array && s.dim != Dim::Cube;
         if projectable {
@@ -451,7 +454,9 @@ fn textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
         if s.dim != Dim::Cube {
             let o = i(offset_size(&s));
             add(t, "textureOffset", vec![st.clone(), p.clone(), o.clone()], result.clone(), since, None, false);
-            add(t, "textureOffset", vec![st.clone(), p.clone(), o.clone(), GlType::FLOAT], result.clone(), since, fs, false);
+            if !(shadow && s.array) {
+                add(t, "textureOffset", vec![st.clone(), p.clone(), o.clone(), GlType::FLOAT], result.clone(), since, fs, false);
+            }
             if !shadow || !s.array {
                 add(t, "textureLodOffset", vec![st.clone(), p.clone(), GlType::FLOAT, o.clone()], result.clone(), since, None, false);
             }
@@ -528,9 +533,9 @@ fn legacy_textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
         add(t, lod, vec![s.clone(), f(3), GlType::FLOAT], v4.clone(), 110, vs, true);
         add(t, proj_lod, vec![s.clone(), f(4), GlType::FLOAT], v4.clone(), 110, vs, true);
     }
-    // ARB_shader_texture_lod in the fragment stage, as course shaders use it.
+    // ARB_shader_texture_lod's gradient lookup (only where the extension is enabled: checked at
+    // the call), and texture2DLod in the fragment stage, as course shaders use it.
     let s2 = sampler("sampler2D");
-    add(t, "texture2DGrad", vec![s2.clone(), f(2), f(2), f(2)], v4.clone(), 110, None, true);
     add(t, "texture2DGradARB", vec![s2.clone(), f(2), f(2), f(2)], v4.clone(), 110, None, true);
     add(t, "texture2DLod", vec![s2, f(2), GlType::FLOAT], v4, 110, fs, true);
 }

@@ -1803,6 +1803,15 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 self.out.offsets.insert(offset, v);
             }
         }
+        if name == "texture2DGradARB" && !self.extensions.contains(&"GL_ARB_shader_texture_lod") {
+            let d = Diagnostic::error(format!("no function `{name}` is declared"))
+                .at(self.file, at, "unknown function")
+                .note("`texture2DGradARB` comes with `#extension GL_ARB_shader_texture_lod : enable`");
+            if self.reported.insert(at) {
+                self.diags.push(d);
+            }
+            return;
+        }
         let why = match (name, sig.params.first()) {
             ("interpolateAtCentroid" | "interpolateAtSample" | "interpolateAtOffset", _) => {
                 "WGSL interpolates a fragment input only where its declaration says (`centroid`, `sample` or the pixel centre), not at a point chosen in code"
