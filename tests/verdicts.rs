@@ -248,7 +248,7 @@ fn bless_mesa_markers() {
 fn generated_operations_against_mesa() {
     const TYPES: &[&str] = &[
         "float", "vec2", "vec3", "vec4", "int", "ivec2", "ivec3", "ivec4", "uint", "uvec2", "uvec3", "uvec4", "bool", "bvec2", "bvec3", "bvec4", "mat2",
-        "mat3", "mat4", "mat2x3", "mat3x2", "mat2x4", "mat4x3",
+        "mat3", "mat4", "mat2x3", "mat3x2", "mat2x4", "mat4x3", "double", "dvec2", "dvec3", "dvec4", "dmat2", "dmat3", "dmat2x3",
     ];
     const BINARY: &[&str] = &["+", "-", "*", "/", "%", "<<", ">>", "&", "|", "^", "&&", "||", "^^", "<", ">", "<=", ">=", "==", "!="];
     const ASSIGNING: &[&str] = &["+=", "-=", "*=", "/=", "%=", "<<=", ">>=", "&=", "|=", "^="];
@@ -258,6 +258,7 @@ fn generated_operations_against_mesa() {
         "uint" => "3u".to_string(),
         "int" => "3".to_string(),
         "float" => "1.5".to_string(),
+        "double" => "1.5lf".to_string(),
         t => format!("{t}(1)"),
     };
     let mut gl = gl();

@@ -70,6 +70,11 @@ impl StageSrc<'_> {
         name.as_bytes().first().is_some_and(|&b| (lens >> name.len().min(63)) & 1 == 1 && (firsts >> (b & 63)) & 1 == 1)
     }
 
+    /// The stage's language: its version with the extensions that change the rules.
+    pub fn lang(&self) -> crate::types::Lang {
+        crate::types::Lang::new(self.version.number, &self.extensions)
+    }
+
     pub fn compat(&self) -> bool {
         self.version.number <= 130 || self.version.profile == Profile::Compatibility && self.version.number >= 150
     }
@@ -94,7 +99,8 @@ pub(crate) fn analyze<'a>(
     // errors that are consequences of the first.
     let pp_failed = diags.iter().filter(|d| d.is_error()).count() > before;
     reserved_words(&pre, file, diags);
-    let parsed = if pp_failed { parse::parse(&[], file, pre.version.number, diags) } else { parse::parse(&pre.toks, file, pre.version.number, diags) };
+    let lang = crate::types::Lang::new(pre.version.number, &pre.extensions);
+    let parsed = if pp_failed { parse::parse(&[], file, lang, diags) } else { parse::parse(&pre.toks, file, lang, diags) };
     let mut s = StageSrc {
         stage,
         file,
@@ -268,17 +274,6 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
     }
     for h in hidden {
         s.bool_roots.remove(&h);
-    }
-    // Double precision anywhere: WebGPU has no f64.
-    if let Some(t) = s
-        .toks
-        .iter()
-        .find(|t| t.is_ident() && t.text.starts_with('d') && GlType::from_keyword(t.text).is_some_and(|ty| ty.scalar() == Some(crate::types::Scalar::Double)))
-    {
-        let d = Diagnostic::error(format!("`{}` is not supported", t.text))
-            .at(file, t.span, "double precision")
-            .note("WebGPU has no 64-bit floats; use float types");
-        diags.push(d);
     }
     // Built-ins that need the compatibility profile, or that glsl-run does not model.
     let compat = s.compat();

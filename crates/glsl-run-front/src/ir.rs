@@ -132,15 +132,17 @@ impl Ctx<'_> {
 
     /// WGSL natural alignment and size.
     fn natural(&self, h: Handle<Type>) -> (u32, u32) {
+        // Scalars of `width` bytes (8 for doubles).
+        let vector = |size: &VectorSize, width: u32| match size {
+            VectorSize::Bi => (2 * width, 2 * width),
+            VectorSize::Tri => (4 * width, 3 * width),
+            VectorSize::Quad => (4 * width, 4 * width),
+        };
         match &self.module.types[h].inner {
-            TypeInner::Scalar(_) => (4, 4),
-            TypeInner::Vector { size, .. } => match size {
-                VectorSize::Bi => (8, 8),
-                VectorSize::Tri => (16, 12),
-                VectorSize::Quad => (16, 16),
-            },
-            TypeInner::Matrix { columns, rows, .. } => {
-                let r = if *rows == VectorSize::Bi { 8 } else { 16 };
+            TypeInner::Scalar(s) => (u32::from(s.width), u32::from(s.width)),
+            TypeInner::Vector { size, scalar } => vector(size, u32::from(scalar.width)),
+            TypeInner::Matrix { columns, rows, scalar } => {
+                let (r, _) = vector(rows, u32::from(scalar.width));
                 (r, r * (*columns as u32))
             }
             TypeInner::Array { base, size, stride } => {
@@ -281,7 +283,10 @@ pub(crate) fn block_layouts(fixes: &[BlockFix<'_>]) -> Vec<BlockLayout> {
         .map(|fix| {
             let mut cursor = 0;
             let lays: Vec<Layout> = fix.members.iter().map(|(_, t)| std140_place(t, fix.structs, &mut cursor)).collect();
-            (lays, round_up(cursor.max(16), 16))
+            // Padded as a struct: to its widest member's alignment, at least a vec4's (32 with
+            // a `dvec3`).
+            let align = fix.members.iter().map(|(_, t)| crate::types::std140_align_size(t, fix.structs).0).fold(16, u32::max);
+            (lays, round_up(cursor.max(16), round_up(align, 16)))
         })
         .collect()
 }

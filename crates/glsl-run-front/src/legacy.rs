@@ -2,7 +2,7 @@
 //! attributes such as `gl_Vertex`, varyings such as `gl_FrontColor`/`gl_TexCoord`, the
 //! fixed-function matrices, and the ones glsl-run refuses with a reason.
 
-use crate::types::{GlType, Scalar};
+use crate::types::{GlType, Lang, Scalar};
 
 pub(crate) fn vec(n: u8) -> GlType {
     GlType::Vector(Scalar::Float, n)
@@ -109,9 +109,10 @@ pub(crate) fn texture_call(name: &str) -> Option<(&'static str, bool)> {
 /// User identifiers that naga's GLSL 4.50 reserves but older GLSL does not, by the first GLSL
 /// version that reserves them (`sampler` and `samplerShadow` none). A user declaration with such
 /// a name is renamed to `name_`.
-pub(crate) fn needs_rename(name: &str, version: u32) -> bool {
+pub(crate) fn needs_rename(name: &str, lang: Lang) -> bool {
+    let version = lang.version;
     // Type keywords of later versions (`mat4x2`, `uint` are names in GLSL 1.10).
-    if (GlType::from_keyword(name).is_some() || GlType::sampler_from_keyword(name).is_some()) && !GlType::is_type_keyword(name, version) {
+    if (GlType::from_keyword(name).is_some() || GlType::sampler_from_keyword(name).is_some()) && !GlType::is_type_keyword_in(name, lang) {
         return true;
     }
     let reserved_from = match name {

@@ -318,10 +318,8 @@ fn number_kind(b: &[u8], i: &mut usize) -> Kind {
 /// Checks a number token against GLSL's literal grammar (and what WebGPU can hold).
 fn check_number(t: &str, kind: Kind) -> Result<(), &'static str> {
     if kind == Kind::Float {
-        let body = t.strip_suffix(['f', 'F']).unwrap_or(t);
-        if body.ends_with("lf") || body.ends_with("LF") || t.ends_with("lf") || t.ends_with("LF") {
-            return Err("double-precision literals are not supported: WebGPU has no 64-bit floats");
-        }
+        // `lf`/`LF` (a double, GLSL 4.00: checked with the version) or `f`/`F`.
+        let body = t.strip_suffix("lf").or_else(|| t.strip_suffix("LF")).or_else(|| t.strip_suffix(['f', 'F'])).unwrap_or(t);
         return body.parse::<f64>().map(|_| ()).map_err(|_| "not a floating-point literal");
     }
     let digits = t.strip_suffix(['u', 'U']).unwrap_or(t);

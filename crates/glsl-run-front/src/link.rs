@@ -360,13 +360,6 @@ fn uniforms(stages: &[StageSrc<'_>], live: &[Option<Liveness<'_>>], plan: &mut P
             match item {
                 Item::Var { quals, ty_range, decls, .. } if quals.storage() == Some(Storage::Uniform) => {
                     for d in decls {
-                        if GlType::contains_double(&d.ty, structs) {
-                            let e = Diagnostic::error(format!("uniform `{}` has double precision, which is not supported", d.name))
-                                .at(s.file, d.span, format!("type {}", d.ty))
-                                .note("WebGPU has no 64-bit floats; use float");
-                            diags.push(e);
-                            continue;
-                        }
                         let active = s.is_used(&d.name);
                         let data_active = active && live_here.is_none_or(|l| l.contains(d.name.as_str()));
                         // The sampler part.
@@ -483,11 +476,11 @@ fn uniforms(stages: &[StageSrc<'_>], live: &[Option<Liveness<'_>>], plan: &mut P
                         continue;
                     }
                     let mems: Vec<Member> = members.iter().map(|m| Member { name: m.name.clone(), ty: m.ty.clone() }).collect();
-                    if let Some(m) = members.iter().find(|m| m.ty.contains_sampler(structs) || GlType::contains_double(&m.ty, structs)) {
+                    if let Some(m) = members.iter().find(|m| m.ty.contains_sampler(structs)) {
                         let e = Diagnostic::error(format!("member `{}` of uniform block `{name}` cannot be used in a block", m.name)).at(
                             s.file,
                             m.span,
-                            "samplers and doubles cannot be in uniform blocks here",
+                            "samplers cannot be in uniform blocks",
                         );
                         diags.push(e);
                         continue;
@@ -908,11 +901,12 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
         v.interp = fi.or(vi).unwrap_or(Interp::Smooth);
         if v.ty.needs_flat() && (v.interp != Interp::Flat || (v.fs.is_some() && fi != Some(Interp::Flat))) {
             if let Some(fsd) = v.fs.as_ref().filter(|_| !v.is_block) {
-                let e = Diagnostic::error(format!("integer fragment shader input `{}` must be declared `flat`", v.name)).at(
-                    fsd.file,
-                    fsd.span,
-                    "integers cannot be interpolated",
-                );
+                let (what, why) = if v.ty.scalar() == Some(Scalar::Double) {
+                    ("double-precision", "doubles are not interpolated")
+                } else {
+                    ("integer", "integers cannot be interpolated")
+                };
+                let e = Diagnostic::error(format!("{what} fragment shader input `{}` must be declared `flat`", v.name)).at(fsd.file, fsd.span, why);
                 diags.push(e);
             }
             v.interp = Interp::Flat;
@@ -1031,6 +1025,20 @@ fn outputs(fs: &StageSrc<'_>, plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
             continue;
         }
         for d in decls {
+            // GLSL 4.10 section 4.3.6: float, int and uint scalars and vectors, and arrays of them.
+            let element = match &d.ty {
+                GlType::Array(e, _) => e.as_ref(),
+                t => t,
+            };
+            let allowed =
+                matches!(element, GlType::Scalar(Scalar::Float | Scalar::Int | Scalar::Uint) | GlType::Vector(Scalar::Float | Scalar::Int | Scalar::Uint, _));
+            if !allowed {
+                let e = Diagnostic::error(format!("fragment shader output `{}` cannot have type {}", d.name, d.ty))
+                    .at(fs.file, d.span, format!("type {}", d.ty))
+                    .note("a fragment output is a float, int or uint scalar or vector, or an array of them");
+                diags.push(e);
+                continue;
+            }
             let explicit = quals.layout("location").and_then(|l| l.value).map(|v| v.max(0) as u32);
             pending.push((d.name.clone(), d.ty.clone(), explicit, d.span));
         }

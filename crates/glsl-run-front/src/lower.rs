@@ -110,7 +110,8 @@ pub(crate) fn rewritten_builtin(name: &str, arg_types: &[Option<&GlType>]) -> bo
     match name {
         "modf" | "frexp" | "isnan" | "isinf" | "matrixCompMult" | "outerProduct" | "noise1" | "noise2" | "noise3" | "noise4" | "uaddCarry" | "usubBorrow"
         | "umulExtended" | "imulExtended" => true,
-        "dot" | "normalize" | "reflect" | "refract" | "faceforward" => first_scalar,
+        "dot" | "normalize" | "reflect" | "faceforward" => first_scalar,
+        "refract" => first_scalar || matches!(arg_types.first(), Some(Some(GlType::Vector(Scalar::Double, _)))),
         // naga drops `texelFetchOffset`'s offset (WGSL's `textureLoad` has none): the offset is
         // added to the coordinate, which is what GL's lookup does.
         "texelFetchOffset" => true,
@@ -742,11 +743,13 @@ impl<'a> Planner<'_, 'a> {
                         needs |= lookup_rewrite(name, &tys, self.src.stage).is_some();
                         if rewritten_builtin(name, &tys) {
                             needs = true;
-                            if helper_builtin(name) {
+                            let double_test =
+                                matches!(name, "isnan" | "isinf") && tys.first().copied().flatten().and_then(GlType::scalar) == Some(Scalar::Double);
+                            if helper_builtin(name) || double_test {
                                 let ty = tys.first().copied().flatten().cloned().unwrap_or(GlType::Void);
                                 let ty2 = if name == "outerProduct" { tys.get(1).copied().flatten().cloned() } else { None };
                                 // The vector forms call the scalar one per component.
-                                if let (true, GlType::Vector(sc, _)) = (matches!(name, "frexp" | "umulExtended" | "imulExtended"), &ty) {
+                                if let (true, GlType::Vector(sc, _)) = (matches!(name, "frexp" | "umulExtended" | "imulExtended") || double_test, &ty) {
                                     self.helper(Helper { builtin: static_name(name), ty: GlType::Scalar(*sc), ty2: None });
                                 }
                                 self.helper(Helper { builtin: static_name(name), ty, ty2 });
@@ -1129,8 +1132,10 @@ fn continues(ast: &Ast, s: StmtId) -> bool {
 
 /// The built-in names the planner stores, with a static lifetime.
 fn static_name(name: &str) -> &'static str {
-    const NAMES: [&str; 12] = [
+    const NAMES: [&str; 14] = [
         "modf",
+        "isnan",
+        "isinf",
         "frexp",
         "matrixCompMult",
         "outerProduct",

@@ -13,7 +13,7 @@ use crate::diag::{Diagnostic, FileId};
 use crate::lex::Kind;
 use crate::pp::Tok;
 use crate::source::Span;
-use crate::types::{GlType, Member, Name, StructDef, Structs};
+use crate::types::{GlType, Lang, Member, Name, StructDef, Structs};
 use rustc_hash::FxHashMap as HashMap;
 use std::ops::Range;
 
@@ -204,7 +204,8 @@ fn is_precision(s: &str) -> bool {
     matches!(s, "highp" | "mediump" | "lowp")
 }
 
-pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, version: u32, diags: &mut Vec<Diagnostic>) -> Parsed {
+pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, lang: Lang, diags: &mut Vec<Diagnostic>) -> Parsed {
+    let version = lang.version;
     let mut p = Parser {
         toks,
         pos: 0,
@@ -216,6 +217,7 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, version: u32, diags: &mut Ve
         complexity: Complexity::default(),
         top_braces: Vec::new(),
         version,
+        lang,
         ast: Ast::default(),
         implicit: HashMap::default(),
         subroutines: Subroutines::default(),
@@ -273,6 +275,8 @@ struct Parser<'t, 'a, 'd> {
     top_braces: Vec<(usize, usize)>,
     /// The stage's GLSL version (type keywords depend on it).
     version: u32,
+    /// The version with the extensions that add types (doubles).
+    lang: Lang,
     ast: Ast,
     /// Globals declared `[]` and sized from their uses: size, declaration.
     implicit: HashMap<Name, (u32, Span)>,
@@ -403,7 +407,7 @@ impl<'a> Parser<'_, 'a, '_> {
     /// Parses the expression in tokens `range` (a global initializer) into the stage's AST.
     fn expression_at(&mut self, range: Range<usize>) -> PResult<crate::ast::ExprId> {
         let type_names = self.type_names_before(range.start);
-        let mut bp = body::BodyParser::new(&self.toks[..range.end], &mut self.ast, self.file, self.version, self.diags, type_names);
+        let mut bp = body::BodyParser::new(&self.toks[..range.end], &mut self.ast, self.file, self.lang, self.diags, type_names);
         bp.pos = range.start;
         let e = bp.assignment()?;
         if bp.pos != range.end {
@@ -439,7 +443,7 @@ impl<'a> Parser<'_, 'a, '_> {
                 type_names.push((text, false));
             }
         }
-        let mut bp = body::BodyParser::new(&self.toks[..range.end], &mut self.ast, self.file, self.version, self.diags, type_names);
+        let mut bp = body::BodyParser::new(&self.toks[..range.end], &mut self.ast, self.file, self.lang, self.diags, type_names);
         bp.pos = range.start;
         bp.body()
     }
@@ -638,7 +642,7 @@ impl<'a> Parser<'_, 'a, '_> {
         let start = self.pos;
         let Some(t) = self.toks.get(self.pos) else { return self.fail("expected a type", "expected a type") };
         let text: &str = t.text;
-        let keyword = GlType::is_type_keyword(text, self.version);
+        let keyword = GlType::is_type_keyword_in(text, self.lang);
         let mut ty = if let Some(ty) = GlType::from_keyword(text).filter(|_| keyword) {
             ty
         } else if let Some(s) = GlType::sampler_from_keyword(text).filter(|_| keyword) {

@@ -27,7 +27,8 @@ use web_time::Instant;
 pub struct StageOutput {
     pub stage: Stage,
     pub file: FileId,
-    /// The WGSL module (valid under naga's validator with WebGPU's capabilities).
+    /// The WGSL module (valid under naga's validator with WebGPU's capabilities, and 64-bit
+    /// floats where the program uses `double`: see [`StageOutput::uses_double`]).
     pub wgsl: String,
     pub module: naga::Module,
     pub info: naga::valid::ModuleInfo,
@@ -70,6 +71,19 @@ pub struct Translation {
     pub timings: Timings,
     /// With `check_nonfinite`: where the program may compute a NaN or an infinity.
     pub suspects: Vec<Suspect>,
+}
+
+impl StageOutput {
+    /// Whether the stage computes with `double`s (WGSL's `f64`, which WebGPU lacks: an adapter
+    /// needs wgpu's `SHADER_F64` to run it).
+    pub fn uses_double(&self) -> bool {
+        self.module.types.iter().any(|(_, t)| match t.inner {
+            naga::TypeInner::Scalar(s) | naga::TypeInner::Vector { scalar: s, .. } | naga::TypeInner::Matrix { scalar: s, .. } => {
+                s.kind == naga::ScalarKind::Float && s.width == 8
+            }
+            _ => false,
+        })
+    }
 }
 
 impl Translation {
@@ -392,7 +406,7 @@ fn naga_half(
         };
         timings.fixup += t.elapsed();
         let t = Instant::now();
-        let caps = naga::valid::Capabilities::MULTISAMPLED_SHADING | naga::valid::Capabilities::PRIMITIVE_INDEX;
+        let caps = naga::valid::Capabilities::MULTISAMPLED_SHADING | naga::valid::Capabilities::PRIMITIVE_INDEX | naga::valid::Capabilities::FLOAT64;
         let validated = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), caps).validate(&module);
         let info = match validated {
             Ok(i) => i,
@@ -472,7 +486,7 @@ mod phase_timings {
             let lex = time(n, || lex::lex(&files[1].text, 1, &mut d));
             let pp = time(n, || pp::preprocess(&files[1], &arena, 1, &mut d));
             let pre = pp::preprocess(&files[1], &arena, 1, &mut d);
-            let parse = time(n, || parse::parse(&pre.toks, 1, pre.version.number, &mut d));
+            let parse = time(n, || parse::parse(&pre.toks, 1, crate::types::Lang::new(pre.version.number, &pre.extensions), &mut d));
             let analyze = time(n, || analyze::analyze(&files[1], &arena, 1, Stage::Fragment, &[], &mut d));
             let srcs =
                 vec![analyze::analyze(&files[0], &arena, 0, Stage::Vertex, &[], &mut d), analyze::analyze(&files[1], &arena, 1, Stage::Fragment, &[], &mut d)];

@@ -61,7 +61,7 @@ pub(crate) struct Preprocessed<'a> {
 pub const SUPPORTED_VERSIONS: [u32; 8] = [110, 120, 130, 140, 150, 330, 400, 410];
 
 /// Extensions whose effect glsl-run provides (the others may be enabled but are not required).
-const KNOWN_EXTENSIONS: [&str; 7] = [
+const KNOWN_EXTENSIONS: [&str; 8] = [
     "GL_ARB_explicit_attrib_location",
     "GL_ARB_separate_shader_objects",
     "GL_ARB_shading_language_420pack",
@@ -69,6 +69,7 @@ const KNOWN_EXTENSIONS: [&str; 7] = [
     "GL_ARB_uniform_buffer_object",
     "GL_ARB_shader_bit_encoding",
     "GL_ARB_shader_texture_lod",
+    "GL_ARB_gpu_shader_fp64",
 ];
 
 /// Limit on tokens produced by macro expansion: a real shader produces a few thousand.

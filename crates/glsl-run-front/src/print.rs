@@ -112,7 +112,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
 
     /// Writes a user identifier, renamed if naga reserves it.
     pub fn ident(&mut self, name: &str, span: Span) {
-        if legacy::needs_rename(name, self.src.version.number) {
+        if legacy::needs_rename(name, self.src.lang()) {
             self.out.t(&format!("{name}_"), span);
         } else {
             self.out.t(name, span);
@@ -122,7 +122,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
     /// A type as naga reads it (struct names renamed as their declarations are).
     fn type_text(&self, ty: &GlType) -> String {
         match ty {
-            GlType::Struct(n) if legacy::needs_rename(n, self.src.version.number) => format!("{n}_"),
+            GlType::Struct(n) if legacy::needs_rename(n, self.src.lang()) => format!("{n}_"),
             GlType::Array(e, n) => format!("{}[{n}]", self.type_text(e)),
             t => t.to_string(),
         }
@@ -244,11 +244,30 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 let parts: Vec<String> = (0..r as usize).map(|k| format!("c * r . {}", comps[k])).collect();
                 format!("{m} glsl_run_outerProduct ( {t} c , {t2} r ) {{ return {m} ( {} ) ; }}", parts.join(" , "))
             }
-            // On `float` (GLSL's genType includes it; naga's takes vectors only).
-            "normalize" => "float glsl_run_normalize ( float x ) { return x / abs ( x ) ; }".into(),
-            "reflect" => "float glsl_run_reflect ( float i , float n ) { return i - 2.0 * n * i * n ; }".into(),
-            "refract" => "float glsl_run_refract ( float i , float n , float eta ) { float d = n * i ; float k = 1.0 - eta * eta * ( 1.0 - d * d ) ; if ( k < 0.0 ) { return 0.0 ; } return eta * i - ( eta * d + sqrt ( k ) ) * n ; }".into(),
-            "faceforward" => "float glsl_run_faceforward ( float n , float i , float nref ) { return nref * i < 0.0 ? n : - n ; }".into(),
+            // On `float` and `double` (GLSL's genType includes them; naga's takes vectors only),
+            // and `refract` on double vectors (naga has none).
+            "normalize" => format!("{t} glsl_run_normalize ( {t} x ) {{ return x / abs ( x ) ; }}"),
+            "reflect" => format!("{t} glsl_run_reflect ( {t} i , {t} n ) {{ return i - {t} ( 2.0 ) * n * i * n ; }}"),
+            "refract" => {
+                let s = if h.ty.scalar() == Some(Scalar::Double) { "double" } else { "float" };
+                let d = if n == 1 { "n * i" } else { "dot ( n , i )" };
+                format!(
+                    "{t} glsl_run_refract ( {t} i , {t} n , {s} eta ) {{ {s} d = {d} ; {s} k = {s} ( 1.0 ) - eta * eta * ( {s} ( 1.0 ) - d * d ) ; if ( k < {s} ( 0.0 ) ) {{ return {t} ( 0.0 ) ; }} return eta * i - ( eta * d + sqrt ( k ) ) * n ; }}"
+                )
+            }
+            "faceforward" => format!("{t} glsl_run_faceforward ( {t} n , {t} i , {t} nref ) {{ return nref * i < {t} ( 0.0 ) ? n : - n ; }}"),
+            // On doubles (naga has no 64-bit bit casts): by comparisons with the largest double,
+            // which a NaN fails both ways.
+            "isnan" | "isinf" => {
+                let max = double_literal(f64::MAX);
+                if n == 1 {
+                    let test = if h.builtin == "isinf" { format!("abs ( x ) > {max}") } else { format!("! ( abs ( x ) <= {max} ) && ! ( abs ( x ) > {max} )") };
+                    format!("bool glsl_run_{} ( double x ) {{ return {test} ; }}", h.builtin)
+                } else {
+                    let parts: Vec<String> = (0..n as usize).map(|k| format!("glsl_run_{} ( x . {} )", h.builtin, comps[k])).collect();
+                    format!("bvec{n} glsl_run_{} ( {t} x ) {{ return bvec{n} ( {} ) ; }}", h.builtin, parts.join(" , "))
+                }
+            }
             "uaddCarry" => {
                 let c = if n == 1 { "uint ( s < x )".to_string() } else { format!("uvec{n} ( lessThan ( s , x ) )") };
                 format!("{t} glsl_run_uaddCarry ( {t} x , {t} y , out {t} carry ) {{ {t} s = x + y ; carry = {c} ; return s ; }}")
@@ -269,10 +288,16 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                     format!("void glsl_run_{name} ( {t} x , {t} y , out {t} msb , out {t} lsb ) {{ {body} {fix} msb = {t} ( hi ) ; lsb = {t} ( ux * uy ) ; }}")
                 } else {
                     let scalar = if signed { "int" } else { "uint" };
-                    let calls: String = (0..n as usize).map(|k| format!("{scalar} h{k} , l{k} ; glsl_run_{name} ( x . {c} , y . {c} , h{k} , l{k} ) ; ", c = comps[k])).collect();
+                    let calls: String = (0..n as usize)
+                        .map(|k| format!("{scalar} h{k} , l{k} ; glsl_run_{name} ( x . {c} , y . {c} , h{k} , l{k} ) ; ", c = comps[k]))
+                        .collect();
                     let hs: Vec<String> = (0..n).map(|k| format!("h{k}")).collect();
                     let ls: Vec<String> = (0..n).map(|k| format!("l{k}")).collect();
-                    format!("void glsl_run_{name} ( {t} x , {t} y , out {t} msb , out {t} lsb ) {{ {calls}msb = {t} ( {} ) ; lsb = {t} ( {} ) ; }}", hs.join(" , "), ls.join(" , "))
+                    format!(
+                        "void glsl_run_{name} ( {t} x , {t} y , out {t} msb , out {t} lsb ) {{ {calls}msb = {t} ( {} ) ; lsb = {t} ( {} ) ; }}",
+                        hs.join(" , "),
+                        ls.join(" , ")
+                    )
                 }
             }
             "==" => match &h.ty {
@@ -755,7 +780,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             return n.to_string();
         }
         let t = self.text(tok);
-        if legacy::needs_rename(t, self.src.version.number) { format!("{t}_") } else { t.to_string() }
+        if legacy::needs_rename(t, self.src.lang()) { format!("{t}_") } else { t.to_string() }
     }
 
     /// A `switch` as GLSL runs it (fall-through, `default` anywhere, declarations and
@@ -1693,6 +1718,12 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             _ => None,
         };
         match name {
+            "isnan" | "isinf" if first_ty.as_ref().and_then(GlType::scalar) == Some(Scalar::Double) => {
+                self.out.t(&format!("glsl_run_{name}"), span);
+                self.out.t("(", span);
+                self.args(args, None, span);
+                self.out.t(")", span);
+            }
             "isnan" | "isinf" => {
                 // The bits: exponent all ones, and a mantissa (NaN) or none (infinity).
                 let (cmp_scalar, cmp_vector) = if name == "isnan" { (">", "greaterThan") } else { ("==", "equal") };
@@ -1842,8 +1873,12 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 }
                 Kind::Float => {
                     let s = t.text;
-                    let s = if s.ends_with(['f', 'F']) && !s.ends_with("lf") && !s.ends_with("LF") { &s[..s.len() - 1] } else { s };
-                    self.out.t(s, t.span);
+                    if let Some(body) = s.strip_suffix("lf").or_else(|| s.strip_suffix("LF")) {
+                        self.out.ts(&double_literal(body.parse().unwrap_or(0.0)), t.span);
+                    } else {
+                        let s = if s.ends_with(['f', 'F']) { &s[..s.len() - 1] } else { s };
+                        self.out.t(s, t.span);
+                    }
                     i += 1;
                 }
                 Kind::Int => {
@@ -1931,7 +1966,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                     && !(call && (legacy::texture_call(text).is_some() || text == "ftransform"))
                     && !src.sampler_roots.contains_key(text)
                     && (self.sampler_params.is_empty() || !self.sampler_params.contains_key(text))
-                    && !legacy::needs_rename(text, src.version.number)
+                    && !legacy::needs_rename(text, src.lang())
                     && (self.low.tok_renames.is_empty() || !self.low.tok_renames.contains_key(&(i as u32)))
             }
         }
@@ -2142,6 +2177,61 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
     }
 }
 
+/// A double literal as naga's GLSL front end reads it: it has no 64-bit literals, but folds
+/// `double(float)`, sums and products of doubles exactly. The value is its mantissa, the sum of
+/// up to three floats (each the rounding of what the previous ones leave: 72 bits hold the
+/// mantissa's 53), times powers of two that floats hold (2^-120 to 2^120 each), for a value
+/// outside a float's range; an infinity or NaN is a float's, converted.
+fn double_literal(value: f64) -> String {
+    let float_text = |x: f32| {
+        let s = format!("{x:?}");
+        if s.contains(['.', 'e', 'E']) { s } else { format!("{s}.0") }
+    };
+    if !value.is_finite() {
+        let bits = if value.is_nan() {
+            0x7fc0_0000u32
+        } else if value > 0.0 {
+            0x7f80_0000
+        } else {
+            0xff80_0000
+        };
+        return format!("double ( uintBitsToFloat ( {bits}u ) )");
+    }
+    let (parts, factors) = double_pieces(value);
+    let parts: Vec<String> = parts.iter().map(|p| format!("double ( {} )", float_text(*p))).collect();
+    let mut text = if parts.len() == 1 { parts[0].clone() } else { format!("( {} )", parts.join(" + ")) };
+    for f in factors {
+        text = format!("( {text} * double ( {} ) )", float_text(f));
+    }
+    text
+}
+
+/// A finite double as (floats whose sum is its mantissa, powers of two to multiply it by).
+fn double_pieces(value: f64) -> (Vec<f32>, Vec<f32>) {
+    // value = mantissa * 2^exponent, with the exponent 0 when a float's range holds the value.
+    let exponent = if value == 0.0 || (1e-30..1e30).contains(&value.abs()) { 0 } else { value.abs().log2().floor() as i32 };
+    // In two steps: 2^1074 (a subnormal's scale) is no double.
+    let mantissa = value * 2f64.powi(-exponent / 2) * 2f64.powi(-exponent - (-exponent / 2));
+    let mut parts = Vec::new();
+    let mut rest = mantissa;
+    for _ in 0..3 {
+        let part = rest as f32;
+        parts.push(part);
+        rest -= f64::from(part);
+        if rest == 0.0 {
+            break;
+        }
+    }
+    let mut factors = Vec::new();
+    let mut left = exponent;
+    while left != 0 {
+        let step = left.clamp(-120, 120);
+        factors.push(2f32.powi(step));
+        left -= step;
+    }
+    (parts, factors)
+}
+
 /// A constant as GLSL naga folds nothing of: infinities and NaNs by their bits
 /// (`uintBitsToFloat(2139095040u)`), other floats as literals. `None` for structs.
 fn value_text(v: &crate::consteval::Value) -> Option<String> {
@@ -2224,4 +2314,19 @@ fn children(ast: &Ast, e: ExprId) -> smallvec::SmallVec<[ExprId; 4]> {
         ExprKind::Call { args, .. } => c.extend(ast.list(args).iter().copied()),
     }
     c
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn double_literals_are_exact() {
+        for v in [0.1, 1.0 / 3.0, -2.5, 0.0, 1e-300, -1e300, 5e-324, 2.2250738585072014e-308, f64::MAX, 123_456_789.123_456_78, 1e29, 3e-31] {
+            let (parts, factors) = super::double_pieces(v);
+            let mut x: f64 = parts.iter().map(|p| f64::from(*p)).sum();
+            for f in factors {
+                x *= f64::from(f);
+            }
+            assert_eq!(x, v, "{v:e} is written as {}", super::double_literal(v));
+        }
+    }
 }

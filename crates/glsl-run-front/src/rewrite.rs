@@ -132,8 +132,7 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                                     self.p.ident(&d.name, d.span);
                                     self.p.out.t(";", d.span);
                                     self.p.out.nl();
-                                    let private =
-                                        if legacy::needs_rename(&d.name, self.p.src.version.number) { format!("{}_", d.name) } else { d.name.to_string() };
+                                    let private = if legacy::needs_rename(&d.name, self.p.src.lang()) { format!("{}_", d.name) } else { d.name.to_string() };
                                     let mut columns = Vec::new();
                                     for c in 0..cols {
                                         let io = format!("{}_glsl_run_col{c}", d.name);
@@ -210,8 +209,7 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                                 self.p.out.t(";", d.span);
                                 self.p.out.nl();
                                 let mut loc = v.location;
-                                let private =
-                                    if legacy::needs_rename(&d.name, self.p.src.version.number) { format!("{}_", d.name) } else { d.name.to_string() };
+                                let private = if legacy::needs_rename(&d.name, self.p.src.lang()) { format!("{}_", d.name) } else { d.name.to_string() };
                                 self.leaf_varyings(v, None, &private, &format!("{}_glsl_run", d.name), &d.ty.clone(), &mut loc, dir, d.span);
                                 continue;
                             }
@@ -345,7 +343,7 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
         self.decl_dims(d);
         self.p.out.t(";", d.span);
         self.p.out.nl();
-        let private = if legacy::needs_rename(&d.name, self.p.src.version.number) { format!("{}_", d.name) } else { d.name.to_string() };
+        let private = if legacy::needs_rename(&d.name, self.p.src.lang()) { format!("{}_", d.name) } else { d.name.to_string() };
         let wide = format!("{}_glsl_run_wide", d.name);
         let array = matches!(d.ty, GlType::Array(..));
         self.layout_location(location, d.span);
@@ -572,7 +570,7 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
             self.p.out.ts("vec2 glsl_run_nf = vec2 ( 0.0 ) ;", span);
             for o in self.p.plan.outputs.iter().filter(|o| o.name != NONFINITE_OUTPUT) {
                 let Some((comps, elems)) = crate::types::output_components(&o.ty) else { continue };
-                let base = if o.builtin || !legacy::needs_rename(&o.name, self.p.src.version.number) { o.name.to_string() } else { format!("{}_", o.name) };
+                let base = if o.builtin || !legacy::needs_rename(&o.name, self.p.src.lang()) { o.name.to_string() } else { format!("{}_", o.name) };
                 for e in 0..elems {
                     let var = if matches!(o.ty, GlType::Array(..)) { format!("{base} [ {e} ]") } else { base.clone() };
                     for c in 0..comps {
@@ -782,7 +780,6 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
     fn packed_varyings(&mut self) {
         let stage = self.p.src.stage;
         let dir = if stage == Stage::Vertex { "out" } else { "in" };
-        let version = self.p.src.version.number;
         let slots = self.p.plan.packed.clone();
         for slot in &slots {
             let Some(first) = slot.parts.first().and_then(|p| self.p.plan.varyings.get(p.varying)) else { continue };
@@ -808,7 +805,7 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
             for part in &slot.parts {
                 let Some(v) = self.p.plan.varyings.get(part.varying) else { continue };
                 let name = if stage == Stage::Vertex { v.name.as_str() } else { v.fs_name.as_str() };
-                let base = if legacy::needs_rename(name, version) { format!("{name}_") } else { name.to_string() };
+                let base = if legacy::needs_rename(name, self.p.src.lang()) { format!("{name}_") } else { name.to_string() };
                 let private = match part.element {
                     Some(k) => format!("{base} [ {k} ]"),
                     None => base,

@@ -43,6 +43,26 @@ pub struct SamplerType {
     pub multisampled: bool,
 }
 
+/// The language whose rules apply: the `#version`, and whether doubles exist (GLSL 4.00, or
+/// `GL_ARB_gpu_shader_fp64` enabled, which adds them and their conversions to earlier versions).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Lang {
+    pub version: u32,
+    pub doubles: bool,
+}
+
+impl Lang {
+    pub fn new(version: u32, extensions: &[&str]) -> Lang {
+        Lang { version, doubles: version >= 400 || extensions.contains(&"GL_ARB_gpu_shader_fp64") }
+    }
+
+    /// A version's language with no extension.
+    #[cfg(test)]
+    pub fn plain(version: u32) -> Lang {
+        Lang::new(version, &[])
+    }
+}
+
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub enum GlType {
     Void,
@@ -97,6 +117,11 @@ impl GlType {
 
     /// Whether `k` is a type keyword in GLSL `version` (a type keyword of a later version is an
     /// identifier before it: `float mat4x2;` is a variable in GLSL 1.10, `uint` a name in 1.20).
+    /// [`GlType::is_type_keyword`] in `lang`: the double types also where an extension adds them.
+    pub(crate) fn is_type_keyword_in(k: &str, lang: Lang) -> bool {
+        GlType::is_type_keyword(k, lang.version) || lang.doubles && GlType::from_keyword(k).is_some_and(|t| t.scalar() == Some(Scalar::Double))
+    }
+
     pub fn is_type_keyword(k: &str, version: u32) -> bool {
         if let Some(t) = GlType::from_keyword(k) {
             return match t {
@@ -427,7 +452,9 @@ impl StructDef {
         StructDef {
             name,
             members,
-            std140: (round_up(align, 16), round_up(off, 16)),
+            // Aligned as its widest member rounded up to a vec4, and padded to that (a struct
+            // holding a `dvec4` aligns to 32).
+            std140: (round_up(align, 16), round_up(off, round_up(align, 16))),
             natural: (nalign, round_up(noff, nalign)),
             components,
             slots,
@@ -484,15 +511,25 @@ fn round_up(x: u32, a: u32) -> u32 {
 /// placing it. Doubles are not supported in uniforms (see `check_uniform_type`).
 pub fn std140_align_size(ty: &GlType, structs: &Structs) -> (u32, u32) {
     match ty {
+        // Doubles take twice the room of floats (std140's rule 1-3 with N = 8 bytes).
+        GlType::Scalar(Scalar::Double) => (8, 8),
+        GlType::Vector(Scalar::Double, 2) => (16, 16),
+        GlType::Vector(Scalar::Double, 3) => (32, 24),
+        GlType::Vector(Scalar::Double, _) => (32, 32),
         GlType::Scalar(_) => (4, 4),
         GlType::Vector(_, 2) => (8, 8),
         GlType::Vector(_, 3) => (16, 12),
         GlType::Vector(_, _) => (16, 16),
+        // Columns are arrays of vectors: stride their size rounded up to 16 (rule 5).
+        GlType::Matrix { cols, rows, double: true } => {
+            let (a, _) = std140_align_size(&GlType::Vector(Scalar::Double, *rows), structs);
+            (a, a * u32::from(*cols))
+        }
         GlType::Matrix { cols, .. } => (16, 16 * u32::from(*cols)),
         GlType::Array(e, n) => {
             let (a, s) = std140_align_size(e, structs);
             let stride = round_up(round_up(s, a), 16);
-            (16, stride.saturating_mul(*n))
+            (round_up(a, 16), stride.saturating_mul(*n))
         }
         GlType::Struct(name) => structs.get(name).map_or((16, 0), |def| def.std140),
         GlType::Void | GlType::Sampler(_) => (4, 0),
@@ -547,7 +584,7 @@ pub fn std140_place(ty: &GlType, structs: &Structs, cursor: &mut u32) -> Layout 
                 .map_or_else(Vec::new, |d| d.members.iter().filter(|m| !m.ty.is_sampler()).map(|m| std140_place(&m.ty, structs, &mut c)).collect());
             Layout::Struct { offset, size, members }
         }
-        GlType::Matrix { .. } => Layout::Leaf { offset, size, matrix_stride: 16 },
+        GlType::Matrix { cols, .. } => Layout::Leaf { offset, size, matrix_stride: size / u32::from((*cols).max(1)) },
         _ => Layout::Leaf { offset, size, matrix_stride: 0 },
     };
     *cursor = offset.saturating_add(size);

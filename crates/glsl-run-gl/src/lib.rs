@@ -34,6 +34,58 @@ struct Ctx {
     context: khronos_egl::Context,
     gl: glow::Context,
     legacy: Option<Legacy>,
+    doubles: Option<Doubles>,
+}
+
+type UniformDvFn = unsafe extern "system" fn(i32, i32, *const f64);
+type UniformMatrixDvFn = unsafe extern "system" fn(i32, i32, u8, *const f64);
+
+/// `glUniform{1,2,3,4}dv` and `glUniformMatrix*dv` for `double` uniforms (GL 4.0; glow does not
+/// load them). The matrices by (columns, rows).
+#[derive(Clone, Copy)]
+struct Doubles {
+    vector: [UniformDvFn; 4],
+    matrix: [((usize, usize), UniformMatrixDvFn); 9],
+}
+
+fn load_doubles(egl: &Egl) -> Option<Doubles> {
+    let f = |name: &str| egl.get_proc_address(name);
+    let v = |name: &str| f(name).map(|p| unsafe { std::mem::transmute::<extern "system" fn(), UniformDvFn>(p) });
+    let m = |name: &str| f(name).map(|p| unsafe { std::mem::transmute::<extern "system" fn(), UniformMatrixDvFn>(p) });
+    Some(Doubles {
+        vector: [v("glUniform1dv")?, v("glUniform2dv")?, v("glUniform3dv")?, v("glUniform4dv")?],
+        matrix: [
+            ((2, 2), m("glUniformMatrix2dv")?),
+            ((3, 3), m("glUniformMatrix3dv")?),
+            ((4, 4), m("glUniformMatrix4dv")?),
+            ((2, 3), m("glUniformMatrix2x3dv")?),
+            ((2, 4), m("glUniformMatrix2x4dv")?),
+            ((3, 2), m("glUniformMatrix3x2dv")?),
+            ((3, 4), m("glUniformMatrix3x4dv")?),
+            ((4, 2), m("glUniformMatrix4x2dv")?),
+            ((4, 3), m("glUniformMatrix4x3dv")?),
+        ],
+    })
+}
+
+/// (columns, rows) of a `double` type: a scalar or vector of `n` components is (1, n).
+fn double_shape(ty: u32) -> Option<(usize, usize)> {
+    Some(match ty {
+        glow::DOUBLE => (1, 1),
+        glow::DOUBLE_VEC2 => (1, 2),
+        glow::DOUBLE_VEC3 => (1, 3),
+        glow::DOUBLE_VEC4 => (1, 4),
+        glow::DOUBLE_MAT2 => (2, 2),
+        glow::DOUBLE_MAT3 => (3, 3),
+        glow::DOUBLE_MAT4 => (4, 4),
+        glow::DOUBLE_MAT2x3 => (2, 3),
+        glow::DOUBLE_MAT2x4 => (2, 4),
+        glow::DOUBLE_MAT3x2 => (3, 2),
+        glow::DOUBLE_MAT3x4 => (3, 4),
+        glow::DOUBLE_MAT4x2 => (4, 2),
+        glow::DOUBLE_MAT4x3 => (4, 3),
+        _ => return None,
+    })
 }
 
 type PointerFn = unsafe extern "system" fn(i32, u32, i32, *const std::ffi::c_void);
@@ -142,7 +194,8 @@ impl Gl {
                     let gl =
                         unsafe { glow::Context::from_loader_function(|s| egl.get_proc_address(s).map_or(std::ptr::null(), |f| f as *const std::ffi::c_void)) };
                     let legacy = if compat { load_legacy(&self.egl) } else { None };
-                    return Ok(Ctx { context, gl, legacy });
+                    let doubles = load_doubles(&self.egl);
+                    return Ok(Ctx { context, gl, legacy, doubles });
                 }
                 Err(e) => last = e.to_string(),
             }
@@ -168,6 +221,14 @@ impl Gl {
         self.egl.make_current(self.display, None, None, Some(ctx.context)).map_err(|e| GlError::Call(format!("eglMakeCurrent: {e}")))?;
         self.current = Some(compat);
         Ok(())
+    }
+
+    fn doubles(&self) -> Option<Doubles> {
+        match self.current {
+            Some(true) => self.compat.as_ref().and_then(|c| c.doubles),
+            Some(false) => self.core.as_ref().and_then(|c| c.doubles),
+            None => None,
+        }
     }
 
     fn legacy(&self) -> Option<Legacy> {
@@ -268,6 +329,9 @@ pub struct GlTexture {
 }
 
 fn components(ty: u32) -> usize {
+    if let Some((c, r)) = double_shape(ty) {
+        return c * r;
+    }
     match ty {
         glow::FLOAT | glow::INT | glow::UNSIGNED_INT | glow::BOOL => 1,
         glow::FLOAT_VEC2 | glow::INT_VEC2 | glow::UNSIGNED_INT_VEC2 | glow::BOOL_VEC2 => 2,
@@ -557,11 +621,12 @@ impl Gl {
     pub fn prepare(&mut self, p: &GlProgram, input: &VertexInput, values: &[(String, UniformValue)]) -> Result<GlDraw, GlError> {
         self.make_current(p.compat)?;
         let legacy = self.legacy();
+        let doubles = self.doubles();
         let gl = self.ctx();
         unsafe {
             gl.use_program(Some(p.program));
             for (name, v) in values {
-                set_uniform(gl, p, name, v);
+                set_uniform(gl, doubles, p, name, v);
             }
             // The legacy matrix built-ins (`gl_ModelViewMatrix`, `gl_NormalMatrix`, `ftransform()`,
             // ...) are the fixed-function matrix stacks: their tops (identity if not given).
@@ -827,7 +892,7 @@ fn lookup<'p>(p: &'p GlProgram, name: &str) -> Option<(&'p ActiveUniform, i32)> 
     p.uniforms.get(&format!("{base}[0]")).map(|u| (u, i))
 }
 
-unsafe fn set_uniform(gl: &glow::Context, p: &GlProgram, name: &str, v: &UniformValue) {
+unsafe fn set_uniform(gl: &glow::Context, doubles: Option<Doubles>, p: &GlProgram, name: &str, v: &UniformValue) {
     let Some((u, first)) = lookup(p, name) else { return };
     let per = components(u.ty);
     let count = (v.len() / per).min((u.size - first).max(0) as usize);
@@ -844,6 +909,19 @@ unsafe fn set_uniform(gl: &glow::Context, p: &GlProgram, name: &str, v: &Uniform
         u.location
     };
     let n = count * per;
+    if let Some((cols, rows)) = double_shape(u.ty) {
+        let d: Vec<f64> = (0..n).map(|i| v.f64_at(i)).collect();
+        let Some(fns) = doubles else { return };
+        let at = loc.0 as i32;
+        unsafe {
+            if cols == 1 {
+                (fns.vector[rows - 1])(at, count as i32, d.as_ptr());
+            } else if let Some((_, f)) = fns.matrix.iter().find(|(shape, _)| *shape == (cols, rows)) {
+                f(at, count as i32, 0, d.as_ptr());
+            }
+        }
+        return;
+    }
     let f: Vec<f32> = (0..n).map(|i| v.f32_at(i)).collect();
     let i: Vec<i32> = (0..n).map(|k| if matches!(v, UniformValue::Bool(_)) { i32::from(v.truthy(k)) } else { v.i32_at(k) }).collect();
     let u32s: Vec<u32> = (0..n).map(|k| v.u32_at(k)).collect();
@@ -888,6 +966,18 @@ unsafe fn set_uniform(gl: &glow::Context, p: &GlProgram, name: &str, v: &Uniform
 fn write_block(bytes: &mut [u8], off: i32, astride: i32, mstride: i32, ty: u32, v: &UniformValue) {
     let per = components(ty);
     let elems = v.len() / per.max(1);
+    if let Some((cols, rows)) = double_shape(ty) {
+        for e in 0..elems {
+            let base = off as usize + e * astride.max(0) as usize;
+            for c in 0..per {
+                let at = if cols > 1 { base + (c / rows) * mstride as usize + (c % rows) * 8 } else { base + c * 8 };
+                if let Some(d) = bytes.get_mut(at..at + 8) {
+                    d.copy_from_slice(&v.f64_at(e * per + c).to_le_bytes());
+                }
+            }
+        }
+        return;
+    }
     for e in 0..elems {
         let base = off as usize + e * astride.max(0) as usize;
         for c in 0..per {

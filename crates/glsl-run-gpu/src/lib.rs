@@ -168,7 +168,7 @@ impl Gpu {
         // gl_PrimitiveID in a fragment shader (WGSL's `primitive_index`) where the adapter has it
         // (Vulkan: the geometry-shader feature); elsewhere wgpu refuses such a shader by name.
         // Vertex-stage storage writes: the NaN/infinity check of vertex shaders.
-        let optional_features = wgpu::Features::PRIMITIVE_INDEX | wgpu::Features::VERTEX_WRITABLE_STORAGE;
+        let optional_features = wgpu::Features::PRIMITIVE_INDEX | wgpu::Features::VERTEX_WRITABLE_STORAGE | wgpu::Features::SHADER_F64;
         let desc = wgpu::DeviceDescriptor {
             label: Some("glsl-run"),
             required_features: adapter.features() & optional_features,
@@ -184,6 +184,11 @@ impl Gpu {
         let device = Serialised::new(device, queue, info.backend == "gl");
         let fallbacks = texture::Fallbacks::new(&device.hold());
         Ok(Gpu { device, info, fallbacks })
+    }
+
+    /// Whether the device computes with 64-bit floats (GLSL's `double`: wgpu's SHADER_F64).
+    pub fn has_doubles(&self) -> bool {
+        self.device.hold().device().features().contains(wgpu::Features::SHADER_F64)
     }
 
     /// The device's limits.

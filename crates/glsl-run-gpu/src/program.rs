@@ -108,6 +108,12 @@ impl Program {
     pub fn new(gpu: &Gpu, t: &Translation) -> Result<Program, GpuError> {
         let vs_out = t.stage(Stage::Vertex).ok_or_else(|| GpuError::Input("the program has no vertex shader".into()))?;
         let fs = t.stage(Stage::Fragment).map(|f| f.wgsl.as_str());
+        if t.stages.iter().any(|s| s.uses_double()) && !gpu.has_doubles() {
+            return Err(GpuError::Input(format!(
+                "the program computes with `double`, and this adapter ({} on {}) has no 64-bit floats (wgpu's SHADER_F64): Vulkan drivers such as lavapipe have them (`--backend vulkan`)",
+                gpu.info.name, gpu.info.backend
+            )));
+        }
         Program::from_wgsl(gpu, &vs_out.wgsl, fs, t.reflection.clone())
     }
 

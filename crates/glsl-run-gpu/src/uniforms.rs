@@ -72,7 +72,7 @@ fn element_components(u: &Uniform) -> usize {
 }
 
 fn matrix_shape(u: &Uniform) -> Option<(usize, usize)> {
-    let rest = u.gl_type.strip_prefix("mat")?;
+    let rest = u.gl_type.strip_prefix("mat").or_else(|| u.gl_type.strip_prefix("dmat"))?;
     Some(match rest.split_once('x') {
         Some((c, r)) => (c.parse().ok()?, r.parse().ok()?),
         None => {
@@ -105,8 +105,9 @@ impl Uniforms {
             if let Some(d) = &un.default {
                 let mut flat = Vec::new();
                 flatten_json(d, &mut flat);
-                let v = UniformValue::Float(flat.clone());
+                let v = UniformValue::Float(flat.iter().map(|f| *f as f32).collect());
                 let v = match un.storage.as_ref() {
+                    "f64" => UniformValue::Double(flat.clone()),
                     "i32" => UniformValue::Int(flat.iter().map(|f| *f as i32).collect()),
                     "u32" if un.gl_type.starts_with('b') => UniformValue::Bool(flat.iter().map(|f| *f != 0.0).collect()),
                     "u32" => UniformValue::Uint(flat.iter().map(|f| *f as u32).collect()),
@@ -181,21 +182,24 @@ impl Uniforms {
             for e in 0..n / per {
                 let base = loc.offset as usize + (first as usize + e) * u.array_stride as usize;
                 for c in 0..per {
+                    // Doubles are 8 bytes a component, everything else 4.
+                    let width = if u.storage == "f64" { 8 } else { 4 };
                     let off = match shape {
-                        Some((_, rows)) => base + (c / rows) * u.matrix_stride as usize + (c % rows) * 4,
-                        None => base + c * 4,
+                        Some((_, rows)) => base + (c / rows) * u.matrix_stride as usize + (c % rows) * width,
+                        None => base + c * width,
                     };
                     let i = e * per + c;
-                    let bytes = if is_bool {
-                        u32::from(value.truthy(i)).to_le_bytes()
+                    let bytes: Vec<u8> = if is_bool {
+                        u32::from(value.truthy(i)).to_le_bytes().to_vec()
                     } else {
                         match u.storage.as_ref() {
-                            "i32" => value.i32_at(i).to_le_bytes(),
-                            "u32" => value.u32_at(i).to_le_bytes(),
-                            _ => value.f32_at(i).to_le_bytes(),
+                            "i32" => value.i32_at(i).to_le_bytes().to_vec(),
+                            "u32" => value.u32_at(i).to_le_bytes().to_vec(),
+                            "f64" => value.f64_at(i).to_le_bytes().to_vec(),
+                            _ => value.f32_at(i).to_le_bytes().to_vec(),
                         }
                     };
-                    if let Some(dst) = buf.bytes.get_mut(off..off + 4) {
+                    if let Some(dst) = buf.bytes.get_mut(off..off + bytes.len()) {
                         dst.copy_from_slice(&bytes);
                     }
                 }
@@ -210,9 +214,9 @@ impl Uniforms {
     }
 }
 
-fn flatten_json(v: &serde_json_value::Value, out: &mut Vec<f32>) {
+fn flatten_json(v: &serde_json_value::Value, out: &mut Vec<f64>) {
     match v {
-        serde_json_value::Value::Number(n) => out.push(n.as_f64().unwrap_or(0.0) as f32),
+        serde_json_value::Value::Number(n) => out.push(n.as_f64().unwrap_or(0.0)),
         serde_json_value::Value::Bool(b) => out.push(if *b { 1.0 } else { 0.0 }),
         serde_json_value::Value::Array(a) => a.iter().for_each(|x| flatten_json(x, out)),
         _ => {}

@@ -7,6 +7,8 @@
 #[derive(Clone, Debug, PartialEq)]
 pub enum UniformValue {
     Float(Vec<f32>),
+    /// `double`s (GLSL 4.00), kept at full precision.
+    Double(Vec<f64>),
     Int(Vec<i32>),
     Uint(Vec<u32>),
     Bool(Vec<bool>),
@@ -16,6 +18,7 @@ impl UniformValue {
     pub fn len(&self) -> usize {
         match self {
             UniformValue::Float(v) => v.len(),
+            UniformValue::Double(v) => v.len(),
             UniformValue::Int(v) => v.len(),
             UniformValue::Uint(v) => v.len(),
             UniformValue::Bool(v) => v.len(),
@@ -27,14 +30,25 @@ impl UniformValue {
     pub fn f32_at(&self, i: usize) -> f32 {
         match self {
             UniformValue::Float(v) => v[i],
+            UniformValue::Double(v) => v[i] as f32,
             UniformValue::Int(v) => v[i] as f32,
             UniformValue::Uint(v) => v[i] as f32,
             UniformValue::Bool(v) => f32::from(u8::from(v[i])),
         }
     }
+    pub fn f64_at(&self, i: usize) -> f64 {
+        match self {
+            UniformValue::Float(v) => f64::from(v[i]),
+            UniformValue::Double(v) => v[i],
+            UniformValue::Int(v) => f64::from(v[i]),
+            UniformValue::Uint(v) => f64::from(v[i]),
+            UniformValue::Bool(v) => f64::from(u8::from(v[i])),
+        }
+    }
     pub fn i32_at(&self, i: usize) -> i32 {
         match self {
             UniformValue::Float(v) => v[i] as i32,
+            UniformValue::Double(v) => v[i] as i32,
             UniformValue::Int(v) => v[i],
             UniformValue::Uint(v) => v[i] as i32,
             UniformValue::Bool(v) => i32::from(v[i]),
@@ -43,6 +57,7 @@ impl UniformValue {
     pub fn u32_at(&self, i: usize) -> u32 {
         match self {
             UniformValue::Float(v) => v[i] as u32,
+            UniformValue::Double(v) => v[i] as u32,
             UniformValue::Int(v) => v[i] as u32,
             UniformValue::Uint(v) => v[i],
             UniformValue::Bool(v) => u32::from(v[i]),
@@ -51,6 +66,7 @@ impl UniformValue {
     pub fn truthy(&self, i: usize) -> bool {
         match self {
             UniformValue::Float(v) => v[i] != 0.0,
+            UniformValue::Double(v) => v[i] != 0.0,
             UniformValue::Int(v) => v[i] != 0,
             UniformValue::Uint(v) => v[i] != 0,
             UniformValue::Bool(v) => v[i],

@@ -228,6 +228,10 @@ fn requirements(lines: &[Line], limits: &Limits) -> Result<Requirements, Stop> {
                     if EXTENSIONS.contains(&neg) {
                         return Err(skip(format!("requires that {neg} be absent")));
                     }
+                } else if *ext == "GL_ARB_gpu_shader_fp64" {
+                    if !limits.doubles {
+                        return Err(skip(format!("requires extension {ext}: this device has no 64-bit floats (wgpu's SHADER_F64)")));
+                    }
                 } else if !EXTENSIONS.contains(ext) {
                     return Err(skip(format!("requires extension {ext}")));
                 }
@@ -374,7 +378,7 @@ fn vertex_data(lines: &[Line]) -> Result<Option<Columns>, String> {
 
 /// Values a `uniform` command of this type takes.
 fn components_of(ty: &str) -> usize {
-    let base = ty.strip_prefix(['i', 'u']).filter(|r| r.starts_with("vec")).unwrap_or(ty);
+    let base = ty.strip_prefix(['i', 'u', 'd']).filter(|r| r.starts_with("vec") || r.starts_with("mat")).unwrap_or(ty);
     match base {
         "vec2" => 2,
         "vec3" => 3,
@@ -578,6 +582,7 @@ impl Api for GlApi<'_> {
 fn leading(value: &UniformValue, n: usize) -> UniformValue {
     match value {
         UniformValue::Float(v) => UniformValue::Float(v.iter().copied().take(n).collect()),
+        UniformValue::Double(v) => UniformValue::Double(v.iter().copied().take(n).collect()),
         UniformValue::Int(v) => UniformValue::Int(v.iter().copied().take(n).collect()),
         UniformValue::Uint(v) => UniformValue::Uint(v.iter().copied().take(n).collect()),
         UniformValue::Bool(v) => UniformValue::Bool(v.iter().copied().take(n).collect()),
@@ -716,7 +721,13 @@ impl Runner<'_> {
                 v.resize(want, 0);
                 (UniformValue::Uint(v), got)
             }
-            t if t.starts_with('d') => return Err(Stop::Skip(format!("line {line}: double-precision uniform ({t}): WebGPU has no f64"))),
+            "double" | "dvec2" | "dvec3" | "dvec4" | "dmat2" | "dmat3" | "dmat4" | "dmat2x2" | "dmat2x3" | "dmat2x4" | "dmat3x2" | "dmat3x3" | "dmat3x4"
+            | "dmat4x2" | "dmat4x3" | "dmat4x4" => {
+                let (mut v, _) = scan::parse_doubles(text, want);
+                let got = v.len();
+                v.resize(want, 0.0);
+                (UniformValue::Double(v), got)
+            }
             t => return Err(Stop::Skip(format!("line {line}: unsupported uniform type `{t}`"))),
         };
         if got == 0 {
@@ -1236,7 +1247,8 @@ pub fn run_text_with(gpu: &Gpu, name: &str, text: &str, shaders: &Shaders) -> Fi
 /// limits are answered with OpenGL 3.3's minimums (the driver's own are not queried).
 pub fn run_text_gl(gl: &mut glsl_run_gl::Gl, name: &str, text: &str) -> FileResult {
     let shaders = Shaders::default();
-    let c = match check(name, text, &shaders, &Limits::gl_3_3_minimums()) {
+    // GL 4.0 made doubles core, and the OpenGL this compares with is 4.5 (llvmpipe).
+    let c = match check(name, text, &shaders, &Limits::gl_3_3_minimums().with_doubles(true)) {
         Ok(c) => c,
         Err(r) => return *r,
     };
@@ -1524,7 +1536,9 @@ mod tests {
             ("texture rgbw 1D 0", "SKIP"),
             ("texture rgbw 0 (8, 8) GL_RGBA16F", "SKIP"),
             ("texture rgbw 0 (8, 8) GL_RGBA8", "PASS"),
-            ("uniform dvec2 d 1 2", "SKIP"),
+            // Doubles (GLSL 4.00) are read at full precision, as `parse_doubles` does.
+            ("uniform dvec2 d 1 2", "PASS"),
+            ("uniform double d 0x3ff0000000000000", "PASS"),
             ("uniform bool b 1", "SKIP"),
             ("draw rect", "FAIL"),
             ("draw rect ortho", "FAIL"),

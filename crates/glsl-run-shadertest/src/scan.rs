@@ -272,6 +272,27 @@ pub fn parse_floats(s: &str, n: usize) -> (Vec<f32>, &str) {
     read_up_to(s, n, strtof_hex)
 }
 
+/// piglit's `strtod_hex`: a double, or `0x...` read as the 64 bits of one.
+pub fn strtod_hex(s: &str) -> Option<(f64, usize)> {
+    let b = s.as_bytes();
+    let mut at = 0;
+    while matches!(b.get(at), Some(b' ' | b'\t')) {
+        at += 1;
+    }
+    let rest = &s[at..];
+    if rest.starts_with("0x") {
+        let (bits, used) = strtoull(rest, 16)?;
+        return Some((f64::from_bits(bits), at + used));
+    }
+    let (v, used) = strtod(rest)?;
+    Some((v, at + used))
+}
+
+/// piglit's `parse_doubles`: up to `n` doubles (`strtod_hex`), as [`parse_floats`].
+pub fn parse_doubles(s: &str, n: usize) -> (Vec<f64>, &str) {
+    read_up_to(s, n, strtod_hex)
+}
+
 /// piglit's `parse_ints`: up to `n` integers read by `strtoll` in base 0 (`0x1f`, `017` octal,
 /// `-3`), each stored into a C `int` (its low 32 bits, as every C compiler piglit runs on does).
 pub fn parse_ints(s: &str, n: usize) -> (Vec<i32>, &str) {

@@ -164,6 +164,8 @@ pub(crate) struct Checker<'s, 'a, 'd> {
     parsed: &'s Parsed,
     stage: Stage,
     version: u32,
+    /// The version's rules with the extensions that change them (doubles).
+    lang: ops::Lang,
     compat: bool,
     /// `GL_ARB_shader_bit_encoding` is enabled: its functions before GLSL 3.30.
     bit_encoding: bool,
@@ -251,6 +253,7 @@ pub(crate) fn check<'a>(toks: &[Tok<'a>], parsed: &Parsed, dialect: &Dialect<'_>
         parsed,
         stage,
         version,
+        lang: ops::Lang::new(version, extensions),
         compat,
         bit_encoding: extensions.contains(&"GL_ARB_shader_bit_encoding"),
         extensions,
@@ -1092,7 +1095,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
 
     /// Reports a value of type `got` that does not convert to `want`.
     fn convert_to(&mut self, e: ExprId, got: &GlType, want: &GlType, what: &str) -> bool {
-        if ops::converts(got, want, self.version) {
+        if ops::converts(got, want, self.lang) {
             return true;
         }
         let hint = if got.scalar() == Some(Scalar::Int) && want.scalar() == Some(Scalar::Float) && self.version < 120 {
@@ -1129,8 +1132,8 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 self.set(e, Some(GlType::Scalar(if unsigned { Scalar::Uint } else { Scalar::Int })), Ref::None)
             }
             ExprKind::Float { double, value } => {
-                if double && self.version < 400 {
-                    self.error(ex.span, "the `lf` suffix needs GLSL 4.00", "double literal");
+                if double && !self.lang.doubles {
+                    self.error(ex.span, "the `lf` suffix needs GLSL 4.00 (or `#extension GL_ARB_gpu_shader_fp64 : enable`)", "double literal");
                 }
                 // The literal's own token (its range includes parentheses around it).
                 if let Some(t) = self.toks.get(ex.toks.0 as usize..ex.toks.1 as usize).and_then(|ts| ts.iter().find(|t| t.kind == crate::lex::Kind::Float))
@@ -1152,7 +1155,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 if op.is_step() {
                     self.lvalue(a, &format!("`{}`", op.text()));
                 }
-                match ops::unary(op, &t, self.version) {
+                match ops::unary(op, &t, self.lang) {
                     Ok(r) => self.set(e, Some(r), Ref::None),
                     Err(m) => {
                         self.error(ex.span, m, format!("`{t}`"));
@@ -1164,7 +1167,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 let ta = self.expr(a);
                 let tb = self.expr(b);
                 let (ta, tb) = (ta?, tb?);
-                match ops::binary(op, &ta, &tb, self.version) {
+                match ops::binary(op, &ta, &tb, self.lang) {
                     Ok(r) => {
                         let r = self.set(e, Some(r), Ref::None);
                         // `1.0 / 0.0`.
@@ -1191,8 +1194,8 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                     None => {
                         self.convert_to(rhs, &tr, &tl, "the assigned value");
                     }
-                    Some(op) => match ops::binary(op, &tl, &tr, self.version) {
-                        Ok(r) if ops::converts(&r, &tl, self.version) => {}
+                    Some(op) => match ops::binary(op, &tl, &tr, self.lang) {
+                        Ok(r) if ops::converts(&r, &tl, self.lang) => {}
                         Ok(r) => self.error(ex.span, format!("`{}=`: `{tl} {} {tr}` is `{r}`, which cannot be stored in `{tl}`", op.text(), op.text()), "here"),
                         Err(m) => self.error(ex.span, m, "here"),
                     },
@@ -1206,9 +1209,9 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 let (ta, tb) = (ta?, tb?);
                 let r = if ta == tb {
                     ta
-                } else if ops::converts(&ta, &tb, self.version) {
+                } else if ops::converts(&ta, &tb, self.lang) {
                     tb
-                } else if ops::converts(&tb, &ta, self.version) {
+                } else if ops::converts(&tb, &ta, self.lang) {
                     ta
                 } else {
                     self.error(ex.span, format!("the two sides of `?:` have types `{ta}` and `{tb}`"), "here");
@@ -1596,7 +1599,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                     return Err(format!("`{name}(...)` takes {} arguments (one per member), {} given", members.len(), tys.len()));
                 }
                 for (k, (m, t)) in members.iter().zip(tys).enumerate() {
-                    if !ops::converts(t, m, self.version) {
+                    if !ops::converts(t, m, self.lang) {
                         return Err(format!("argument {} of `{name}(...)` is a `{t}`, but the member is a `{m}`", k + 1));
                     }
                 }
@@ -1610,7 +1613,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                     return Err(format!("`{target}(...)` takes {n} arguments, {} given", tys.len()));
                 }
                 for (k, t) in tys.iter().enumerate() {
-                    if !ops::converts(t, el, self.version) {
+                    if !ops::converts(t, el, self.lang) {
                         return Err(format!("argument {} of `{target}(...)` is a `{t}`, but the elements are `{el}`", k + 1));
                     }
                 }
@@ -1637,7 +1640,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         {
             let dirs: Vec<Dir> = params.iter().map(|p| dir_of(self.toks, &p.quals)).collect();
             if params.len() == tys.len()
-                && let Some(c) = cost(tys, params.iter().map(|p| &p.ty).zip(dirs.iter().copied()), self.version)
+                && let Some(c) = cost(tys, params.iter().map(|p| &p.ty).zip(dirs.iter().copied()), self.lang)
             {
                 candidates.push((c, ret_ty, Ref::UserCall(item as u32)));
                 arity_ok = true;
@@ -1653,7 +1656,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                     continue;
                 }
                 arity_ok = true;
-                if let Some(cost) = cost(tys, f.params.iter().map(|p| (&p.0, p.1)), self.version) {
+                if let Some(cost) = cost(tys, f.params.iter().map(|p| (&p.0, p.1)), self.lang) {
                     candidates.push((cost, f.ret, Ref::UserCall(f.item as u32)));
                 }
             }
@@ -1669,9 +1672,15 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 }
                 arity_ok = true;
                 let dirs = (0..s.params.len()).map(|k| if s.outs & (1 << k) != 0 { Dir::Out } else { Dir::In });
-                let Some(c) = cost(tys, s.params.iter().zip(dirs), self.version) else { continue };
+                let Some(c) = cost(tys, s.params.iter().zip(dirs), self.lang) else { continue };
                 let since = if self.bit_encoding && matches!(name, "floatBitsToInt" | "floatBitsToUint" | "intBitsToFloat" | "uintBitsToFloat") {
                     130
+                } else if self.lang.doubles
+                    && s.since == 400
+                    && (s.ret.scalar() == Some(Scalar::Double) || s.params.iter().any(|p| p.scalar() == Some(Scalar::Double)))
+                {
+                    // GL_ARB_gpu_shader_fp64 brings the double overloads to GLSL 1.50.
+                    150
                 } else {
                     s.since
                 };
@@ -1718,10 +1727,20 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             self.error(span, format!("the call of `{name}` is ambiguous: more than one overload takes these arguments after conversions"), "ambiguous");
         }
         // GLSL 4.00 section 6.1: a function is a better match than another when no argument
-        // converts worse for it and one converts better (an exact match beats a conversion); the
-        // call is ambiguous unless one is better than every other.
+        // converts worse for it and one converts better (an exact match beats float to double,
+        // which beats int or uint to float, which beats every other conversion); the call is
+        // ambiguous unless one is better than every other.
+        let mut chosen = None;
         if self.version >= 400 && candidates.len() > 1 && best > 0 {
-            let exact = |r: &Ref| -> smallvec::SmallVec<[bool; 4]> {
+            let rank = |a: &GlType, p: &GlType| -> u8 {
+                match (a.scalar(), p.scalar()) {
+                    _ if a == p => 0,
+                    (Some(Scalar::Float), Some(Scalar::Double)) => 1,
+                    (Some(Scalar::Int | Scalar::Uint), Some(Scalar::Float)) => 2,
+                    _ => 3,
+                }
+            };
+            let exact = |r: &Ref| -> smallvec::SmallVec<[u8; 4]> {
                 let params: Vec<&GlType> = match r {
                     Ref::BuiltinCall(s) => s.params.iter().collect(),
                     Ref::UserCall(item) => self
@@ -1732,12 +1751,13 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                         .unwrap_or_default(),
                     _ => Vec::new(),
                 };
-                tys.iter().zip(params).map(|(a, p)| a == p).collect()
+                tys.iter().zip(params).map(|(a, p)| rank(a, p)).collect()
             };
-            let exactness: Vec<smallvec::SmallVec<[bool; 4]>> = candidates.iter().map(|c| exact(&c.2)).collect();
-            let better = |a: &[bool], b: &[bool]| a.iter().zip(b).all(|(x, y)| *x || !*y) && a.iter().zip(b).any(|(x, y)| *x && !*y);
-            let one_best = (0..candidates.len()).any(|i| (0..candidates.len()).all(|j| i == j || better(&exactness[i], &exactness[j])));
-            if !one_best {
+            let exactness: Vec<smallvec::SmallVec<[u8; 4]>> = candidates.iter().map(|c| exact(&c.2)).collect();
+            let better = |a: &[u8], b: &[u8]| a.iter().zip(b).all(|(x, y)| x <= y) && a.iter().zip(b).any(|(x, y)| x < y);
+            let one_best = (0..candidates.len()).find(|&i| (0..candidates.len()).all(|j| i == j || better(&exactness[i], &exactness[j])));
+            chosen = one_best;
+            if one_best.is_none() {
                 let list: Vec<String> = tys.iter().map(|t| t.to_string()).collect();
                 self.error(
                     span,
@@ -1746,7 +1766,9 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 );
             }
         }
-        let Some(&(_, ret, r)) = candidates.iter().find(|c| c.0 == best) else { return self.set(e, None, Ref::None) };
+        let Some(&(_, ret, r)) = chosen.and_then(|i| candidates.get(i)).or_else(|| candidates.iter().find(|c| c.0 == best)) else {
+            return self.set(e, None, Ref::None);
+        };
         let ret = ret.clone();
         let dirs: smallvec::SmallVec<[Dir; 4]> = match r {
             Ref::BuiltinCall(s) => (0..s.params.len()).map(|k| if s.outs & (1 << k) != 0 { Dir::Out } else { Dir::In }).collect(),
@@ -1820,6 +1842,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 "glsl-run translates through naga's GLSL front end, which has no `textureGather`"
             }
             ("textureQueryLod" | "textureQueryLOD", _) => "WGSL has no query of the level of detail a lookup would use",
+            ("packDouble2x32" | "unpackDouble2x32", _) => "naga, which glsl-run translates through, has no 64-bit bit casts",
             (_, Some(GlType::Sampler(st))) if matches!(st.kind, SampleKind::Int | SampleKind::Uint) && filtered_lookup(name) => {
                 "WGSL filters only float textures: read an integer texture with `texelFetch`"
             }
@@ -1898,15 +1921,15 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
 
 /// The cost of calling a signature with these argument types: the number of implicit
 /// conversions (`None`: it does not apply). Out parameters convert the other way.
-fn cost<'t>(args: &[GlType], params: impl Iterator<Item = (&'t GlType, Dir)>, version: u32) -> Option<usize> {
+fn cost<'t>(args: &[GlType], params: impl Iterator<Item = (&'t GlType, Dir)>, lang: ops::Lang) -> Option<usize> {
     let mut n = 0;
     for (a, (p, d)) in args.iter().zip(params) {
         if a == p {
             continue;
         }
         let ok = match d {
-            Dir::In | Dir::ConstIn => ops::converts(a, p, version),
-            Dir::Out => ops::converts(p, a, version),
+            Dir::In | Dir::ConstIn => ops::converts(a, p, lang),
+            Dir::Out => ops::converts(p, a, lang),
             Dir::InOut => false,
         };
         if !ok {

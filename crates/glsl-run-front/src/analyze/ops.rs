@@ -3,11 +3,14 @@
 //! or the reason there is none, in GLSL's words.
 
 use crate::ast::{BinOp, UnOp};
+pub(crate) use crate::types::Lang;
 use crate::types::{GlType, Scalar};
 
-/// Whether a value of type `from` converts implicitly to `to` in GLSL `version`: none in 1.10;
-/// int → float from 1.20; uint → float from 1.30; int → uint and anything → double from 4.00.
-pub(crate) fn converts(from: &GlType, to: &GlType, version: u32) -> bool {
+/// Whether a value of type `from` converts implicitly to `to` in `lang`: none in 1.10; int →
+/// float from 1.20; uint → float from 1.30; int → uint from 4.00; anything → double where
+/// doubles exist.
+pub(crate) fn converts(from: &GlType, to: &GlType, lang: Lang) -> bool {
+    let version = lang.version;
     if from == to {
         return true;
     }
@@ -18,13 +21,13 @@ pub(crate) fn converts(from: &GlType, to: &GlType, version: u32) -> bool {
         (Scalar::Int, Scalar::Float) => true,
         (Scalar::Uint, Scalar::Float) => version >= 130,
         (Scalar::Int, Scalar::Uint) => version >= 400,
-        (Scalar::Int | Scalar::Uint | Scalar::Float, Scalar::Double) => version >= 400,
+        (Scalar::Int | Scalar::Uint | Scalar::Float, Scalar::Double) => lang.doubles,
         _ => false,
     };
     match (from, to) {
         (GlType::Scalar(a), GlType::Scalar(b)) => scalar(*a, *b),
         (GlType::Vector(a, n), GlType::Vector(b, m)) => n == m && scalar(*a, *b),
-        (GlType::Matrix { cols: c1, rows: r1, double: false }, GlType::Matrix { cols: c2, rows: r2, double: true }) => c1 == c2 && r1 == r2 && version >= 400,
+        (GlType::Matrix { cols: c1, rows: r1, double: false }, GlType::Matrix { cols: c2, rows: r2, double: true }) => c1 == c2 && r1 == r2 && lang.doubles,
         _ => false,
     }
 }
@@ -56,22 +59,25 @@ fn integer(s: Scalar) -> bool {
 }
 
 /// The common scalar kind two operands convert to (the one converts to the other's).
-fn common(a: &GlType, b: &GlType, version: u32) -> Option<(GlType, GlType)> {
+fn common(a: &GlType, b: &GlType, lang: Lang) -> Option<(GlType, GlType)> {
     let (sa, sb) = (scalar_of(a)?, scalar_of(b)?);
     if sa == sb {
         return Some((a.clone(), b.clone()));
     }
-    if converts(&with_scalar(a, sa), &with_scalar(a, sb), version) && matches!(a, GlType::Scalar(_) | GlType::Vector(..)) {
+    // A float matrix converts to a double one (GLSL 4.00 section 4.1.10).
+    let convertible =
+        |t: &GlType, to: Scalar| matches!(t, GlType::Scalar(_) | GlType::Vector(..)) || matches!(t, GlType::Matrix { .. }) && to == Scalar::Double;
+    if converts(&with_scalar(a, sa), &with_scalar(a, sb), lang) && convertible(a, sb) {
         return Some((with_scalar(a, sb), b.clone()));
     }
-    if converts(&with_scalar(b, sb), &with_scalar(b, sa), version) && matches!(b, GlType::Scalar(_) | GlType::Vector(..)) {
+    if converts(&with_scalar(b, sb), &with_scalar(b, sa), lang) && convertible(b, sa) {
         return Some((a.clone(), with_scalar(b, sa)));
     }
     // A float matrix with int scalars: the scalars convert.
-    if matches!(a, GlType::Matrix { .. }) && matches!(b, GlType::Scalar(_) | GlType::Vector(..)) && converts(b, &with_scalar(b, sa), version) {
+    if matches!(a, GlType::Matrix { .. }) && matches!(b, GlType::Scalar(_) | GlType::Vector(..)) && converts(b, &with_scalar(b, sa), lang) {
         return Some((a.clone(), with_scalar(b, sa)));
     }
-    if matches!(b, GlType::Matrix { .. }) && matches!(a, GlType::Scalar(_) | GlType::Vector(..)) && converts(a, &with_scalar(a, sb), version) {
+    if matches!(b, GlType::Matrix { .. }) && matches!(a, GlType::Scalar(_) | GlType::Vector(..)) && converts(a, &with_scalar(a, sb), lang) {
         return Some((with_scalar(a, sb), b.clone()));
     }
     None
@@ -83,7 +89,8 @@ fn mismatch(op: BinOp, a: &GlType, b: &GlType) -> String {
 }
 
 /// The result type of `a op b`, and the types the operands take (after implicit conversion).
-pub(crate) fn binary(op: BinOp, a: &GlType, b: &GlType, version: u32) -> Result<GlType, String> {
+pub(crate) fn binary(op: BinOp, a: &GlType, b: &GlType, lang: Lang) -> Result<GlType, String> {
+    let version = lang.version;
     use BinOp::*;
     match op {
         And | Or | Xor => {
@@ -100,7 +107,7 @@ pub(crate) fn binary(op: BinOp, a: &GlType, b: &GlType, version: u32) -> Result<
             if version < 120 && (matches!(a, GlType::Array(..)) || matches!(b, GlType::Array(..))) {
                 return Err(format!("arrays are compared with `{}` from GLSL 1.20 on", op.text()));
             }
-            if a == b || converts(a, b, version) || converts(b, a, version) {
+            if a == b || converts(a, b, lang) || converts(b, a, lang) {
                 return Ok(GlType::Scalar(Scalar::Bool));
             }
             Err(mismatch(op, a, b))
@@ -110,7 +117,7 @@ pub(crate) fn binary(op: BinOp, a: &GlType, b: &GlType, version: u32) -> Result<
             if !ok(a) || !ok(b) {
                 return Err(format!("`{}` compares scalars (use lessThan() and friends for vectors), found `{a}` and `{b}`", op.text()));
             }
-            common(a, b, version).map(|_| GlType::Scalar(Scalar::Bool)).ok_or_else(|| mismatch(op, a, b))
+            common(a, b, lang).map(|_| GlType::Scalar(Scalar::Bool)).ok_or_else(|| mismatch(op, a, b))
         }
         Shl | Shr => {
             if version < 130 {
@@ -135,7 +142,7 @@ pub(crate) fn binary(op: BinOp, a: &GlType, b: &GlType, version: u32) -> Result<
             if !int_shaped(a) || !int_shaped(b) {
                 return Err(format!("`{}` needs integer operands, found `{a}` and `{b}`", op.text()));
             }
-            let (a, b) = common(a, b, version).ok_or_else(|| mismatch(op, a, b))?;
+            let (a, b) = common(a, b, lang).ok_or_else(|| mismatch(op, a, b))?;
             shape(op, &a, &b)
         }
         Add | Sub | Mul | Div => {
@@ -143,7 +150,7 @@ pub(crate) fn binary(op: BinOp, a: &GlType, b: &GlType, version: u32) -> Result<
             if !num(a) || !num(b) {
                 return Err(format!("`{}` needs numbers, found `{a}` and `{b}`", op.text()));
             }
-            let (ca, cb) = common(a, b, version).ok_or_else(|| mismatch(op, a, b))?;
+            let (ca, cb) = common(a, b, lang).ok_or_else(|| mismatch(op, a, b))?;
             shape(op, &ca, &cb)
         }
     }
@@ -200,7 +207,8 @@ fn shape(op: BinOp, a: &GlType, b: &GlType) -> Result<GlType, String> {
 }
 
 /// The result type of a unary operator on `t`.
-pub(crate) fn unary(op: UnOp, t: &GlType, version: u32) -> Result<GlType, String> {
+pub(crate) fn unary(op: UnOp, t: &GlType, lang: Lang) -> Result<GlType, String> {
+    let version = lang.version;
     let s = scalar_of(t);
     match op {
         UnOp::Not => {
@@ -274,29 +282,29 @@ mod tests {
 
     #[test]
     fn conversions_by_version() {
-        assert!(!converts(&t("int"), &t("float"), 110));
-        assert!(converts(&t("int"), &t("float"), 120));
-        assert!(!converts(&t("uint"), &t("float"), 120));
-        assert!(converts(&t("uvec3"), &t("vec3"), 130));
-        assert!(!converts(&t("int"), &t("uint"), 330));
-        assert!(converts(&t("int"), &t("uint"), 400));
-        assert!(!converts(&t("float"), &t("int"), 400));
+        assert!(!converts(&t("int"), &t("float"), Lang::plain(110)));
+        assert!(converts(&t("int"), &t("float"), Lang::plain(120)));
+        assert!(!converts(&t("uint"), &t("float"), Lang::plain(120)));
+        assert!(converts(&t("uvec3"), &t("vec3"), Lang::plain(130)));
+        assert!(!converts(&t("int"), &t("uint"), Lang::plain(330)));
+        assert!(converts(&t("int"), &t("uint"), Lang::plain(400)));
+        assert!(!converts(&t("float"), &t("int"), Lang::plain(400)));
     }
 
     #[test]
     fn operators() {
-        assert_eq!(binary(BinOp::Mul, &t("mat4"), &t("vec4"), 330), Ok(t("vec4")));
-        assert_eq!(binary(BinOp::Mul, &t("vec3"), &t("mat3"), 330), Ok(t("vec3")));
-        assert_eq!(binary(BinOp::Mul, &t("mat2x3"), &t("mat3x2"), 330), Ok(t("mat3")));
-        assert!(binary(BinOp::Mul, &t("mat3"), &t("vec4"), 330).is_err());
-        assert_eq!(binary(BinOp::Add, &t("vec3"), &t("int"), 330), Ok(t("vec3")));
-        assert!(binary(BinOp::Add, &t("vec3"), &t("int"), 110).is_err());
-        assert_eq!(binary(BinOp::Mod, &t("ivec3"), &t("int"), 330), Ok(t("ivec3")));
-        assert!(binary(BinOp::Mod, &t("ivec3"), &t("int"), 120).is_err());
-        assert!(binary(BinOp::Mod, &t("vec3"), &t("float"), 330).is_err());
-        assert_eq!(binary(BinOp::Lt, &t("int"), &t("float"), 330), Ok(t("bool")));
-        assert!(binary(BinOp::Lt, &t("vec2"), &t("vec2"), 330).is_err());
-        assert!(binary(BinOp::Add, &t("vec2"), &t("vec3"), 330).is_err());
+        assert_eq!(binary(BinOp::Mul, &t("mat4"), &t("vec4"), Lang::plain(330)), Ok(t("vec4")));
+        assert_eq!(binary(BinOp::Mul, &t("vec3"), &t("mat3"), Lang::plain(330)), Ok(t("vec3")));
+        assert_eq!(binary(BinOp::Mul, &t("mat2x3"), &t("mat3x2"), Lang::plain(330)), Ok(t("mat3")));
+        assert!(binary(BinOp::Mul, &t("mat3"), &t("vec4"), Lang::plain(330)).is_err());
+        assert_eq!(binary(BinOp::Add, &t("vec3"), &t("int"), Lang::plain(330)), Ok(t("vec3")));
+        assert!(binary(BinOp::Add, &t("vec3"), &t("int"), Lang::plain(110)).is_err());
+        assert_eq!(binary(BinOp::Mod, &t("ivec3"), &t("int"), Lang::plain(330)), Ok(t("ivec3")));
+        assert!(binary(BinOp::Mod, &t("ivec3"), &t("int"), Lang::plain(120)).is_err());
+        assert!(binary(BinOp::Mod, &t("vec3"), &t("float"), Lang::plain(330)).is_err());
+        assert_eq!(binary(BinOp::Lt, &t("int"), &t("float"), Lang::plain(330)), Ok(t("bool")));
+        assert!(binary(BinOp::Lt, &t("vec2"), &t("vec2"), Lang::plain(330)).is_err());
+        assert!(binary(BinOp::Add, &t("vec2"), &t("vec3"), Lang::plain(330)).is_err());
         assert_eq!(swizzle("zyx", 3), Ok(([2, 1, 0, 0], 3)));
         assert!(swizzle("w", 3).is_err());
         assert!(swizzle("xg", 4).is_err());

@@ -13,7 +13,7 @@ use crate::diag::{Diagnostic, FileId};
 use crate::lex::Kind;
 use crate::pp::Tok;
 use crate::source::Span;
-use crate::types::GlType;
+use crate::types::{GlType, Lang};
 
 type PResult<T> = Result<T, (Span, String, String)>;
 
@@ -28,6 +28,8 @@ pub(crate) struct BodyParser<'t, 'a, 'd> {
     pub ast: &'d mut Ast,
     pub file: FileId,
     pub version: u32,
+    /// The version with the extensions that add types (doubles).
+    pub lang: Lang,
     pub diags: &'d mut Vec<Diagnostic>,
     /// Names that are types here (structs), and locals that hide them (`false`), innermost last.
     pub type_names: Vec<(&'a str, bool)>,
@@ -43,8 +45,21 @@ fn is_precision(s: &str) -> bool {
 }
 
 impl<'t, 'a, 'd> BodyParser<'t, 'a, 'd> {
-    pub fn new(toks: &'t [Tok<'a>], ast: &'d mut Ast, file: FileId, version: u32, diags: &'d mut Vec<Diagnostic>, type_names: Vec<(&'a str, bool)>) -> Self {
-        BodyParser { toks, pos: 0, end: toks.len(), ast, file, version, diags, type_names, scopes: Vec::new(), scratch: Vec::new(), errors: 0 }
+    pub fn new(toks: &'t [Tok<'a>], ast: &'d mut Ast, file: FileId, lang: Lang, diags: &'d mut Vec<Diagnostic>, type_names: Vec<(&'a str, bool)>) -> Self {
+        BodyParser {
+            toks,
+            pos: 0,
+            end: toks.len(),
+            ast,
+            file,
+            version: lang.version,
+            lang,
+            diags,
+            type_names,
+            scopes: Vec::new(),
+            scratch: Vec::new(),
+            errors: 0,
+        }
     }
 
     fn peek(&self) -> Option<&'a str> {
@@ -133,7 +148,7 @@ impl<'t, 'a, 'd> BodyParser<'t, 'a, 'd> {
     /// Whether the token at `i` starts a type (a keyword of this version, or a visible struct).
     fn is_type_at(&self, i: usize) -> bool {
         let Some(t) = self.tok(i) else { return false };
-        t.kind == Kind::Ident && (GlType::is_type_keyword(t.text, self.version) || self.is_type_name(t.text))
+        t.kind == Kind::Ident && (GlType::is_type_keyword_in(t.text, self.lang) || self.is_type_name(t.text))
     }
 
     fn report(&mut self, e: (Span, String, String)) {
@@ -484,7 +499,7 @@ impl<'t, 'a, 'd> BodyParser<'t, 'a, 'd> {
             self.pos += 1;
             let s = self.struct_decl(start)?;
             TypeBase::Struct(s)
-        } else if t.kind == Kind::Ident && GlType::is_type_keyword(t.text, self.version) {
+        } else if t.kind == Kind::Ident && GlType::is_type_keyword_in(t.text, self.lang) {
             self.pos += 1;
             TypeBase::Keyword((self.pos - 1) as TokId)
         } else if t.kind == Kind::Ident && self.is_type_name(t.text) {

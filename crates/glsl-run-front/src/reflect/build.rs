@@ -28,10 +28,11 @@ struct Leaf<'t> {
 }
 
 fn basic_size(t: &GlType, layout_size: u32) -> u32 {
+    let width = if t.scalar() == Some(Scalar::Double) { 8 } else { 4 };
     match t {
-        GlType::Scalar(_) => 4,
-        GlType::Vector(_, c) => 4 * u32::from(*c),
-        GlType::Matrix { cols, .. } => 16 * u32::from(*cols),
+        GlType::Scalar(_) => width,
+        GlType::Vector(_, c) => width * u32::from(*c),
+        GlType::Matrix { .. } => layout_size,
         _ => layout_size,
     }
 }
@@ -151,6 +152,7 @@ fn storage_of(t: &GlType) -> &'static str {
     match t.scalar() {
         Some(Scalar::Int) => "i32",
         Some(Scalar::Uint | Scalar::Bool) => "u32",
+        Some(Scalar::Double) => "f64",
         _ => "f32",
     }
 }

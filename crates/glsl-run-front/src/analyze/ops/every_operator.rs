@@ -7,7 +7,7 @@ use crate::source::{SourceFile, Stage};
 
 const TYPES: &[&str] = &[
     "float", "vec2", "vec3", "vec4", "int", "ivec2", "ivec3", "ivec4", "uint", "uvec2", "uvec3", "uvec4", "bool", "bvec2", "bvec3", "bvec4", "mat2", "mat3",
-    "mat4", "mat2x3", "mat3x2", "mat2x4", "mat4x3",
+    "mat4", "mat2x3", "mat3x2", "mat2x4", "mat4x3", "double", "dvec2", "dvec3", "dvec4", "dmat2", "dmat3", "dmat2x3",
 ];
 
 const BINARY: &[&str] = &["+", "-", "*", "/", "%", "<<", ">>", "&", "|", "^", "&&", "||", "^^", "<", ">", "<=", ">=", "==", "!="];
@@ -20,6 +20,7 @@ fn value(ty: &str) -> String {
         "uint" => "3u".into(),
         "int" => "3".into(),
         "float" => "1.5".into(),
+        "double" => "1.5lf".into(),
         t => format!("{t}(1)"),
     }
 }

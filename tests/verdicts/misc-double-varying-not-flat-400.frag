@@ -1,0 +1,8 @@
+// A double fragment input must be flat. GLSL 4.00 §4.3.4 "Inputs"
+// mesa: reject: 0:4(1): error: if a fragment input is (or contains) a double, then it must be qualified with 'flat'
+#version 400
+in double x;
+out vec4 colour;
+void main() {
+    colour = vec4(float(x));
+}
