@@ -310,3 +310,156 @@ fn generated_operations_against_mesa() {
         println!("{} × {key}\n    {}", whats.len(), whats.iter().take(12).cloned().collect::<Vec<_>>().join("; "));
     }
 }
+
+/// Every built-in variable and constant of GLSL 1.10–4.10 (and some of later versions or other
+/// stages), read (`NAME;`) and written (`NAME = NAME;`) in each stage and version (core and
+/// compatibility from 1.50), compiled by glsl-run and by live Mesa: prints how many verdicts agree
+/// and the differences, grouped, and any program that failed after glsl-run's own checks (a naga
+/// error reaching the user). A measurement, not a check:
+/// `cargo test -p glsl-run-tests --test verdicts builtin_variables -- --ignored --nocapture`.
+#[test]
+#[ignore = "a measurement against live Mesa over some 7,000 generated programs"]
+fn generated_builtin_variables_against_mesa() {
+    const NAMES: &[&str] = &[
+        "gl_Position",
+        "gl_PointSize",
+        "gl_ClipDistance",
+        "gl_ClipVertex",
+        "gl_VertexID",
+        "gl_InstanceID",
+        "gl_FrontColor",
+        "gl_BackColor",
+        "gl_FrontSecondaryColor",
+        "gl_BackSecondaryColor",
+        "gl_TexCoord",
+        "gl_FogFragCoord",
+        "gl_Vertex",
+        "gl_Normal",
+        "gl_Color",
+        "gl_SecondaryColor",
+        "gl_MultiTexCoord0",
+        "gl_MultiTexCoord7",
+        "gl_FogCoord",
+        "gl_FragCoord",
+        "gl_FrontFacing",
+        "gl_PointCoord",
+        "gl_FragColor",
+        "gl_FragData",
+        "gl_FragDepth",
+        "gl_PrimitiveID",
+        "gl_SampleID",
+        "gl_SamplePosition",
+        "gl_SampleMaskIn",
+        "gl_SampleMask",
+        "gl_ModelViewMatrix",
+        "gl_ProjectionMatrix",
+        "gl_ModelViewProjectionMatrix",
+        "gl_NormalMatrix",
+        "gl_TextureMatrix",
+        "gl_ModelViewMatrixInverse",
+        "gl_ModelViewMatrixTranspose",
+        "gl_ModelViewProjectionMatrixInverseTranspose",
+        "gl_NormalScale",
+        "gl_DepthRange",
+        "gl_LightSource",
+        "gl_LightModel",
+        "gl_FrontMaterial",
+        "gl_Fog",
+        "gl_ClipPlane",
+        "gl_Point",
+        "gl_EyePlaneS",
+        "gl_TextureEnvColor",
+        "gl_FrontLightProduct",
+        "gl_MaxLights",
+        "gl_MaxClipPlanes",
+        "gl_MaxTextureUnits",
+        "gl_MaxTextureCoords",
+        "gl_MaxVertexAttribs",
+        "gl_MaxVertexUniformComponents",
+        "gl_MaxVaryingFloats",
+        "gl_MaxVaryingComponents",
+        "gl_MaxVertexTextureImageUnits",
+        "gl_MaxCombinedTextureImageUnits",
+        "gl_MaxTextureImageUnits",
+        "gl_MaxFragmentUniformComponents",
+        "gl_MaxDrawBuffers",
+        "gl_MaxClipDistances",
+        "gl_MaxVertexOutputComponents",
+        "gl_MaxFragmentInputComponents",
+        "gl_MaxGeometryInputComponents",
+        "gl_MaxProgramTexelOffset",
+        "gl_MinProgramTexelOffset",
+        "gl_MaxVertexUniformVectors",
+        "gl_MaxFragmentUniformVectors",
+        "gl_MaxVaryingVectors",
+        "gl_Layer",
+        "gl_ViewportIndex",
+        "gl_HelperInvocation",
+        "gl_CullDistance",
+        "gl_in",
+        "gl_InvocationID",
+        "gl_PatchVerticesIn",
+        "gl_TessLevelOuter",
+        "gl_NumSamples",
+        "gl_VertexIndex",
+        "gl_BaseVertex",
+        "gl_DrawID",
+    ];
+    let versions: &[&str] = &["110", "120", "130", "140", "150 core", "150 compatibility", "330 core", "330 compatibility", "400 core", "410 core"];
+    let mut gl = gl();
+    let (mut agree, mut total) = (0usize, 0usize);
+    let mut leaks = Vec::new();
+    let mut differ: BTreeMap<String, Vec<String>> = BTreeMap::new();
+    for version in versions {
+        let number: u32 = version[..3].parse().unwrap_or(110);
+        for stage in [Stage::Vertex, Stage::Fragment] {
+            for name in NAMES {
+                for (what, statement) in [("read", format!("{name};")), ("write", format!("{name} = {name};"))] {
+                    let (decl, colour) = match (stage, number >= 130) {
+                        (Stage::Vertex, _) => (String::new(), String::new()),
+                        (Stage::Fragment, true) if *name != "gl_FragColor" && *name != "gl_FragData" => {
+                            ("out vec4 colour;\n".into(), "    colour = vec4(0.0);\n".into())
+                        }
+                        (Stage::Fragment, _) => (String::new(), String::new()),
+                    };
+                    let position = if stage == Stage::Vertex && *name != "gl_Position" { "    gl_Position = vec4(0.0);\n" } else { "" };
+                    let text = format!("#version {version}\n{decl}void main()\n{{\n    {statement}\n{position}{colour}}}\n");
+                    let file = if stage == Stage::Vertex { "v.vert" } else { "f.frag" };
+                    let files = [glsl_run_front::SourceFile::new(file.to_string(), text.clone())];
+                    let ours = translate(&files, &[(stage, 0)]);
+                    if let Err(f) = &ours
+                        && !f.naga_glsl.is_empty()
+                    {
+                        leaks.push(format!("{}\n{text}", f.diagnostics.iter().find(|d| d.is_error()).map_or("", |d| d.message.as_str())));
+                    }
+                    let line = format!("#version {version}\n");
+                    let (vs, fs) = match stage {
+                        Stage::Vertex => (text.clone(), format!("{line}void main() {{}}\n")),
+                        Stage::Fragment => (format!("{line}void main() {{ gl_Position = vec4(0.0); }}\n"), text.clone()),
+                    };
+                    let theirs = gl.program(&vs, &fs).map(|_| ()).map_err(|e| e.to_string());
+                    total += 1;
+                    if ours.is_ok() == theirs.is_ok() {
+                        agree += 1;
+                        continue;
+                    }
+                    let key = match (&ours, &theirs) {
+                        (Ok(_), Err(e)) => format!("glsl-run accepts, Mesa rejects: {}", e.lines().find(|l| l.contains("error")).unwrap_or("").trim()),
+                        (Err(f), _) => {
+                            format!("Mesa accepts, glsl-run rejects: {}", f.diagnostics.iter().find(|d| d.is_error()).map_or("", |d| d.message.as_str()))
+                        }
+                        _ => unreachable!(),
+                    };
+                    differ.entry(key).or_default().push(format!("{version} {stage:?} {what} {name}"));
+                }
+            }
+        }
+    }
+    println!("generated built-in variables: {agree} of {total} verdicts agree with Mesa; {} failed after glsl-run's checks", leaks.len());
+    for (key, whats) in &differ {
+        println!("{} × {key}\n    {}", whats.len(), whats.iter().take(8).cloned().collect::<Vec<_>>().join("; "));
+    }
+    for l in leaks.iter().take(10) {
+        println!("LEAK {l}");
+    }
+}

@@ -285,7 +285,8 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
         let is_legacy = legacy::matrix_type(name).is_some()
             || (s.stage == Stage::Vertex && legacy::attribute_type(name).is_some())
             || legacy::VARYINGS.iter().any(|v| (s.stage == Stage::Vertex && v.0 == name) || (s.stage == Stage::Fragment && v.1 == name))
-            || legacy::IGNORED_VS_OUTPUTS.contains(&name);
+            || legacy::IGNORED_VS_OUTPUTS.contains(&name)
+            || legacy::COMPAT_CONSTANTS.contains(&name);
         if is_legacy && !compat {
             let v = s.version.number;
             let d = Diagnostic::error(format!("`{name}` is not available in GLSL {v} core"))

@@ -598,8 +598,9 @@ const GL_CONSTANTS: [(&str, i64, u32); 41] = [
     ("gl_MaxGeometryTotalOutputComponents", 1024, 150),
     ("gl_MaxGeometryUniformComponents", 1024, 150),
     ("gl_MaxGeometryVaryingComponents", 64, 150),
-    ("gl_MinProgramTexelOffset", -8, 130),
-    ("gl_MaxProgramTexelOffset", 7, 130),
+    // GLSL 4.20's (Mesa declares them from there).
+    ("gl_MinProgramTexelOffset", -8, 420),
+    ("gl_MaxProgramTexelOffset", 7, 420),
     // GL 4.0's and 4.1's minimums.
     ("gl_MaxTessControlInputComponents", 128, 400),
     ("gl_MaxTessControlOutputComponents", 128, 400),

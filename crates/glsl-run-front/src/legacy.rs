@@ -90,6 +90,10 @@ pub(crate) fn unsupported(name: &str) -> Option<&'static str> {
     })
 }
 
+/// Built-in constants of the fixed-function pipeline, which the core profile removed (GLSL 1.40
+/// section 7.4: deprecated in 1.30).
+pub(crate) const COMPAT_CONSTANTS: [&str; 4] = ["gl_MaxLights", "gl_MaxClipPlanes", "gl_MaxTextureUnits", "gl_MaxTextureCoords"];
+
 /// Calls from older GLSL with their modern names: (old, new, wrap in `vec4(vec3(..), 1.0)`).
 pub(crate) fn texture_call(name: &str) -> Option<(&'static str, bool)> {
     Some(match name {

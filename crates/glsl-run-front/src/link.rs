@@ -284,10 +284,19 @@ fn unwritten(stages: &[StageSrc<'_>], live: &[Option<Liveness<'_>>], plan: &Plan
                 if let Some(span) = main_span
                     && !l.written.contains("gl_Position")
                 {
-                    let w = Diagnostic::warning("the vertex shader never writes `gl_Position`")
-                        .at(s.file, span, "no path through `main` writes it")
-                        .note("OpenGL leaves the position undefined: the draw may show nothing");
-                    diags.push(w);
+                    // Before GLSL 1.40 the position must be written: Mesa's linker refuses the
+                    // program (as GLSL 1.30 section 7.1 says "must write"); from 1.40 it is
+                    // undefined.
+                    let d = if s.version.number < 140 {
+                        Diagnostic::error("the vertex shader never writes `gl_Position`")
+                            .at(s.file, span, "no path through `main` writes it")
+                            .note(format!("GLSL {} requires the vertex shader to write it", s.version.number))
+                    } else {
+                        Diagnostic::warning("the vertex shader never writes `gl_Position`")
+                            .at(s.file, span, "no path through `main` writes it")
+                            .note("OpenGL leaves the position undefined: the draw may show nothing")
+                    };
+                    diags.push(d);
                 }
                 for v in plan.varyings.iter().filter(|v| !v.builtin && !v.is_block && v.fs.is_some()) {
                     let Some(side) = &v.vs else { continue };

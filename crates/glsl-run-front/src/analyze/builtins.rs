@@ -637,7 +637,7 @@ pub(crate) fn variable(name: &str, stage: Stage, tex_coords: u32) -> Option<Buil
         (Stage::Vertex, n) if crate::legacy::attribute_type(n).is_some() => var(crate::legacy::attribute_type(n)?, false, 110, true),
         (Stage::Fragment, "gl_FragCoord") => var(v4, false, 110, false),
         (Stage::Fragment, "gl_FrontFacing") => var(GlType::Scalar(Scalar::Bool), false, 110, false),
-        (Stage::Fragment, "gl_PointCoord") => var(GlType::Vector(Scalar::Float, 2), false, 110, false),
+        (Stage::Fragment, "gl_PointCoord") => var(GlType::Vector(Scalar::Float, 2), false, 120, false),
         (Stage::Fragment, "gl_FragColor") => var(v4, true, 110, true),
         (Stage::Fragment, "gl_FragData") => var(arr(v4, 8), true, 110, true),
         (Stage::Fragment, "gl_FragDepth") => var(GlType::FLOAT, true, 110, false),
