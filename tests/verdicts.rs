@@ -463,3 +463,113 @@ fn generated_builtin_variables_against_mesa() {
         println!("LEAK {l}");
     }
 }
+
+/// Globals of every basic type with every storage and interpolation qualifier, in every version
+/// (core and compatibility from 1.50): vertex inputs read, uniforms and constants read in both
+/// stages, and varyings written by the vertex shader and read by the fragment shader with each
+/// pair of qualifiers. Compiled and linked by glsl-run and by live Mesa: prints how many verdicts
+/// agree and the differences, grouped, and any program that failed after glsl-run's own checks.
+/// A measurement, not a check: `cargo test -p glsl-run-tests --test verdicts declarations --
+/// --ignored --nocapture`.
+#[test]
+#[ignore = "a measurement against live Mesa over some 20,000 generated programs"]
+fn generated_declarations_against_mesa() {
+    const TYPES: &[&str] = &[
+        "float", "vec2", "vec3", "vec4", "int", "ivec3", "uint", "uvec2", "bool", "bvec2", "mat2", "mat3", "mat4", "mat2x3", "mat4x2", "double", "dvec3",
+        "dmat2", "float[2]", "vec3[3]", "int[2]", "mat2[2]", "S",
+    ];
+    let versions: &[&str] = &["110", "120", "130", "140", "150 core", "150 compatibility", "330 core", "330 compatibility", "400 core", "410 core"];
+    let varying_pairs: &[(&str, &str)] = &[
+        ("varying", "varying"),
+        ("out", "in"),
+        ("flat out", "flat in"),
+        ("smooth out", "smooth in"),
+        ("noperspective out", "noperspective in"),
+        ("centroid out", "centroid in"),
+        ("centroid varying", "centroid varying"),
+        ("invariant out", "in"),
+        ("invariant varying", "varying"),
+        ("flat out", "in"),
+        ("out", "flat in"),
+        ("smooth out", "noperspective in"),
+        ("layout(location = 1) out", "layout(location = 1) in"),
+        ("sample out", "sample in"),
+    ];
+    let vertex_inputs: &[&str] =
+        &["attribute", "in", "layout(location = 2) in", "flat in", "centroid in", "const", "uniform", "highp uniform", "invariant uniform"];
+    let struct_decl = "struct S { float f; vec2 v; };\n";
+    let value = |ty: &str| -> String {
+        match ty {
+            "S" => "S(1.0, vec2(2.0))".into(),
+            t if t.ends_with(']') => {
+                let (base, n) = t.trim_end_matches(']').split_once('[').unwrap_or((t, "1"));
+                let n: usize = n.parse().unwrap_or(1);
+                let one = if base == "int" { "1".to_string() } else { format!("{base}(1)") };
+                format!("{t}({})", vec![one; n].join(", "))
+            }
+            "bool" => "true".into(),
+            "int" => "1".into(),
+            "uint" => "1u".into(),
+            "float" => "1.0".into(),
+            "double" => "1.0lf".into(),
+            t => format!("{t}(1)"),
+        }
+    };
+    let mut gl = gl();
+    let (mut agree, mut total) = (0usize, 0usize);
+    let mut leaks = Vec::new();
+    let mut differ: BTreeMap<String, Vec<String>> = BTreeMap::new();
+    let mut judge = |what: String, vs: String, fs: String, gl: &mut glsl_run_gl::Gl| {
+        let files = [glsl_run_front::SourceFile::new("v.vert".to_string(), vs.clone()), glsl_run_front::SourceFile::new("f.frag".to_string(), fs.clone())];
+        let ours = translate(&files, &[(Stage::Vertex, 0), (Stage::Fragment, 1)]);
+        if let Err(f) = &ours
+            && !f.naga_glsl.is_empty()
+        {
+            leaks.push(format!("{}\n{vs}\n{fs}", f.diagnostics.iter().find(|d| d.is_error()).map_or("", |d| d.message.as_str())));
+        }
+        let theirs = gl.program(&vs, &fs).map(|_| ()).map_err(|e| e.to_string());
+        total += 1;
+        if ours.is_ok() == theirs.is_ok() {
+            agree += 1;
+            return;
+        }
+        let key = match (&ours, &theirs) {
+            (Ok(_), Err(e)) => format!("glsl-run accepts, Mesa rejects: {}", e.lines().find(|l| l.contains("error")).unwrap_or("").trim()),
+            (Err(f), _) => format!("Mesa accepts, glsl-run rejects: {}", f.diagnostics.iter().find(|d| d.is_error()).map_or("", |d| d.message.as_str())),
+            _ => unreachable!(),
+        };
+        differ.entry(key).or_default().push(what);
+    };
+    for version in versions {
+        let number: u32 = version[..3].parse().unwrap_or(110);
+        let (fs_out, colour) = if number >= 130 { ("out vec4 colour;\n", "colour") } else { ("", "gl_FragColor") };
+        for ty in TYPES {
+            let (base, dims) = match ty.split_once('[') {
+                Some((b, d)) => (b, format!("[{d}")),
+                None => (*ty, String::new()),
+            };
+            let decl = |quals: &str, name: &str| format!("{quals} {base} {name}{dims}");
+            // Vertex inputs, uniforms and constants, read in the vertex shader.
+            for q in vertex_inputs {
+                let init = if *q == "const" { format!(" = {}", value(ty)) } else { String::new() };
+                let vs = format!("#version {version}\n{struct_decl}{}{init};\nvoid main()\n{{\n    x;\n    gl_Position = vec4(0.0);\n}}\n", decl(q, "x"));
+                let fs = format!("#version {version}\n{fs_out}void main()\n{{\n    {colour} = vec4(0.0);\n}}\n");
+                judge(format!("{version}: vertex `{q} {ty}`"), vs, fs, &mut gl);
+            }
+            // Varyings.
+            for (vq, fq) in varying_pairs {
+                let vs =
+                    format!("#version {version}\n{struct_decl}{};\nvoid main()\n{{\n    x = {};\n    gl_Position = vec4(0.0);\n}}\n", decl(vq, "x"), value(ty));
+                let fs = format!("#version {version}\n{struct_decl}{fs_out}{};\nvoid main()\n{{\n    x;\n    {colour} = vec4(0.0);\n}}\n", decl(fq, "x"));
+                judge(format!("{version}: varying `{vq} {ty}` / `{fq} {ty}`"), vs, fs, &mut gl);
+            }
+        }
+    }
+    println!("generated declarations: {agree} of {total} verdicts agree with Mesa; {} failed after glsl-run's checks", leaks.len());
+    for (key, whats) in &differ {
+        println!("{} × {key}\n    {}", whats.len(), whats.iter().take(6).cloned().collect::<Vec<_>>().join("; "));
+    }
+    for l in leaks.iter().take(8) {
+        println!("LEAK {l}");
+    }
+}

@@ -18,7 +18,7 @@ use crate::lex::Kind;
 use crate::parse::{self, Item, Parsed, Storage};
 use crate::pp::{self, Profile, Tok, Version};
 use crate::source::{SourceFile, Span, Stage};
-use crate::types::{GlType, Name};
+use crate::types::{GlType, Name, Scalar};
 use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
 use std::collections::BTreeMap;
 use std::ops::Range;
@@ -127,6 +127,9 @@ pub(crate) fn analyze<'a>(
         let dialect = check::Dialect { stage, version: s.version.number, compat, extensions: &s.extensions, subroutines };
         s.checked = check::check(&s.toks, &s.parsed, &dialect, file, diags);
     }
+    if !syntax_failed {
+        qualifier_rules(&s, diags);
+    }
     scan(&mut s, diags);
     s
 }
@@ -142,6 +145,47 @@ fn reserved_words(pre: &pp::Preprocessed<'_>, file: FileId, diags: &mut Vec<Diag
                 .at(file, t.span, "reserved")
                 .note(format!("GLSL {} reserves `{}` for future use: choose another name", pre.version.number, t.text));
             diags.push(d);
+        }
+    }
+}
+
+/// Where GLSL allows each qualifier on a global (GLSL 4.10 sections 4.3.4, 4.5 and 4.6, as Mesa
+/// checks them): `invariant` only on what passes between stages, interpolation and `centroid`
+/// or `sample` only on a vertex shader's outputs and a fragment shader's inputs, and, in GLSL
+/// 1.10, vertex inputs of float types only (Mesa takes integer ones from 1.20).
+fn qualifier_rules(s: &StageSrc<'_>, diags: &mut Vec<Diagnostic>) {
+    for item in &s.parsed.items {
+        let Item::Var { quals, decls, .. } = item else { continue };
+        let storage = quals.storage();
+        let between_stages = match s.stage {
+            Stage::Vertex => matches!(storage, Some(Storage::Out | Storage::Varying)),
+            Stage::Fragment => matches!(storage, Some(Storage::In | Storage::Varying)),
+        };
+        let at = quals.span.unwrap_or_else(|| decls.first().map_or(Span::default(), |d| d.span));
+        let name = decls.first().map_or("", |d| d.name.as_str());
+        let mut refuse = |message: String, label: &str| diags.push(Diagnostic::error(message).at(s.file, at, label));
+        if quals.invariant && !between_stages {
+            refuse(format!("`{name}` cannot be `invariant`: only what passes between shader stages can"), "invariant");
+        }
+        let vertex_input = s.stage == Stage::Vertex && matches!(storage, Some(Storage::In | Storage::Attribute));
+        if let Some((interp, _)) = quals.interp
+            && !between_stages
+        {
+            let word = interp.word();
+            let what = if vertex_input { "a vertex shader input" } else { "this variable" };
+            refuse(format!("the interpolation qualifier `{word}` cannot be applied to {what} (`{name}`)"), "interpolation qualifier");
+        }
+        if (quals.centroid || quals.sample) && !between_stages {
+            let word = if quals.centroid { "centroid" } else { "sample" };
+            refuse(format!("`{word}` may only qualify what passes between shader stages (`{name}`)"), word);
+        }
+        if vertex_input && s.version.number < 120 {
+            for d in decls {
+                if matches!(d.ty.scalar(), Some(Scalar::Int | Scalar::Uint)) {
+                    let msg = format!("vertex shader input `{}` cannot have type {} in GLSL 1.10", d.name, d.ty);
+                    diags.push(Diagnostic::error(msg).at(s.file, d.span, "attributes are floats in GLSL 1.10"));
+                }
+            }
         }
     }
 }

@@ -105,6 +105,7 @@ pub(crate) struct Side {
     pub location: Option<u32>,
     pub centroid: bool,
     pub sample: bool,
+    pub invariant: bool,
 }
 
 #[derive(Clone, Debug)]
@@ -716,6 +717,7 @@ fn side_of(s: &StageSrc<'_>, name: &str, span: Span, quals: &crate::parse::Quals
         location: quals.layout("location").and_then(|l| l.value).map(|v| v.max(0) as u32),
         centroid: quals.centroid,
         sample: quals.sample,
+        invariant: quals.invariant,
     }
 }
 
@@ -907,6 +909,20 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
             .also(vsd.file, vsd.span, format!("{} in the vertex shader", written(vi)));
             diags.push(e);
         }
+        // GLSL 4.10 section 4.6.1: "the invariance of outputs and inputs must match" (Mesa
+        // refuses the link from 1.10 on).
+        if let (Some(vsd), Some(fsd)) = (&v.vs, &v.fs)
+            && vsd.invariant != fsd.invariant
+            && !v.builtin
+        {
+            let (with, without) =
+                if vsd.invariant { ("vertex shader output", "fragment shader input") } else { ("fragment shader input", "vertex shader output") };
+            let e = Diagnostic::error(format!("varying `{}` is `invariant` as the {with} but not as the {without}", v.name))
+                .at(fsd.file, fsd.span, "in the fragment shader")
+                .also(vsd.file, vsd.span, "in the vertex shader")
+                .note("declare it `invariant` in both shaders, or in neither");
+            diags.push(e);
+        }
         v.interp = fi.or(vi).unwrap_or(Interp::Smooth);
         if v.ty.needs_flat() && (v.interp != Interp::Flat || (v.fs.is_some() && fi != Some(Interp::Flat))) {
             if let Some(fsd) = v.fs.as_ref().filter(|_| !v.is_block) {
@@ -1019,11 +1035,7 @@ fn pack_varyings(list: &[PVarying]) -> Vec<PackedSlot> {
 }
 
 fn interp_name(i: Interp) -> &'static str {
-    match i {
-        Interp::Smooth => "smooth",
-        Interp::Flat => "flat",
-        Interp::NoPerspective => "noperspective",
-    }
+    i.word()
 }
 
 fn outputs(fs: &StageSrc<'_>, plan: &mut Plan, diags: &mut Vec<Diagnostic>) {

@@ -36,6 +36,17 @@ pub enum Interp {
     NoPerspective,
 }
 
+impl Interp {
+    /// The qualifier as GLSL spells it.
+    pub fn word(self) -> &'static str {
+        match self {
+            Interp::Smooth => "smooth",
+            Interp::Flat => "flat",
+            Interp::NoPerspective => "noperspective",
+        }
+    }
+}
+
 #[derive(Clone, Debug)]
 pub(crate) struct LayoutQ {
     pub name: Name,
@@ -543,9 +554,37 @@ impl<'a> Parser<'_, 'a, '_> {
     fn quals(&mut self) -> PResult<Quals> {
         let start = self.pos;
         let mut q = Quals::default();
+        // GLSL 4.10 section 4.7 "Order of Qualification" (before 4.20 and 420pack): invariant,
+        // interpolation, auxiliary (`centroid`, `sample`), storage, precision; the rank of the
+        // last one seen.
+        let mut last: Option<(u8, &str)> = None;
         while let Some(t) = self.toks.get(self.pos) {
             let text = t.text;
             let span = t.span;
+            let rank = match text {
+                "invariant" | "precise" => Some(0),
+                "smooth" | "flat" | "noperspective" => Some(1),
+                "centroid" => Some(2),
+                "sample" if self.version >= 400 => Some(2),
+                _ if STORAGE.iter().any(|(k, _)| *k == text) => Some(3),
+                _ if is_precision(text) => Some(4),
+                _ => None,
+            };
+            if let Some(r) = rank {
+                if let Some((before, word)) = last
+                    && r < before
+                    && !self.lang.any_qualifier_order
+                {
+                    return self.fail(
+                        format!("`{text}` must come before `{word}`: GLSL {} takes qualifiers in the order invariant, interpolation, centroid/sample, storage, precision", self.version),
+                        "qualifier out of order",
+                    );
+                }
+                last = Some((r, text));
+            }
+            if is_precision(text) && self.version < 130 {
+                return self.fail(format!("the precision qualifier `{text}` needs GLSL 1.30"), "precision qualifier");
+            }
             if let Some((_, s)) = STORAGE.iter().find(|(k, _)| *k == text) {
                 if q.storage.is_some() {
                     // `const in` parameters do not occur at global scope; two storage
@@ -565,7 +604,8 @@ impl<'a> Parser<'_, 'a, '_> {
             } else if text == "centroid" {
                 q.centroid = true;
                 self.pos += 1;
-            } else if text == "sample" {
+            } else if text == "sample" && self.version >= 400 {
+                // A qualifier from GLSL 4.00 (before, an identifier).
                 q.sample = true;
                 self.pos += 1;
             } else if text == "invariant" || text == "precise" {

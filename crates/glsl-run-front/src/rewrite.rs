@@ -190,14 +190,14 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                                 self.p.out.nl();
                                 continue;
                             }
-                            if let GlType::Matrix { cols, rows, .. } = d.ty {
+                            if let GlType::Matrix { cols, rows, double } = d.ty {
                                 // WGSL passes no matrices between stages: one vector per column.
                                 self.p.range(ty_range.clone());
                                 self.p.ident(&d.name, d.span);
                                 self.p.out.t(";", d.span);
                                 self.p.out.nl();
                                 let base = d.name.clone();
-                                self.lowered_columns(v, v.location, &base, &base, cols, rows, dir, d.span);
+                                self.lowered_columns(v, v.location, &base, &base, cols, rows, double, dir, d.span);
                                 continue;
                             }
                             if matches!(d.ty.base(), GlType::Struct(_) | GlType::Matrix { .. }) {
@@ -364,13 +364,14 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
 
     /// Declares the column vectors of a matrix varying and records the copies.
     #[allow(clippy::too_many_arguments)]
-    fn lowered_columns(&mut self, v: &crate::link::PVarying, loc: u32, private: &str, io_stem: &str, cols: u8, rows: u8, dir: &str, span: Span) {
+    #[allow(clippy::too_many_arguments)]
+    fn lowered_columns(&mut self, v: &crate::link::PVarying, loc: u32, private: &str, io_stem: &str, cols: u8, rows: u8, double: bool, dir: &str, span: Span) {
         for c in 0..cols {
             let io = format!("{io_stem}_col{c}");
             self.layout_location(loc + u32::from(c), span);
             self.varying_quals(v, span);
             self.p.out.t(dir, span);
-            self.p.out.t(&format!("vec{rows}"), span);
+            self.p.out.t(&format!("{}vec{rows}", if double { "d" } else { "" }), span);
             self.p.out.t(&io, span);
             self.p.out.t(";", span);
             self.p.out.nl();
@@ -468,8 +469,8 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
         span: Span,
     ) {
         match ty {
-            GlType::Matrix { cols, rows, .. } => {
-                self.lowered_columns(v, *loc, private, stem, *cols, *rows, dir, span);
+            GlType::Matrix { cols, rows, double } => {
+                self.lowered_columns(v, *loc, private, stem, *cols, *rows, *double, dir, span);
                 *loc += u32::from(*cols);
             }
             GlType::Array(elem, n) => {

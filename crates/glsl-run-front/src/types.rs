@@ -49,11 +49,17 @@ pub struct SamplerType {
 pub(crate) struct Lang {
     pub version: u32,
     pub doubles: bool,
+    /// Qualifiers in any order (`GL_ARB_shading_language_420pack`; GLSL 4.20).
+    pub any_qualifier_order: bool,
 }
 
 impl Lang {
     pub fn new(version: u32, extensions: &[&str]) -> Lang {
-        Lang { version, doubles: version >= 400 || extensions.contains(&"GL_ARB_gpu_shader_fp64") }
+        Lang {
+            version,
+            doubles: version >= 400 || extensions.contains(&"GL_ARB_gpu_shader_fp64"),
+            any_qualifier_order: version >= 420 || extensions.contains(&"GL_ARB_shading_language_420pack"),
+        }
     }
 
     /// A version's language with no extension.
