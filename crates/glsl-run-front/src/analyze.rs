@@ -57,6 +57,8 @@ pub(crate) struct StageSrc<'a> {
     pub bool_filter: (u64, u64),
     /// Names, types and references of every expression (see `check.rs`).
     pub checked: check::Checked<'a>,
+    /// `#pragma STDGL invariant(all)`: every output is invariant (GLSL 1.20 section 4.6.1).
+    pub invariant_all: bool,
 }
 
 impl StageSrc<'_> {
@@ -119,6 +121,7 @@ pub(crate) fn analyze<'a>(
         bool_roots: HashMap::default(),
         bool_filter: (0, 0),
         checked: check::Checked::default(),
+        invariant_all: src.text.lines().any(is_invariant_all_pragma),
     };
     // Type-checking a stage whose syntax is broken would only report consequences.
     let syntax_failed = diags.iter().filter(|d| d.is_error()).count() > before;
@@ -132,6 +135,12 @@ pub(crate) fn analyze<'a>(
     }
     scan(&mut s, diags);
     s
+}
+
+/// `#pragma STDGL invariant(all)`, with any spacing.
+fn is_invariant_all_pragma(line: &str) -> bool {
+    let Some(rest) = line.trim_start().strip_prefix('#').map(str::trim_start).and_then(|r| r.strip_prefix("pragma")) else { return false };
+    rest.starts_with(char::is_whitespace) && rest.split_whitespace().collect::<String>() == "STDGLinvariant(all)"
 }
 
 /// Words GLSL reserves for future use (`lex::reserved_word`) may not appear in a shader: as

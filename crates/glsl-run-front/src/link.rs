@@ -717,7 +717,7 @@ fn side_of(s: &StageSrc<'_>, name: &str, span: Span, quals: &crate::parse::Quals
         location: quals.layout("location").and_then(|l| l.value).map(|v| v.max(0) as u32),
         centroid: quals.centroid,
         sample: quals.sample,
-        invariant: quals.invariant,
+        invariant: quals.invariant || (s.stage == Stage::Vertex && s.invariant_all),
     }
 }
 
