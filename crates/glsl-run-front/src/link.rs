@@ -646,7 +646,11 @@ fn attributes(vs: &StageSrc<'_>, plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
         for d in decls {
             let bad = match &d.ty {
                 GlType::Matrix { double: true, .. } => Some("double-precision attributes are not supported"),
-                GlType::Array(..) => Some("array attributes are not supported"),
+                // GLSL 1.50 section 4.3.4: vertex inputs can be arrays (not of arrays or structs).
+                GlType::Array(..) if vs.version.number < 150 => Some("vertex inputs can be arrays from GLSL 1.50"),
+                GlType::Array(e, _) if matches!(**e, GlType::Array(..) | GlType::Struct(_)) => Some("a vertex input array holds scalars, vectors or matrices"),
+                GlType::Array(e, _) if matches!(e.scalar(), Some(Scalar::Bool)) => Some("vertex inputs cannot be bool"),
+                GlType::Array(e, _) if matches!(e.scalar(), Some(Scalar::Double)) => Some("double-precision attributes are not supported"),
                 GlType::Struct(_) => Some("vertex inputs cannot be structs"),
                 GlType::Scalar(Scalar::Bool) | GlType::Vector(Scalar::Bool, _) => Some("vertex inputs cannot be bool"),
                 t if t.scalar() == Some(Scalar::Double) => Some("double-precision attributes are not supported"),
@@ -670,11 +674,14 @@ fn attributes(vs: &StageSrc<'_>, plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
         }
     }
     let _ = structs;
-    // A matrix takes one location per column (GL 3.3 section 2.8.1).
-    let slots = |t: &GlType| match t {
-        GlType::Matrix { cols, .. } => u32::from(*cols),
-        _ => 1,
-    };
+    // A matrix takes one location per column (GL 3.3 section 2.8.1), an array one per element.
+    fn slots(t: &GlType) -> u32 {
+        match t {
+            GlType::Matrix { cols, .. } => u32::from(*cols),
+            GlType::Array(e, n) => slots(e).saturating_mul(*n),
+            _ => 1,
+        }
+    }
     let mut used = Vec::new();
     for (name, ty, ex, span) in &pending {
         if let Some((loc, lspan)) = ex

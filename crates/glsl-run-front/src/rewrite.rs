@@ -147,6 +147,40 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                                     self.matrix_inputs.push((format!("{private} = {} ( {} ) ;", d.ty, columns.join(" , ")), d.span));
                                     continue;
                                 }
+                                if let GlType::Array(elem, n) = &d.ty {
+                                    // WGSL takes no array as a vertex input: one input per
+                                    // element (per column of a matrix element), at consecutive
+                                    // locations, assembled before `main`.
+                                    self.p.range(ty_range.clone());
+                                    self.p.ident(&d.name, d.span);
+                                    self.decl_dims(d);
+                                    self.p.out.t(";", d.span);
+                                    self.p.out.nl();
+                                    let private = if legacy::needs_rename(&d.name, self.p.src.lang()) { format!("{}_", d.name) } else { d.name.to_string() };
+                                    let (columns, rows) = match **elem {
+                                        GlType::Matrix { cols, rows, .. } => (u32::from(cols), Some(rows)),
+                                        _ => (1, None),
+                                    };
+                                    for k in 0..*n {
+                                        let mut parts = Vec::new();
+                                        for c in 0..columns {
+                                            let io = format!("{}_glsl_run_elem{k}_{c}", d.name);
+                                            self.layout_location(a.location + k * columns + c, d.span);
+                                            self.p.out.t("in", d.span);
+                                            match rows {
+                                                Some(r) => self.p.out.t(&format!("vec{r}"), d.span),
+                                                None => self.p.out.t(&elem.to_string(), d.span),
+                                            }
+                                            self.p.out.t(&io, d.span);
+                                            self.p.out.t(";", d.span);
+                                            self.p.out.nl();
+                                            parts.push(io);
+                                        }
+                                        let value = if rows.is_some() { format!("{elem} ( {} )", parts.join(" , ")) } else { parts.join(" , ") };
+                                        self.matrix_inputs.push((format!("{private} [ {k} ] = {value} ;"), d.span));
+                                    }
+                                    continue;
+                                }
                                 self.layout_location(a.location, d.span);
                                 self.p.out.t("in", d.span);
                                 self.p.range(ty_range.clone());

@@ -76,6 +76,14 @@ pub(crate) fn vertex_columns(gl_type: &str) -> Option<(wgpu::VertexFormat, u32, 
     if let Some((f, n)) = vertex_format(gl_type) {
         return Some((f, n, 1));
     }
+    // An array (`vec4[2]`, `mat4[3]`): its elements' columns one after the other.
+    if let Some((elem, len)) = gl_type.strip_suffix(']').and_then(|t| t.rsplit_once('['))
+        && let Ok(len) = len.parse::<u32>()
+        && !elem.ends_with(']')
+    {
+        let (f, rows, cols) = vertex_columns(elem)?;
+        return Some((f, rows, cols.checked_mul(len)?));
+    }
     let dims = gl_type.strip_prefix("mat")?;
     let (cols, rows) = match dims.split_once('x') {
         Some((c, r)) => (c.parse::<u32>().ok()?, r.parse::<u32>().ok()?),
