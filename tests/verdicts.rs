@@ -573,3 +573,111 @@ fn generated_declarations_against_mesa() {
         println!("LEAK {l}");
     }
 }
+
+/// Statements of every kind (control flow, declarations, jumps in and out of place) in `main`
+/// of each stage and version, compiled by glsl-run and by live Mesa: prints how many verdicts
+/// agree and the differences, and any program that failed after glsl-run's own checks. A
+/// measurement, not a check: `cargo test -p glsl-run-tests --test verdicts statements --
+/// --ignored --nocapture`.
+#[test]
+#[ignore = "a measurement against live Mesa over generated programs"]
+fn generated_statements_against_mesa() {
+    const STATEMENTS: &[&str] = &[
+        "int i = 0; while (i < 3) i++;",
+        "for (int i = 0; i < 3; i++) { if (i == 1) continue; }",
+        "for (;;) { break; }",
+        "int i = 0; do { i++; } while (i < 2);",
+        "int k = 1; switch (k) { case 0: k = 2; break; case 1: default: k = 3; }",
+        "int k = 1; switch (k) { }",
+        "int k = 1; switch (k) { case 0: }",
+        "int k = 1; switch (k) { k = 2; case 0: break; }",
+        "uint u = 1u; switch (u) { case 1u: break; }",
+        "float f = 1.0; switch (f) { case 1: break; }",
+        "int k = 0; switch (k) { case 0: case 0: break; }",
+        "break;",
+        "continue;",
+        "return;",
+        "return 1.0;",
+        "discard;",
+        "if (true) { float x = 1.0; } else { float x = 2.0; }",
+        "float x = 1.0; { float x = 2.0; }",
+        "float x = 1.0; float x = 2.0;",
+        "for (int i = 0; i < 2; i++) { int i = 3; }",
+        "while (bool b = false) { }",
+        "for (int i = 0; bool b = i < 2; i++) { }",
+        "int a[2]; a.length();",
+        "int a[2]; int n = a.length();",
+        "const int c = 2; int a[c];",
+        "int n = 2; int a[n];",
+        "float a[] = float[](1.0, 2.0); float b = a[1];",
+        "vec4 v = vec4(1.0); v.xyzw = v.wzyx;",
+        "vec4 v = vec4(1.0); v.xx = vec2(1.0);",
+        "vec4 v = vec4(1.0); v.rgba = v.stpq;",
+        "vec4 v = vec4(1.0); v.xg = vec2(1.0);",
+        "int i = 1; i = i++ + ++i;",
+        "float f = 1.0, g = f + 1.0;",
+        "struct T { float a; } t; t.a = 1.0;",
+        "struct T { float a; }; T t = T(1.0);",
+        "precision highp float;",
+        "invariant gl_Position;",
+        "bool b = true; b = b ^^ false;",
+        "int i = 5 % 2; i = i << 1 | 1 & 3 ^ 2;",
+        "float f = 1.0; f = f > 0.0 ? f : -f;",
+        "mat2 m = mat2(1.0); m[0][1] = 2.0; m[1] = vec2(0.0);",
+        "vec3 v = vec3(1.0); float l = v.length();",
+        "int i = int(1.5); float f = float(true); bool b = bool(0.5);",
+        "gl_FragDepth = 0.5;",
+    ];
+    let versions: &[&str] = &["110", "120", "130", "140", "150 core", "330 core", "400 core", "410 core"];
+    let mut gl = gl();
+    let (mut agree, mut total) = (0usize, 0usize);
+    let mut leaks = Vec::new();
+    let mut differ: BTreeMap<String, Vec<String>> = BTreeMap::new();
+    for version in versions {
+        let number: u32 = version[..3].parse().unwrap_or(110);
+        for stage in [Stage::Vertex, Stage::Fragment] {
+            for st in STATEMENTS {
+                let (decl, tail) = match (stage, number >= 130) {
+                    (Stage::Vertex, _) => ("", "    gl_Position = vec4(0.0);\n"),
+                    (Stage::Fragment, true) => ("out vec4 colour;\n", "    colour = vec4(0.0);\n"),
+                    (Stage::Fragment, false) => ("", "    gl_FragColor = vec4(0.0);\n"),
+                };
+                let text = format!("#version {version}\n{decl}void main()\n{{\n{tail}    {st}\n}}\n");
+                let file = if stage == Stage::Vertex { "v.vert" } else { "f.frag" };
+                let files = [glsl_run_front::SourceFile::new(file.to_string(), text.clone())];
+                let ours = translate(&files, &[(stage, 0)]);
+                if let Err(f) = &ours
+                    && !f.naga_glsl.is_empty()
+                {
+                    leaks.push(format!("{}\n{text}", f.diagnostics.iter().find(|d| d.is_error()).map_or("", |d| d.message.as_str())));
+                }
+                let line = format!("#version {version}\n");
+                let (vs, fs) = match stage {
+                    Stage::Vertex => (text.clone(), format!("{line}void main() {{}}\n")),
+                    Stage::Fragment => (format!("{line}void main() {{ gl_Position = vec4(0.0); }}\n"), text.clone()),
+                };
+                let theirs = gl.program(&vs, &fs).map(|_| ()).map_err(|e| e.to_string());
+                total += 1;
+                if ours.is_ok() == theirs.is_ok() {
+                    agree += 1;
+                    continue;
+                }
+                let key = match (&ours, &theirs) {
+                    (Ok(_), Err(e)) => format!("glsl-run accepts, Mesa rejects: {}", e.lines().find(|l| l.contains("error")).unwrap_or("").trim()),
+                    (Err(f), _) => {
+                        format!("Mesa accepts, glsl-run rejects: {}", f.diagnostics.iter().find(|d| d.is_error()).map_or("", |d| d.message.as_str()))
+                    }
+                    _ => unreachable!(),
+                };
+                differ.entry(key).or_default().push(format!("{version} {stage:?}: {st}"));
+            }
+        }
+    }
+    println!("generated statements: {agree} of {total} verdicts agree with Mesa; {} failed after glsl-run's checks", leaks.len());
+    for (key, whats) in &differ {
+        println!("{} × {key}\n    {}", whats.len(), whats.iter().take(6).cloned().collect::<Vec<_>>().join(" | "));
+    }
+    for l in leaks.iter().take(10) {
+        println!("LEAK {l}");
+    }
+}

@@ -59,6 +59,8 @@ pub(crate) struct StageSrc<'a> {
     pub checked: check::Checked<'a>,
     /// `#pragma STDGL invariant(all)`: every output is invariant (GLSL 1.20 section 4.6.1).
     pub invariant_all: bool,
+    /// The version with the extensions that change the rules (asked per identifier written).
+    lang: crate::types::Lang,
 }
 
 impl StageSrc<'_> {
@@ -74,7 +76,7 @@ impl StageSrc<'_> {
 
     /// The stage's language: its version with the extensions that change the rules.
     pub fn lang(&self) -> crate::types::Lang {
-        crate::types::Lang::new(self.version.number, &self.extensions)
+        self.lang
     }
 
     pub fn compat(&self) -> bool {
@@ -122,6 +124,7 @@ pub(crate) fn analyze<'a>(
         bool_filter: (0, 0),
         checked: check::Checked::default(),
         invariant_all: src.text.lines().any(is_invariant_all_pragma),
+        lang,
     };
     // Type-checking a stage whose syntax is broken would only report consequences.
     let syntax_failed = diags.iter().filter(|d| d.is_error()).count() > before;

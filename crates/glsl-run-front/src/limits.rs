@@ -112,7 +112,13 @@ pub(crate) fn check_body_brackets(
                     let Some(start) = open.pop() else { continue };
                     let inner = &toks[start + 1..i];
                     // Only constant contents can be sized here; a variable index is naga's.
-                    let value = if inner.is_empty() || inner.iter().any(|t| t.text == "[") { None } else { consteval::eval(inner, env, structs).ok() };
+                    let value = match inner {
+                        [] => None,
+                        // An index by a variable (`Lights[i]`), the common case: no constant.
+                        [one] if one.kind == Kind::Ident && !one.text.starts_with("gl_") && !env.contains_key(one.text) => None,
+                        _ if inner.iter().any(|t| t.text == "[") => None,
+                        _ => consteval::eval(inner, env, structs).ok(),
+                    };
                     let n = value.and_then(|v| match v.data.first() {
                         Some(consteval::Num::I(n)) => Some(u64::try_from(*n).unwrap_or(0)),
                         Some(consteval::Num::U(n)) => Some(*n),

@@ -547,7 +547,10 @@ impl<'a> Planner<'_, 'a> {
                 self.expr(e);
                 self.tracing = tracing;
             }
-            StmtKind::Default | StmtKind::Break | StmtKind::Discard | StmtKind::Empty => {}
+            StmtKind::Default | StmtKind::Break | StmtKind::Discard => {}
+            // A precision statement (`precision highp float;`, which desktop GL ignores) is
+            // written as `;`: naga's parser takes none inside a function.
+            StmtKind::Empty => needs |= st.toks.1 > st.toks.0 + 1,
             StmtKind::Continue => {
                 // A `continue` inside lowered switches: a flag and a `break` out of each.
                 let mut through_switch = false;

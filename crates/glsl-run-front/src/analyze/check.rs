@@ -758,6 +758,15 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 {
                     self.error(self.ast.stmt(first).span, "a statement in a `switch` comes after a `case` or `default` label", "before any label");
                 }
+                if let Some(&last) = self.ast.list(body).last()
+                    && matches!(self.ast.stmt(last).kind, StmtKind::Case(_) | StmtKind::Default)
+                {
+                    self.error(
+                        self.ast.stmt(last).span,
+                        "the last `case` or `default` label of a `switch` must be followed by a statement",
+                        "no statement after it",
+                    );
+                }
                 for &c in self.ast.list(body) {
                     let cs = *self.ast.stmt(c);
                     match cs.kind {
@@ -815,7 +824,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 self.open();
                 self.cond(s, cond, "`while`");
                 self.loops += 1;
-                self.stmt(body);
+                self.stmts_sharing_scope(body);
                 self.loops -= 1;
                 self.close();
             }
@@ -839,9 +848,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                     self.expr(e);
                 }
                 self.loops += 1;
-                self.open();
-                self.stmt(body);
-                self.close();
+                self.stmts_sharing_scope(body);
                 self.loops -= 1;
                 self.close();
             }
@@ -1870,6 +1877,16 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         let d = Diagnostic::error(format!("`{name}` is not supported by glsl-run")).at(self.file, at, "not supported").note(why);
         if self.reported.insert(at) {
             self.diags.push(d);
+        }
+    }
+
+    /// A loop's body in the scope of the loop's own declarations (the `for` initializer, a
+    /// condition that declares a variable): GLSL 4.10 section 6.3, a compound body starts no new
+    /// scope, so `for (int i; ...) { int i; }` redeclares `i`.
+    fn stmts_sharing_scope(&mut self, body: StmtId) {
+        match self.ast.stmt(body).kind {
+            StmtKind::Block(list) => self.stmts(list),
+            _ => self.stmt(body),
         }
     }
 
