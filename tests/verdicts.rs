@@ -681,3 +681,105 @@ fn generated_statements_against_mesa() {
         println!("LEAK {l}");
     }
 }
+
+/// Functions of many shapes (prototypes, overloads, parameter qualifiers, recursion, return
+/// forms, `main`'s own rules) in each stage and version, compiled by glsl-run and by live Mesa:
+/// prints how many verdicts agree and the differences, and any program that failed after
+/// glsl-run's own checks. A measurement, not a check: `cargo test -p glsl-run-tests --test
+/// verdicts functions -- --ignored --nocapture`.
+#[test]
+#[ignore = "a measurement against live Mesa over generated programs"]
+fn generated_functions_against_mesa() {
+    // (global functions, a statement in main that uses them)
+    const CASES: &[(&str, &str)] = &[
+        ("float f(float x) { return x; }", "float y = f(1.0);"),
+        ("float f(float x);\nfloat f(float x) { return x; }", "float y = f(1.0);"),
+        ("float f(float);\nfloat f(float x) { return x; }", "float y = f(1.0);"),
+        ("float f(float x);", "float y = f(1.0);"),
+        ("float f(float x);", ""),
+        ("float f(float x) { return x; }\nfloat f(float x) { return x; }", ""),
+        ("float f(float x) { return x; }\nint f(float x) { return 1; }", ""),
+        ("float f(float x) { return x; }\nfloat f(int x) { return 2.0; }", "float y = f(1) + f(1.0);"),
+        ("void f(out float x) { x = 1.0; }", "float y; f(y);"),
+        ("void f(inout float x) { x += 1.0; }", "float y = 0.0; f(y);"),
+        ("void f(out float x) { x = 1.0; }", "f(1.0);"),
+        ("void f(const in float x) { }", "f(1.0);"),
+        ("void f(const float x) { x = 2.0; }", "f(1.0);"),
+        ("void f(in float x) { x = 2.0; }", "f(1.0);"),
+        ("void f(const out float x) { }", "float y; f(y);"),
+        ("float f(float x) { return f(x); }", "float y = f(1.0);"),
+        ("float g(float x);\nfloat f(float x) { return g(x); }\nfloat g(float x) { return f(x); }", "float y = f(1.0);"),
+        ("float f() { }", "float y = f();"),
+        ("void f() { return 1.0; }", "f();"),
+        ("float f() { return; }", "float y = f();"),
+        ("float f(void) { return 1.0; }", "float y = f();"),
+        ("void f(float x[2]) { }", "float a[2]; f(a);"),
+        ("float[2] f() { return float[2](1.0, 2.0); }", "float a[2] = f();"),
+        ("struct S { float a; };\nS f() { return S(1.0); }", "S s = f();"),
+        ("void f(float x, float x) { }", "f(1.0, 2.0);"),
+        ("void main(int x) { }", ""),
+        ("int main() { return 0; }", ""),
+        ("void f() { }", "float f = 1.0;"),
+        ("float sin(float x) { return x; }", "float y = sin(1.0);"),
+        ("void f(sampler2D s) { }", ""),
+        ("vec4 f(sampler2D s, vec2 uv) { return texture2D(s, uv); }", ""),
+        ("void f(highp float x) { }", "f(1.0);"),
+        ("float f(float x) { float x = 2.0; return x; }", "float y = f(1.0);"),
+        ("float f(float x) { { float x = 2.0; } return x; }", "float y = f(1.0);"),
+        ("void f(float x) { }", "float f; f(1.0);"),
+    ];
+    let versions: &[&str] = &["110", "120", "130", "140", "150 core", "330 core", "400 core", "410 core"];
+    let mut gl = gl();
+    let (mut agree, mut total) = (0usize, 0usize);
+    let mut leaks = Vec::new();
+    let mut differ: BTreeMap<String, Vec<String>> = BTreeMap::new();
+    for version in versions {
+        let number: u32 = version[..3].parse().unwrap_or(110);
+        for stage in [Stage::Vertex, Stage::Fragment] {
+            for (functions, st) in CASES {
+                let (decl, tail) = match (stage, number >= 130) {
+                    (Stage::Vertex, _) => ("", "    gl_Position = vec4(0.0);\n"),
+                    (Stage::Fragment, true) => ("out vec4 colour;\n", "    colour = vec4(0.0);\n"),
+                    (Stage::Fragment, false) => ("", "    gl_FragColor = vec4(0.0);\n"),
+                };
+                let has_main = functions.contains("main(");
+                let main = if has_main { String::new() } else { format!("void main()\n{{\n{tail}    {st}\n}}\n") };
+                let text = format!("#version {version}\n{decl}{functions}\n{main}");
+                let file = if stage == Stage::Vertex { "v.vert" } else { "f.frag" };
+                let files = [glsl_run_front::SourceFile::new(file.to_string(), text.clone())];
+                let ours = translate(&files, &[(stage, 0)]);
+                if let Err(f) = &ours
+                    && !f.naga_glsl.is_empty()
+                {
+                    leaks.push(format!("{}\n{text}", f.diagnostics.iter().find(|d| d.is_error()).map_or("", |d| d.message.as_str())));
+                }
+                let line = format!("#version {version}\n");
+                let (vs, fs) = match stage {
+                    Stage::Vertex => (text.clone(), format!("{line}void main() {{}}\n")),
+                    Stage::Fragment => (format!("{line}void main() {{ gl_Position = vec4(0.0); }}\n"), text.clone()),
+                };
+                let theirs = gl.program(&vs, &fs).map(|_| ()).map_err(|e| e.to_string());
+                total += 1;
+                if ours.is_ok() == theirs.is_ok() {
+                    agree += 1;
+                    continue;
+                }
+                let key = match (&ours, &theirs) {
+                    (Ok(_), Err(e)) => format!("glsl-run accepts, Mesa rejects: {}", e.lines().find(|l| l.contains("error")).unwrap_or("").trim()),
+                    (Err(f), _) => {
+                        format!("Mesa accepts, glsl-run rejects: {}", f.diagnostics.iter().find(|d| d.is_error()).map_or("", |d| d.message.as_str()))
+                    }
+                    _ => unreachable!(),
+                };
+                differ.entry(key).or_default().push(format!("{version} {stage:?}: {} | {st}", functions.replace('\n', " ")));
+            }
+        }
+    }
+    println!("generated functions: {agree} of {total} verdicts agree with Mesa; {} failed after glsl-run's checks", leaks.len());
+    for (key, whats) in &differ {
+        println!("{} × {key}\n    {}", whats.len(), whats.iter().take(4).cloned().collect::<Vec<_>>().join(" || "));
+    }
+    for l in leaks.iter().take(10) {
+        println!("LEAK {l}");
+    }
+}

@@ -1093,6 +1093,10 @@ impl<'a> Parser<'_, 'a, '_> {
         while self.pos < to {
             let qs = self.pos;
             while self.peek().is_some_and(|t| matches!(t, "in" | "out" | "inout" | "const") || is_precision(t)) {
+                if self.peek().is_some_and(is_precision) && self.version < 130 {
+                    let t = self.peek().unwrap_or_default();
+                    return self.fail(format!("the precision qualifier `{t}` needs GLSL 1.30"), "precision qualifier");
+                }
                 self.pos += 1;
             }
             let quals = qs..self.pos;

@@ -383,9 +383,10 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             } else {
                 // `const` parameters: naga's grammar has no `const in`; the analysis checked
                 // that nothing writes them.
+                // Nor precision qualifiers (desktop GL ignores them).
                 for q in p.quals.clone() {
                     let t = self.src.toks[q];
-                    if t.text != "const" {
+                    if !matches!(t.text, "const" | "highp" | "mediump" | "lowp") {
                         self.range(q..q + 1);
                     }
                 }

@@ -304,6 +304,7 @@ pub(crate) fn check<'a>(toks: &[Tok<'a>], parsed: &Parsed, dialect: &Dialect<'_>
     c.qualifier_gates();
     c.items();
     c.undefined_functions();
+    c.recursion();
     c.out
 }
 
@@ -423,6 +424,30 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                             "in/out/inout as declared before",
                         );
                     }
+                    // One definition per signature, one return type per signature (GLSL 1.10
+                    // section 6.1: no overloading by return type), and `void main()` itself.
+                    let same_params = |f: &UserFn| f.params.iter().map(|p| &p.0).eq(params.iter().map(|p| &p.ty));
+                    if let Some(earlier) = self.functions.get(fname).and_then(|l| l.iter().find(|f| same_params(f))) {
+                        let earlier_ret = earlier.ret.clone();
+                        let earlier_defined = matches!(self.parsed.items.get(earlier.item), Some(Item::Function { block: Some(_), .. }));
+                        if earlier_ret != *ret_ty {
+                            self.error(*name_span, format!("`{fname}` is declared before with the same parameters and returns `{earlier_ret}`, not `{ret_ty}` (functions cannot be overloaded by their return type)"), "another return type");
+                        } else if earlier_defined && block.is_some() {
+                            self.error(*name_span, format!("`{fname}` is already defined with these parameters"), "defined twice");
+                        }
+                    }
+                    if fname == "main" && (*ret_ty != GlType::Void || !params.is_empty()) {
+                        self.error(*name_span, "`main` takes no parameters and returns `void`", "write `void main()`");
+                    }
+                    let mut seen: smallvec::SmallVec<[&str; 8]> = smallvec::SmallVec::new();
+                    for p in params {
+                        if let Some((pname, pspan)) = &p.name {
+                            if seen.contains(&pname.as_str()) {
+                                self.error(*pspan, format!("parameter `{pname}` is declared twice"), "again");
+                            }
+                            seen.push(pname.as_str());
+                        }
+                    }
                     let sig: Vec<(GlType, Dir)> = params.iter().zip(&dirs).map(|(p, d)| (p.ty.clone(), *d)).collect();
                     let list = self.functions.entry(fname).or_default();
                     if !list.iter().any(|f| f.params.iter().map(|p| &p.0).eq(sig.iter().map(|p| &p.0))) {
@@ -434,6 +459,52 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                     }
                 }
                 _ => {}
+            }
+        }
+    }
+
+    /// GLSL has no recursion (GLSL 1.10 section 6.1: "recursion is not allowed, not even
+    /// statically"): a function that can reach itself through calls is an error at its name.
+    fn recursion(&mut self) {
+        let items = &self.parsed.items;
+        // A call of a prototype is a call of its definition.
+        let definition = |k: u32| -> u32 {
+            match items.get(k as usize) {
+                Some(Item::Function { name, params, block: None, .. }) => items
+                    .iter()
+                    .position(|i| {
+                        matches!(i, Item::Function { name: n, params: p, block: Some(_), .. }
+                            if n == name && p.len() == params.len() && p.iter().zip(params).all(|(a, b)| a.ty == b.ty))
+                    })
+                    .map_or(k, |d| d as u32),
+                _ => k,
+            }
+        };
+        let edges: Vec<(u32, u32)> = self.out.calls.iter().map(|&(a, b)| (a, definition(b))).collect();
+        let mut reported = Vec::new();
+        for &(start, _) in &edges {
+            if reported.contains(&start) {
+                continue;
+            }
+            // Depth-first from `start`'s callees: does a path come back to it?
+            let mut stack: Vec<u32> = edges.iter().filter(|e| e.0 == start).map(|e| e.1).collect();
+            let mut seen: Vec<u32> = Vec::new();
+            let mut cycle = false;
+            while let Some(f) = stack.pop() {
+                if f == start {
+                    cycle = true;
+                    break;
+                }
+                if seen.contains(&f) {
+                    continue;
+                }
+                seen.push(f);
+                stack.extend(edges.iter().filter(|e| e.0 == f).map(|e| e.1));
+            }
+            if cycle && let Some(Item::Function { name, name_span, .. }) = items.get(start as usize) {
+                reported.push(start);
+                let (name, span) = (name.clone(), *name_span);
+                self.error(span, format!("`{name}` calls itself, directly or through other functions: GLSL does not allow recursion"), "recursive");
             }
         }
     }
