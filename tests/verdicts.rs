@@ -783,3 +783,109 @@ fn generated_functions_against_mesa() {
         println!("LEAK {l}");
     }
 }
+
+/// Structs, arrays and interface blocks in many forms (declared and used in the fragment
+/// shader; in/out blocks between the stages), in each version, compiled and linked by glsl-run
+/// and by live Mesa: prints how many verdicts agree and the differences, and any program that
+/// failed after glsl-run's own checks. A measurement, not a check: `cargo test -p
+/// glsl-run-tests --test verdicts aggregates -- --ignored --nocapture`.
+#[test]
+#[ignore = "a measurement against live Mesa over generated programs"]
+fn generated_aggregates_against_mesa() {
+    // (fragment globals, a statement in the fragment main)
+    const CASES: &[(&str, &str)] = &[
+        ("struct S { float a; vec2 b; };\nuniform S s;", "float x = s.a + s.b.y;"),
+        ("struct S { float a; };\nstruct T { S s; float b[2]; };\nuniform T t;", "float x = t.s.a + t.b[1];"),
+        ("struct { float a; } s;", "s.a = 1.0;"),
+        ("struct S { float a; } s1, s2;", "s1 = s2;"),
+        ("struct S { float a[]; };", ""),
+        ("struct S { };", ""),
+        ("struct S { float a; float a; };", ""),
+        ("struct S { struct T { float b; } t; };", ""),
+        ("struct S { float a; };\nS f(S s) { return s; }", "S s = f(S(1.0));"),
+        ("struct S { sampler2D t; };\nuniform S s;", "vec4 c = texture(s.t, vec2(0.0));"),
+        ("uniform float a[4];", "float x = a[3];"),
+        ("uniform float[4] a;", "float x = a[3];"),
+        ("uniform float a[];", "float x = a[2];"),
+        ("uniform float a[2][2];", "float x = a[1][1];"),
+        ("const float a[2] = float[2](1.0, 2.0);", "float x = a[1];"),
+        ("const float a[] = float[](1.0, 2.0);", "float x = a.length() > 1 ? a[1] : 0.0;"),
+        ("float a[2] = float[](1.0, 2.0, 3.0);", ""),
+        ("uniform Block { float a; vec4 b; };", "float x = a + b.w;"),
+        ("uniform Block { float a; } blk;", "float x = blk.a;"),
+        ("layout(std140) uniform Block { mat3 m; float a[2]; };", "float x = m[1][1] + a[1];"),
+        ("layout(shared) uniform Block { float a; };", "float x = a;"),
+        ("layout(packed) uniform Block { float a; };", "float x = a;"),
+        ("layout(row_major) uniform Block { mat2 m; };", "float x = m[0][1];"),
+        ("uniform Block { layout(row_major) mat2 m; };", "float x = m[0][1];"),
+        ("layout(std140, row_major) uniform Block { mat3x2 m; };", "float x = m[0][1];"),
+        ("uniform Block { float a; } blk[2];", "float x = blk[1].a;"),
+        ("uniform Block { float a; };\nuniform Other { float a; };", "float x = a;"),
+        ("uniform Block { float a; };\nuniform float a;", "float x = a;"),
+        ("uniform Block { uniform float a; };", "float x = a;"),
+        ("uniform Block { sampler2D t; };", ""),
+        ("uniform Block { float a = 1.0; };", "float x = a;"),
+        ("uniform Block { struct S { float x; } s; };", ""),
+        ("struct S { float x; };\nuniform Block { S s[2]; };", "float x = s[1].x;"),
+        ("uniform Block { float a; };", "a = 1.0;"),
+        ("in Data { vec4 c; } data;", "vec4 x = data.c;"),
+        ("in Data { vec4 c; };", "vec4 x = c;"),
+        ("in Data { flat int i; } data;", "int x = data.i;"),
+    ];
+    let versions: &[&str] = &["110", "120", "130", "140", "150 core", "330 core", "400 core", "410 core"];
+    let mut gl = gl();
+    let (mut agree, mut total) = (0usize, 0usize);
+    let mut leaks = Vec::new();
+    let mut differ: BTreeMap<String, Vec<String>> = BTreeMap::new();
+    for version in versions {
+        let number: u32 = version[..3].parse().unwrap_or(110);
+        for (globals, st) in CASES {
+            let (decl, colour) = if number >= 130 { ("out vec4 colour;\n", "colour") } else { ("", "gl_FragColor") };
+            let fs = format!("#version {version}\n{decl}{globals}\nvoid main()\n{{\n    {st}\n    {colour} = vec4(0.0);\n}}\n");
+            // An `in` block is written by the vertex shader.
+            let vs_block = if globals.starts_with("in Data") {
+                let members = globals.split_once('{').and_then(|(_, r)| r.split_once('}')).map_or("", |(m, _)| m);
+                let writes: String = members
+                    .split(';')
+                    .filter_map(|m| m.split_whitespace().last())
+                    .map(|n| {
+                        let inst = if globals.contains("} data") { "data." } else { "" };
+                        let value = if members.contains("int") { "1" } else { "vec4(1.0)" };
+                        format!("    {inst}{n} = {value};\n")
+                    })
+                    .collect();
+                let inst = if globals.contains("} data") { " data" } else { "" };
+                (format!("out Data {{{members}}}{inst};\n"), writes)
+            } else {
+                (String::new(), String::new())
+            };
+            let vs = format!("#version {version}\n{}void main()\n{{\n{}    gl_Position = vec4(0.0);\n}}\n", vs_block.0, vs_block.1);
+            let files = [glsl_run_front::SourceFile::new("v.vert".to_string(), vs.clone()), glsl_run_front::SourceFile::new("f.frag".to_string(), fs.clone())];
+            let ours = translate(&files, &[(Stage::Vertex, 0), (Stage::Fragment, 1)]);
+            if let Err(f) = &ours
+                && !f.naga_glsl.is_empty()
+            {
+                leaks.push(format!("{}\n{vs}\n{fs}", f.diagnostics.iter().find(|d| d.is_error()).map_or("", |d| d.message.as_str())));
+            }
+            let theirs = gl.program(&vs, &fs).map(|_| ()).map_err(|e| e.to_string());
+            total += 1;
+            if ours.is_ok() == theirs.is_ok() {
+                agree += 1;
+                continue;
+            }
+            let key = match (&ours, &theirs) {
+                (Ok(_), Err(e)) => format!("glsl-run accepts, Mesa rejects: {}", e.lines().find(|l| l.contains("error")).unwrap_or("").trim()),
+                (Err(f), _) => format!("Mesa accepts, glsl-run rejects: {}", f.diagnostics.iter().find(|d| d.is_error()).map_or("", |d| d.message.as_str())),
+                _ => unreachable!(),
+            };
+            differ.entry(key).or_default().push(format!("{version}: {} | {st}", globals.replace('\n', " ")));
+        }
+    }
+    println!("generated aggregates: {agree} of {total} verdicts agree with Mesa; {} failed after glsl-run's checks", leaks.len());
+    for (key, whats) in &differ {
+        println!("{} × {key}\n    {}", whats.len(), whats.iter().take(4).cloned().collect::<Vec<_>>().join(" || "));
+    }
+    for l in leaks.iter().take(10) {
+        println!("LEAK {l}");
+    }
+}

@@ -372,26 +372,44 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                         let value = self.parsed.consts.get(d.name.as_str());
                         let name: &'a str = self.intern(&d.name);
                         self.global_name_rules(name, &d.ty, d.span);
+                        if let GlType::Array(e, _) = &d.ty
+                            && matches!(**e, GlType::Array(..))
+                        {
+                            self.error(d.span, format!("`{name}`: arrays of arrays need GLSL 4.30 (or GL_ARB_arrays_of_arrays)"), "array of arrays");
+                        }
                         self.globals.insert(name, GlobalVar { ty: d.ty.clone(), storage: quals.storage(), item: k, value });
                     }
                 }
-                Item::Block { name, members, instance, .. } => {
+                Item::Block { quals, name, members, instance, .. } => {
+                    // A uniform block's members and instance are uniforms: read-only.
+                    let storage = quals.storage();
                     let def =
                         StructDef::new(name.clone(), members.iter().map(|m| Member { name: m.name.clone(), ty: m.ty.clone() }).collect(), &self.parsed.structs);
                     self.blocks.insert(name.clone(), def);
                     match instance {
                         Some(i) => {
+                            if self.version < 150 {
+                                self.error(i.span, format!("an instance name (`{}`) for an interface block needs GLSL 1.50", i.name), "instance name");
+                            }
                             let iname: &'a str = self.intern(&i.name);
                             let ty = match &i.ty {
                                 GlType::Array(_, n) => GlType::Array(Box::new(GlType::Struct(name.clone())), *n),
                                 _ => GlType::Struct(name.clone()),
                             };
-                            self.globals.insert(iname, GlobalVar { ty, storage: None, item: k, value: None });
+                            self.globals.insert(iname, GlobalVar { ty, storage, item: k, value: None });
                         }
                         None => {
                             for m in members {
                                 let mname: &'a str = self.intern(&m.name);
-                                self.globals.insert(mname, GlobalVar { ty: m.ty.clone(), storage: None, item: k, value: None });
+                                // A block without an instance name puts its members in the global scope.
+                                if self.globals.contains_key(mname) {
+                                    self.error(
+                                        m.span,
+                                        format!("`{mname}` is already declared at global scope (members of a block without an instance name are globals)"),
+                                        "declared again",
+                                    );
+                                }
+                                self.globals.insert(mname, GlobalVar { ty: m.ty.clone(), storage, item: k, value: None });
                             }
                         }
                     }
