@@ -456,6 +456,17 @@ fn stage_word(s: Stage) -> &'static str {
     }
 }
 
+/// Whether WGSL a translation wrote reads back and validates as wgpu reads it (naga's WGSL
+/// front end, every capability): naga's writer can write what its reader refuses (tests only).
+#[cfg(test)]
+pub(crate) fn wgsl_reads_back(wgsl: &str) -> Result<(), String> {
+    let module = naga::front::wgsl::parse_str(wgsl).map_err(|e| e.message().to_string())?;
+    naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
+        .validate(&module)
+        .map(|_| ())
+        .map_err(|e| e.as_inner().to_string())
+}
+
 #[cfg(test)]
 mod phase_timings {
     //! `cargo test --release -p glsl-run-front phase_timings -- --ignored --nocapture`: where the

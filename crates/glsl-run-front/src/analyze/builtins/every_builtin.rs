@@ -79,12 +79,7 @@ fn every_builtin_overload_translates_or_is_refused_before_naga() {
                     // The WGSL must read back as wgpu reads it (naga's writer can write
                     // functions WGSL does not have).
                     for out in &t.stages {
-                        let read = naga::front::wgsl::parse_str(&out.wgsl).map_err(|e| e.message().to_string()).and_then(|m| {
-                            naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
-                                .validate(&m)
-                                .map(|_| ())
-                                .map_err(|e| e.as_inner().to_string())
-                        });
+                        let read = crate::pipeline::wgsl_reads_back(&out.wgsl);
                         if let Err(e) = read {
                             leaks.push(format!("{stage} {name}: the WGSL written does not read back: {e}\n{text}"));
                         }

@@ -48,12 +48,7 @@ fn try_program(text: String, tally: &mut Tally) {
         Ok(t) => {
             tally.translated += 1;
             for out in &t.stages {
-                let read = naga::front::wgsl::parse_str(&out.wgsl).map_err(|e| e.message().to_string()).and_then(|m| {
-                    naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
-                        .validate(&m)
-                        .map(|_| ())
-                        .map_err(|e| e.as_inner().to_string())
-                });
+                let read = crate::pipeline::wgsl_reads_back(&out.wgsl);
                 if let Err(e) = read {
                     tally.leaks.push(format!("the WGSL written does not read back: {e}\n{text}"));
                 }
