@@ -234,10 +234,14 @@ pub fn strtoull(s: &str, base: u32) -> Option<(u64, usize)> {
     Some((v, used))
 }
 
-/// piglit's `strtof_hex`: after spaces and tabs, `0x…` is the bit pattern of the float
-/// (`0x3f800000` is 1.0, read with `strtoul` in base 16), anything else `strtod` narrowed to a
-/// float.
-pub fn strtof_hex(s: &str) -> Option<(f32, usize)> {
+/// A number as piglit's `strtof_hex` and `strtod_hex` read it: after spaces and tabs, `0x…` is
+/// a bit pattern (read with `strtoul` in base 16), anything else a decimal for `strtod`.
+enum HexOrDecimal {
+    Bits(u64),
+    Value(f64),
+}
+
+fn hex_or_decimal(s: &str) -> Option<(HexOrDecimal, usize)> {
     let b = s.as_bytes();
     let mut at = 0;
     while matches!(b.get(at), Some(b' ' | b'\t')) {
@@ -246,11 +250,27 @@ pub fn strtof_hex(s: &str) -> Option<(f32, usize)> {
     let rest = &s[at..];
     if rest.starts_with("0x") {
         let (bits, used) = strtoull(rest, 16)?;
-        // C stores the unsigned long into a uint32_t: the low 32 bits.
-        return Some((f32::from_bits(bits as u32), at + used));
+        return Some((HexOrDecimal::Bits(bits), at + used));
     }
     let (v, used) = strtod(rest)?;
-    Some((v as f32, at + used))
+    Some((HexOrDecimal::Value(v), at + used))
+}
+
+/// piglit's `strtof_hex`: `0x3f800000` is 1.0 (C stores the unsigned long into a uint32_t: the
+/// low 32 bits), anything else `strtod` narrowed to a float.
+pub fn strtof_hex(s: &str) -> Option<(f32, usize)> {
+    hex_or_decimal(s).map(|(n, used)| match n {
+        HexOrDecimal::Bits(bits) => (f32::from_bits(bits as u32), used),
+        HexOrDecimal::Value(v) => (v as f32, used),
+    })
+}
+
+/// piglit's `strtod_hex`: a double, or `0x…` read as the 64 bits of one.
+pub fn strtod_hex(s: &str) -> Option<(f64, usize)> {
+    hex_or_decimal(s).map(|(n, used)| match n {
+        HexOrDecimal::Bits(bits) => (f64::from_bits(bits), used),
+        HexOrDecimal::Value(v) => (v, used),
+    })
 }
 
 /// Up to `n` values read one after another by `read` (a value and the bytes it used), stopping
@@ -270,22 +290,6 @@ fn read_up_to<T>(s: &str, n: usize, read: impl Fn(&str) -> Option<(T, usize)>) -
 /// values read and the text after them.
 pub fn parse_floats(s: &str, n: usize) -> (Vec<f32>, &str) {
     read_up_to(s, n, strtof_hex)
-}
-
-/// piglit's `strtod_hex`: a double, or `0x...` read as the 64 bits of one.
-pub fn strtod_hex(s: &str) -> Option<(f64, usize)> {
-    let b = s.as_bytes();
-    let mut at = 0;
-    while matches!(b.get(at), Some(b' ' | b'\t')) {
-        at += 1;
-    }
-    let rest = &s[at..];
-    if rest.starts_with("0x") {
-        let (bits, used) = strtoull(rest, 16)?;
-        return Some((f64::from_bits(bits), at + used));
-    }
-    let (v, used) = strtod(rest)?;
-    Some((v, at + used))
 }
 
 /// piglit's `parse_doubles`: up to `n` doubles (`strtod_hex`), as [`parse_floats`].
@@ -404,6 +408,16 @@ pub fn scan<'a>(text: &'a str, pattern: &str) -> Vec<Scanned<'a>> {
 #[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn hex_forms_read_bits_of_their_width() {
+        assert_eq!(strtof_hex(" 0x3f800000"), Some((1.0, 11)));
+        assert_eq!(strtof_hex("0x13f800000"), Some((1.0, 11)));
+        assert_eq!(strtod_hex("0x3ff0000000000000"), Some((1.0, 18)));
+        assert_eq!(strtod_hex("\t0.1 2"), Some((0.1, 4)));
+        assert_eq!(strtof_hex("0.1"), Some((0.1f32, 3)));
+        assert_eq!(parse_doubles("0x7ff0000000000000 -2", 2).0, vec![f64::INFINITY, -2.0]);
+    }
 
     #[test]
     fn strtod_reads_what_it_needs() {
