@@ -18,11 +18,19 @@ pub(crate) struct Out {
     mid_line: bool,
     /// `Options::check_nonfinite`: the stage's sites, in the order of their ids.
     pub sites: Vec<crate::nonfinite::FoundSite>,
+    /// Gathers written as level-0 lookups: where each lookup's name starts in `text`, and the
+    /// component it gathers (`ir::make_gathers`).
+    pub gathers: Vec<(u32, u8)>,
 }
 
 impl Out {
     pub fn with_capacity(n: usize) -> Out {
-        Out { text: String::with_capacity(n), map: Vec::with_capacity(n / 4), main_span: None, mid_line: false, sites: Vec::new() }
+        Out { text: String::with_capacity(n), map: Vec::with_capacity(n / 4), main_span: None, mid_line: false, sites: Vec::new(), gathers: Vec::new() }
+    }
+
+    /// Where the next token written starts in `text` (after the space that may precede it).
+    pub fn next_start(&self) -> u32 {
+        self.text.len() as u32 + u32::from(self.mid_line)
     }
 
     /// Writes one token that stands for `span` in the user's file (a token holds no newline).

@@ -1,4 +1,7 @@
-//! The one change made to naga's IR: uniform blocks get host-shareable std140 types.
+//! The changes made to naga's IR: uniform blocks get host-shareable std140 types (most of this
+//! file); the NaN/infinity check's site words become atomics, and texture gathers, which naga's
+//! GLSL front end cannot parse, are made from the lookups written in their place (the last two
+//! functions).
 //!
 //! naga parses `bool` members, `mat2`, `float w[5]` and nested structs in a uniform block, but
 //! WGSL cannot hold them as OpenGL lays them out (bools are not host-shareable, a `mat2` column
@@ -978,6 +981,46 @@ pub(crate) fn atomic_site_words(module: &mut Module) -> Result<(), String> {
     }
     if stores != 1 {
         return Err(format!("the site record function has {stores} stores, not one"));
+    }
+    Ok(())
+}
+
+/// `textureGather*` (`print.rs` writes each as the level-0 lookup naga parses, and records
+/// where its name starts in the text): each such lookup becomes a gather of its component,
+/// which WGSL reads at the base level. An error when a recorded lookup is not found, so that
+/// a gather never silently stays a lookup.
+pub(crate) fn make_gathers(module: &mut Module, gathers: &[(u32, u8)]) -> Result<(), String> {
+    if gathers.is_empty() {
+        return Ok(());
+    }
+    let mut made = 0usize;
+    let mut compared = Vec::new();
+    let functions = module.functions.iter_mut().map(|(_, f)| f).chain(module.entry_points.iter_mut().map(|ep| &mut ep.function));
+    for f in functions {
+        let handles: Vec<Handle<Expression>> = f.expressions.iter().map(|(h, _)| h).collect();
+        for h in handles {
+            let start = f.expressions.get_span(h).to_range().map(|r| r.start as u32);
+            let Some(&(_, component)) = start.and_then(|s| gathers.iter().find(|g| g.0 == s)) else { continue };
+            if let Expression::ImageSample { gather, level, depth_ref, .. } = &mut f.expressions[h] {
+                *gather = Some([SwizzleComponent::X, SwizzleComponent::Y, SwizzleComponent::Z, SwizzleComponent::W][usize::from(component.min(3))]);
+                *level = naga::SampleLevel::Zero;
+                made += 1;
+                if depth_ref.is_some() {
+                    compared.push(h);
+                }
+            }
+        }
+        // A compared lookup is a `float` to naga, written inside `vec4(...)`: that splat now
+        // reads the gathered `vec4` as it is.
+        for h in compared.drain(..) {
+            let splat = f.expressions.iter().find(|(_, e)| matches!(e, Expression::Splat { size: VectorSize::Quad, value } if *value == h)).map(|(s, _)| s);
+            let Some(splat) = splat else { return Err("a compared gather is not read as a vec4".into()) };
+            let identity = [SwizzleComponent::X, SwizzleComponent::Y, SwizzleComponent::Z, SwizzleComponent::W];
+            f.expressions[splat] = Expression::Swizzle { size: VectorSize::Quad, vector: h, pattern: identity };
+        }
+    }
+    if made != gathers.len() {
+        return Err(format!("{} texture gathers written, {made} found in naga's module", gathers.len()));
     }
     Ok(())
 }

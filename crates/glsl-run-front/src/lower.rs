@@ -172,6 +172,26 @@ pub(crate) fn lookup_rewrite(name: &str, arg_types: &[Option<&GlType>], stage: S
     (biased && (st.dim == Dim::D1 || depth)).then_some(LookupRewrite { name: modern, wrap, inserted: None, drop_bias: true })
 }
 
+/// A lookup on a 2D array texture: GL reads layer `floor(z + 0.5)` of the coordinate's `z`
+/// (GL 4.6 section 8.14.2), naga's GLSL front end the layer `int(z)`, which truncates, so an
+/// interpolated `1.9999` reads layer 1. The coordinate (argument 1) goes through
+/// `glsl_run_layer`, which rounds its `z`; the result is its size (3, or 4 with a shadow
+/// reference).
+pub(crate) fn layer_coordinate(name: &str, arg_types: &[Option<&GlType>]) -> Option<u8> {
+    let Some(Some(GlType::Sampler(st))) = arg_types.first() else { return None };
+    let lookup = matches!(
+        name,
+        "texture" | "textureLod" | "textureOffset" | "textureLodOffset" | "textureGrad" | "textureGradOffset" | "textureGather" | "textureGatherOffset"
+    );
+    if !(lookup && st.array && st.dim == Dim::D2 && !st.multisampled) {
+        return None;
+    }
+    match arg_types.get(1) {
+        Some(Some(GlType::Vector(Scalar::Float, n @ (3 | 4)))) => Some(*n),
+        _ => None,
+    }
+}
+
 fn static_lookup_name(name: &str) -> Option<&'static str> {
     ["texture", "textureProj", "textureOffset", "textureProjOffset"].into_iter().find(|n| *n == name)
 }
@@ -688,6 +708,7 @@ impl<'a> Planner<'_, 'a> {
         // A constant GL folds to an infinity or a NaN: written as its bits.
         needs |= !self.checked.nonfinite.is_empty() && self.checked.nonfinite.contains_key(&e);
         needs |= !self.checked.offsets.is_empty() && self.checked.offsets.contains_key(&e);
+        needs |= !self.checked.gathers.is_empty() && self.checked.gathers.contains_key(&e);
         match ex.kind {
             ExprKind::Ident(_) => {
                 if let Ref::Builtin = self.checked.reference(e) {
@@ -744,6 +765,10 @@ impl<'a> Planner<'_, 'a> {
                         let name = self.src.toks[tok as usize].text;
                         let tys: smallvec::SmallVec<[Option<&GlType>; 4]> = ast.list(args).iter().map(|&a| self.checked.ty(a)).collect();
                         needs |= lookup_rewrite(name, &tys, self.src.stage).is_some();
+                        if let Some(n) = layer_coordinate(name, &tys) {
+                            needs = true;
+                            self.helper(Helper { builtin: "layer", ty: GlType::Vector(Scalar::Float, n), ty2: None });
+                        }
                         if rewritten_builtin(name, &tys) {
                             needs = true;
                             let double_test =

@@ -404,6 +404,14 @@ fn naga_half(
                 continue;
             }
         };
+        if let Err(msg) = ir::make_gathers(&mut module, &out.gathers) {
+            let d = Diagnostic::error(format!("internal error in glsl-run's texture gathers: {msg}"))
+                .at(s.file, out.main_span.unwrap_or_default(), "in this stage")
+                .note("please report this with the shader");
+            diags.push(d);
+            failed = true;
+            continue;
+        }
         timings.fixup += t.elapsed();
         let t = Instant::now();
         let caps = naga::valid::Capabilities::MULTISAMPLED_SHADING | naga::valid::Capabilities::PRIMITIVE_INDEX | naga::valid::Capabilities::FLOAT64;

@@ -26,7 +26,7 @@ use crate::lower::{self, EFFECTS, HAS_HOIST, HOIST, Helper, LOWER_DO, LOWER_LOOP
 use crate::nonfinite::{self, SITE_BLOCK, SITE_WORDS};
 use crate::parse::{self, Item, Storage};
 use crate::source::Span;
-use crate::types::{GlType, Name, SamplerType, Scalar};
+use crate::types::{Dim, GlType, Name, SampleKind, SamplerType, Scalar};
 use rustc_hash::FxHashMap as HashMap;
 use std::ops::Range;
 
@@ -69,6 +69,8 @@ pub(crate) struct Printer<'s, 'a, 'p, 'd> {
     pub diags: &'d mut Vec<Diagnostic>,
     /// The sampler parameters of the function being written.
     sampler_params: HashMap<Name, SamplerType>,
+    /// Coordinates of 2D array lookups, written through `glsl_run_layer` (`lower::layer_coordinate`).
+    layer_args: rustc_hash::FxHashSet<ExprId>,
     /// Hoisted expressions and the temporaries holding them (`""` for a `void` one).
     hoisted: HashMap<ExprId, String>,
     /// `out` arguments written through a copy, and the copy.
@@ -86,6 +88,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             out: Out::with_capacity(src.toks.len() * 8 + 512),
             diags,
             sampler_params: HashMap::default(),
+            layer_args: rustc_hash::FxHashSet::default(),
             hoisted: HashMap::default(),
             arg_temps: HashMap::default(),
             temps: 0,
@@ -213,6 +216,8 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
         match h.builtin {
             "modf" => format!("{t} glsl_run_modf ( {t} x , out {t} i ) {{ i = trunc ( x ) ; return x - i ; }}"),
             "opaque" => format!("{t} glsl_run_opaque ( {t} x ) {{ return x ; }}"),
+            "layer" if n == 4 => "vec4 glsl_run_layer ( vec4 p ) { return vec4 ( p . xy , floor ( p . z + 0.5 ) , p . w ) ; }".to_string(),
+            "layer" => "vec3 glsl_run_layer ( vec3 p ) { return vec3 ( p . xy , floor ( p . z + 0.5 ) ) ; }".to_string(),
             "frexp" => {
                 let it = if n == 1 { "int".to_string() } else { format!("ivec{n}") };
                 if n == 1 {
@@ -1630,8 +1635,15 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 match self.src.checked.reference(e) {
                     Ref::BuiltinCall(_) => {
                         let tys: Vec<Option<&GlType>> = args_l.iter().map(|&a| self.ty(a)).collect();
+                        if lower::layer_coordinate(name, &tys).is_some() {
+                            self.layer_args.insert(args_l[1]);
+                        }
                         if lower::rewritten_builtin(name, &tys) {
                             self.rewritten_builtin(e, name, &args_l, span);
+                            return;
+                        }
+                        if let Some(&component) = self.src.checked.gathers.get(&e) {
+                            self.gather(name, &args_l, component, name_span, span);
                             return;
                         }
                         if let Some(rw) = lower::lookup_rewrite(name, &tys, self.src.stage) {
@@ -1692,10 +1704,55 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
         }
     }
 
+    /// `textureGather` / `textureGatherOffset` (naga's GLSL front end has neither) as the
+    /// level-0 lookup of the same texture, coordinate and offset, recorded in `Out::gathers` so
+    /// that `ir::make_gathers` makes it a gather in naga's module. A shadow gather's reference
+    /// joins the coordinate, as `texture` on a shadow sampler takes it.
+    fn gather(&mut self, name: &str, args: &[ExprId], component: u8, name_span: Span, span: Span) {
+        let Some(GlType::Sampler(st)) = args.first().and_then(|&a| self.ty(a)).cloned() else { return };
+        let offset = name == "textureGatherOffset";
+        if st.kind == SampleKind::Depth {
+            // A `vec4` for naga, which types the lookup as a `float` (`ir::make_gathers` makes
+            // the splat a plain read of the gathered `vec4`).
+            self.out.ts("vec4 (", name_span);
+            let start = self.out.next_start();
+            self.out.gathers.push((start, component));
+            let n = 2 + u8::from(st.array || st.dim == Dim::Cube) + 1;
+            self.out.t(if offset { "textureOffset" } else { "texture" }, name_span);
+            self.out.t("(", span);
+            self.args(&args[..1], None, span);
+            self.out.ts(&format!(", vec{n} ("), span);
+            self.args(&args[1..3.min(args.len())], None, span);
+            self.out.t(")", span);
+            if offset && args.len() > 3 {
+                self.out.t(",", span);
+                self.args(&args[3..4], None, span);
+            }
+            self.out.t(")", span);
+        } else {
+            let start = self.out.next_start();
+            self.out.gathers.push((start, component));
+            self.out.t(if offset { "textureLodOffset" } else { "textureLod" }, name_span);
+            self.out.t("(", span);
+            self.args(&args[..2.min(args.len())], None, span);
+            self.out.ts(", 0.0", span);
+            if offset && args.len() > 2 {
+                self.out.t(",", span);
+                self.args(&args[2..3], None, span);
+            }
+        }
+        self.out.t(")", span);
+    }
+
     fn args(&mut self, args: &[ExprId], callee: Option<Name>, span: Span) {
         for (k, &a) in args.iter().enumerate() {
             if k > 0 {
                 self.out.t(",", span);
+            }
+            let layer = !self.layer_args.is_empty() && self.layer_args.contains(&a);
+            if layer {
+                self.out.t("glsl_run_layer", span);
+                self.out.t("(", span);
             }
             if let Some(t) = self.arg_temps.get(&a) {
                 let t = t.clone();
@@ -1707,6 +1764,9 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 self.range_in_call(ex.toks.0 as usize..ex.toks.1 as usize, Some(frame));
             } else {
                 self.expr_top(a);
+            }
+            if layer {
+                self.out.t(")", span);
             }
         }
     }

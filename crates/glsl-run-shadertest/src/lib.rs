@@ -121,12 +121,13 @@ const MAX_GLSL: u32 = 410;
 const MAX_GL: u32 = 41;
 
 /// Extensions whose behaviour glsl-run provides.
-const EXTENSIONS: [&str; 5] = [
+const EXTENSIONS: [&str; 6] = [
     "GL_ARB_explicit_attrib_location",
     "GL_ARB_separate_shader_objects",
     "GL_ARB_uniform_buffer_object",
     "GL_ARB_shader_bit_encoding",
     "GL_ARB_fragment_coord_conventions",
+    "GL_ARB_texture_gather",
 ];
 
 /// `have OP want` for a `[require]` comparison operator (piglit's `< <= == != >= >`, and `=`).

@@ -467,11 +467,27 @@ fn textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
             }
         }
         if s.dim == Dim::D2 || s.dim == Dim::Cube {
-            if shadow {
-                add(t, "textureGather", vec![st.clone(), f(n), GlType::FLOAT], GlType::Vector(Scalar::Float, 4), 400, None, false);
-            } else {
-                add(t, "textureGather", vec![st.clone(), f(n)], texel.clone(), 400, None, false);
-                add(t, "textureGather", vec![st.clone(), f(n), GlType::INT], texel.clone(), 400, None, false);
+            // GLSL 4.00 section 8.7 (texture gather): the four texels bilinear filtering would
+            // read, one component of each (`comp`, 0 unless given), or each compared with `refZ`.
+            let gathered = if shadow { GlType::Vector(Scalar::Float, 4) } else { texel.clone() };
+            let with_ref = |mut v: Vec<GlType>| {
+                if shadow {
+                    v.push(GlType::FLOAT);
+                }
+                v
+            };
+            add(t, "textureGather", with_ref(vec![st.clone(), f(n)]), gathered.clone(), 400, None, false);
+            if !shadow {
+                add(t, "textureGather", vec![st.clone(), f(n), GlType::INT], gathered.clone(), 400, None, false);
+            }
+            if s.dim == Dim::D2 {
+                let mut offset = with_ref(vec![st.clone(), f(n)]);
+                offset.push(i(2));
+                add(t, "textureGatherOffset", offset.clone(), gathered.clone(), 400, None, false);
+                if !shadow {
+                    offset.push(GlType::INT);
+                    add(t, "textureGatherOffset", offset, gathered.clone(), 400, None, false);
+                }
             }
         }
         add(t, "textureQueryLod", vec![st.clone(), f(offset_size(&s))], f(2), 400, fs, false);

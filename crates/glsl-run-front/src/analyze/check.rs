@@ -106,6 +106,8 @@ pub(crate) struct Checked<'a> {
     /// The offsets of `*Offset` lookups (constant expressions), by expression: naga takes
     /// only literals there, so they are written as their values.
     pub offsets: HashMap<ExprId, Value>,
+    /// `textureGather*` calls on float and depth samplers, with the component each gathers.
+    pub gathers: HashMap<ExprId, u8>,
 }
 
 /// Built-in variables GL has and glsl-run cannot give (naga's GLSL front end has no name for
@@ -179,6 +181,9 @@ pub(crate) struct Checker<'s, 'a, 'd> {
     compat: bool,
     /// `GL_ARB_shader_bit_encoding` is enabled: its functions before GLSL 3.30.
     bit_encoding: bool,
+    /// `GL_ARB_texture_gather`: `textureGather` without a component and `textureGatherOffset`
+    /// on non-shadow samplers from GLSL 1.30.
+    texture_gather: bool,
     /// The extensions the stage enables (`#extension ...: enable`).
     extensions: &'s [&'static str],
     file: FileId,
@@ -266,6 +271,7 @@ pub(crate) fn check<'a>(toks: &[Tok<'a>], parsed: &Parsed, dialect: &Dialect<'_>
         lang: ops::Lang::new(version, extensions),
         compat,
         bit_encoding: extensions.contains(&"GL_ARB_shader_bit_encoding"),
+        texture_gather: extensions.contains(&"GL_ARB_texture_gather"),
         extensions,
         file,
         diags,
@@ -1788,7 +1794,13 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 arity_ok = true;
                 let dirs = (0..s.params.len()).map(|k| if s.outs & (1 << k) != 0 { Dir::Out } else { Dir::In });
                 let Some(c) = cost(tys, s.params.iter().zip(dirs), self.lang) else { continue };
-                let since = if self.bit_encoding && matches!(name, "floatBitsToInt" | "floatBitsToUint" | "intBitsToFloat" | "uintBitsToFloat") {
+                // GL_ARB_shader_bit_encoding's bit casts and GL_ARB_texture_gather's gathers
+                // come to GLSL 1.30.
+                let bit_cast = self.bit_encoding && matches!(name, "floatBitsToInt" | "floatBitsToUint" | "intBitsToFloat" | "uintBitsToFloat");
+                let gather = self.texture_gather
+                    && matches!((name, s.params.len()), ("textureGather", 2) | ("textureGatherOffset", 3))
+                    && matches!(s.params.first(), Some(GlType::Sampler(st)) if st.kind != SampleKind::Depth);
+                let since = if bit_cast || gather {
                     130
                 } else if self.lang.doubles
                     && s.since == 400
@@ -1906,7 +1918,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             self.diags.push(d);
         }
         if let Ref::BuiltinCall(s) = r {
-            self.builtin_limits(name, s, args, tok);
+            self.builtin_limits(e, name, s, args, tok);
         }
         for (a, d) in args.iter().zip(&dirs) {
             if matches!(d, Dir::Out | Dir::InOut) {
@@ -1924,12 +1936,71 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         self.set(e, Some(ret), r)
     }
 
+    /// `textureGather` and `textureGatherOffset` on float and depth samplers (GLSL 4.00 section
+    /// 8.9.3): the component must be a constant integral expression (0 to 3, or a warning), and the offset
+    /// a constant expression within WGSL's range (GLSL 4.00 also allows a varying one; WGSL
+    /// does not). The lookup is written for naga as a level-0 one and made a gather in its
+    /// module (`ir::make_gathers`).
+    fn gather(&mut self, call: ExprId, name: &str, shadow: bool, args: &[ExprId]) {
+        let mut component = 0u8;
+        let component_arg = match (shadow, name) {
+            (true, _) => None,
+            (false, "textureGather") => args.get(2),
+            (false, _) => args.get(3),
+        };
+        if let Some(&c) = component_arg {
+            let span = self.ast.expr(c).span;
+            match self.is_constant(c).then(|| self.const_value(c)).flatten().and_then(|v| v.data.first().copied()) {
+                Some(Num::I(k)) if (0..=3).contains(&k) => component = k as u8,
+                Some(Num::I(k)) => {
+                    // Mesa compiles it (its lookups keep the component's two low bits).
+                    component = (k & 3) as u8;
+                    let d = Diagnostic::warning(format!("the component of `{name}` is {k}, outside 0 to 3: OpenGL leaves the result undefined"))
+                        .at(self.file, span, "component out of range")
+                        .note(format!("glsl-run gathers component {component} (the two low bits, as Mesa does)"));
+                    self.diags.push(d);
+                }
+                _ => self.error(span, format!("the component of `{name}` must be a constant integral expression"), "not a constant expression"),
+            }
+        }
+        if name == "textureGatherOffset"
+            && let Some(&offset) = args.get(if shadow { 3 } else { 2 })
+        {
+            let span = self.ast.expr(offset).span;
+            match self.is_constant(offset).then(|| self.const_value(offset)).flatten() {
+                Some(v) if v.data.iter().all(|n| matches!(n, Num::I(k) if (-8..=7).contains(k))) => {
+                    self.out.offsets.insert(offset, v);
+                }
+                Some(_) => {
+                    let d = Diagnostic::error(format!("`{name}` offset out of range"))
+                        .at(self.file, span, "each component must be from -8 to 7")
+                        .note("WGSL gathers with offsets from -8 to 7 (OpenGL's smallest gl_MinProgramTexelGatherOffset and gl_MaxProgramTexelGatherOffset)");
+                    self.diags.push(d);
+                }
+                None => {
+                    let d = Diagnostic::error(format!("the offset of `{name}` must be a constant expression"))
+                        .at(self.file, span, "not a constant expression")
+                        .note("GLSL 4.00 allows a varying gather offset; WGSL takes only constant ones");
+                    self.diags.push(d);
+                }
+            }
+        }
+        self.out.gathers.insert(call, component);
+    }
+
     /// Built-in calls GL compiles that WGSL (or naga, which glsl-run translates through) cannot
     /// run, refused here in GLSL's words; and the offsets of the `*Offset` lookups, which must
     /// be constant expressions and which naga takes only as literals (`offsets` holds their
     /// values, written in their place).
-    fn builtin_limits(&mut self, name: &str, sig: &Sig, args: &[ExprId], tok: u32) {
+    fn builtin_limits(&mut self, call: ExprId, name: &str, sig: &Sig, args: &[ExprId], tok: u32) {
         let at = self.tok_span(tok);
+        if matches!(name, "textureGather" | "textureGatherOffset")
+            && let Some(GlType::Sampler(st)) = sig.params.first()
+            && !matches!(st.kind, SampleKind::Int | SampleKind::Uint)
+        {
+            self.gather(call, name, st.kind == SampleKind::Depth, args);
+            return;
+        }
         if let Some(k) = offset_argument(name)
             && let Some(&offset) = args.get(k)
         {
@@ -1953,9 +2024,8 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             ("interpolateAtCentroid" | "interpolateAtSample" | "interpolateAtOffset", _) => {
                 "WGSL interpolates a fragment input only where its declaration says (`centroid`, `sample` or the pixel centre), not at a point chosen in code"
             }
-            ("textureGather" | "textureGatherOffset" | "textureGatherOffsets", _) => {
-                "glsl-run translates through naga's GLSL front end, which has no `textureGather`"
-            }
+            ("textureGather" | "textureGatherOffset", _) => "glsl-run binds integer textures without a sampler to gather with: read them with `texelFetch`",
+            ("textureGatherOffsets", _) => "WGSL gathers with one offset for the four texels, not one offset each",
             ("textureQueryLod" | "textureQueryLOD", _) => "WGSL has no query of the level of detail a lookup would use",
             ("packDouble2x32" | "unpackDouble2x32", _) => "naga, which glsl-run translates through, has no 64-bit bit casts",
             (_, Some(GlType::Sampler(st))) if matches!(st.kind, SampleKind::Int | SampleKind::Uint) && filtered_lookup(name) => {
