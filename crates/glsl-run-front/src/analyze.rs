@@ -342,7 +342,8 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
             || (s.stage == Stage::Vertex && legacy::attribute_type(name).is_some())
             || legacy::VARYINGS.iter().any(|v| (s.stage == Stage::Vertex && v.0 == name) || (s.stage == Stage::Fragment && v.1 == name))
             || legacy::IGNORED_VS_OUTPUTS.contains(&name)
-            || legacy::COMPAT_CONSTANTS.contains(&name);
+            || legacy::COMPAT_CONSTANTS.contains(&name)
+            || legacy::state(name).is_some();
         if is_legacy && !compat {
             let v = s.version.number;
             let d = Diagnostic::error(format!("`{name}` is not available in GLSL {v} core"))
@@ -362,6 +363,26 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
             .at(file, *span, "implicitly sized here")
             .note("glsl-run passes gl_ClipDistance between the stages when both shaders redeclare it with a size: `out float gl_ClipDistance[N];` in the vertex shader, `in float gl_ClipDistance[N];` here");
         diags.push(d);
+    }
+    // The struct types of the fixed-function state the stage reads, for its layout and text.
+    if compat {
+        let state_types: Vec<Name> = s
+            .builtins_used
+            .keys()
+            .filter_map(|n| match legacy::state(n)?.0 {
+                GlType::Struct(t) => Some(t),
+                GlType::Array(e, _) => match *e {
+                    GlType::Struct(t) => Some(t),
+                    _ => None,
+                },
+                _ => None,
+            })
+            .collect();
+        for t in state_types {
+            if let Some(def) = legacy::state_struct(&t) {
+                s.parsed.structs.entry(t).or_insert(def);
+            }
+        }
     }
     if s.builtins_used.contains_key("gl_FragColor") && s.builtins_used.contains_key("gl_FragData") {
         let span = s.builtins_used["gl_FragData"];

@@ -1,6 +1,7 @@
 //! OpenGL's built-in names from the compatibility profile (GLSL 1.10-1.30 and `compatibility`):
 //! attributes such as `gl_Vertex`, varyings such as `gl_FrontColor`/`gl_TexCoord`, the
-//! fixed-function matrices, and the ones glsl-run refuses with a reason.
+//! fixed-function matrices, the rest of the fixed-function state (lights, material, fog, ...)
+//! with OpenGL's initial values, and the ones glsl-run refuses with a reason.
 
 use crate::types::{GlType, Lang, Scalar};
 
@@ -47,7 +48,8 @@ pub(crate) fn varying_type(vs_name: &str, tex_coords: u32) -> Option<GlType> {
 }
 
 /// `gl_BackColor` and friends: GL uses them only with two-sided lighting, which is off by default.
-pub(crate) const IGNORED_VS_OUTPUTS: [&str; 2] = ["gl_BackColor", "gl_BackSecondaryColor"];
+/// `gl_ClipVertex` likewise only with a user clip plane enabled, and none is.
+pub(crate) const IGNORED_VS_OUTPUTS: [&str; 3] = ["gl_BackColor", "gl_BackSecondaryColor", "gl_ClipVertex"];
 
 /// Fixed-function matrices the runtime fills from the scene.
 pub(crate) const MATRICES: [(&str, u8); 13] = [
@@ -73,19 +75,100 @@ pub(crate) fn matrix_type(name: &str) -> Option<GlType> {
 /// Compatibility-profile state glsl-run does not model, with what to do instead.
 pub(crate) fn unsupported(name: &str) -> Option<&'static str> {
     Some(match name {
-        "gl_LightSource" | "gl_LightModel" | "gl_FrontLightModelProduct" | "gl_BackLightModelProduct" | "gl_FrontLightProduct" | "gl_BackLightProduct" => {
-            "fixed-function lighting state is not modelled; declare your own light uniforms"
-        }
-        "gl_FrontMaterial" | "gl_BackMaterial" => "fixed-function material state is not modelled; declare your own uniforms",
-        "gl_Fog" => "fixed-function fog state is not modelled; declare your own fog uniforms",
+        "gl_CullDistance" => "cull distances are not supported",
+        _ => return None,
+    })
+}
+
+/// The struct types of the fixed-function state (GLSL 1.20 section 7.5), member by member.
+pub(crate) const STATE_STRUCTS: [(&str, &[(&str, u8)]); 7] = [
+    (
+        "gl_PointParameters",
+        &[
+            ("size", 1),
+            ("sizeMin", 1),
+            ("sizeMax", 1),
+            ("fadeThresholdSize", 1),
+            ("distanceConstantAttenuation", 1),
+            ("distanceLinearAttenuation", 1),
+            ("distanceQuadraticAttenuation", 1),
+        ],
+    ),
+    ("gl_MaterialParameters", &[("emission", 4), ("ambient", 4), ("diffuse", 4), ("specular", 4), ("shininess", 1)]),
+    (
+        "gl_LightSourceParameters",
+        &[
+            ("ambient", 4),
+            ("diffuse", 4),
+            ("specular", 4),
+            ("position", 4),
+            ("halfVector", 4),
+            ("spotDirection", 3),
+            ("spotExponent", 1),
+            ("spotCutoff", 1),
+            ("spotCosCutoff", 1),
+            ("constantAttenuation", 1),
+            ("linearAttenuation", 1),
+            ("quadraticAttenuation", 1),
+        ],
+    ),
+    ("gl_LightModelParameters", &[("ambient", 4)]),
+    ("gl_LightModelProducts", &[("sceneColor", 4)]),
+    ("gl_LightProducts", &[("ambient", 4), ("diffuse", 4), ("specular", 4)]),
+    ("gl_FogParameters", &[("color", 4), ("density", 1), ("start", 1), ("end", 1), ("scale", 1)]),
+];
+
+/// The members of a fixed-function state struct, as the front end's struct definition.
+pub(crate) fn state_struct(name: &str) -> Option<crate::types::StructDef> {
+    let (n, members) = STATE_STRUCTS.iter().find(|s| s.0 == name)?;
+    let members = members.iter().map(|(m, k)| crate::types::Member { name: (*m).into(), ty: if *k == 1 { GlType::FLOAT } else { vec(*k) } }).collect();
+    Some(crate::types::StructDef::new((*n).into(), members, &crate::types::Structs::default()))
+}
+
+/// The fixed-function state a compatibility shader reads as built-in uniforms (GLSL 1.20
+/// section 7.5): its type, and OpenGL's initial value (the GL 2.1 state tables; the derived
+/// members, products and `halfVector`, as Mesa computes them from the initial state), which
+/// the program reads unless the scene sets it. Components are flattened as uniform
+/// initializers are: structs member by member, arrays element by element, matrices by column.
+pub(crate) fn state(name: &str) -> Option<(GlType, Vec<f64>)> {
+    const LIGHTS: u32 = 8;
+    const UNITS: u32 = 2;
+    const COORDS: u32 = 8;
+    let array = |t: GlType, n: u32| GlType::Array(Box::new(t), n);
+    let st = |n: &str| GlType::Struct(n.into());
+    let repeat = |one: &[f64], n: u32| -> Vec<f64> { (0..n).flat_map(|_| one.iter().copied()).collect() };
+    let identity: Vec<f64> = (0..16).map(|i| if i % 5 == 0 { 1.0 } else { 0.0 }).collect();
+    let material = [0.0, 0.0, 0.0, 1.0, 0.2, 0.2, 0.2, 1.0, 0.8, 0.8, 0.8, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0];
+    // Light 0 is white, the others black; each shines along -z from the eye's +z (directional).
+    // `halfVector` is derived only while GL_LIGHTING is enabled: Mesa gives zeros until then;
+    // `spotCosCutoff` of the 180-degree cutoff is 0 in Mesa (it admits no negative cosine).
+    let light = |first: bool| -> Vec<f64> {
+        let c = if first { 1.0 } else { 0.0 };
+        vec![0.0, 0.0, 0.0, 1.0, c, c, c, 1.0, c, c, c, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 180.0, 0.0, 1.0, 0.0, 0.0]
+    };
+    // Products of the light's and the material's colours, component by component.
+    let product = |first: bool| -> Vec<f64> {
+        let c = if first { 0.8 } else { 0.0 };
+        vec![0.0, 0.0, 0.0, 1.0, c, c, c, 1.0, 0.0, 0.0, 0.0, 1.0]
+    };
+    Some(match name {
+        "gl_LightSource" => (array(st("gl_LightSourceParameters"), LIGHTS), (0..LIGHTS).flat_map(|i| light(i == 0)).collect()),
+        "gl_FrontLightProduct" | "gl_BackLightProduct" => (array(st("gl_LightProducts"), LIGHTS), (0..LIGHTS).flat_map(|i| product(i == 0)).collect()),
+        "gl_FrontMaterial" | "gl_BackMaterial" => (st("gl_MaterialParameters"), material.to_vec()),
+        "gl_LightModel" => (st("gl_LightModelParameters"), vec![0.2, 0.2, 0.2, 1.0]),
+        // The emission plus the material's ambient times the model's; alpha the diffuse alpha.
+        "gl_FrontLightModelProduct" | "gl_BackLightModelProduct" => (st("gl_LightModelProducts"), vec![0.04, 0.04, 0.04, 1.0]),
+        "gl_Fog" => (st("gl_FogParameters"), vec![0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0]),
+        "gl_Point" => (st("gl_PointParameters"), vec![1.0, 0.0, 255.0, 1.0, 1.0, 0.0, 0.0]),
+        "gl_NormalScale" => (GlType::FLOAT, vec![1.0]),
+        "gl_ClipPlane" => (array(vec(4), 8), vec![0.0; 32]),
+        "gl_TextureEnvColor" => (array(vec(4), UNITS), vec![0.0; 4 * UNITS as usize]),
+        "gl_EyePlaneS" | "gl_ObjectPlaneS" => (array(vec(4), COORDS), repeat(&[1.0, 0.0, 0.0, 0.0], COORDS)),
+        "gl_EyePlaneT" | "gl_ObjectPlaneT" => (array(vec(4), COORDS), repeat(&[0.0, 1.0, 0.0, 0.0], COORDS)),
+        "gl_EyePlaneR" | "gl_ObjectPlaneR" | "gl_EyePlaneQ" | "gl_ObjectPlaneQ" => (array(vec(4), COORDS), vec![0.0; 4 * COORDS as usize]),
         "gl_TextureMatrix" | "gl_TextureMatrixInverse" | "gl_TextureMatrixTranspose" | "gl_TextureMatrixInverseTranspose" => {
-            "texture matrices are not modelled; declare a mat4 uniform"
+            (array(GlType::Matrix { cols: 4, rows: 4, double: false }, COORDS), repeat(&identity, COORDS))
         }
-        "gl_ClipVertex" | "gl_ClipPlane" | "gl_CullDistance" => "user clip planes are not supported",
-        "gl_Point" => "point parameters are not modelled (WebGPU points are one pixel)",
-        "gl_NormalScale" | "gl_TextureEnvColor" | "gl_EyePlaneS" | "gl_EyePlaneT" | "gl_EyePlaneR" | "gl_EyePlaneQ" | "gl_ObjectPlaneS" | "gl_ObjectPlaneT"
-        | "gl_ObjectPlaneR" | "gl_ObjectPlaneQ" => "this fixed-function state is not modelled; declare your own uniform",
-        "gl_SecondaryColor" => return None,
         _ => return None,
     })
 }

@@ -1312,11 +1312,9 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                     self.out.t(&v.to_string(), span);
                 } else if name == "gl_DepthRange" {
                     // Its members are written as numbers (see `Field`); the struct as a whole
-                    // has no variable to stand for.
-                    let d = Diagnostic::error("`gl_DepthRange` is read here through its members only")
-                        .at(self.src.file, span, "the whole struct")
-                        .note("use gl_DepthRange.near, .far or .diff");
-                    self.diags.push(d);
+                    // as its value, WebGPU's fixed range [0, 1], which is GL's initial one (the
+                    // struct type is declared at the top of the stage, `Emitter::state_structs`).
+                    self.out.ts("gl_DepthRangeParameters ( 0.0 , 1.0 , 1.0 )", span);
                 } else {
                     self.range(ex.toks.0 as usize..ex.toks.1 as usize);
                 }

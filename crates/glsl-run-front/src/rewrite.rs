@@ -81,6 +81,7 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
         let vspan = src.version.span;
         self.p.out.ts("#version 450 core", vspan);
         self.p.out.nl();
+        self.state_structs();
         // Declarations in order; functions after all of them (every global a function can use is
         // then declared before it, wherever the user put it).
         for item in &src.parsed.items {
@@ -672,6 +673,34 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
         }
     }
 
+    /// The struct types of the fixed-function state this stage's uniforms hold
+    /// (`gl_LightSourceParameters`, ...), and `gl_DepthRangeParameters` where `gl_DepthRange`
+    /// is read, before anything uses them.
+    fn state_structs(&mut self) {
+        let stage = self.p.src.stage;
+        if let Some(&span) = self.p.src.builtins_used.get("gl_DepthRange") {
+            self.p.out.ts("struct gl_DepthRangeParameters { float near ; float far ; float diff ; } ;", span);
+            self.p.out.nl();
+        }
+        let mut written: smallvec::SmallVec<[&str; 4]> = smallvec::SmallVec::new();
+        for u in self.p.plan.stage_uniforms(stage).filter(|u| u.builtin) {
+            let element = match &u.ty {
+                GlType::Array(e, _) => &**e,
+                t => t,
+            };
+            let GlType::Struct(name) = element else { continue };
+            let Some((n, members)) = legacy::STATE_STRUCTS.iter().find(|s| s.0 == name.as_str()) else { continue };
+            if written.contains(n) {
+                continue;
+            }
+            written.push(n);
+            let span = self.p.src.builtins_used.get(u.name.as_str()).copied().unwrap_or_default();
+            let fields: String = members.iter().map(|(m, k)| format!("{} {m} ; ", if *k == 1 { "float".to_string() } else { format!("vec{k}") })).collect();
+            self.p.out.ts(&format!("struct {n} {{ {fields}}} ;"), span);
+            self.p.out.nl();
+        }
+    }
+
     fn default_block(&mut self) {
         let stage = self.p.src.stage;
         let members: Vec<_> = self.p.plan.stage_uniforms(stage).collect();
@@ -688,8 +717,15 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
         for u in members {
             if u.builtin {
                 let span = self.p.src.builtins_used.get(u.name.as_str()).copied().unwrap_or_default();
-                self.p.out.t(&u.ty.name(), span);
+                let (element, len) = match &u.ty {
+                    GlType::Array(e, n) => (&**e, Some(*n)),
+                    t => (t, None),
+                };
+                self.p.out.t(&element.name(), span);
                 self.p.out.t(&u.name, span);
+                if let Some(n) = len {
+                    self.p.out.ts(&format!("[ {n} ]"), span);
+                }
                 self.p.out.t(";", span);
             } else if let Some(d) = u.decl(stage) {
                 self.p.range(d.ty_range.clone());

@@ -547,6 +547,11 @@ pub fn fill(r: &Reflection, scene: &Scene, width: u32, height: u32) -> Result<Fi
         if done.contains(&u.name.as_str()) {
             continue;
         }
+        // The fixed-function state (`gl_LightSource[0].diffuse`, ...) keeps OpenGL's initial
+        // value unless the scene sets it by name: no naming convention guesses it.
+        if u.builtin && u.default.is_some() {
+            continue;
+        }
         let found = conventions.candidates(&u.name).iter().find_map(|c| ctx.apply(c, u, space).map(|x| (x, c.rule.value.clone())));
         match found {
             Some(((value, source, off), rule_value)) => {

@@ -492,7 +492,8 @@ impl Api for WgpuApi<'_> {
         let inverse = m.inverse();
         // With the model-view matrix the identity, every matrix built-in made from the
         // projection is the projection's.
-        let builtins: Vec<String> = uniforms.reflection().uniforms.iter().filter(|u| u.builtin && u.gl_type == "mat4").map(|u| u.name.to_string()).collect();
+        let builtins: Vec<String> =
+            uniforms.reflection().uniforms.iter().filter(|u| u.builtin && u.default.is_none() && u.gl_type == "mat4").map(|u| u.name.to_string()).collect();
         for name in builtins {
             let value = match name.strip_prefix("gl_ModelView").unwrap_or(name.trim_start_matches("gl_")) {
                 "ProjectionMatrix" => m,
@@ -1123,7 +1124,8 @@ fn build_program(gpu: &Gpu, name: &str, files: &[SourceFile; 2], check_nonfinite
     // GL's fixed-function matrices start as the identity.
     let identity4: Vec<f32> = (0..16).map(|i| if i % 5 == 0 { 1.0 } else { 0.0 }).collect();
     let identity3: Vec<f32> = (0..9).map(|i| if i % 4 == 0 { 1.0 } else { 0.0 }).collect();
-    for u in program.reflection.uniforms.iter().filter(|u| u.builtin) {
+    // (The fixed-function state's other built-ins hold their initial values already.)
+    for u in program.reflection.uniforms.iter().filter(|u| u.builtin && u.default.is_none()) {
         let v = if u.gl_type == "mat3" { identity3.clone() } else { identity4.clone() };
         let _ = uniforms.set(&u.name, &UniformValue::Float(v));
     }

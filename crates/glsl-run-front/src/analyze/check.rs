@@ -130,6 +130,16 @@ fn offset_argument(name: &str) -> Option<usize> {
     }
 }
 
+/// The struct types of the fixed-function state (`gl_LightSourceParameters`, ...), built once.
+fn state_struct(name: &str) -> Option<&'static StructDef> {
+    static STATE: std::sync::OnceLock<Vec<StructDef>> = std::sync::OnceLock::new();
+    if !name.starts_with("gl_") {
+        return None;
+    }
+    let all = STATE.get_or_init(|| crate::legacy::STATE_STRUCTS.iter().filter_map(|(n, _)| crate::legacy::state_struct(n)).collect());
+    all.iter().find(|d| d.name == name)
+}
+
 /// Lookups that sample (filter) rather than fetch a texel.
 fn filtered_lookup(name: &str) -> bool {
     name.starts_with("texture") && !matches!(name, "textureSize" | "textureQueryLevels" | "textureSamples")
@@ -339,7 +349,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
     }
 
     fn struct_def(&self, name: &str) -> Option<&StructDef> {
-        self.out.local_structs.get(name).or_else(|| self.parsed.structs.get(name)).or_else(|| self.blocks.get(name))
+        self.out.local_structs.get(name).or_else(|| self.parsed.structs.get(name)).or_else(|| self.blocks.get(name)).or_else(|| state_struct(name))
     }
 
     /// Globals, functions and blocks from the items, in order; functions checked once their
