@@ -369,7 +369,7 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
         let state_types: Vec<Name> = s
             .builtins_used
             .keys()
-            .filter_map(|n| match legacy::state(n)?.0 {
+            .filter_map(|n| match legacy::state(n)?.ty {
                 GlType::Struct(t) => Some(t),
                 GlType::Array(e, _) => match *e {
                     GlType::Struct(t) => Some(t),

@@ -125,52 +125,69 @@ pub(crate) fn state_struct(name: &str) -> Option<crate::types::StructDef> {
     Some(crate::types::StructDef::new((*n).into(), members, &crate::types::Structs::default()))
 }
 
+/// One piece of the fixed-function state: its type, and how to make its initial value (only
+/// the link asks for it; the checker asks for the type at every use).
+pub(crate) struct State {
+    pub ty: GlType,
+    pub initial: fn() -> Vec<f64>,
+}
+
+const LIGHTS: u32 = 8;
+const UNITS: u32 = 2;
+const COORDS: u32 = 8;
+
+/// `n` copies of `one`.
+fn repeat(one: &[f64], n: u32) -> Vec<f64> {
+    (0..n).flat_map(|_| one.iter().copied()).collect()
+}
+
+/// Light `i`: light 0 is white, the others black; each shines along -z from the eye's +z
+/// (directional). `halfVector` is derived only while GL_LIGHTING is enabled: Mesa gives zeros
+/// until then; `spotCosCutoff` of the 180-degree cutoff is 0 in Mesa (it admits no negative
+/// cosine).
+fn light(i: u32) -> [f64; 29] {
+    let c = if i == 0 { 1.0 } else { 0.0 };
+    [0.0, 0.0, 0.0, 1.0, c, c, c, 1.0, c, c, c, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 180.0, 0.0, 1.0, 0.0, 0.0]
+}
+
+/// The products of light `i`'s colours and the default material's, component by component.
+fn light_product(i: u32) -> [f64; 12] {
+    let c = if i == 0 { 0.8 } else { 0.0 };
+    [0.0, 0.0, 0.0, 1.0, c, c, c, 1.0, 0.0, 0.0, 0.0, 1.0]
+}
+
 /// The fixed-function state a compatibility shader reads as built-in uniforms (GLSL 1.20
 /// section 7.5): its type, and OpenGL's initial value (the GL 2.1 state tables; the derived
 /// members, products and `halfVector`, as Mesa computes them from the initial state), which
 /// the program reads unless the scene sets it. Components are flattened as uniform
 /// initializers are: structs member by member, arrays element by element, matrices by column.
-pub(crate) fn state(name: &str) -> Option<(GlType, Vec<f64>)> {
-    const LIGHTS: u32 = 8;
-    const UNITS: u32 = 2;
-    const COORDS: u32 = 8;
+pub(crate) fn state(name: &str) -> Option<State> {
     let array = |t: GlType, n: u32| GlType::Array(Box::new(t), n);
     let st = |n: &str| GlType::Struct(n.into());
-    let repeat = |one: &[f64], n: u32| -> Vec<f64> { (0..n).flat_map(|_| one.iter().copied()).collect() };
-    let identity: Vec<f64> = (0..16).map(|i| if i % 5 == 0 { 1.0 } else { 0.0 }).collect();
-    let material = [0.0, 0.0, 0.0, 1.0, 0.2, 0.2, 0.2, 1.0, 0.8, 0.8, 0.8, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0];
-    // Light 0 is white, the others black; each shines along -z from the eye's +z (directional).
-    // `halfVector` is derived only while GL_LIGHTING is enabled: Mesa gives zeros until then;
-    // `spotCosCutoff` of the 180-degree cutoff is 0 in Mesa (it admits no negative cosine).
-    let light = |first: bool| -> Vec<f64> {
-        let c = if first { 1.0 } else { 0.0 };
-        vec![0.0, 0.0, 0.0, 1.0, c, c, c, 1.0, c, c, c, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 180.0, 0.0, 1.0, 0.0, 0.0]
-    };
-    // Products of the light's and the material's colours, component by component.
-    let product = |first: bool| -> Vec<f64> {
-        let c = if first { 0.8 } else { 0.0 };
-        vec![0.0, 0.0, 0.0, 1.0, c, c, c, 1.0, 0.0, 0.0, 0.0, 1.0]
-    };
-    Some(match name {
-        "gl_LightSource" => (array(st("gl_LightSourceParameters"), LIGHTS), (0..LIGHTS).flat_map(|i| light(i == 0)).collect()),
-        "gl_FrontLightProduct" | "gl_BackLightProduct" => (array(st("gl_LightProducts"), LIGHTS), (0..LIGHTS).flat_map(|i| product(i == 0)).collect()),
-        "gl_FrontMaterial" | "gl_BackMaterial" => (st("gl_MaterialParameters"), material.to_vec()),
-        "gl_LightModel" => (st("gl_LightModelParameters"), vec![0.2, 0.2, 0.2, 1.0]),
+    let mat4 = GlType::Matrix { cols: 4, rows: 4, double: false };
+    let (ty, initial): (GlType, fn() -> Vec<f64>) = match name {
+        "gl_LightSource" => (array(st("gl_LightSourceParameters"), LIGHTS), || (0..LIGHTS).flat_map(light).collect()),
+        "gl_FrontLightProduct" | "gl_BackLightProduct" => (array(st("gl_LightProducts"), LIGHTS), || (0..LIGHTS).flat_map(light_product).collect()),
+        "gl_FrontMaterial" | "gl_BackMaterial" => {
+            (st("gl_MaterialParameters"), || vec![0.0, 0.0, 0.0, 1.0, 0.2, 0.2, 0.2, 1.0, 0.8, 0.8, 0.8, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0])
+        }
+        "gl_LightModel" => (st("gl_LightModelParameters"), || vec![0.2, 0.2, 0.2, 1.0]),
         // The emission plus the material's ambient times the model's; alpha the diffuse alpha.
-        "gl_FrontLightModelProduct" | "gl_BackLightModelProduct" => (st("gl_LightModelProducts"), vec![0.04, 0.04, 0.04, 1.0]),
-        "gl_Fog" => (st("gl_FogParameters"), vec![0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0]),
-        "gl_Point" => (st("gl_PointParameters"), vec![1.0, 0.0, 255.0, 1.0, 1.0, 0.0, 0.0]),
-        "gl_NormalScale" => (GlType::FLOAT, vec![1.0]),
-        "gl_ClipPlane" => (array(vec(4), 8), vec![0.0; 32]),
-        "gl_TextureEnvColor" => (array(vec(4), UNITS), vec![0.0; 4 * UNITS as usize]),
-        "gl_EyePlaneS" | "gl_ObjectPlaneS" => (array(vec(4), COORDS), repeat(&[1.0, 0.0, 0.0, 0.0], COORDS)),
-        "gl_EyePlaneT" | "gl_ObjectPlaneT" => (array(vec(4), COORDS), repeat(&[0.0, 1.0, 0.0, 0.0], COORDS)),
-        "gl_EyePlaneR" | "gl_ObjectPlaneR" | "gl_EyePlaneQ" | "gl_ObjectPlaneQ" => (array(vec(4), COORDS), vec![0.0; 4 * COORDS as usize]),
+        "gl_FrontLightModelProduct" | "gl_BackLightModelProduct" => (st("gl_LightModelProducts"), || vec![0.04, 0.04, 0.04, 1.0]),
+        "gl_Fog" => (st("gl_FogParameters"), || vec![0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0]),
+        "gl_Point" => (st("gl_PointParameters"), || vec![1.0, 0.0, 255.0, 1.0, 1.0, 0.0, 0.0]),
+        "gl_NormalScale" => (GlType::FLOAT, || vec![1.0]),
+        "gl_ClipPlane" => (array(vec(4), 8), || vec![0.0; 32]),
+        "gl_TextureEnvColor" => (array(vec(4), UNITS), || vec![0.0; 4 * UNITS as usize]),
+        "gl_EyePlaneS" | "gl_ObjectPlaneS" => (array(vec(4), COORDS), || repeat(&[1.0, 0.0, 0.0, 0.0], COORDS)),
+        "gl_EyePlaneT" | "gl_ObjectPlaneT" => (array(vec(4), COORDS), || repeat(&[0.0, 1.0, 0.0, 0.0], COORDS)),
+        "gl_EyePlaneR" | "gl_ObjectPlaneR" | "gl_EyePlaneQ" | "gl_ObjectPlaneQ" => (array(vec(4), COORDS), || vec![0.0; 4 * COORDS as usize]),
         "gl_TextureMatrix" | "gl_TextureMatrixInverse" | "gl_TextureMatrixTranspose" | "gl_TextureMatrixInverseTranspose" => {
-            (array(GlType::Matrix { cols: 4, rows: 4, double: false }, COORDS), repeat(&identity, COORDS))
+            (array(mat4, COORDS), || repeat(&[1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0], COORDS))
         }
         _ => return None,
-    })
+    };
+    Some(State { ty, initial })
 }
 
 /// Built-in constants of the fixed-function pipeline, which the core profile removed (GLSL 1.40

@@ -533,12 +533,12 @@ fn uniforms(stages: &[StageSrc<'_>], live: &[Option<Liveness<'_>>], plan: &mut P
         }
         // Fixed-function state the stage reads: built-in uniforms holding OpenGL's initial state.
         for (name, span) in &s.builtins_used {
-            let Some((ty, initial)) = legacy::state(name).filter(|_| s.compat()) else { continue };
+            let Some(legacy::State { ty, initial }) = legacy::state(name).filter(|_| s.compat()) else { continue };
             let decl = UDecl { stage: s.stage, file: s.file, span: *span, ty_range: 0..0, arr: 0..0, referenced: true, active: true };
             match plan.uniforms.iter_mut().find(|u| u.name == *name) {
                 Some(u) => u.decls.push(decl),
                 None => {
-                    let default = Some(crate::consteval::Value { ty: ty.clone(), data: initial.into_iter().map(crate::consteval::Num::F).collect() });
+                    let default = Some(crate::consteval::Value { ty: ty.clone(), data: initial().into_iter().map(crate::consteval::Num::F).collect() });
                     plan.uniforms.push(PUniform { name: Name::from(*name), ty, builtin: true, decls: smallvec::smallvec![decl], default, structs_of: si })
                 }
             }

@@ -625,8 +625,8 @@ pub(crate) fn variable(name: &str, stage: Stage, tex_coords: u32) -> Option<Buil
     if let Some(m) = crate::legacy::matrix_type(name) {
         return Some(BuiltinVar { ty: m, writable: false, uniform: true, constant: None, since: 110, compat: true });
     }
-    if let Some((ty, _)) = crate::legacy::state(name) {
-        return Some(BuiltinVar { ty, writable: false, uniform: true, constant: None, since: 110, compat: true });
+    if let Some(state) = crate::legacy::state(name) {
+        return Some(BuiltinVar { ty: state.ty, writable: false, uniform: true, constant: None, since: 110, compat: true });
     }
     if name == "gl_DepthRange" {
         return Some(BuiltinVar {
