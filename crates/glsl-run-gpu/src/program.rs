@@ -168,7 +168,13 @@ impl Program {
                 count: None,
             });
             if !tx.multisampled {
-                let st = if tx.sample_type == "depth" { wgpu::SamplerBindingType::Comparison } else { wgpu::SamplerBindingType::Filtering };
+                // Integer textures are not filterable: their sampler (which only a gather uses) is
+                // a non-filtering one, as the fallback texture's is.
+                let st = match tx.sample_type.as_str() {
+                    "depth" => wgpu::SamplerBindingType::Comparison,
+                    "int" | "uint" => wgpu::SamplerBindingType::NonFiltering,
+                    _ => wgpu::SamplerBindingType::Filtering,
+                };
                 entries.push(wgpu::BindGroupLayoutEntry { binding: tx.sampler_binding, visibility, ty: wgpu::BindingType::Sampler(st), count: None });
             }
         }

@@ -106,7 +106,7 @@ pub(crate) struct Checked<'a> {
     /// The offsets of `*Offset` lookups (constant expressions), by expression: naga takes
     /// only literals there, so they are written as their values.
     pub offsets: HashMap<ExprId, Value>,
-    /// `textureGather*` calls on float and depth samplers, with the component each gathers.
+    /// `textureGather*` calls, with the component each gathers.
     pub gathers: HashMap<ExprId, u8>,
 }
 
@@ -1946,7 +1946,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         self.set(e, Some(ret), r)
     }
 
-    /// `textureGather` and `textureGatherOffset` on float and depth samplers (GLSL 4.00 section
+    /// `textureGather` and `textureGatherOffset` (GLSL 4.00 section
     /// 8.9.3): the component must be a constant integral expression (0 to 3, or a warning), and the offset
     /// a constant expression within WGSL's range (GLSL 4.00 also allows a varying one; WGSL
     /// does not). The lookup is written for naga as a level-0 one and made a gather in its
@@ -2006,7 +2006,6 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         let at = self.tok_span(tok);
         if matches!(name, "textureGather" | "textureGatherOffset")
             && let Some(GlType::Sampler(st)) = sig.params.first()
-            && !matches!(st.kind, SampleKind::Int | SampleKind::Uint)
         {
             self.gather(call, name, st.kind == SampleKind::Depth, args);
             return;
@@ -2034,7 +2033,6 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             ("interpolateAtCentroid" | "interpolateAtSample" | "interpolateAtOffset", _) => {
                 "WGSL interpolates a fragment input only where its declaration says (`centroid`, `sample` or the pixel centre), not at a point chosen in code"
             }
-            ("textureGather" | "textureGatherOffset", _) => "glsl-run binds integer textures without a sampler to gather with: read them with `texelFetch`",
             ("textureGatherOffsets", _) => "WGSL gathers with one offset for the four texels, not one offset each",
             ("textureQueryLod" | "textureQueryLOD", _) => "WGSL has no query of the level of detail a lookup would use",
             ("packDouble2x32" | "unpackDouble2x32", _) => "naga, which glsl-run translates through, has no 64-bit bit casts",
