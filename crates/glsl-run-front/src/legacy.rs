@@ -132,9 +132,10 @@ pub(crate) struct State {
     pub initial: fn() -> Vec<f64>,
 }
 
-const LIGHTS: u32 = 8;
-const UNITS: u32 = 2;
-const COORDS: u32 = 8;
+/// The value of a `gl_Max*` constant, which sizes the state's arrays (`consteval.rs` holds them).
+fn max_of(name: &str) -> u32 {
+    crate::consteval::gl_constant(name).map_or(1, |(v, _)| v as u32)
+}
 
 /// `n` copies of `one`.
 fn repeat(one: &[f64], n: u32) -> Vec<f64> {
@@ -162,12 +163,18 @@ fn light_product(i: u32) -> [f64; 12] {
 /// the program reads unless the scene sets it. Components are flattened as uniform
 /// initializers are: structs member by member, arrays element by element, matrices by column.
 pub(crate) fn state(name: &str) -> Option<State> {
+    // Only names of the state pass this (most built-ins a program uses do not).
+    if !matches!(name.as_bytes().get(3), Some(b'L' | b'F' | b'B' | b'P' | b'N' | b'C' | b'T' | b'E' | b'O')) {
+        return None;
+    }
     let array = |t: GlType, n: u32| GlType::Array(Box::new(t), n);
     let st = |n: &str| GlType::Struct(n.into());
     let mat4 = GlType::Matrix { cols: 4, rows: 4, double: false };
     let (ty, initial): (GlType, fn() -> Vec<f64>) = match name {
-        "gl_LightSource" => (array(st("gl_LightSourceParameters"), LIGHTS), || (0..LIGHTS).flat_map(light).collect()),
-        "gl_FrontLightProduct" | "gl_BackLightProduct" => (array(st("gl_LightProducts"), LIGHTS), || (0..LIGHTS).flat_map(light_product).collect()),
+        "gl_LightSource" => (array(st("gl_LightSourceParameters"), max_of("gl_MaxLights")), || (0..max_of("gl_MaxLights")).flat_map(light).collect()),
+        "gl_FrontLightProduct" | "gl_BackLightProduct" => {
+            (array(st("gl_LightProducts"), max_of("gl_MaxLights")), || (0..max_of("gl_MaxLights")).flat_map(light_product).collect())
+        }
         "gl_FrontMaterial" | "gl_BackMaterial" => {
             (st("gl_MaterialParameters"), || vec![0.0, 0.0, 0.0, 1.0, 0.2, 0.2, 0.2, 1.0, 0.8, 0.8, 0.8, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0])
         }
@@ -177,13 +184,17 @@ pub(crate) fn state(name: &str) -> Option<State> {
         "gl_Fog" => (st("gl_FogParameters"), || vec![0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0]),
         "gl_Point" => (st("gl_PointParameters"), || vec![1.0, 0.0, 255.0, 1.0, 1.0, 0.0, 0.0]),
         "gl_NormalScale" => (GlType::FLOAT, || vec![1.0]),
-        "gl_ClipPlane" => (array(vec(4), 8), || vec![0.0; 32]),
-        "gl_TextureEnvColor" => (array(vec(4), UNITS), || vec![0.0; 4 * UNITS as usize]),
-        "gl_EyePlaneS" | "gl_ObjectPlaneS" => (array(vec(4), COORDS), || repeat(&[1.0, 0.0, 0.0, 0.0], COORDS)),
-        "gl_EyePlaneT" | "gl_ObjectPlaneT" => (array(vec(4), COORDS), || repeat(&[0.0, 1.0, 0.0, 0.0], COORDS)),
-        "gl_EyePlaneR" | "gl_ObjectPlaneR" | "gl_EyePlaneQ" | "gl_ObjectPlaneQ" => (array(vec(4), COORDS), || vec![0.0; 4 * COORDS as usize]),
+        "gl_ClipPlane" => (array(vec(4), max_of("gl_MaxClipPlanes")), || vec![0.0; 4 * max_of("gl_MaxClipPlanes") as usize]),
+        "gl_TextureEnvColor" => (array(vec(4), max_of("gl_MaxTextureUnits")), || vec![0.0; 4 * max_of("gl_MaxTextureUnits") as usize]),
+        "gl_EyePlaneS" | "gl_ObjectPlaneS" => (array(vec(4), max_of("gl_MaxTextureCoords")), || repeat(&[1.0, 0.0, 0.0, 0.0], max_of("gl_MaxTextureCoords"))),
+        "gl_EyePlaneT" | "gl_ObjectPlaneT" => (array(vec(4), max_of("gl_MaxTextureCoords")), || repeat(&[0.0, 1.0, 0.0, 0.0], max_of("gl_MaxTextureCoords"))),
+        "gl_EyePlaneR" | "gl_ObjectPlaneR" | "gl_EyePlaneQ" | "gl_ObjectPlaneQ" => {
+            (array(vec(4), max_of("gl_MaxTextureCoords")), || vec![0.0; 4 * max_of("gl_MaxTextureCoords") as usize])
+        }
         "gl_TextureMatrix" | "gl_TextureMatrixInverse" | "gl_TextureMatrixTranspose" | "gl_TextureMatrixInverseTranspose" => {
-            (array(mat4, COORDS), || repeat(&[1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0], COORDS))
+            (array(mat4, max_of("gl_MaxTextureCoords")), || {
+                repeat(&[1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0], max_of("gl_MaxTextureCoords"))
+            })
         }
         _ => return None,
     };

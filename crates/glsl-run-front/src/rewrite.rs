@@ -689,14 +689,14 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                 t => t,
             };
             let GlType::Struct(name) = element else { continue };
-            let Some((n, members)) = legacy::STATE_STRUCTS.iter().find(|s| s.0 == name.as_str()) else { continue };
-            if written.contains(n) {
+            let Some(def) = legacy::state_struct(name) else { continue };
+            if written.contains(&name.as_str()) {
                 continue;
             }
-            written.push(n);
+            written.push(name.as_str());
             let span = self.p.src.builtins_used.get(u.name.as_str()).copied().unwrap_or_default();
-            let fields: String = members.iter().map(|(m, k)| format!("{} {m} ; ", if *k == 1 { "float".to_string() } else { format!("vec{k}") })).collect();
-            self.p.out.ts(&format!("struct {n} {{ {fields}}} ;"), span);
+            let fields: String = def.members.iter().map(|m| format!("{} {} ; ", m.ty.name(), m.name)).collect();
+            self.p.out.ts(&format!("struct {name} {{ {fields}}} ;"), span);
             self.p.out.nl();
         }
     }
