@@ -80,8 +80,10 @@ pub(crate) fn unsupported(name: &str) -> Option<&'static str> {
     })
 }
 
-/// The struct types of the fixed-function state (GLSL 1.20 section 7.5), member by member.
-pub(crate) const STATE_STRUCTS: [(&str, &[(&str, u8)]); 7] = [
+/// The struct types of the built-in state (GLSL 1.20 section 7.5), member by member:
+/// `gl_DepthRange`'s (every profile) and the fixed-function state's.
+pub(crate) const STATE_STRUCTS: [(&str, &[(&str, u8)]); 8] = [
+    ("gl_DepthRangeParameters", &[("near", 1), ("far", 1), ("diff", 1)]),
     (
         "gl_PointParameters",
         &[
@@ -118,7 +120,7 @@ pub(crate) const STATE_STRUCTS: [(&str, &[(&str, u8)]); 7] = [
     ("gl_FogParameters", &[("color", 4), ("density", 1), ("start", 1), ("end", 1), ("scale", 1)]),
 ];
 
-/// The members of a fixed-function state struct, as the front end's struct definition.
+/// The members of a built-in state struct, as the front end's struct definition.
 pub(crate) fn state_struct(name: &str) -> Option<crate::types::StructDef> {
     let (n, members) = STATE_STRUCTS.iter().find(|s| s.0 == name)?;
     let members = members.iter().map(|(m, k)| crate::types::Member { name: (*m).into(), ty: if *k == 1 { GlType::FLOAT } else { vec(*k) } }).collect();

@@ -679,8 +679,7 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
     fn state_structs(&mut self) {
         let stage = self.p.src.stage;
         if let Some(&span) = self.p.src.builtins_used.get("gl_DepthRange") {
-            self.p.out.ts("struct gl_DepthRangeParameters { float near ; float far ; float diff ; } ;", span);
-            self.p.out.nl();
+            self.state_struct("gl_DepthRangeParameters", span);
         }
         let mut written: smallvec::SmallVec<[&str; 4]> = smallvec::SmallVec::new();
         for u in self.p.plan.stage_uniforms(stage).filter(|u| u.builtin) {
@@ -689,16 +688,21 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                 t => t,
             };
             let GlType::Struct(name) = element else { continue };
-            let Some(def) = legacy::state_struct(name) else { continue };
             if written.contains(&name.as_str()) {
                 continue;
             }
             written.push(name.as_str());
             let span = self.p.src.builtins_used.get(u.name.as_str()).copied().unwrap_or_default();
-            let fields: String = def.members.iter().map(|m| format!("{} {} ; ", m.ty.name(), m.name)).collect();
-            self.p.out.ts(&format!("struct {name} {{ {fields}}} ;"), span);
-            self.p.out.nl();
+            self.state_struct(name, span);
         }
+    }
+
+    /// One struct type of the built-in state, from `legacy::STATE_STRUCTS`.
+    fn state_struct(&mut self, name: &str, span: Span) {
+        let Some(def) = legacy::state_struct(name) else { return };
+        let fields: String = def.members.iter().map(|m| format!("{} {} ; ", m.ty.name(), m.name)).collect();
+        self.p.out.ts(&format!("struct {name} {{ {fields}}} ;"), span);
+        self.p.out.nl();
     }
 
     fn default_block(&mut self) {

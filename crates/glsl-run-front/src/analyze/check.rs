@@ -130,7 +130,8 @@ fn offset_argument(name: &str) -> Option<usize> {
     }
 }
 
-/// The struct types of the fixed-function state (`gl_LightSourceParameters`, ...), built once.
+/// The struct types of the built-in state (`gl_DepthRangeParameters`, `gl_LightSourceParameters`,
+/// ...), built once.
 fn state_struct(name: &str) -> Option<&'static StructDef> {
     static STATE: std::sync::OnceLock<Vec<StructDef>> = std::sync::OnceLock::new();
     if !name.starts_with("gl_") {
@@ -308,14 +309,6 @@ pub(crate) fn check<'a>(toks: &[Tok<'a>], parsed: &Parsed, dialect: &Dialect<'_>
         dead_branch: None,
         subroutine_choice: HashMap::default(),
     };
-    c.blocks.insert(
-        Name::new("gl_DepthRangeParameters"),
-        StructDef::new(
-            Name::new("gl_DepthRangeParameters"),
-            ["near", "far", "diff"].iter().map(|n| Member { name: Name::new(n), ty: GlType::FLOAT }).collect(),
-            &Structs::default(),
-        ),
-    );
     c.subroutine_choices(subroutines);
     c.qualifier_gates();
     c.items();
