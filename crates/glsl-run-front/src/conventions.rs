@@ -17,6 +17,17 @@ pub(crate) fn sampler_binding_names(flat: &str) -> (String, String) {
     (format!("{flat}_texture"), format!("{flat}_sampler"))
 }
 
+/// GL's built-in uniform with the framebuffer's sample count (GLSL 4.00): the renderer sets it
+/// for each target, by this name, from the reflection.
+pub(crate) const NUM_SAMPLES: &str = "gl_NumSamples";
+/// The location naga's text gives the fragment stage's sample mask, in (`gl_SampleMaskIn`) and
+/// out (`gl_SampleMask`): naga's GLSL front end has no name for WGSL's `sample_mask`, so the
+/// std140 pass makes these two interface variables that built-in (`ir::sample_mask_builtins`).
+pub(crate) const SAMPLE_MASK_LOCATION: u32 = 31;
+/// The names of those two interface variables.
+pub(crate) const SAMPLE_MASK_IN: &str = "glsl_run_sample_mask_in";
+pub(crate) const SAMPLE_MASK_OUT: &str = "glsl_run_sample_mask_out";
+
 /// The fragment output `Options::check_nonfinite` adds.
 pub(crate) const NONFINITE_OUTPUT: &str = "glsl_run_nonfinite";
 

@@ -27,6 +27,7 @@
 //! module reads exactly the bytes the reflection describes.
 
 use crate::types::{GlType, Layout, Scalar, Structs, std140_place};
+use crate::conventions::SAMPLE_MASK_LOCATION;
 use naga::{
     Arena, Block, Expression, Function, Handle, Module, Range, ScalarKind, Span, Statement, StructMember, SwizzleComponent, Type, TypeInner, VectorSize,
 };
@@ -1027,6 +1028,39 @@ pub(crate) fn make_gathers(module: &mut Module, gathers: &[(u32, u8)]) -> Result
         return Err(format!("{} texture gathers written, {made} found in naga's module", gathers.len()));
     }
     Ok(())
+}
+
+/// The fragment stage's sample mask, in and out (`rewrite::sample_decls`): the interface
+/// variables naga's text declares at [`SAMPLE_MASK_LOCATION`] become WGSL's `sample_mask`
+/// built-in (a `u32` both ways, as they are declared). Nothing changes in a stage without them.
+pub(crate) fn sample_mask_builtins(module: &mut Module) {
+    let mask = |b: &mut Option<naga::Binding>| {
+        if matches!(b, Some(naga::Binding::Location { location, .. }) if *location == SAMPLE_MASK_LOCATION) {
+            *b = Some(naga::Binding::BuiltIn(naga::BuiltIn::SampleMask));
+        }
+    };
+    for ep in module.entry_points.iter_mut().filter(|ep| ep.stage == naga::ShaderStage::Fragment) {
+        for arg in &mut ep.function.arguments {
+            mask(&mut arg.binding);
+        }
+        let Some(result) = &mut ep.function.result else { continue };
+        match &mut result.binding {
+            Some(_) => mask(&mut result.binding),
+            None => {
+                let ty = result.ty;
+                if let TypeInner::Struct { members, span } = &module.types[ty].inner
+                    && members.iter().any(|m| matches!(m.binding, Some(naga::Binding::Location { location, .. }) if location == SAMPLE_MASK_LOCATION))
+                {
+                    let mut members = members.clone();
+                    for m in &mut members {
+                        mask(&mut m.binding);
+                    }
+                    let new = Type { name: module.types[ty].name.clone(), inner: TypeInner::Struct { members, span: *span } };
+                    module.types.replace(ty, new);
+                }
+            }
+        }
+    }
 }
 
 #[cfg(test)]

@@ -8,7 +8,7 @@
 use crate::analyze::StageSrc;
 use crate::analyze::live::{self, Liveness, Outputs};
 use crate::consteval::{self, Value};
-use crate::conventions::FIRST_BLOCK_BINDING;
+use crate::conventions::{self, FIRST_BLOCK_BINDING};
 use crate::diag::{Diagnostic, FileId};
 use crate::legacy;
 use crate::parse::{Interp, Item, Storage};
@@ -606,6 +606,21 @@ fn uniforms(stages: &[StageSrc<'_>], live: &[Option<Liveness<'_>>], plan: &mut P
                 Some(u) => u.decls.push(decl),
                 None => {
                     plan.uniforms.push(PUniform { name: Name::from(*name), ty, builtin: true, decls: smallvec::smallvec![decl], default: None, structs_of: si })
+                }
+            }
+        }
+        // `gl_NumSamples` (GLSL 4.00 section 7.4): the framebuffer's sample count, a built-in
+        // uniform the renderer sets for each target (1, a single-sampled one's, until it does).
+        // `gl_SamplePosition` and `gl_SampleMask` depend on it too (`rewrite::sample_decls`).
+        let sample_use = [conventions::NUM_SAMPLES, "gl_SamplePosition", "gl_SampleMask"].iter().find_map(|n| s.builtins_used.get(n));
+        if let Some(&span) = sample_use {
+            let decl = UDecl { stage: s.stage, file: s.file, span, ty_range: 0..0, arr: 0..0, referenced: true, active: true };
+            match plan.uniforms.iter_mut().find(|u| u.name == conventions::NUM_SAMPLES) {
+                Some(u) => u.decls.push(decl),
+                None => {
+                    let default = Some(crate::consteval::Value { ty: GlType::INT, data: vec![crate::consteval::Num::I(1)].into() });
+                    let name = Name::from(conventions::NUM_SAMPLES);
+                    plan.uniforms.push(PUniform { name, ty: GlType::INT, builtin: true, decls: smallvec::smallvec![decl], default, structs_of: si })
                 }
             }
         }

@@ -84,6 +84,18 @@ impl StageOutput {
             _ => false,
         })
     }
+
+    /// Whether the stage reads or writes WGSL's `sample_mask` (`gl_SampleMaskIn`,
+    /// `gl_SampleMask`).
+    pub fn uses_sample_mask(&self) -> bool {
+        let mask = |b: &Option<naga::Binding>| matches!(b, Some(naga::Binding::BuiltIn(naga::BuiltIn::SampleMask)));
+        self.module.entry_points.iter().any(|ep| {
+            ep.function.arguments.iter().any(|a| mask(&a.binding))
+                || ep.function.result.as_ref().is_some_and(|r| {
+                    mask(&r.binding) || matches!(&self.module.types[r.ty].inner, naga::TypeInner::Struct { members, .. } if members.iter().any(|m| mask(&m.binding)))
+                })
+        })
+    }
 }
 
 impl Translation {
@@ -411,6 +423,9 @@ fn naga_half(
             diags.push(d);
             failed = true;
             continue;
+        }
+        if s.stage == Stage::Fragment {
+            ir::sample_mask_builtins(&mut module);
         }
         timings.fixup += t.elapsed();
         let t = Instant::now();

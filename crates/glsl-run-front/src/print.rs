@@ -2216,6 +2216,13 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             "gl_VertexID" => self.out.ts("int ( gl_VertexIndex )", t.span),
             "gl_InstanceID" => self.out.ts("int ( gl_InstanceIndex )", t.span),
             "gl_PointSize" => self.out.t("glsl_run_PointSize", t.span),
+            // naga's GLSL front end types these `uint` (WGSL's built-ins are u32); GLSL's are `int`.
+            "gl_SampleID" => self.out.ts("int ( gl_SampleID )", t.span),
+            "gl_PrimitiveID" => self.out.ts("int ( gl_PrimitiveID )", t.span),
+            // Private values and a function the fragment stage declares (`rewrite::sample_decls`).
+            "gl_SampleMaskIn" => self.out.t("glsl_run_SampleMaskIn", t.span),
+            "gl_SampleMask" => self.out.t("glsl_run_SampleMask", t.span),
+            "gl_SamplePosition" => self.out.ts("glsl_run_SamplePosition ( )", t.span),
             // Points are one pixel (GL without GL_PROGRAM_POINT_SIZE; WebGPU always): the
             // sprite coordinate of the single fragment is its centre.
             "gl_PointCoord" => self.out.ts("vec2 ( 0.5 , 0.5 )", t.span),

@@ -8,7 +8,7 @@
 //! Every written token maps back to a user token (see `emit.rs`).
 
 use crate::analyze::StageSrc;
-use crate::conventions::{DEFAULT_BLOCK_BINDING, NONFINITE_OUTPUT, sampler_binding_names};
+use crate::conventions::{DEFAULT_BLOCK_BINDING, NONFINITE_OUTPUT, NUM_SAMPLES, SAMPLE_MASK_IN, SAMPLE_MASK_LOCATION, SAMPLE_MASK_OUT, sampler_binding_names};
 use crate::diag::Diagnostic;
 use crate::emit::Out;
 use crate::legacy;
@@ -874,11 +874,53 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
             self.p.out.ts(&format!("float gl_ClipDistance [ {n} ] ;"), span);
             self.p.out.nl();
         }
+        if stage == Stage::Fragment {
+            self.sample_decls();
+        }
         if src.builtins_used.contains_key("gl_PointSize") {
             // GL ignores gl_PointSize unless GL_PROGRAM_POINT_SIZE is enabled; WebGPU points are
             // always one pixel. Writes go to a private variable.
             let span = use_span("gl_PointSize");
             self.p.out.ts("float glsl_run_PointSize ;", span);
+            self.p.out.nl();
+        }
+    }
+
+    /// The fragment stage's sample built-ins (GLSL 4.00 section 7.1), which naga's GLSL front end
+    /// does not have. `gl_SampleMaskIn` and `gl_SampleMask` are private arrays filled from and
+    /// copied to an interface variable at [`SAMPLE_MASK_LOCATION`] that the std140 pass makes
+    /// WGSL's `sample_mask` (`ir::sample_mask_builtins`). A single-sampled framebuffer has no
+    /// multisample operations in GL (GL 4.6 section 14.9.3), so the written mask is ignored
+    /// there, where WebGPU would apply it to the one sample. `gl_SamplePosition` is where the
+    /// sample lies in the pixel: the standard 4-sample pattern WebGPU mandates, as Mesa reports
+    /// it (measured against llvmpipe: sample 1 is at (0.875, 0.375)); its use makes the shader
+    /// run per sample, as GL's does, through `gl_SampleID`.
+    fn sample_decls(&mut self) {
+        let src = self.p.src;
+        if let Some(&span) = src.builtins_used.get("gl_SampleMaskIn") {
+            self.layout_location(SAMPLE_MASK_LOCATION, span);
+            self.p.out.ts(&format!("flat in uint {SAMPLE_MASK_IN} ; int glsl_run_SampleMaskIn [ 1 ] ;"), span);
+            self.p.out.nl();
+            self.lowered.push(Lowered { widen: None, private: "glsl_run_SampleMaskIn [ 0 ]".into(), io: format!("int ( {SAMPLE_MASK_IN} )"), span });
+        }
+        if let Some(&span) = src.builtins_used.get("gl_SampleMask") {
+            self.layout_location(SAMPLE_MASK_LOCATION, span);
+            self.p.out.ts(&format!("out uint {SAMPLE_MASK_OUT} ; int glsl_run_SampleMask [ 1 ] ;"), span);
+            self.p.out.nl();
+            // Samples the shader leaves unwritten are kept (GL leaves them undefined).
+            self.lowered.push(Lowered { widen: None, private: "glsl_run_SampleMask [ 0 ]".into(), io: "-1".into(), span });
+            let copy = format!("{SAMPLE_MASK_OUT} = {NUM_SAMPLES} == 1 ? 4294967295u : uint ( glsl_run_SampleMask [ 0 ] ) ;");
+            self.wide_outputs.push((copy, span));
+        }
+        if let Some(&span) = src.builtins_used.get("gl_SamplePosition") {
+            let pattern = [(0.375, 0.125), (0.875, 0.375), (0.125, 0.625), (0.625, 0.875)];
+            let mut chain = String::new();
+            for (k, (x, y)) in pattern.iter().enumerate().take(3) {
+                chain.push_str(&format!("s == {k} ? vec2 ( {x} , {y} ) : "));
+            }
+            chain.push_str(&format!("vec2 ( {} , {} )", pattern[3].0, pattern[3].1));
+            let f = format!("vec2 glsl_run_SamplePosition ( ) {{ int s = int ( gl_SampleID ) ; return {NUM_SAMPLES} == 4 ? ( {chain} ) : vec2 ( 0.5 , 0.5 ) ; }}");
+            self.p.out.ts(&f, span);
             self.p.out.nl();
         }
     }

@@ -6,8 +6,11 @@ use crate::texture::TextureUnits;
 use crate::uniforms::Uniforms;
 use crate::{Gpu, GpuError};
 use glsl_run_image::Image;
-use glsl_run_inputs::{DrawState, Topology, VertexInput, VertexValues};
+use glsl_run_inputs::{DrawState, Topology, UniformValue, VertexInput, VertexValues};
 use wgpu::util::DeviceExt;
+
+/// The built-in uniform (GLSL 4.00) that holds the framebuffer's sample count, by its GL name.
+const NUM_SAMPLES: &str = "gl_NumSamples";
 
 /// A framebuffer: RGBA8 linear colour (GL's default framebuffer), optionally multisampled,
 /// optionally with a depth buffer. Rows are stored GL's way up (row 0 is the bottom).
@@ -599,6 +602,11 @@ impl Gpu {
         let key = PipelineKey { topology: mesh.topology, depth: target.depth.as_ref().map(|_| state.depth_test), samples: target.samples, cull: state.cull };
         let pipeline = program.pipeline(&held, key)?;
         let sites = target.site_buffer(&held, program, mesh.vertices)?;
+        // GL's `gl_NumSamples` (GLSL 4.00) is the sample count of the framebuffer drawn to.
+        if uniforms.reflection().uniforms.iter().any(|u| u.builtin && u.name == NUM_SAMPLES) {
+            let samples = i32::try_from(target.samples).unwrap_or(i32::MAX);
+            uniforms.set(NUM_SAMPLES, &UniformValue::Int(vec![samples])).map_err(|e| GpuError::Input(e.to_string()))?;
+        }
         let bind = self.bind_group(&held, program, uniforms, units, sites.as_ref())?;
         let extra = target.extra_views(&held, program.extra_targets())?;
         let view = target.color.create_view(&Default::default());

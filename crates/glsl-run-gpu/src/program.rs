@@ -122,6 +122,12 @@ impl Program {
                 gpu.info.name, gpu.info.backend
             )));
         }
+        if gpu.info.backend == "gl" && t.stages.iter().any(|s| s.uses_sample_mask()) {
+            return Err(GpuError::Input(
+                "the fragment shader uses the sample mask (`gl_SampleMaskIn` or `gl_SampleMask`), which wgpu's OpenGL backend cannot pass: naga's GLSL writer declares it as a `uint`, where GLSL has an `int` array (gfx-rs/wgpu#6085); the Vulkan backend has it (`--backend vulkan`)"
+                    .into(),
+            ));
+        }
         Program::from_wgsl(gpu, &vs_out.wgsl, fs, t.reflection.clone())
     }
 

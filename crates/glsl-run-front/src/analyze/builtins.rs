@@ -666,6 +666,8 @@ pub(crate) fn variable(name: &str, stage: Stage, tex_coords: u32) -> Option<Buil
         (Stage::Fragment, "gl_SamplePosition") => var(GlType::Vector(Scalar::Float, 2), false, 400, false),
         (Stage::Fragment, "gl_SampleMaskIn") => var(arr(GlType::INT, 1), false, 400, false),
         (Stage::Fragment, "gl_SampleMask") => var(arr(GlType::INT, 1), true, 400, false),
+        // A built-in uniform of GLSL 4.00 (section 7.4); Mesa declares it in every stage.
+        (_, "gl_NumSamples") => var(GlType::INT, false, 400, false),
         (Stage::Fragment, "gl_Color" | "gl_SecondaryColor") => var(v4, false, 110, true),
         (Stage::Fragment, "gl_TexCoord") => var(tex_coord, false, 110, true),
         (Stage::Fragment, "gl_FogFragCoord") => var(GlType::FLOAT, false, 110, true),

@@ -116,16 +116,6 @@ pub(crate) struct Checked<'a> {
     pub case_values: HashMap<ExprId, i64>,
 }
 
-/// Built-in variables GL has and glsl-run cannot give (naga's GLSL front end has no name for
-/// them), with the reason.
-fn unsupported_variable(name: &str) -> Option<&'static str> {
-    match name {
-        "gl_SamplePosition" => Some("WGSL has no built-in for the sample's position in the pixel"),
-        "gl_SampleMaskIn" | "gl_SampleMask" => Some("glsl-run translates through naga's GLSL front end, which has no sample mask"),
-        _ => None,
-    }
-}
-
 /// The argument of a `*Offset` lookup that is its offset.
 fn offset_argument(name: &str) -> Option<usize> {
     match name {
@@ -1514,13 +1504,6 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         if let Some(b) = builtins::variable(name, self.stage, 8) {
             if b.since > self.version {
                 self.error(span, format!("`{name}` needs GLSL {}.{:02}", b.since / 100, b.since % 100), "built-in variable");
-            }
-            if let Some(why) = unsupported_variable(name) {
-                let d = Diagnostic::error(format!("`{name}` is not supported by glsl-run")).at(self.file, span, "not supported").note(why);
-                if self.reported.insert(span) {
-                    self.diags.push(d);
-                }
-                return self.set(e, Some(b.ty), Ref::Builtin);
             }
             // Deduplicated by the empty span at the name's start, so that an error at the name
             // itself (writing it) is still reported.
