@@ -2218,6 +2218,8 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             "gl_PointSize" => self.out.t("glsl_run_PointSize", t.span),
             // naga's GLSL front end types these `uint` (WGSL's built-ins are u32); GLSL's are `int`.
             "gl_SampleID" => self.out.ts("int ( gl_SampleID )", t.span),
+            "gl_VertexIndex" => self.out.ts("int ( gl_VertexIndex )", t.span),
+            "gl_InstanceIndex" => self.out.ts("int ( gl_InstanceIndex )", t.span),
             "gl_PrimitiveID" => self.out.ts("int ( gl_PrimitiveID )", t.span),
             // Private values and a function the fragment stage declares (`rewrite::sample_decls`).
             "gl_SampleMaskIn" => self.out.t("glsl_run_SampleMaskIn", t.span),
@@ -2500,6 +2502,20 @@ fn children(ast: &Ast, e: ExprId) -> smallvec::SmallVec<[ExprId; 4]> {
 
 #[cfg(test)]
 mod tests {
+    use crate::{SourceFile, Stage, translate};
+
+    /// naga's GLSL front end types its index built-ins `uint` (WGSL's are u32); GLSL's are `int`,
+    /// so `int` arithmetic on them must translate.
+    #[test]
+    fn index_builtins_are_ints() {
+        let vert = "#version 400\nin vec4 p;\nflat out int k;\nvoid main() { k = gl_VertexID + gl_InstanceID + gl_VertexIndex + gl_InstanceIndex - 1; gl_Position = p; }\n";
+        let frag = "#version 400\nflat in int k;\nout vec4 c;\nvoid main() { int s = gl_SampleID * 2 + gl_PrimitiveID % 3 + k; c = vec4(float(s)); }\n";
+        let files = [SourceFile::new("t.vert", vert), SourceFile::new("t.frag", frag)];
+        if let Err(f) = translate(&files, &[(Stage::Vertex, 0), (Stage::Fragment, 1)]) {
+            panic!("{}", crate::render_text(&f.diagnostics, &files));
+        }
+    }
+
     #[test]
     fn double_literals_are_exact() {
         for v in [0.1, 1.0 / 3.0, -2.5, 0.0, 1e-300, -1e300, 5e-324, 2.2250738585072014e-308, f64::MAX, 123_456_789.123_456_78, 1e29, 3e-31] {
