@@ -451,15 +451,6 @@ fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
             diags.push(d);
         }
     }
-    if s.stage == Stage::Fragment
-        && let Some(span) = s.builtins_used.get("gl_ClipDistance")
-        && !s.parsed.items.iter().any(|i| matches!(i, parse::Item::Var { decls, .. } if decls.iter().any(|d| d.name == "gl_ClipDistance")))
-    {
-        let d = Diagnostic::error("`gl_ClipDistance` is read in the fragment shader without a declaration")
-            .at(file, *span, "implicitly sized here")
-            .note("glsl-run passes gl_ClipDistance between the stages when both shaders redeclare it with a size: `out float gl_ClipDistance[N];` in the vertex shader, `in float gl_ClipDistance[N];` here");
-        diags.push(d);
-    }
     // The struct types of the fixed-function state the stage reads, for its layout and text.
     if compat {
         let state_types: Vec<Name> = s

@@ -807,6 +807,14 @@ fn side_of(s: &StageSrc<'_>, name: &str, span: Span, quals: &crate::parse::Quals
     }
 }
 
+const CLIP_DISTANCE: &str = "gl_ClipDistance";
+
+/// Where a stage uses `gl_ClipDistance` without declaring it (implicitly sized).
+pub(crate) fn undeclared_clip_distance<'s>(s: &'s StageSrc<'_>) -> Option<&'s Span> {
+    let declared = s.parsed.items.iter().any(|i| matches!(i, Item::Var { decls, .. } if decls.iter().any(|d| d.name == CLIP_DISTANCE)));
+    s.builtins_used.get(CLIP_DISTANCE).filter(|_| !declared)
+}
+
 fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
     let vs = stages.iter().find(|s| s.stage == Stage::Vertex);
     let fs = stages.iter().find(|s| s.stage == Stage::Fragment);
@@ -880,6 +888,33 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
                 }
                 _ => {}
             }
+        }
+    }
+    // `gl_ClipDistance` read by the fragment stage (GLSL 1.30 section 7.2): declared or
+    // implicitly sized, it holds the interpolated values the vertex stage wrote. Each
+    // stage that does not declare it stands for `in`/`out float gl_ClipDistance[N]`, N the
+    // declared size where a stage declares one, else the larger size the uses give; a vertex
+    // stage that never writes it has an output nothing writes (GL leaves the values undefined).
+    if let Some(f) = fs
+        && let Some(&fs_span) = f.builtins_used.get(CLIP_DISTANCE)
+    {
+        let declared = decls.iter().find(|d| d.1 == CLIP_DISTANCE).and_then(|d| match &d.2 {
+            GlType::Array(_, n) => Some(*n),
+            _ => None,
+        });
+        let used = stages.iter().filter(|s| undeclared_clip_distance(s).is_some()).map(|s| s.clip_distance_len).max().unwrap_or(1);
+        let n = declared.unwrap_or(used).clamp(1, 8);
+        let ty = GlType::Array(Box::new(GlType::FLOAT), n);
+        let quals = crate::parse::Quals::default();
+        if let Some(v) = vs
+            && !decls.iter().any(|d| d.0 == Stage::Vertex && d.1 == CLIP_DISTANCE)
+        {
+            let span = v.builtins_used.get(CLIP_DISTANCE).copied().unwrap_or(fs_span);
+            let first_fs = decls.iter().position(|d| d.0 == Stage::Fragment).unwrap_or(decls.len());
+            decls.insert(first_fs, (Stage::Vertex, CLIP_DISTANCE.into(), ty.clone(), n, false, side_of(v, CLIP_DISTANCE, span, &quals), None));
+        }
+        if undeclared_clip_distance(f).is_some() {
+            decls.push((Stage::Fragment, CLIP_DISTANCE.into(), ty, n, false, side_of(f, CLIP_DISTANCE, fs_span, &quals), None));
         }
     }
     let mut block_members: Vec<(Name, Vec<Member>)> = Vec::new();

@@ -865,10 +865,22 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
             }
         }
         let declares = |name: &str| src.parsed.items.iter().any(|i| matches!(i, Item::Var { decls, .. } if decls.iter().any(|d| d.name == name)));
-        if src.builtins_used.contains_key("gl_ClipDistance") && !declares("gl_ClipDistance") {
-            // GL clips by gl_ClipDistance[i] only while GL_CLIP_DISTANCEi is enabled, which the
-            // renderer never does: the vertex stage's writes go to a private array. (Passed to
-            // the fragment stage, it is a varying both shaders declare with its size.)
+        // GL clips by gl_ClipDistance[i] only while GL_CLIP_DISTANCEi is enabled, which the
+        // renderer never does: the vertex stage's writes go to a private array, or to a varying
+        // when the fragment stage reads them. Where a stage declares it, it is that declaration
+        // (a varying when both stages declare it); where not, `link::varyings` gives its size.
+        let clip_varying = self.p.plan.varying(stage, "gl_ClipDistance").filter(|_| !declares("gl_ClipDistance"));
+        if let Some(v) = clip_varying {
+            let span = v.fs.as_ref().filter(|_| stage == Stage::Fragment).or(v.vs.as_ref()).map_or(Span::default(), |s| s.span);
+            if self.p.plan.packed.is_empty() {
+                self.interface_varying(v, if stage == Stage::Vertex { "out" } else { "in" }, "gl_ClipDistance", span);
+            } else {
+                // Packed (see `packed_varyings`): a private value here.
+                let n = if let GlType::Array(_, n) = &v.ty { *n } else { 1 };
+                self.p.out.ts(&format!("float gl_ClipDistance [ {n} ] ;"), span);
+                self.p.out.nl();
+            }
+        } else if src.builtins_used.contains_key("gl_ClipDistance") && !declares("gl_ClipDistance") {
             let span = use_span("gl_ClipDistance");
             let n = src.clip_distance_len.clamp(1, 8);
             self.p.out.ts(&format!("float gl_ClipDistance [ {n} ] ;"), span);
