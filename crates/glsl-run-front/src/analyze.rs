@@ -104,7 +104,8 @@ pub(crate) fn analyze<'a>(
     let pp_failed = diags.iter().filter(|d| d.is_error()).count() > before;
     reserved_words(&pre, file, diags);
     let lang = crate::types::Lang::new(pre.version.number, &pre.extensions);
-    let parsed = if pp_failed { parse::parse(&[], file, lang, diags) } else { parse::parse(&pre.toks, file, lang, diags) };
+    let compat = pre.version.number <= 130 || pre.version.profile == Profile::Compatibility && pre.version.number >= 150;
+    let parsed = if pp_failed { parse::parse(&[], file, lang, compat, diags) } else { parse::parse(&pre.toks, file, lang, compat, diags) };
     let mut s = StageSrc {
         stage,
         file,

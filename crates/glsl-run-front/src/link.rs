@@ -809,6 +809,24 @@ fn side_of(s: &StageSrc<'_>, name: &str, span: Span, quals: &crate::parse::Quals
 
 const CLIP_DISTANCE: &str = "gl_ClipDistance";
 
+/// A redeclared built-in input or output (`in vec4 gl_FragCoord;`, `flat in vec4 gl_Color;`):
+/// not a varying of the program's own (`gl_ClipDistance` is linked as one, see
+/// `varyings`).
+fn redeclared_builtin(stage: Stage, name: &str) -> bool {
+    match stage {
+        Stage::Vertex => legacy::VARYINGS.iter().any(|v| v.0 == name) || legacy::IGNORED_VS_OUTPUTS.contains(&name),
+        Stage::Fragment => name == "gl_FragCoord" || legacy::VARYINGS.iter().any(|v| v.1 == name),
+    }
+}
+
+/// The stage's global redeclaration of built-in `name`, with its qualifiers.
+fn redeclaration<'s>(s: &'s StageSrc<'_>, name: &str) -> Option<(&'s crate::parse::Declarator, &'s crate::parse::Quals)> {
+    s.parsed.items.iter().find_map(|i| match i {
+        Item::Var { quals, decls, .. } => decls.iter().find(|d| d.name == name).map(|d| (d, quals)),
+        _ => None,
+    })
+}
+
 /// Where a stage uses `gl_ClipDistance` without declaring it (implicitly sized).
 pub(crate) fn undeclared_clip_distance<'s>(s: &'s StageSrc<'_>) -> Option<&'s Span> {
     let declared = s.parsed.items.iter().any(|i| matches!(i, Item::Var { decls, .. } if decls.iter().any(|d| d.name == CLIP_DISTANCE)));
@@ -843,7 +861,7 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
         for item in &s.parsed.items {
             match item {
                 Item::Var { quals, decls: ds, .. } if dir_ok(quals.storage()) => {
-                    for d in ds {
+                    for d in ds.iter().filter(|d| !redeclared_builtin(s.stage, &d.name)) {
                         if let GlType::Struct(_) = d.ty.base()
                             && s.version.number < 150
                         {
@@ -994,19 +1012,33 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
             },
         }
     }
-    // Built-in varyings of the compatibility profile.
+    // Built-in varyings of the compatibility profile, used or redeclared (`flat out vec4
+    // gl_FrontColor;`, `varying vec4 gl_TexCoord[4];`): a redeclaration gives the qualifiers and
+    // the size, and each stage's qualifiers are compared as a user varying's are.
     for (vs_name, fs_name, _) in legacy::VARYINGS {
-        let in_vs = vs.is_some_and(|s| s.compat() && s.builtins_used.contains_key(vs_name));
-        let in_fs = fs.is_some_and(|s| s.compat() && s.builtins_used.contains_key(fs_name));
+        let vs_decl = vs.filter(|s| s.compat()).and_then(|s| redeclaration(s, vs_name));
+        let fs_decl = fs.filter(|s| s.compat()).and_then(|s| redeclaration(s, fs_name));
+        let in_vs = vs.is_some_and(|s| s.compat() && s.builtins_used.contains_key(vs_name)) || vs_decl.is_some();
+        let in_fs = fs.is_some_and(|s| s.compat() && s.builtins_used.contains_key(fs_name)) || fs_decl.is_some();
         if !in_vs && !in_fs {
             continue;
         }
-        let n = stages.iter().map(|s| s.tex_coord_len).max().unwrap_or(1);
+        let declared = [vs_decl, fs_decl].into_iter().flatten().filter_map(|(d, _)| match &d.ty {
+            GlType::Array(_, n) => Some(*n),
+            _ => None,
+        });
+        let n = stages.iter().map(|s| s.tex_coord_len).chain(declared).max().unwrap_or(1);
         let Some(ty) = legacy::varying_type(vs_name, n) else { continue };
         let slots = ty.location_slots(&Structs::default());
         let mut v = new(vs_name, ty, slots, false);
         v.fs_name = fs_name.into();
         v.builtin = true;
+        let side = |st: &StageSrc<'_>, name: &str, decl: Option<(&crate::parse::Declarator, &crate::parse::Quals)>| match decl {
+            Some((d, q)) => side_of(st, name, d.span, q),
+            None => side_of(st, name, st.builtins_used.get(name).copied().unwrap_or_default(), &crate::parse::Quals::default()),
+        };
+        v.vs = vs.filter(|_| in_vs).map(|st| side(st, vs_name, vs_decl));
+        v.fs = fs.filter(|_| in_fs).map(|st| side(st, fs_name, fs_decl));
         list.push(v);
     }
     // Interpolation, as GL 3.30/4.10 requires: the same qualifier in both stages, and `flat`
@@ -1016,7 +1048,7 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
     let written = |i: Option<Interp>| i.map_or_else(|| "no interpolation qualifier".to_string(), |i| format!("`{}`", interp_name(i)));
     for v in &mut list {
         let (vi, fi) = (v.vs.as_ref().and_then(|s| s.interp), v.fs.as_ref().and_then(|s| s.interp));
-        let differ = if v.is_block || v.builtin { vi.is_some() && fi.is_some() && vi != fi } else { vi != fi };
+        let differ = if v.is_block { vi.is_some() && fi.is_some() && vi != fi } else { vi != fi };
         // An integer input without `flat` gets the error that says so (below), not this one.
         let differ = differ && !(v.ty.needs_flat() && fi != Some(Interp::Flat));
         if differ && let (Some(vsd), Some(fsd)) = (&v.vs, &v.fs) {

@@ -190,6 +190,9 @@ pub(crate) struct Parsed {
     pub ast: Ast,
     pub complexity: Complexity,
     pub structs: Structs,
+    /// GL's built-in struct types the stage names (`gl_DepthRangeParameters`, ...): in
+    /// `structs`, and declared in naga's text by the rewrite.
+    pub builtin_structs: Vec<Name>,
     pub consts: Env,
 }
 
@@ -215,7 +218,7 @@ fn is_precision(s: &str) -> bool {
     matches!(s, "highp" | "mediump" | "lowp")
 }
 
-pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, lang: Lang, diags: &mut Vec<Diagnostic>) -> Parsed {
+pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, lang: Lang, compat: bool, diags: &mut Vec<Diagnostic>) -> Parsed {
     let version = lang.version;
     let mut p = Parser {
         toks,
@@ -234,7 +237,23 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, lang: Lang, diags: &mut Vec<
         subroutines: Subroutines::default(),
         anonymous_structs: 0,
         anonymous: Vec::new(),
+        builtin_structs: Vec::new(),
     };
+    // GL's built-in struct types (`gl_DepthRangeParameters` in every profile, the fixed-function
+    // state's in the compatibility profile) name types wherever the program writes them.
+    for t in toks {
+        let text = t.text;
+        if text.len() > 16
+            && text.starts_with("gl_")
+            && (text.ends_with("Parameters") || text.ends_with("Products"))
+            && (compat || text == "gl_DepthRangeParameters")
+            && !p.builtin_structs.iter().any(|n| n == text)
+            && let Some(def) = crate::legacy::state_struct(text)
+        {
+            p.structs.insert(Name::from(text), def);
+            p.builtin_structs.push(Name::from(text));
+        }
+    }
     let mut items = Vec::with_capacity(toks.len() / 24 + 4);
     if toks.len() > MAX_TOKENS {
         let span = toks[MAX_TOKENS].span;
@@ -295,6 +314,7 @@ struct Parser<'t, 'a, 'd> {
     /// Struct types declared without a name so far.
     anonymous_structs: u32,
     anonymous: Vec<(u32, Name)>,
+    builtin_structs: Vec<Name>,
 }
 
 impl<'a> Parser<'_, 'a, '_> {
@@ -308,6 +328,7 @@ impl<'a> Parser<'_, 'a, '_> {
             complexity: self.complexity,
             structs: self.structs,
             consts: self.consts,
+            builtin_structs: self.builtin_structs,
         }
     }
 
@@ -433,6 +454,14 @@ impl<'a> Parser<'_, 'a, '_> {
         let mut type_names: Vec<(&'a str, bool)> = Vec::with_capacity(self.structs.len());
         if self.structs.is_empty() {
             return type_names;
+        }
+        // The built-in struct types are declared before any of the program's text.
+        if !self.builtin_structs.is_empty() {
+            for t in self.toks.iter().filter(|t| self.builtin_structs.iter().any(|n| n == t.text)) {
+                if !type_names.iter().any(|(n, _)| *n == t.text) {
+                    type_names.push((t.text, true));
+                }
+            }
         }
         for t in &self.toks[..at] {
             if t.kind == Kind::Ident && self.structs.contains_key(t.text) && !type_names.iter().any(|(n, _)| *n == t.text) {

@@ -520,7 +520,7 @@ mod phase_timings {
             let lex = time(n, || lex::lex(&files[1].text, 1, &mut d));
             let pp = time(n, || pp::preprocess(&files[1], &arena, 1, &mut d));
             let pre = pp::preprocess(&files[1], &arena, 1, &mut d);
-            let parse = time(n, || parse::parse(&pre.toks, 1, crate::types::Lang::new(pre.version.number, &pre.extensions), &mut d));
+            let parse = time(n, || parse::parse(&pre.toks, 1, crate::types::Lang::new(pre.version.number, &pre.extensions), true, &mut d));
             let analyze = time(n, || analyze::analyze(&files[1], &arena, 1, Stage::Fragment, &[], &mut d));
             let srcs =
                 vec![analyze::analyze(&files[0], &arena, 0, Stage::Vertex, &[], &mut d), analyze::analyze(&files[1], &arena, 1, Stage::Fragment, &[], &mut d)];

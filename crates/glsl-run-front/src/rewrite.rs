@@ -729,6 +729,16 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
             let span = self.p.src.builtins_used.get(u.name.as_str()).copied().unwrap_or_default();
             self.state_struct(name, span);
         }
+        // The built-in struct types the program names itself (`gl_LightSourceParameters ls`).
+        for name in &self.p.src.parsed.builtin_structs {
+            if name != "gl_DepthRangeParameters" && !written.contains(&name.as_str()) {
+                written.push(name.as_str());
+                self.state_struct(name, Span::default());
+            }
+        }
+        if !self.p.src.builtins_used.contains_key("gl_DepthRange") && self.p.src.parsed.builtin_structs.iter().any(|n| n == "gl_DepthRangeParameters") {
+            self.state_struct("gl_DepthRangeParameters", Span::default());
+        }
     }
 
     /// One struct type of the built-in state, from `legacy::STATE_STRUCTS`.

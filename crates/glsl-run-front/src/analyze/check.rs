@@ -116,6 +116,12 @@ pub(crate) struct Checked<'a> {
     pub case_values: HashMap<ExprId, i64>,
 }
 
+/// Built-in arrays GLSL declares without a size (`gl_TexCoord[]`, `gl_ClipDistance[]`): until a
+/// redeclaration gives one, only constant indices, and no `.length()`.
+fn unsized_builtin(name: &str) -> bool {
+    matches!(name, "gl_TexCoord" | "gl_ClipDistance")
+}
+
 /// The argument of a `*Offset` lookup that is its offset.
 fn offset_argument(name: &str) -> Option<usize> {
     match name {
@@ -328,6 +334,21 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
     fn error(&mut self, span: Span, msg: impl Into<String>, label: impl Into<String>) {
         if self.reported.insert(span) {
             let d = Diagnostic::error(msg).at(self.file, span, label);
+            self.diags.push(d);
+        }
+    }
+
+    /// An error on a use of an unsized built-in array ([`unsized_builtin`]), with its fix.
+    fn unsized_builtin_error(&mut self, span: Span, msg: String, label: &str, name: &str) {
+        if self.reported.insert(span) {
+            let decl = match (name, self.stage) {
+                ("gl_TexCoord", _) if self.version < 130 => "varying vec4 gl_TexCoord[N];".to_string(),
+                ("gl_TexCoord", Stage::Vertex) => "out vec4 gl_TexCoord[N];".to_string(),
+                ("gl_TexCoord", Stage::Fragment) => "in vec4 gl_TexCoord[N];".to_string(),
+                (_, Stage::Vertex) => format!("out float {name}[N];"),
+                (_, Stage::Fragment) => format!("in float {name}[N];"),
+            };
+            let d = Diagnostic::error(msg).at(self.file, span, label).note(format!("redeclare it with a size: `{decl}`"));
             self.diags.push(d);
         }
     }
@@ -1418,6 +1439,13 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 {
                     self.error(ex.span, "`.length()` of an array declared without a size", "its size is not known here: declare it with one");
                 }
+                if self.out.reference(base) == Ref::Builtin
+                    && let ExprKind::Ident(t) = self.ast.expr(base).kind
+                    && unsized_builtin(self.text(t))
+                {
+                    let name = self.text(t);
+                    self.unsized_builtin_error(ex.span, format!("`.length()` of `{name}`, which is declared without a size"), "its size is not known here", name);
+                }
                 match t {
                     GlType::Array(..) => self.set(e, Some(GlType::INT), Ref::None),
                     other => {
@@ -1502,7 +1530,11 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             return self.set(e, Some(t), Ref::Global);
         }
         if let Some(b) = builtins::variable(name, self.stage, 8) {
-            if b.since > self.version {
+            // GL_ARB_sample_shading gives the sample built-ins of GLSL 4.00 to GLSL 1.30 and later.
+            let by_extension = matches!(name, "gl_SampleID" | "gl_SamplePosition" | "gl_SampleMaskIn" | "gl_SampleMask" | "gl_NumSamples")
+                && self.version >= 130
+                && self.extensions.contains(&"GL_ARB_sample_shading");
+            if b.since > self.version && !by_extension {
                 self.error(span, format!("`{name}` needs GLSL {}.{:02}", b.since / 100, b.since % 100), "built-in variable");
             }
             // Deduplicated by the empty span at the name's start, so that an error at the name
@@ -1632,6 +1664,12 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         // `gl_TexCoord` and `gl_FragData` are sized by the largest index used.
         if let ExprKind::Ident(t) = self.ast.expr(base).kind {
             let name = self.text(t);
+            // Unsized built-in arrays (not redeclared with a size: then they are globals) take
+            // constant indices only (GLSL 1.20 section 4.1.9; Mesa from 1.10 on).
+            if self.out.reference(base) == Ref::Builtin && unsized_builtin(name) && constant.is_none() {
+                let msg = format!("`{name}` is declared without a size: it can be indexed only with a constant integral expression");
+                self.unsized_builtin_error(self.span(index), msg, "not constant", name);
+            }
             if self.out.reference(base) == Ref::Builtin && (name == "gl_TexCoord" || name == "gl_FragData") {
                 let n = constant.map_or(8, |k| (k.clamp(0, 7) + 1) as u32);
                 let slot = if name == "gl_TexCoord" { &mut self.out.tex_coord_len } else { &mut self.out.frag_data_len };

@@ -1,0 +1,7 @@
+// the whole redeclared gl_ClipDistance[2] passed to an `out float[2]` parameter. GLSL 1.50 §7.1 "Vertex Shader Special Variables"
+// mesa: accept
+#version 150
+out vec4 c;
+void main() {
+    c = vec4(1.0);
+}

@@ -1,0 +1,7 @@
+// a redeclared gl_ClipDistance[2] indexed by gl_VertexID % 2. GLSL 3.30 §7.1 "Vertex Shader Special Variables"
+// mesa: accept
+#version 330
+out vec4 c;
+void main() {
+    c = vec4(1.0);
+}

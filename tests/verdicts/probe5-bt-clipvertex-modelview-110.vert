@@ -1,0 +1,7 @@
+// gl_ClipVertex (compatibility) written from gl_ModelViewMatrix * gl_Vertex. GLSL 1.10 §7.1 "Vertex Shader Special Variables"
+// mesa: accept
+#version 110
+void main() {
+    gl_Position = ftransform();
+    gl_ClipVertex = gl_ModelViewMatrix * gl_Vertex;
+}

@@ -1,0 +1,7 @@
+// gl_InstanceID passed to `f(uint x)`: int-to-uint is implicit from 4.00 (§4.1.10). GLSL 4.00 §7.1 "Built-In Language Variables"
+// mesa: accept
+#version 400
+out vec4 c;
+void main() {
+    c = vec4(1.0);
+}

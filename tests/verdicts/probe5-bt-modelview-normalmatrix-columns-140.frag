@@ -1,0 +1,8 @@
+// gl_ModelViewMatrix and gl_NormalMatrix are deprecated state removed in 1.40 (kept by ARB_compatibility). GLSL 1.40 §7.5 "Built-In Uniform State"
+// mesa: reject: 0:6(11): error: `gl_ModelViewMatrix' undeclared
+#version 140
+out vec4 c;
+void main() {
+    vec4 v = gl_ModelViewMatrix[1] + vec4(gl_NormalMatrix[0], 1.0);
+    c = v;
+}

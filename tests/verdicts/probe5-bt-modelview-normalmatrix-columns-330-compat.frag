@@ -1,0 +1,7 @@
+// gl_ModelViewMatrix[1] + vec4(gl_NormalMatrix[0], 1.0): matrix columns are vectors. GLSL 3.30 §7.5 "Built-In Uniform State"
+// mesa: accept
+#version 330 compatibility
+void main() {
+    vec4 v = gl_ModelViewMatrix[1] + vec4(gl_NormalMatrix[0], 1.0);
+    gl_FragColor = v;
+}

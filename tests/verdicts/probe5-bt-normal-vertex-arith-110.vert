@@ -1,0 +1,7 @@
+// gl_Normal (vec3) and gl_Vertex (vec4) in typed arithmetic. GLSL 1.10 §7.3 "Vertex Shader Built-In Attributes"
+// mesa: accept
+#version 110
+void main() {
+    vec3 n = normalize(gl_Normal) * 0.5;
+    gl_Position = gl_Vertex + vec4(n, 0.0);
+}

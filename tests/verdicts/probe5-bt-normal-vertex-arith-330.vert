@@ -1,0 +1,7 @@
+// gl_Normal and gl_Vertex are compatibility-profile inputs: not in the core profile. GLSL 3.30 §7.3 "Vertex Shader Built-In Attributes"
+// mesa: reject: 0:5(21): error: `gl_Normal' undeclared
+#version 330
+void main() {
+    vec3 n = normalize(gl_Normal) * 0.5;
+    gl_Position = gl_Vertex + vec4(n, 0.0);
+}

@@ -1,0 +1,6 @@
+// gl_Position passed to an `inout vec4` parameter. GLSL 1.30 §7.1 "Vertex Shader Special Variables"
+// mesa: accept
+#version 130
+void main() {
+    gl_FragColor = vec4(1.0);
+}

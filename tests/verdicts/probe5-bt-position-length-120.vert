@@ -1,0 +1,8 @@
+// gl_Position.length() of a vec4 (an int, 4). GLSL 1.20 §7.1 "Vertex Shader Special Variables"
+// mesa: reject: 0:6(10): error: length method on matrix only available with ARB_shading_language_420pack
+#version 120
+void main() {
+    gl_Position = vec4(0.0);
+    int n = gl_Position.length() - 1;
+    gl_Position.x = float(n);
+}

@@ -1,0 +1,7 @@
+// gl_TexCoord redeclared with a size, then indexed by a loop index. GLSL 1.10 §7.6 "Varying Variables"
+// mesa: accept
+#version 110
+varying vec4 gl_TexCoord[2];
+void main() {
+    gl_FragColor = gl_TexCoord[1];
+}

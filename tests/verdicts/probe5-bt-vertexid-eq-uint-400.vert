@@ -1,0 +1,7 @@
+// `gl_VertexID == 0u` compares an int with a uint: allowed only with 4.00's implicit conversions (§4.1.10). GLSL 4.00 §7.1 "Built-In Language Variables"
+// mesa: accept
+#version 400
+void main() {
+    bool b = gl_VertexID == 0u;
+    gl_Position = vec4(b ? 1.0 : 0.0);
+}

@@ -1,0 +1,7 @@
+// gl_VertexID is an int: `gl_VertexID * 2 - 1` is int arithmetic. GLSL 3.30 §7.1 "Vertex Shader Special Variables"
+// mesa: accept
+#version 330
+void main() {
+    int k = gl_VertexID * 2 - 1;
+    gl_Position = vec4(float(k));
+}

@@ -1,0 +1,6 @@
+// gl_VertexID as a switch selector (§6.2: an integer expression). GLSL 1.30 §7.1 "Vertex Shader Special Variables"
+// mesa: accept
+#version 130
+void main() {
+    gl_FragColor = vec4(1.0);
+}

@@ -1,0 +1,6 @@
+// uint(gl_VertexID): an int-to-uint constructor. GLSL 1.30 §7.1 "Vertex Shader Special Variables"
+// mesa: accept
+#version 130
+void main() {
+    gl_FragColor = vec4(1.0);
+}
