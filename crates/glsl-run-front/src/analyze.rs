@@ -59,6 +59,9 @@ pub(crate) struct StageSrc<'a> {
     pub checked: check::Checked<'a>,
     /// `#pragma STDGL invariant(all)`: every output is invariant (GLSL 1.20 section 4.6.1).
     pub invariant_all: bool,
+    /// `gl_FragCoord` redeclared `layout(origin_upper_left)` / `layout(pixel_center_integer)`
+    /// (GLSL 1.50 section 4.3.8.1): which of the two.
+    pub frag_coord: FragCoord,
     /// The version with the extensions that change the rules (asked per identifier written).
     lang: crate::types::Lang,
 }
@@ -125,6 +128,7 @@ pub(crate) fn analyze<'a>(
         bool_filter: (0, 0),
         checked: check::Checked::default(),
         invariant_all: false,
+        frag_coord: FragCoord::default(),
         lang,
     };
     // Type-checking a stage whose syntax is broken would only report consequences.
@@ -145,7 +149,36 @@ pub(crate) fn analyze<'a>(
         pragma_rules(&mut s, diags);
     }
     scan(&mut s, diags);
+    if s.stage == Stage::Fragment && s.builtins_used.contains_key("gl_FragCoord") {
+        s.frag_coord = frag_coord_convention(&s.parsed.items);
+    }
     s
+}
+
+/// Where `gl_FragCoord` puts the origin and the pixel centre (GLSL 1.50 section 4.3.8.1):
+/// GL's default is the lower left corner and centres at half-integers.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) struct FragCoord {
+    pub upper_left: bool,
+    pub integer_centre: bool,
+}
+
+impl FragCoord {
+    /// Not GL's default convention, which is the only one naga's `gl_FragCoord` has.
+    pub fn is_lowered(self) -> bool {
+        self.upper_left || self.integer_centre
+    }
+}
+
+fn frag_coord_convention(items: &[Item]) -> FragCoord {
+    let quals = items.iter().find_map(|i| match i {
+        Item::Var { quals, decls, .. } if decls.iter().any(|d| d.name == "gl_FragCoord") => Some(quals),
+        _ => None,
+    });
+    quals.map_or(FragCoord::default(), |q| FragCoord {
+        upper_left: q.layout("origin_upper_left").is_some(),
+        integer_centre: q.layout("pixel_center_integer").is_some(),
+    })
 }
 
 /// A built-in redeclared after the shader used it: `invariant gl_Position;` ("before any use

@@ -20,6 +20,10 @@ pub(crate) fn sampler_binding_names(flat: &str) -> (String, String) {
 /// GL's built-in uniform with the framebuffer's sample count (GLSL 4.00): the renderer sets it
 /// for each target, by this name, from the reflection.
 pub(crate) const NUM_SAMPLES: &str = "gl_NumSamples";
+/// The built-in uniform glsl-run adds for `layout(origin_upper_left) in vec4 gl_FragCoord;`
+/// (GLSL 1.50 section 4.3.8.1): the framebuffer's height in pixels, which the renderer sets for
+/// each target, by this name, from the reflection.
+pub(crate) const FRAMEBUFFER_HEIGHT: &str = "glsl_run_framebuffer_height";
 /// The location naga's text gives the fragment stage's sample mask, in (`gl_SampleMaskIn`) and
 /// out (`gl_SampleMask`): naga's GLSL front end has no name for WGSL's `sample_mask`, so the
 /// std140 pass makes these two interface variables that built-in (`ir::sample_mask_builtins`).

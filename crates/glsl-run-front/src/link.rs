@@ -609,6 +609,14 @@ fn uniforms(stages: &[StageSrc<'_>], live: &[Option<Liveness<'_>>], plan: &mut P
                 }
             }
         }
+        // `gl_FragCoord` with its origin at the upper left needs the framebuffer's height.
+        if s.frag_coord.upper_left {
+            let span = s.builtins_used.get("gl_FragCoord").copied().unwrap_or_default();
+            let decl = UDecl { stage: s.stage, file: s.file, span, ty_range: 0..0, arr: 0..0, referenced: true, active: true };
+            let default = Some(crate::consteval::Value { ty: GlType::FLOAT, data: vec![crate::consteval::Num::F(0.0)].into() });
+            let name = Name::from(conventions::FRAMEBUFFER_HEIGHT);
+            plan.uniforms.push(PUniform { name, ty: GlType::FLOAT, builtin: true, decls: smallvec::smallvec![decl], default, structs_of: si });
+        }
         // `gl_NumSamples` (GLSL 4.00 section 7.4): the framebuffer's sample count, a built-in
         // uniform the renderer sets for each target (1, a single-sampled one's, until it does).
         // `gl_SamplePosition` and `gl_SampleMask` depend on it too (`rewrite::sample_decls`).

@@ -2225,6 +2225,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             "gl_SampleMaskIn" => self.out.t("glsl_run_SampleMaskIn", t.span),
             "gl_SampleMask" => self.out.t("glsl_run_SampleMask", t.span),
             "gl_SamplePosition" => self.out.ts("glsl_run_SamplePosition ( )", t.span),
+            "gl_FragCoord" if self.src.frag_coord.is_lowered() => self.out.t("glsl_run_FragCoord", t.span),
             // Points are one pixel (GL without GL_PROGRAM_POINT_SIZE; WebGPU always): the
             // sprite coordinate of the single fragment is its centre.
             "gl_PointCoord" => self.out.ts("vec2 ( 0.5 , 0.5 )", t.span),

@@ -8,7 +8,7 @@
 //! Every written token maps back to a user token (see `emit.rs`).
 
 use crate::analyze::StageSrc;
-use crate::conventions::{DEFAULT_BLOCK_BINDING, NONFINITE_OUTPUT, NUM_SAMPLES, SAMPLE_MASK_IN, SAMPLE_MASK_LOCATION, SAMPLE_MASK_OUT, sampler_binding_names};
+use crate::conventions::{DEFAULT_BLOCK_BINDING, FRAMEBUFFER_HEIGHT, NONFINITE_OUTPUT, NUM_SAMPLES, SAMPLE_MASK_IN, SAMPLE_MASK_LOCATION, SAMPLE_MASK_OUT, sampler_binding_names};
 use crate::diag::Diagnostic;
 use crate::emit::Out;
 use crate::legacy;
@@ -933,6 +933,17 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
             self.lowered.push(Lowered { widen: None, private: "glsl_run_SampleMask [ 0 ]".into(), io: "-1".into(), span });
             let copy = format!("{SAMPLE_MASK_OUT} = {NUM_SAMPLES} == 1 ? 4294967295u : uint ( glsl_run_SampleMask [ 0 ] ) ;");
             self.wide_outputs.push((copy, span));
+        }
+        if src.frag_coord.is_lowered() {
+            // A private copy in the redeclared convention, filled before `main`: naga's
+            // `gl_FragCoord` is GL's default (the rows are stored GL's way up).
+            let span = src.builtins_used.get("gl_FragCoord").copied().unwrap_or_default();
+            self.p.out.ts("vec4 glsl_run_FragCoord ;", span);
+            self.p.out.nl();
+            let centre = if src.frag_coord.integer_centre { " - 0.5" } else { "" };
+            let y = if src.frag_coord.upper_left { format!("{FRAMEBUFFER_HEIGHT} - gl_FragCoord . y{centre}") } else { format!("gl_FragCoord . y{centre}") };
+            let io = format!("vec4 ( gl_FragCoord . x{centre} , {y} , gl_FragCoord . z , gl_FragCoord . w )");
+            self.lowered.push(Lowered { widen: None, private: "glsl_run_FragCoord".into(), io, span });
         }
         if let Some(&span) = src.builtins_used.get("gl_SamplePosition") {
             let pattern = [(0.375, 0.125), (0.875, 0.375), (0.125, 0.625), (0.625, 0.875)];

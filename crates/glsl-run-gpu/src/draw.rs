@@ -11,6 +11,10 @@ use wgpu::util::DeviceExt;
 
 /// The built-in uniform (GLSL 4.00) that holds the framebuffer's sample count, by its GL name.
 const NUM_SAMPLES: &str = "gl_NumSamples";
+/// The built-in uniform glsl-run adds for `gl_FragCoord` with its origin at the upper left: the
+/// framebuffer's height (the front end's `conventions::FRAMEBUFFER_HEIGHT`, read from the
+/// reflection's name).
+const FRAMEBUFFER_HEIGHT: &str = "glsl_run_framebuffer_height";
 
 /// A framebuffer: RGBA8 linear colour (GL's default framebuffer), optionally multisampled,
 /// optionally with a depth buffer. Rows are stored GL's way up (row 0 is the bottom).
@@ -606,6 +610,10 @@ impl Gpu {
         if uniforms.reflection().uniforms.iter().any(|u| u.builtin && u.name == NUM_SAMPLES) {
             let samples = i32::try_from(target.samples).unwrap_or(i32::MAX);
             uniforms.set(NUM_SAMPLES, &UniformValue::Int(vec![samples])).map_err(|e| GpuError::Input(e.to_string()))?;
+        }
+        // glsl-run's own built-in for `layout(origin_upper_left) in vec4 gl_FragCoord;`.
+        if uniforms.reflection().uniforms.iter().any(|u| u.builtin && u.name == FRAMEBUFFER_HEIGHT) {
+            uniforms.set(FRAMEBUFFER_HEIGHT, &UniformValue::Float(vec![target.height as f32])).map_err(|e| GpuError::Input(e.to_string()))?;
         }
         let bind = self.bind_group(&held, program, uniforms, units, sites.as_ref())?;
         let extra = target.extra_views(&held, program.extra_targets())?;
