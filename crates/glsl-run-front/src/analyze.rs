@@ -143,6 +143,7 @@ pub(crate) fn analyze<'a>(
     }
     if !syntax_failed {
         redeclared_after_use(&s, diags);
+        layout_rules(&s, diags);
     }
     // Most shaders have no #pragma: the lines are read only when one may be there.
     if src.text.contains("pragma") {
@@ -205,6 +206,17 @@ fn redeclared_after_use(s: &StageSrc<'_>, diags: &mut Vec<Diagnostic>) {
                 }
                 if decls.iter().any(|d| d.name.starts_with("gl_")) {
                     redeclarations.push(range.clone());
+                }
+            }
+            // `out gl_PerVertex { ... };` comes before any use of its members (GLSL 1.50
+            // section 7.1).
+            Item::Block { name, members, span, .. } if name == "gl_PerVertex" => {
+                let start = toks.iter().position(|t| t.span.start >= span.start).unwrap_or(0);
+                if let Some(m) = members.iter().find(|m| used_before(&m.name, start, &redeclarations)) {
+                    let d = Diagnostic::error(format!("`gl_PerVertex` is redeclared after a use of its member `{}`", m.name))
+                        .at(s.file, m.span, "redeclared here")
+                        .note("a built-in block's redeclaration comes before any use of its members (GLSL 1.50 section 7.1)");
+                    diags.push(d);
                 }
             }
             _ => {}
@@ -332,6 +344,163 @@ fn qualifier_rules(s: &StageSrc<'_>, diags: &mut Vec<Diagnostic>) {
                 }
             }
         }
+    }
+}
+
+/// Where each layout qualifier may stand and what it takes (GLSL 1.40 to 4.10 section 4.3.8,
+/// as Mesa checks them): the names GLSL has, a value for `location`/`index`/`binding` and none
+/// for the others, an integer literal as the value (constant expressions are GLSL 4.40's), each
+/// name once and one `layout(...)` per declaration (more need GLSL 4.20), the block layouts
+/// and matrix layouts on uniform blocks and default `uniform` declarations only, `binding` on
+/// uniform blocks and samplers only, the coordinate conventions on `gl_FragCoord` only, and
+/// locations and bindings within GL's limits.
+fn layout_rules(s: &StageSrc<'_>, diags: &mut Vec<Diagnostic>) {
+    let v = s.version.number;
+    let has = |e: &str| s.extensions.contains(&e);
+    let pack420 = v >= 420 || has("GL_ARB_shading_language_420pack");
+    let mut errors: Vec<(Span, String, String)> = Vec::new();
+    let limit = |name: &str| crate::consteval::gl_constant(name).map_or(16, |c| c.0);
+    // (qualifiers, what is declared: `None` for a default declaration, the block flag, the
+    // declared names and types)
+    let mut decls: Vec<(&parse::Quals, Option<(bool, Vec<(&str, &GlType, Span)>)>)> = s.parsed.defaults.iter().map(|q| (q, None)).collect();
+    for item in &s.parsed.items {
+        match item {
+            Item::Var { quals, decls: ds, .. } => decls.push((quals, Some((false, ds.iter().map(|d| (d.name.as_str(), &d.ty, d.span)).collect())))),
+            Item::Block { quals, name, name_span, instance, .. } => {
+                let ty = instance.as_ref().map(|i| &i.ty);
+                decls.push((quals, Some((true, vec![(name.as_str(), ty.unwrap_or(&GlType::Void), *name_span)]))));
+            }
+            _ => {}
+        }
+    }
+    for (quals, what) in decls {
+        if quals.layout.is_empty() {
+            continue;
+        }
+        let storage = quals.storage();
+        if quals.layout_groups > 1 && !pack420 {
+            let span = quals.layout.get(1).map_or(Span::default(), |l| l.span);
+            errors.push((span, "only one `layout(...)` may qualify a declaration before GLSL 4.20".into(), "put the qualifiers in one `layout(...)`".into()));
+        }
+        for (k, l) in quals.layout.iter().enumerate() {
+            let name = l.name.as_str();
+            let takes_value = match name {
+                "location" | "index" | "binding" => Some(true),
+                "std140" | "shared" | "packed" | "row_major" | "column_major" | "origin_upper_left" | "pixel_center_integer" => Some(false),
+                // Mesa takes it before 4.20 too (measured in 4.10).
+                "early_fragment_tests" => Some(false),
+                "depth_any" | "depth_greater" | "depth_less" | "depth_unchanged" if v >= 420 || has("GL_ARB_conservative_depth") => Some(false),
+                _ => None,
+            };
+            match (takes_value, l.value.is_some()) {
+                (None, _) => {
+                    errors.push((l.span, format!("`{name}` is not a layout qualifier of GLSL {}", s.version.number), "unknown layout qualifier".into()));
+                    continue;
+                }
+                (Some(true), false) => errors.push((l.span, format!("`layout({name})` needs a value: `{name} = N`"), "no value".into())),
+                (Some(false), true) => errors.push((l.span, format!("`layout({name})` takes no value"), "a value".into())),
+                _ => {}
+            }
+            if l.value.is_some() && !l.literal {
+                errors.push((
+                    l.span,
+                    format!("the value of `layout({name})` must be an integer literal before GLSL 4.40"),
+                    "a constant expression (a negative number is one too)".into(),
+                ));
+            }
+            if quals.layout[..k].iter().any(|p| p.name == l.name) && !pack420 {
+                errors.push((l.span, format!("`{name}` is given twice in one `layout(...)`"), "repeated".into()));
+            }
+            let block = what.as_ref().map(|w| w.0);
+            let var_names = what.as_ref().map(|w| &w.1);
+            let place_error = |errors: &mut Vec<(Span, String, String)>, msg: String, label: &str| errors.push((l.span, msg, label.to_string()));
+            match name {
+                "std140" | "shared" | "packed" | "row_major" | "column_major" => {
+                    // On uniform blocks, their members (checked by the parser) and `uniform;`;
+                    // block layouts are refused on variables by `qualifier_rules`.
+                    let on_uniform_block = storage == Some(Storage::Uniform) && block != Some(false);
+                    let matrix = matches!(name, "row_major" | "column_major");
+                    if !on_uniform_block && (matrix || block != Some(false)) {
+                        let what = match (block, storage) {
+                            (Some(true), _) => "an `in`/`out` block",
+                            (None, Some(Storage::In)) => "the default input declaration",
+                            (None, Some(Storage::Out)) => "the default output declaration",
+                            _ => "a variable outside a uniform block",
+                        };
+                        place_error(&mut errors, format!("`layout({name})` cannot qualify {what}: it lays out uniform blocks"), "layout qualifier");
+                    }
+                }
+                "binding" if what.is_none() && storage == Some(Storage::Uniform) => {}
+                "binding" => {
+                    let opaque = var_names.is_some_and(|ns| ns.iter().all(|(_, t, _)| t.base().is_sampler()));
+                    let ok = storage == Some(Storage::Uniform) && (block == Some(true) || (block == Some(false) && opaque));
+                    if !ok {
+                        place_error(&mut errors, "`layout(binding)` qualifies uniform blocks and samplers only".into(), "binding");
+                    } else if let Some(b) = l.value {
+                        let elements = var_names.and_then(|ns| ns.first()).map_or(1, |(_, t, _)| match t {
+                            GlType::Array(_, n) => i64::from(*n),
+                            _ => 1,
+                        });
+                        // GL's MAX_UNIFORM_BUFFER_BINDINGS is at least 36; the texture units are gl_MaxCombinedTextureImageUnits.
+                        let max = if block == Some(true) { 36 } else { limit("gl_MaxCombinedTextureImageUnits") };
+                        if b >= 0 && b + elements > max {
+                            place_error(&mut errors, format!("`layout(binding = {b})` is past the last binding point ({})", max - 1), "binding");
+                        }
+                    }
+                }
+                "depth_any" | "depth_greater" | "depth_less" | "depth_unchanged" => {
+                    let frag_depth = s.stage == Stage::Fragment && var_names.is_some_and(|ns| ns.iter().all(|(n, _, _)| *n == "gl_FragDepth"));
+                    if !frag_depth {
+                        place_error(&mut errors, format!("`layout({name})` qualifies only the fragment shader's `gl_FragDepth`"), "depth layout");
+                    }
+                }
+                "origin_upper_left" | "pixel_center_integer" => {
+                    let frag_coord = s.stage == Stage::Fragment && var_names.is_some_and(|ns| ns.iter().all(|(n, _, _)| *n == "gl_FragCoord"));
+                    if !frag_coord {
+                        place_error(&mut errors, format!("`layout({name})` qualifies only the fragment shader's `gl_FragCoord`"), "coordinate convention");
+                    }
+                }
+                "location" if what.is_none() => {}
+                "location" => {
+                    if block == Some(true) && storage == Some(Storage::Uniform) {
+                        place_error(&mut errors, "a uniform block cannot have a location".into(), "location");
+                    }
+                    let vertex_input = s.stage == Stage::Vertex && matches!(storage, Some(Storage::In | Storage::Attribute)) && block == Some(false);
+                    if vertex_input && let Some(loc) = l.value {
+                        let slots = var_names.and_then(|ns| ns.first()).map_or(1, |(_, t, _)| i64::from(t.location_slots(&s.parsed.structs)));
+                        let max = limit("gl_MaxVertexAttribs");
+                        if loc >= 0 && loc + slots > max {
+                            place_error(&mut errors, format!("`layout(location = {loc})` is past the last vertex attribute ({})", max - 1), "location");
+                        }
+                    }
+                }
+                _ => {}
+            }
+        }
+        // What a default declaration may set: the uniform blocks' layouts; a fragment shader's
+        // `early_fragment_tests`.
+        if what.is_none() {
+            for l in &quals.layout {
+                let ok = match storage {
+                    // Mesa lets every other qualifier through on `uniform;` (measured: `binding`,
+                    // `location`), where it sets nothing.
+                    Some(Storage::Uniform) => true,
+                    Some(Storage::In) => s.stage == Stage::Fragment && l.name == "early_fragment_tests",
+                    _ => false,
+                };
+                if !ok && !errors.iter().any(|e| e.0 == l.span) {
+                    let dir = match storage {
+                        Some(Storage::In) => "input",
+                        Some(Storage::Out) => "output",
+                        _ => "uniform",
+                    };
+                    errors.push((l.span, format!("`layout({})` cannot be the default of every {dir} of this stage", l.name), "default declaration".into()));
+                }
+            }
+        }
+    }
+    for (span, msg, label) in errors {
+        diags.push(Diagnostic::error(msg).at(s.file, span, label));
     }
 }
 

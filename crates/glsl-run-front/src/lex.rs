@@ -115,6 +115,8 @@ pub(crate) fn keyword(word: &str, version: u32) -> bool {
         "invariant" | "centroid" => version >= 120,
         "switch" | "case" | "default" | "flat" | "smooth" | "noperspective" | "lowp" | "mediump" | "highp" | "precision" => version >= 130,
         "layout" => version >= 140,
+        // Layout qualifier names that Mesa reads as keywords from 1.40 (GLSL 1.40 reserves them).
+        "packed" | "row_major" => version >= 140,
         "patch" | "sample" | "subroutine" | "precise" => version >= 400,
         _ => false,
     }

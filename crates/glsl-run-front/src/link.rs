@@ -90,6 +90,40 @@ pub(crate) struct PBlock {
     pub binding: u32,
     pub stages: Vec<Stage>,
     pub structs_of: usize,
+    /// What the declaration says of the block's layout, which every stage's declaration must
+    /// say alike (GLSL 1.40 section 4.3.7, as Mesa links): the packing, the matrix layout, an
+    /// explicit binding, and whether it has an instance name.
+    pub shape: BlockShape,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub(crate) struct BlockShape {
+    pub packing: &'static str,
+    pub row_major: bool,
+    pub binding: Option<i64>,
+    pub instance: bool,
+    /// Each member's matrix layout (its own, else the block's).
+    pub members_row_major: Vec<bool>,
+}
+
+/// A uniform block's [`BlockShape`]: its own qualifiers over the stage's defaults
+/// (`layout(std140) uniform;`), GL's defaults (`shared`, `column_major`) under those.
+fn block_shape(s: &StageSrc<'_>, quals: &crate::parse::Quals, members: &[crate::parse::MemberDecl], instance: bool) -> BlockShape {
+    let mut shape = BlockShape { packing: "shared", row_major: false, binding: None, instance, members_row_major: Vec::new() };
+    let defaults = s.parsed.defaults.iter().filter(|q| q.storage() == Some(Storage::Uniform));
+    for l in defaults.flat_map(|q| q.layout.iter()).chain(quals.layout.iter()) {
+        match l.name.as_str() {
+            "std140" => shape.packing = "std140",
+            "shared" => shape.packing = "shared",
+            "packed" => shape.packing = "packed",
+            "row_major" => shape.row_major = true,
+            "column_major" => shape.row_major = false,
+            _ => {}
+        }
+    }
+    shape.binding = quals.layout("binding").and_then(|l| l.value);
+    shape.members_row_major = members.iter().map(|m| m.row_major.unwrap_or(shape.row_major)).collect();
+    shape
 }
 
 impl PBlock {
@@ -547,9 +581,26 @@ fn uniforms(stages: &[StageSrc<'_>], live: &[Option<Liveness<'_>>], plan: &mut P
                         diags.push(e);
                         continue;
                     }
+                    let shape = block_shape(s, quals, members, instance.is_some());
                     for (gl_name, element) in element_names {
                         match plan.blocks.iter_mut().find(|b| b.name == gl_name) {
                             Some(b) => {
+                                if b.shape != shape {
+                                    let what = if b.shape.instance != shape.instance {
+                                        "an instance name in one shader and none in the other".to_string()
+                                    } else if b.shape.binding != shape.binding {
+                                        "different explicit bindings".to_string()
+                                    } else if b.shape.packing != shape.packing {
+                                        format!("the `{}` layout in one shader, `{}` in the other", b.shape.packing, shape.packing)
+                                    } else {
+                                        "different matrix layouts (`row_major`, `column_major`)".to_string()
+                                    };
+                                    let e = Diagnostic::error(format!("uniform block `{name}` is declared differently in the two shaders: {what}"))
+                                        .at(s.file, *name_span, "this declaration differs")
+                                        .note("a uniform block's declarations in the stages of a program match in members, layout qualifiers and instance name");
+                                    diags.push(e);
+                                    break;
+                                }
                                 let same = b.element == element
                                     && b.members.len() == mems.len()
                                     && b.members
@@ -576,6 +627,7 @@ fn uniforms(stages: &[StageSrc<'_>], live: &[Option<Liveness<'_>>], plan: &mut P
                                 binding: 0,
                                 stages: if active { vec![s.stage] } else { Vec::new() },
                                 structs_of: si,
+                                shape: shape.clone(),
                             }),
                         }
                     }
@@ -630,6 +682,20 @@ fn uniforms(stages: &[StageSrc<'_>], live: &[Option<Liveness<'_>>], plan: &mut P
                     let name = Name::from(conventions::NUM_SAMPLES);
                     plan.uniforms.push(PUniform { name, ty: GlType::INT, builtin: true, decls: smallvec::smallvec![decl], default, structs_of: si })
                 }
+            }
+        }
+    }
+    explicit_uniform_locations(stages, diags);
+    // A name is a member of a uniform block without an instance name in one stage and a
+    // loose uniform in the other (Mesa refuses the link).
+    for b in plan.blocks.iter().filter(|b| b.instance.is_none()) {
+        for m in &b.members {
+            if let Some(u) = plan.uniforms.iter().find(|u| u.name == m.name && !u.builtin)
+                && let Some(d) = u.decls.first()
+            {
+                let e = Diagnostic::error(format!("uniform `{}` is a member of uniform block `{}` in one shader and outside any block in the other", m.name, b.name))
+                    .at(d.file, d.span, "declared outside a block here");
+                diags.push(e);
             }
         }
     }
@@ -815,6 +881,58 @@ fn side_of(s: &StageSrc<'_>, name: &str, span: Span, quals: &crate::parse::Quals
     }
 }
 
+/// GL's MAX_UNIFORM_LOCATIONS is at least 1024 (GL 4.3 table 23.53).
+const MAX_UNIFORM_LOCATIONS: i64 = 1024;
+
+/// How many uniform locations a uniform of type `ty` takes: one per element of an array and
+/// per member of a struct, one for anything else (a matrix included).
+fn uniform_locations(ty: &GlType, structs: &Structs) -> i64 {
+    match ty {
+        GlType::Array(e, n) => i64::from(*n) * uniform_locations(e, structs),
+        GlType::Struct(name) => structs.get(name.as_str()).map_or(1, |d| d.members.iter().map(|m| uniform_locations(&m.ty, structs)).sum()),
+        _ => 1,
+    }
+}
+
+/// `layout(location = N) uniform ...` (GLSL 4.30, GL_ARB_explicit_uniform_location): within GL's
+/// MAX_UNIFORM_LOCATIONS, no two uniforms on one location, and one uniform on the same
+/// location in every stage that gives it one.
+fn explicit_uniform_locations(stages: &[StageSrc<'_>], diags: &mut Vec<Diagnostic>) {
+    // (name, first location, count, file, span)
+    let mut placed: Vec<(&str, i64, i64, FileId, Span)> = Vec::new();
+    for s in stages {
+        for item in &s.parsed.items {
+            let Item::Var { quals, decls, .. } = item else { continue };
+            let Some(loc) = quals.layout("location").and_then(|l| l.value).filter(|_| quals.storage() == Some(Storage::Uniform)) else { continue };
+            for d in decls {
+                let n = uniform_locations(&d.ty, &s.parsed.structs);
+                if loc < 0 || loc + n > MAX_UNIFORM_LOCATIONS {
+                    let e = Diagnostic::error(format!("uniform `{}` takes locations past the last one ({})", d.name, MAX_UNIFORM_LOCATIONS - 1))
+                        .at(s.file, d.span, format!("location {loc}"));
+                    diags.push(e);
+                    continue;
+                }
+                let clash = placed.iter().find(|p| (p.0 == d.name.as_str()) != (p.1 == loc && p.2 == n) || (p.0 != d.name.as_str() && loc < p.1 + p.2 && p.1 < loc + n));
+                match clash {
+                    Some(p) if p.0 == d.name.as_str() => {
+                        let e = Diagnostic::error(format!("uniform `{}` has location {} in one shader and {loc} in the other", d.name, p.1))
+                            .at(s.file, d.span, format!("location {loc}"))
+                            .also(p.3, p.4, format!("location {}", p.1));
+                        diags.push(e);
+                    }
+                    Some(p) => {
+                        let e = Diagnostic::error(format!("uniform `{}` takes a location uniform `{}` has", d.name, p.0))
+                            .at(s.file, d.span, format!("locations {loc} to {}", loc + n - 1))
+                            .also(p.3, p.4, format!("locations {} to {}", p.1, p.1 + p.2 - 1));
+                        diags.push(e);
+                    }
+                    None => placed.push((d.name.as_str(), loc, n, s.file, d.span)),
+                }
+            }
+        }
+    }
+}
+
 const CLIP_DISTANCE: &str = "gl_ClipDistance";
 
 /// A redeclared built-in input or output (`in vec4 gl_FragCoord;`, `flat in vec4 gl_Color;`):
@@ -858,8 +976,9 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
         vs: None,
         fs: None,
     };
-    // (stage, declared name, type, slots, is_block, side, block members)
-    type Decl = (Stage, Name, GlType, u32, bool, Side, Option<Vec<Member>>);
+    // (stage, declared name, type, slots, is_block, side, block members with their
+    // interpolation and sampling qualifiers)
+    type Decl = (Stage, Name, GlType, u32, bool, Side, Option<(Vec<Member>, Vec<(Option<Interp>, bool)>)>);
     let mut decls: Vec<Decl> = Vec::new();
     for s in stages {
         let dir_ok = |st: Option<Storage>| match s.stage {
@@ -905,12 +1024,25 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
                     };
                     let slots = members.iter().map(|m| m.ty.location_slots(&s.parsed.structs)).sum::<u32>() * elements;
                     let mems: Vec<Member> = members.iter().map(|m| Member { name: m.name.clone(), ty: m.ty.clone() }).collect();
+                    // GLSL 1.50 section 4.3.4: no `bool` passes between stages, and an integer
+                    // fragment input is `flat`.
+                    for m in members {
+                        if matches!(m.ty.base(), GlType::Scalar(Scalar::Bool) | GlType::Vector(Scalar::Bool, _)) || m.ty.contains_bool(&s.parsed.structs) {
+                            let e = Diagnostic::error(format!("member `{}` of interface block `{name}` cannot be a bool", m.name)).at(s.file, m.span, "GLSL forbids bool varyings");
+                            diags.push(e);
+                        } else if s.stage == Stage::Fragment && m.ty.needs_flat() && m.interp != Some(Interp::Flat) {
+                            let e = Diagnostic::error(format!("integer member `{}` of fragment input block `{name}` must be declared `flat`", m.name))
+                                .at(s.file, m.span, "integers cannot be interpolated");
+                            diags.push(e);
+                        }
+                    }
                     let needs_flat = members.iter().any(|m| m.ty.needs_flat());
                     let mut side = side_of(s, name, *name_span, quals);
                     if needs_flat && side.interp.is_none() {
                         side.interp = Some(Interp::Flat);
                     }
-                    decls.push((s.stage, name.clone(), GlType::Struct(name.clone()), slots, true, side, Some(mems)));
+                    let quals_of: Vec<(Option<Interp>, bool)> = members.iter().map(|m| (m.interp, m.centroid)).collect();
+                    decls.push((s.stage, name.clone(), GlType::Struct(name.clone()), slots, true, side, Some((mems, quals_of))));
                 }
                 _ => {}
             }
@@ -943,14 +1075,14 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
             decls.push((Stage::Fragment, CLIP_DISTANCE.into(), ty, n, false, side_of(f, CLIP_DISTANCE, fs_span, &quals), None));
         }
     }
-    let mut block_members: Vec<(Name, Vec<Member>)> = Vec::new();
+    let mut block_members: Vec<(Name, (Vec<Member>, Vec<(Option<Interp>, bool)>), u32)> = Vec::new();
     for (stage, name, ty, slots, is_block, side, mems) in decls {
         match stage {
             Stage::Vertex => {
                 let mut v = new(&name, ty, slots, is_block);
                 v.vs = Some(side);
                 if let Some(m) = mems {
-                    block_members.push((name.clone(), m));
+                    block_members.push((name.clone(), m, slots));
                 }
                 list.push(v);
             }
@@ -958,15 +1090,23 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
                 Some(v) => {
                     let vsd = v.vs.as_ref().map_or((0, Span::default()), |s| (s.file, s.span));
                     let types_match = if is_block {
-                        let vm = block_members.iter().find(|b| b.0 == name).map(|b| &b.1);
-                        vm.is_some_and(|vm| {
-                            let fm = mems.as_deref().unwrap_or(&[]);
-                            vm.len() == fm.len() && vm.iter().zip(fm).all(|(a, b)| a.name == b.name && a.ty == b.ty)
+                        // The same members, of the same types, with the same qualifiers, and
+                        // the same number of block elements (GLSL 1.50 section 4.3.7).
+                        let vb = block_members.iter().find(|b| b.0 == name);
+                        vb.is_some_and(|(_, (vm, vq), vslots)| {
+                            let (fm, fq) = mems.as_ref().map_or((&[][..], &[][..]), |(m, q)| (m.as_slice(), q.as_slice()));
+                            vm.len() == fm.len() && vm.iter().zip(fm).all(|(a, b)| a.name == b.name && a.ty == b.ty) && vq.as_slice() == fq && *vslots == slots
                         })
                     } else {
                         v.ty == ty
                     };
-                    if !types_match {
+                    if !types_match && is_block {
+                        let e = Diagnostic::error(format!("interface block `{name}` is declared differently in the two shaders"))
+                            .at(side.file, side.span, "in the fragment shader")
+                            .also(vsd.0, vsd.1, "in the vertex shader")
+                            .note("the blocks match in members, their types and qualifiers, and the number of elements (GLSL 1.50 section 4.3.7)");
+                        diags.push(e);
+                    } else if !types_match {
                         let e = Diagnostic::error(format!("varying `{name}` has different types in the two shaders"))
                             .at(side.file, side.span, format!("{ty} in the fragment shader"))
                             .also(vsd.0, vsd.1, format!("{} in the vertex shader", v.ty));

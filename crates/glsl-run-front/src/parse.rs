@@ -49,9 +49,13 @@ impl Interp {
 
 #[derive(Clone, Debug)]
 pub(crate) struct LayoutQ {
+    /// As GLSL compares layout qualifier names in desktop GLSL: lowercase.
     pub name: Name,
     pub value: Option<i64>,
     pub span: Span,
+    /// The value is one integer literal (anything else is a constant expression, which a
+    /// layout qualifier takes from GLSL 4.40 only).
+    pub literal: bool,
 }
 
 #[derive(Clone, Debug, Default)]
@@ -62,6 +66,8 @@ pub(crate) struct Quals {
     pub sample: bool,
     pub invariant: bool,
     pub layout: Vec<LayoutQ>,
+    /// How many `layout(...)` groups were written (more than one needs GLSL 4.20).
+    pub layout_groups: u8,
     pub span: Option<Span>,
     /// `subroutine` (a subroutine type, or with `uniform` a subroutine uniform), or
     /// `subroutine(T1, T2)` (a function of those subroutine types), GLSL 4.00 section 6.1.2.
@@ -98,6 +104,10 @@ pub(crate) struct Declarator {
 pub(crate) struct MemberDecl {
     /// An interface block member's own interpolation qualifier (`flat float f;`).
     pub interp: Option<Interp>,
+    /// `centroid` or `sample` on the member (either changes where it is interpolated).
+    pub centroid: bool,
+    /// `layout(row_major)` (true) or `layout(column_major)` on a uniform block's member.
+    pub row_major: Option<bool>,
     pub name: Name,
     pub span: Span,
     pub ty: GlType,
@@ -193,6 +203,8 @@ pub(crate) struct Parsed {
     /// GL's built-in struct types the stage names (`gl_DepthRangeParameters`, ...): in
     /// `structs`, and declared in naga's text by the rewrite.
     pub builtin_structs: Vec<Name>,
+    /// The qualifiers of default declarations (`layout(std140) uniform;`).
+    pub defaults: Vec<Quals>,
     pub consts: Env,
 }
 
@@ -238,6 +250,7 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, lang: Lang, compat: bool, di
         anonymous_structs: 0,
         anonymous: Vec::new(),
         builtin_structs: Vec::new(),
+        defaults: Vec::new(),
     };
     // GL's built-in struct types (`gl_DepthRangeParameters` in every profile, the fixed-function
     // state's in the compatibility profile) name types wherever the program writes them.
@@ -315,6 +328,7 @@ struct Parser<'t, 'a, 'd> {
     anonymous_structs: u32,
     anonymous: Vec<(u32, Name)>,
     builtin_structs: Vec<Name>,
+    defaults: Vec<Quals>,
 }
 
 impl<'a> Parser<'_, 'a, '_> {
@@ -329,6 +343,7 @@ impl<'a> Parser<'_, 'a, '_> {
             structs: self.structs,
             consts: self.consts,
             builtin_structs: self.builtin_structs,
+            defaults: self.defaults,
         }
     }
 
@@ -654,10 +669,14 @@ impl<'a> Parser<'_, 'a, '_> {
             } else if text == "layout" {
                 self.pos += 1;
                 self.expect("(", "after `layout`")?;
+                q.layout_groups = q.layout_groups.saturating_add(1);
                 loop {
                     let (name, nspan) = self.word("a layout qualifier")?;
+                    // Layout qualifier names are not case sensitive in desktop GLSL (as Mesa reads them).
+                    let name = if name.bytes().any(|b| b.is_ascii_uppercase()) { Name::from(name.to_ascii_lowercase()) } else { name };
                     let mut value = None;
                     let mut lspan = nspan;
+                    let mut literal = false;
                     if self.peek() == Some("=") {
                         self.pos += 1;
                         let vs = self.pos;
@@ -665,6 +684,7 @@ impl<'a> Parser<'_, 'a, '_> {
                             self.pos += 1;
                         }
                         lspan = lspan.to(self.span_from(vs));
+                        literal = self.pos == vs + 1 && self.toks[vs].kind == Kind::Int;
                         let v = consteval::eval(&self.toks[vs..self.pos], &self.consts, &self.structs)
                             .map_err(|(s, m)| (s, m, "in this layout qualifier".to_string()))?;
                         value = match v.data.first() {
@@ -673,7 +693,7 @@ impl<'a> Parser<'_, 'a, '_> {
                             _ => return Err((lspan, format!("layout `{name}` needs an integer"), "here".into())),
                         };
                     }
-                    q.layout.push(LayoutQ { name, value, span: lspan });
+                    q.layout.push(LayoutQ { name, value, span: lspan, literal });
                     if self.peek() == Some(",") {
                         self.pos += 1;
                         continue;
@@ -814,7 +834,7 @@ impl<'a> Parser<'_, 'a, '_> {
     }
 
     /// Members of a struct or interface block, after `{`, up to and including `}`.
-    fn members(&mut self, what: &str) -> PResult<Vec<MemberDecl>> {
+    fn members(&mut self, what: &str, block: Option<Storage>) -> PResult<Vec<MemberDecl>> {
         let mut members = Vec::new();
         loop {
             match self.peek() {
@@ -834,6 +854,9 @@ impl<'a> Parser<'_, 'a, '_> {
                 let span = self.toks.get(q_start).map_or(self.here(), |t| t.span);
                 return Err((span, "only precision qualifiers may qualify a struct member".to_string(), "qualifier".to_string()));
             }
+            if let Some(storage) = block {
+                self.block_member_quals(&q, storage);
+            }
             let interp = q.interp.map(|i| i.0);
             let (ty, ty_range) = self.type_spec()?;
             loop {
@@ -845,7 +868,12 @@ impl<'a> Parser<'_, 'a, '_> {
                 let implicit = (what != "struct" && matches!(dims.as_slice(), [None])).then(|| self.implicit_array_size(&name)).flatten();
                 let mty = Self::apply_dims(&ty, &dims, implicit)
                     .ok_or_else(|| (span, format!("member `{name}` needs an array size"), "unsized array, and no constant index sizes it".to_string()))?;
-                members.push(MemberDecl { interp, name, span, ty: mty, ty_range: ty_range.clone(), arr: arr_start..self.pos });
+                let row_major = q.layout.iter().rev().find_map(|l| match l.name.as_str() {
+                    "row_major" => Some(true),
+                    "column_major" => Some(false),
+                    _ => None,
+                });
+                members.push(MemberDecl { interp, centroid: q.centroid || q.sample, row_major, name, span, ty: mty, ty_range: ty_range.clone(), arr: arr_start..self.pos });
                 if self.peek() == Some(",") {
                     self.pos += 1;
                     continue;
@@ -855,6 +883,52 @@ impl<'a> Parser<'_, 'a, '_> {
             }
         }
         Ok(members)
+    }
+
+    /// The qualifiers a member of an interface block may have (GLSL 1.50 section 4.3.7): its
+    /// block's storage or none, no `const`, interpolation only in `in`/`out` blocks, and of
+    /// the layout qualifiers only the matrix layouts (uniform blocks) and `location`.
+    fn block_member_quals(&mut self, q: &Quals, block: Storage) {
+        let word = |s: Storage| match s {
+            Storage::Uniform => "uniform",
+            Storage::In => "in",
+            Storage::Out => "out",
+            Storage::Attribute => "attribute",
+            Storage::Varying => "varying",
+            Storage::Const => "const",
+        };
+        let mut errors: Vec<(Span, String, &str)> = Vec::new();
+        match q.storage {
+            Some((Storage::Const, span)) => errors.push((span, "`const` cannot qualify a member of an interface block".into(), "const")),
+            Some((s, span)) if s != block => {
+                errors.push((span, format!("a member of a `{}` block cannot be `{}`: a member's storage is its block's", word(block), word(s)), "storage qualifier"))
+            }
+            _ => {}
+        }
+        if block == Storage::Uniform
+            && let Some((i, span)) = q.interp
+        {
+            errors.push((span, format!("`{}` cannot qualify a member of a uniform block: uniforms are not interpolated", i.word()), "interpolation qualifier"));
+        }
+        for l in &q.layout {
+            let ok = match l.name.as_str() {
+                "row_major" | "column_major" => block == Storage::Uniform,
+                // Mesa takes a location on a uniform block's member too (measured), meaning nothing.
+                "location" => true,
+                _ => false,
+            };
+            if !ok {
+                let why = match l.name.as_str() {
+                    "std140" | "std430" | "shared" | "packed" => "a block layout qualifies the whole block, not a member",
+                    "binding" => "a binding qualifies the whole block, not a member",
+                    _ => "not a qualifier of block members",
+                };
+                errors.push((l.span, format!("`layout({})` cannot qualify a member of an interface block", l.name), why));
+            }
+        }
+        for (span, msg, label) in errors {
+            self.diags.push(Diagnostic::error(msg).at(self.file, span, label));
+        }
     }
 
     /// Parses one external declaration, pushing its items onto `out` (nothing on an error).
@@ -895,7 +969,11 @@ impl<'a> Parser<'_, 'a, '_> {
         }
         // Default declarations: `layout(std140) uniform;`, `layout(early_fragment_tests) in;`.
         if matches!(quals.storage(), Some(Storage::Uniform | Storage::In | Storage::Out)) && self.peek() == Some(";") {
+            if quals.layout.is_empty() {
+                return self.fail("expected a declaration, found `;`", "a default declaration needs a `layout(...)`");
+            }
             self.pos += 1;
+            self.defaults.push(quals);
             out.push(Item::Ignored);
             return Ok(());
         }
@@ -921,7 +999,13 @@ impl<'a> Parser<'_, 'a, '_> {
         {
             let (name, name_span) = self.ident("a block name")?;
             self.pos += 1; // {
-            let members = self.members("block")?;
+            if let Some((i, span)) = quals.interp {
+                return Err((span, format!("`{}` cannot qualify a whole interface block: qualify its members", i.word()), "interpolation qualifier".into()));
+            }
+            let members = self.members("block", quals.storage())?;
+            if members.is_empty() {
+                return Err((name_span, format!("interface block `{name}` has no members"), "a block needs a member".into()));
+            }
             let mut instance = None;
             if let Some(t) = self.toks.get(self.pos).filter(|t| t.is_ident()) {
                 let (iname, ispan) = (Name::new(t.text), t.span);
@@ -964,7 +1048,7 @@ impl<'a> Parser<'_, 'a, '_> {
                 self.diags.push(d);
             }
             self.expect("{", "after the struct name")?;
-            let members = self.members("struct")?;
+            let members = self.members("struct", None)?;
             if members.is_empty() {
                 return Err((span, format!("struct `{name}` has no members"), "GLSL structs need a member".into()));
             }
@@ -994,6 +1078,9 @@ impl<'a> Parser<'_, 'a, '_> {
         if self.toks.get(self.pos).is_some_and(Tok::is_ident) && self.peek_at(1) == Some("(") {
             if let Some((_, sspan)) = quals.storage {
                 return Err((sspan, "a function cannot have a storage qualifier".into(), "remove this".into()));
+            }
+            if let Some(l) = quals.layout.first() {
+                return Err((l.span, "a function's return type cannot have a layout qualifier".into(), "remove this".into()));
             }
             let (name, name_span) = self.ident("a function name")?;
             let open = self.pos;

@@ -207,6 +207,9 @@ pub(crate) struct Checker<'s, 'a, 'd> {
     /// Members of interface blocks by block name (as struct definitions), and of unnamed
     /// uniform blocks by member name (their block's name).
     blocks: Structs,
+    /// The interface blocks declared so far, with their storage (a name may be used once per
+    /// storage: a uniform block and an output block may share one).
+    block_storages: Vec<(Name, Option<Storage>)>,
     /// Items visible to the code being checked (those before it).
     visible_items: usize,
     scope: Vec<(&'a str, Sym)>,
@@ -297,6 +300,7 @@ pub(crate) fn check<'a>(toks: &[Tok<'a>], parsed: &Parsed, dialect: &Dialect<'_>
         globals: HashMap::default(),
         functions: HashMap::default(),
         blocks: Structs::default(),
+        block_storages: Vec::new(),
         visible_items: 0,
         scope: Vec::new(),
         marks: Vec::new(),
@@ -407,9 +411,14 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                         self.globals.insert(name, GlobalVar { ty: d.ty.clone(), storage: quals.storage(), item: k, value });
                     }
                 }
-                Item::Block { quals, name, members, instance, .. } => {
+                Item::Block { quals, name, name_span, members, instance, .. } => {
                     // A uniform block's members and instance are uniforms: read-only.
                     let storage = quals.storage();
+                    self.block_name_rules(name, *name_span, storage, members, instance.as_ref());
+                    if self.block_storages.iter().any(|(n, st)| n == name && *st == storage) {
+                        self.error(*name_span, format!("interface block `{name}` is declared twice"), "declared again here");
+                    }
+                    self.block_storages.push((name.clone(), storage));
                     let def =
                         StructDef::new(name.clone(), members.iter().map(|m| Member { name: m.name.clone(), ty: m.ty.clone() }).collect(), &self.parsed.structs);
                     self.blocks.insert(name.clone(), def);
@@ -419,6 +428,9 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                                 self.error(i.span, format!("an instance name (`{}`) for an interface block needs GLSL 1.50", i.name), "instance name");
                             }
                             let iname: &'a str = self.intern(&i.name);
+                            if self.globals.contains_key(iname) || self.functions.contains_key(iname) {
+                                self.error(i.span, format!("`{iname}` is already declared at global scope"), "an instance of the same name");
+                            }
                             let ty = match &i.ty {
                                 GlType::Array(_, n) => GlType::Array(Box::new(GlType::Struct(name.clone())), *n),
                                 _ => GlType::Struct(name.clone()),
@@ -454,6 +466,8 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                     let fname: &'a str = self.intern(name);
                     if fname.starts_with("gl_") {
                         self.error(*name_span, format!("`{fname}`: names starting with `gl_` are reserved"), "reserved name");
+                    } else if self.blocks.contains_key(fname) {
+                        self.error(*name_span, format!("`{fname}` is already declared as an interface block"), "a function of the same name");
                     } else if self.globals.contains_key(fname) {
                         self.error(*name_span, format!("`{fname}` is already declared as a variable"), "a function of the same name");
                     }
@@ -638,7 +652,14 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 let allowed = match name {
                     "location" => {
                         let interface = matches!((self.stage, storage), (Stage::Vertex, Some(Storage::In)) | (Stage::Fragment, Some(Storage::Out)));
-                        if interface { explicit_location } else { v >= 410 || has("GL_ARB_separate_shader_objects") || has("GL_ARB_explicit_uniform_location") }
+                        if interface {
+                            explicit_location
+                        } else if storage == Some(Storage::Uniform) {
+                            // Mesa: the extension, with explicit attribute locations (or 3.30).
+                            v >= 430 || (has("GL_ARB_explicit_uniform_location") && explicit_location)
+                        } else {
+                            v >= 410 || has("GL_ARB_separate_shader_objects")
+                        }
                     }
                     "binding" => pack420,
                     "origin_upper_left" | "pixel_center_integer" => coord_conventions,
@@ -651,6 +672,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                         "location" if matches!((self.stage, storage), (Stage::Vertex, Some(Storage::In)) | (Stage::Fragment, Some(Storage::Out))) => {
                             "GLSL 3.30 (or GL_ARB_explicit_attrib_location)"
                         }
+                        "location" if storage == Some(Storage::Uniform) => "GLSL 4.30 (or GL_ARB_explicit_uniform_location, with GLSL 3.30)",
                         "location" => "GLSL 4.10 (or GL_ARB_separate_shader_objects)",
                         "binding" => "GLSL 4.20 (or GL_ARB_shading_language_420pack)",
                         "origin_upper_left" | "pixel_center_integer" => "GLSL 1.50 (or GL_ARB_fragment_coord_conventions)",
@@ -801,6 +823,65 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         self.scope.push((name, sym));
     }
 
+    /// An interface block's names (GLSL 1.50 section 4.3.7): the block's, not another name of
+    /// the global scope (its instance's and members' neither), none starting with `gl_` but
+    /// `gl_PerVertex` and its members.
+    fn block_name_rules(&mut self, name: &str, span: Span, storage: Option<Storage>, members: &[crate::parse::MemberDecl], instance: Option<&crate::parse::Declarator>) {
+        // GLSL 1.50 section 4.3.7: no input block in a vertex shader, no output block in a
+        // fragment shader; no opaque types in a block.
+        match (self.stage, storage) {
+            (Stage::Vertex, Some(Storage::In)) => self.error(span, format!("`in` block `{name}`: a vertex shader has no input blocks"), "input block"),
+            (Stage::Fragment, Some(Storage::Out)) => self.error(span, format!("`out` block `{name}`: a fragment shader has no output blocks"), "output block"),
+            _ => {}
+        }
+        if storage != Some(Storage::Uniform)
+            && let Some(m) = members.iter().find(|m| m.ty.base().is_sampler())
+        {
+            self.error(m.span, format!("member `{}` of block `{name}` is a sampler: blocks hold no samplers", m.name), "sampler member");
+        }
+        if name == "gl_PerVertex" {
+            // Redeclared as the vertex shader's output block, without an instance name, with
+            // some of its members, of their types (GLSL 1.50 section 7.1).
+            if self.stage != Stage::Vertex || storage != Some(Storage::Out) {
+                self.error(span, "`gl_PerVertex` can be redeclared only as the vertex shader's `out` block", "gl_PerVertex");
+            }
+            if let Some(i) = instance {
+                self.error(i.span, "the redeclared `gl_PerVertex` block cannot have an instance name", "instance name");
+            }
+            for m in members {
+                match builtins::variable(&m.name, Stage::Vertex, 8).filter(|_| matches!(m.name.as_str(), "gl_Position" | "gl_PointSize" | "gl_ClipDistance" | "gl_ClipVertex")) {
+                    None => self.error(m.span, format!("`{}` is not a member of `gl_PerVertex`", m.name), "not a built-in output"),
+                    Some(b) if b.ty.base() != m.ty.base() || matches!(b.ty, GlType::Array(..)) != matches!(m.ty, GlType::Array(..)) => {
+                        self.error(m.span, format!("`{}` is redeclared as `{}`; it is `{}`", m.name, m.ty, b.ty), "another type")
+                    }
+                    Some(_) => {}
+                }
+            }
+            return;
+        }
+        if name.starts_with("gl_") {
+            self.error(span, format!("`{name}`: names starting with `gl_` are reserved"), "reserved name");
+        } else if self.functions.contains_key(name) {
+            self.error(span, format!("`{name}` is already declared as a function"), "a block of the same name");
+        } else if self.globals.contains_key(name) {
+            self.error(span, format!("`{name}` is already declared at global scope"), "a block of the same name");
+        } else if self.parsed.structs.contains_key(name) {
+            self.error(span, format!("`{name}` is already declared as a struct"), "a block of the same name");
+        }
+        for m in members {
+            if m.name.starts_with("gl_") {
+                self.error(m.span, format!("`{}`: names starting with `gl_` are reserved", m.name), "reserved name");
+            } else if m.name == name {
+                self.error(m.span, format!("block member `{name}` has the block's name"), "the block's name");
+            }
+        }
+        if let Some(i) = instance
+            && i.name == name
+        {
+            self.error(i.span, format!("the instance of block `{name}` has the block's name"), "the block's name");
+        }
+    }
+
     /// A global's name: not another global's, a function's or a struct's of the stage, and not
     /// starting with `gl_` unless it redeclares that built-in with its own type.
     fn global_name_rules(&mut self, name: &'a str, ty: &GlType, span: Span) {
@@ -832,6 +913,8 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             self.error(span, format!("`{name}` is already declared as a function"), "a variable of the same name");
         } else if self.parsed.structs.contains_key(name) {
             self.error(span, format!("`{name}` is already declared as a struct"), "a variable of the same name");
+        } else if self.blocks.contains_key(name) {
+            self.error(span, format!("`{name}` is already declared as an interface block"), "a variable of the same name");
         }
     }
 
@@ -1530,6 +1613,16 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             return self.set(e, Some(t), Ref::Global);
         }
         if let Some(b) = builtins::variable(name, self.stage, 8) {
+            // A redeclared `out gl_PerVertex` block declares only the members it lists.
+            if self.stage == Stage::Vertex
+                && matches!(name, "gl_Position" | "gl_PointSize" | "gl_ClipDistance" | "gl_ClipVertex")
+                && let Some(Item::Block { members, .. }) =
+                    self.parsed.items.iter().find(|i| matches!(i, Item::Block { name, quals, .. } if name == "gl_PerVertex" && quals.storage() == Some(Storage::Out)))
+                && !members.iter().any(|m| m.name == name)
+            {
+                self.error(span, format!("`{name}` is not declared: the redeclared `gl_PerVertex` block leaves it out"), "not a member of gl_PerVertex");
+                return self.set(e, Some(b.ty), Ref::Builtin);
+            }
             // GL_ARB_sample_shading gives the sample built-ins of GLSL 4.00 to GLSL 1.30 and later.
             let by_extension = matches!(name, "gl_SampleID" | "gl_SamplePosition" | "gl_SampleMaskIn" | "gl_SampleMask" | "gl_NumSamples")
                 && self.version >= 130

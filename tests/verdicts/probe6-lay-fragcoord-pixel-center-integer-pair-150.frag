@@ -1,0 +1,6 @@
+// A `layout(pixel_center_integer)` gl_FragCoord redeclaration linked with a vertex shader: gl_FragCoord is a built-in input, not a varying. GLSL 1.50 §4.3.8.1
+// mesa: accept
+#version 150
+layout(pixel_center_integer) in vec4 gl_FragCoord;
+out vec4 color;
+void main() { color = gl_FragCoord; }

@@ -1,0 +1,6 @@
+// A gl_FragCoord redeclaration with no layout qualifier linked with a vertex shader. GLSL 4.10 §4.3.8.1
+// mesa: accept
+#version 410
+in vec4 gl_FragCoord;
+out vec4 color;
+void main() { color = gl_FragCoord; }

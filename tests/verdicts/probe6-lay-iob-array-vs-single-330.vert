@@ -1,0 +1,5 @@
+// An output block array against a single input block is a link error. GLSL 3.30 §4.3.7
+// mesa: reject: error: definitions of interface block `V' do not match
+#version 330
+out V { vec4 a; } vout[2];
+void main() { vout[0].a = vec4(1.0); vout[1].a = vec4(0.5); gl_Position = vec4(0.0); }

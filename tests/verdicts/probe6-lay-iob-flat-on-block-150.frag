@@ -1,0 +1,6 @@
+// An interpolation qualifier on the block itself (`flat out V { ... }`) is an error in 1.50. GLSL 1.50 §4.3.7
+// mesa: reject: 0:4(10): error: syntax error, unexpected NEW_IDENTIFIER
+#version 150
+flat in V { vec4 a; } vin;
+out vec4 color;
+void main() { color = vin.a; }

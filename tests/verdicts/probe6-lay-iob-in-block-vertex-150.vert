@@ -1,0 +1,5 @@
+// An input block in a vertex shader is an error (vertex inputs cannot be blocks). GLSL 1.50 §4.3.7
+// mesa: reject: 0:4(1): error: `in' interface block is not allowed for a vertex shader
+#version 150
+in I { vec4 p; };
+void main() { gl_Position = p; }

@@ -1,0 +1,4 @@
+// An input block read by the fragment shader with no output block in the vertex shader is a link error. GLSL 1.50 §4.3.7
+// mesa: reject: error: Input block `V' is not an output of the previous stage
+#version 150
+void main() { gl_Position = vec4(0.0); }

@@ -1,0 +1,6 @@
+// A matched block whose members come in a different order is a link error. GLSL 3.30 §4.3.7
+// mesa: reject: error: definitions of interface block `V' do not match
+#version 330
+in V { vec4 b; vec4 a; } vin;
+out vec4 color;
+void main() { color = vin.a + vin.b; }

@@ -1,0 +1,5 @@
+// An output block the fragment shader does not declare. GLSL 1.50 §4.3.7
+// mesa: accept
+#version 150
+out vec4 color;
+void main() { color = vec4(1.0); }

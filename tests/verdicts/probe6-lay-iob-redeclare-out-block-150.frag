@@ -1,0 +1,6 @@
+// Two output blocks of the same block name in one shader is an error. GLSL 1.50 §4.3.7
+// mesa: reject: 0:5(19): error: interface block `V' with type `out' already taken in the current scope
+#version 150
+
+out vec4 color;
+void main() { color = vec4(1.0); }

@@ -1,0 +1,7 @@
+// A uniform block with a binding in one stage and none in the other. GLSL 4.20 §4.4.5
+// mesa: reject: error: buffer block `B' has mismatching definitions
+#version 410
+#extension GL_ARB_shading_language_420pack : require
+uniform B { vec4 a; };
+out vec4 color;
+void main() { color = a; }

@@ -1,0 +1,5 @@
+// A block member `highp` in one stage and `mediump` in the other. GLSL 3.30 §4.5.2
+// mesa: accept
+#version 330
+uniform B { highp vec4 a; };
+void main() { gl_Position = a; }

@@ -1,0 +1,6 @@
+// The same uniform block in both stages. GLSL 1.50 §4.3.7
+// mesa: accept
+#version 150
+uniform B { vec4 a; mat4 m; };
+out vec4 color;
+void main() { color = m * a; }

@@ -1,0 +1,7 @@
+// Block members of struct types whose members differ between stages. GLSL 3.30 §4.3.7
+// mesa: reject: error: uniform `s' declared as type `S' and type `S'
+#version 330
+struct S { vec4 a; };
+uniform B { S s; };
+out vec4 color;
+void main() { color = s.a; }

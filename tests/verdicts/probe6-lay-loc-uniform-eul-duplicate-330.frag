@@ -1,0 +1,8 @@
+// Two uniforms at the same explicit location is an error. GL_ARB_explicit_uniform_location
+// mesa: reject: error: location qualifier for uniform b overlaps previously used location
+#version 330
+#extension GL_ARB_explicit_uniform_location : require
+layout(location = 0) uniform vec4 a;
+layout(location = 0) uniform vec4 b;
+out vec4 color;
+void main() { color = a + b; }

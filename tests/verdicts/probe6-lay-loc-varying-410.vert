@@ -1,0 +1,5 @@
+// Locations on varyings in 4.10. GLSL 4.10 §4.3.8.1, §4.3.8.2
+// mesa: accept
+#version 410
+layout(location = 1) out vec4 v;
+void main() { v = vec4(1.0); gl_Position = vec4(0.0); }

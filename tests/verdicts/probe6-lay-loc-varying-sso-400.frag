@@ -1,0 +1,7 @@
+// Locations on varyings in 4.00 with GL_ARB_separate_shader_objects, matched by location under different names. GL_ARB_separate_shader_objects
+// mesa: accept
+#version 400
+#extension GL_ARB_separate_shader_objects : require
+layout(location = 0) in vec4 b;
+out vec4 color;
+void main() { color = b; }

@@ -1,0 +1,5 @@
+// `in gl_PerVertex` in a vertex shader is an error. GLSL 1.50 §7.1
+// mesa: reject: 0:4(1): error: `in' interface block is not allowed for a vertex shader
+#version 150
+in gl_PerVertex { vec4 gl_Position; };
+void main() { gl_Position = vec4(0.0); }

@@ -1,0 +1,6 @@
+// `layout(std140)` on a gl_PerVertex redeclaration is an error. GLSL 4.10 §7.1
+// mesa: reject: 0:0(0): error: invalid qualifier for block 'gl_PerVertex': std140
+#version 410
+
+out vec4 color;
+void main() { color = vec4(1.0); }

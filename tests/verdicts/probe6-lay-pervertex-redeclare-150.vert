@@ -1,0 +1,5 @@
+// Redeclaring `out gl_PerVertex { vec4 gl_Position; };` in a 1.50 vertex shader. GLSL 1.50 §7.1
+// mesa: accept
+#version 150
+out gl_PerVertex { vec4 gl_Position; };
+void main() { gl_Position = vec4(0.0); }

@@ -1,0 +1,5 @@
+// A gl_PerVertex redeclaration with a member that is not built in is an error. GLSL 1.50 §7.1
+// mesa: reject: 0:0(0): error: redeclaration of gl_PerVertex can only include built-in variables
+#version 150
+out gl_PerVertex { vec4 gl_Position; float extra; };
+void main() { gl_Position = vec4(0.0); extra = 1.0; }

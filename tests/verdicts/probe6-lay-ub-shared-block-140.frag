@@ -1,0 +1,6 @@
+// `layout(shared)` on a uniform block. GLSL 1.40 §4.3.5.1
+// mesa: accept
+#version 140
+layout(shared) uniform B { vec4 a; };
+out vec4 color;
+void main() { color = a; }
