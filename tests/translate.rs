@@ -118,6 +118,12 @@ fn naga_and_tint_accept_every_emitted_wgsl() {
         let (files, stages) = load(&p);
         let Ok(t) = translate(&files, &stages) else { continue };
         for s in &t.stages {
+            // `f64` is no WGSL type (wgpu's SHADER_F64 is a native extension that Tint and
+            // browsers lack): a stage computing with doubles is held to naga's validator with
+            // FLOAT64, as every translation is (`pipeline.rs`).
+            if s.uses_double() {
+                continue;
+            }
             let path = out.join(format!("{}.{}.wgsl", p.snapshot_name(BASE), ext(s.stage)));
             std::fs::write(&path, &s.wgsl).expect("write wgsl");
             let ps = path.to_string_lossy().into_owned();

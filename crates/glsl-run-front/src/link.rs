@@ -798,7 +798,6 @@ fn attributes(vs: &StageSrc<'_>, plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
         }
         for d in decls {
             let bad = match &d.ty {
-                GlType::Matrix { double: true, .. } => Some("double-precision attributes are not supported"),
                 // GLSL 1.50 section 4.3.4: vertex inputs can be arrays (not of arrays or structs).
                 GlType::Array(..) if vs.version.number < 150 => Some("vertex inputs can be arrays from GLSL 1.50"),
                 GlType::Array(e, _) if matches!(**e, GlType::Array(..) | GlType::Struct(_)) => Some("a vertex input array holds scalars, vectors or matrices"),
@@ -806,7 +805,8 @@ fn attributes(vs: &StageSrc<'_>, plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
                 GlType::Array(e, _) if matches!(e.scalar(), Some(Scalar::Double)) => Some("double-precision attributes are not supported"),
                 GlType::Struct(_) => Some("vertex inputs cannot be structs"),
                 GlType::Scalar(Scalar::Bool) | GlType::Vector(Scalar::Bool, _) => Some("vertex inputs cannot be bool"),
-                t if t.scalar() == Some(Scalar::Double) => Some("double-precision attributes are not supported"),
+                // Double scalars, vectors and matrices (GLSL 4.10) take 32-bit data (`rewrite.rs`).
+                t if t.scalar() == Some(Scalar::Double) && vs.version.number < 410 => Some("double-precision vertex inputs need GLSL 4.10"),
                 _ => None,
             };
             if let Some(why) = bad {

@@ -16,7 +16,7 @@ use crate::link::Plan;
 use crate::parse::{self, Interp, Item, Storage};
 use crate::print::Printer;
 use crate::source::{Span, Stage};
-use crate::types::GlType;
+use crate::types::{GlType, Scalar};
 
 /// The decimal text of a number, without allocating for small ones (locations, bindings).
 fn num_text(n: u32) -> std::borrow::Cow<'static, str> {
@@ -126,9 +126,29 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                     (Some(Storage::In | Storage::Attribute), Stage::Vertex) => {
                         for d in decls {
                             if let Some(a) = self.p.plan.attributes.iter().find(|a| a.name == d.name && !a.builtin) {
-                                if let GlType::Matrix { cols, rows, .. } = d.ty {
+                                if matches!(d.ty, GlType::Scalar(Scalar::Double) | GlType::Vector(Scalar::Double, _)) {
+                                    // WebGPU has no 64-bit vertex formats: the data arrives as
+                                    // 32-bit floats (as a scene holds it), widened before `main`.
+                                    self.p.range(ty_range.clone());
+                                    self.p.ident(&d.name, d.span);
+                                    self.p.out.t(";", d.span);
+                                    self.p.out.nl();
+                                    let private = if legacy::needs_rename(&d.name, self.p.src.lang()) { format!("{}_", d.name) } else { d.name.to_string() };
+                                    let (single, double) = match d.ty {
+                                        GlType::Vector(_, n) => (format!("vec{n}"), format!("dvec{n}")),
+                                        _ => ("float".to_string(), "double".to_string()),
+                                    };
+                                    let io = format!("{}_glsl_run_f32", d.name);
+                                    self.layout_location(a.location, d.span);
+                                    self.p.out.ts(&format!("in {single} {io} ;"), d.span);
+                                    self.p.out.nl();
+                                    self.matrix_inputs.push((format!("{private} = {double} ( {io} ) ;"), d.span));
+                                    continue;
+                                }
+                                if let GlType::Matrix { cols, rows, double } = d.ty {
                                     // WGSL takes no matrix as a vertex input: one vector per
-                                    // column, at consecutive locations, assembled before `main`.
+                                    // column, at consecutive locations, assembled before `main`
+                                    // (a double matrix's columns arrive as 32-bit floats).
                                     self.p.range(ty_range.clone());
                                     self.p.ident(&d.name, d.span);
                                     self.p.out.t(";", d.span);
@@ -143,7 +163,7 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                                         self.p.out.t(&io, d.span);
                                         self.p.out.t(";", d.span);
                                         self.p.out.nl();
-                                        columns.push(io);
+                                        columns.push(if double { format!("dvec{rows} ( {io} )") } else { io });
                                     }
                                     self.matrix_inputs.push((format!("{private} = {} ( {} ) ;", d.ty, columns.join(" , ")), d.span));
                                     continue;

@@ -230,6 +230,8 @@ impl GlType {
     pub fn location_slots(&self, structs: &Structs) -> u32 {
         match self {
             GlType::Array(e, n) => e.location_slots(structs).saturating_mul(*n),
+            // A double matrix's columns of 3 or 4 take two locations each, as dvec3/dvec4 do.
+            GlType::Matrix { cols, rows, double: true } if *rows > 2 => u32::from(*cols) * 2,
             GlType::Matrix { cols, .. } => u32::from(*cols),
             GlType::Vector(Scalar::Double, n) if *n > 2 => 2,
             GlType::Struct(name) => structs.get(name).map_or(1, |s| s.slots),

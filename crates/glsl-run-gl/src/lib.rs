@@ -696,12 +696,41 @@ impl Gl {
                     VertexValues::U32(v) => (v.iter().flat_map(|x| x.to_le_bytes()).collect(), true, glow::UNSIGNED_INT),
                 };
                 gl.buffer_data_u8_slice(glow::ARRAY_BUFFER, &bytes, glow::STATIC_DRAW);
+                let active_type = {
+                    let n = gl.get_program_parameter_i32(p.program, glow::ACTIVE_ATTRIBUTES) as u32;
+                    (0..n).filter_map(|i| gl.get_active_attribute(p.program, i)).find(|x| x.name == a.name).map(|x| x.atype)
+                };
+                // A double input (GLSL 4.10) takes doubles (glVertexAttribLPointer): the
+                // values widened, each column of a matrix at its own location (two for
+                // columns of three or four).
+                if let (Some((cols, rows)), VertexValues::F32(v)) = (active_type.and_then(double_shape), &a.values) {
+                    // GL leaves the components a 64-bit attribute's data lacks undefined (a
+                    // mesh's positions have 3 for a dvec4): they are given as WebGPU gives a
+                    // float input's, (0, 0, 0, 1).
+                    let given = (a.components as usize).max(1);
+                    let per_column = if rows > 2 { 2 } else { 1 };
+                    let width = cols * rows;
+                    let mut wide: Vec<u8> = Vec::with_capacity(v.len() / given * width * 8);
+                    for vertex in v.chunks(given) {
+                        for k in 0..width {
+                            let x = vertex.get(k).map_or(if k % rows == 3 { 1.0 } else { 0.0 }, |x| f64::from(*x));
+                            wide.extend_from_slice(&x.to_le_bytes());
+                        }
+                    }
+                    gl.buffer_data_u8_slice(glow::ARRAY_BUFFER, &wide, glow::STATIC_DRAW);
+                    for c in 0..cols {
+                        let at = loc + (c * per_column) as u32;
+                        gl.enable_vertex_attrib_array(at);
+                        gl.vertex_attrib_pointer_f64(at, rows as i32, glow::DOUBLE, (width * 8) as i32, (c * rows * 8) as i32);
+                    }
+                    vbos.push(vbo);
+                    continue;
+                }
                 gl.enable_vertex_attrib_array(loc);
                 let shader_int = {
-                    let n = gl.get_program_parameter_i32(p.program, glow::ACTIVE_ATTRIBUTES) as u32;
-                    (0..n).filter_map(|i| gl.get_active_attribute(p.program, i)).find(|x| x.name == a.name).is_some_and(|x| {
+                    active_type.is_some_and(|atype| {
                         matches!(
-                            x.atype,
+                            atype,
                             glow::INT
                                 | glow::INT_VEC2
                                 | glow::INT_VEC3

@@ -73,6 +73,14 @@ pub(crate) fn vertex_format(gl_type: &str) -> Option<(wgpu::VertexFormat, u32)> 
 /// columns (a `matCxR` attribute is C inputs of R floats at consecutive locations; anything
 /// else is one).
 pub(crate) fn vertex_columns(gl_type: &str) -> Option<(wgpu::VertexFormat, u32, u32)> {
+    // A double input (GLSL 4.10) reads 32-bit floats, which the shader widens: WebGPU has no
+    // 64-bit vertex formats.
+    if let Some(single) = gl_type.strip_prefix('d').filter(|t| t.starts_with("vec") || t.starts_with("mat")) {
+        return vertex_columns(single);
+    }
+    if gl_type == "double" {
+        return vertex_columns("float");
+    }
     if let Some((f, n)) = vertex_format(gl_type) {
         return Some((f, n, 1));
     }

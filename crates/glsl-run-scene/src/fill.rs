@@ -79,8 +79,9 @@ pub struct FillReport {
     pub projection: [f32; 16],
 }
 
-/// Components a GL type holds.
+/// Components a GL type holds (a double type as many as its single-precision twin).
 fn components(gl_type: &str) -> usize {
+    let gl_type = gl_type.strip_prefix('d').filter(|t| t.starts_with("mat") || t.starts_with("vec")).unwrap_or(gl_type);
     match gl_type {
         "mat2" => 4,
         "mat3" => 9,

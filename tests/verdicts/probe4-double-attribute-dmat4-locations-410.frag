@@ -1,0 +1,5 @@
+// The fragment stage of probe4-double-attribute-dmat4-locations-410.vert.
+// mesa: ?
+#version 410
+out vec4 c;
+void main() { c = vec4(1.0); }
