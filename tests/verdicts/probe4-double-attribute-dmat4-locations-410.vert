@@ -1,5 +1,5 @@
 // A dmat4 input takes eight locations (two per column): location 8 is the next free one.
-// mesa: ?
+// mesa: accept
 #version 410
 layout(location = 0) in dmat4 m;
 layout(location = 8) in vec4 p;

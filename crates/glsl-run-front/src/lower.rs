@@ -290,7 +290,8 @@ pub(crate) fn plan(src: &StageSrc<'_>, trace: Option<u32>) -> Lowering {
                         p.expr(e);
                         let storage = quals.storage();
                         let moved = storage.is_none() && !src.checked.init_values.contains_key(&e)
-                            || matches!(storage, None | Some(Storage::Const)) && src.checked.nonfinite.contains_key(&e);
+                            || matches!(storage, None | Some(Storage::Const)) && src.checked.nonfinite.contains_key(&e)
+                            || matches!(storage, None | Some(Storage::Const)) && naga_global_const_fails(src, d);
                         if moved || p.out.expr_has(e, HAS_HOIST) {
                             p.out.moved_inits.insert(e);
                         }
@@ -302,6 +303,26 @@ pub(crate) fn plan(src: &StageSrc<'_>, trace: Option<u32>) -> Lowering {
     }
     p.order_functions();
     p.out
+}
+
+/// Global constants naga's GLSL front end cannot evaluate at global scope (its evaluator then
+/// indexes the wrong arena and panics, naga 30): an initializer that indexes a constant
+/// (`const vec2 c = m[1];`), and a struct with an array inside. Their initializers run at the
+/// start of `main` instead, where naga evaluates them; GL's values are the same.
+fn naga_global_const_fails(src: &StageSrc<'_>, d: &crate::parse::Declarator) -> bool {
+    let toks = &src.toks;
+    let indexes = d.init.clone().is_some_and(|r| {
+        r.clone().any(|k| toks[k].is("[") && k > r.start && crate::types::GlType::from_keyword(toks[k - 1].text).is_none() && !src.parsed.structs.contains_key(toks[k - 1].text))
+    });
+    indexes || struct_holds_array(&d.ty, &src.parsed.structs)
+}
+
+fn struct_holds_array(ty: &GlType, structs: &crate::types::Structs) -> bool {
+    match ty {
+        GlType::Array(e, _) => struct_holds_array(e, structs),
+        GlType::Struct(n) => structs.get(n).is_some_and(|def| def.members.iter().any(|m| matches!(m.ty, GlType::Array(..)) || struct_holds_array(&m.ty, structs))),
+        _ => false,
+    }
 }
 
 /// Whether a matrix constructor's arguments (of these types) are pieces naga does not take:

@@ -845,6 +845,9 @@ impl<'a> Parser<'_, 'a, '_> {
                 None => return self.fail(format!("unterminated {what}"), "expected `}`"),
                 _ => {}
             }
+            if self.peek() == Some("struct") {
+                return self.fail(format!("a struct cannot be defined inside {}", if what == "struct" { "a struct" } else { "a block" }), "declare it before, at global scope");
+            }
             // Members' precision qualifiers are dropped; a block member's interpolation is kept.
             let q_start = self.pos;
             let q = self.quals()?;

@@ -381,8 +381,17 @@ fn naga_half(
     for (((s, out), fixes), (_, lay)) in srcs.iter().zip(outs).zip(fixes).zip(layouts) {
         let t = Instant::now();
         // The frontend is dropped inside the timing: tearing down its tables is part of naga's parse.
-        let parsed = naga::front::glsl::Frontend::default().parse(&naga::front::glsl::Options::from(s.stage.naga()), &out.text);
+        // naga can panic on text it should refuse or take (a bug of its own): that is an
+        // internal error of this stage, never a crash of the caller.
+        let parsed = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            naga::front::glsl::Frontend::default().parse(&naga::front::glsl::Options::from(s.stage.naga()), &out.text)
+        }));
         timings.naga_parse += t.elapsed();
+        let Ok(parsed) = parsed else {
+            diags.push(naga_panicked(s, out, "GLSL front end"));
+            failed = true;
+            continue;
+        };
         let mut module = match parsed {
             Ok(m) => m,
             Err(errs) => {
@@ -430,7 +439,13 @@ fn naga_half(
         timings.fixup += t.elapsed();
         let t = Instant::now();
         let caps = naga::valid::Capabilities::MULTISAMPLED_SHADING | naga::valid::Capabilities::PRIMITIVE_INDEX | naga::valid::Capabilities::FLOAT64;
-        let validated = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), caps).validate(&module);
+        let validated = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| naga::valid::Validator::new(naga::valid::ValidationFlags::all(), caps).validate(&module)));
+        let Ok(validated) = validated else {
+            timings.naga_validate += t.elapsed();
+            diags.push(naga_panicked(s, out, "validator"));
+            failed = true;
+            continue;
+        };
         let info = match validated {
             Ok(i) => i,
             Err(e) => {
@@ -447,8 +462,13 @@ fn naga_half(
         // that an error in Tint. naga's writer does not write module diagnostics, so the
         // directive is put first. (`write_string` is naga's own entry point, so the writer is
         // naga's code as naga's crate compiles it.)
-        let written = naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty());
+        let written = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty())));
         timings.naga_write += t.elapsed();
+        let Ok(written) = written else {
+            diags.push(naga_panicked(s, out, "WGSL writer"));
+            failed = true;
+            continue;
+        };
         let wgsl = match written {
             Ok(mut w) if s.stage == Stage::Fragment => {
                 // In place: the writer's string usually has the room, so this is one move of the
@@ -470,6 +490,13 @@ fn naga_half(
         stage_outs.push(StageOutput { stage: s.stage, file: s.file, wgsl, module, info, naga_glsl: String::new() });
     }
     (stage_outs, failed)
+}
+
+/// The error for a panic inside naga's `part` on a stage.
+fn naga_panicked(s: &StageSrc<'_>, out: &emit::Out, part: &str) -> Diagnostic {
+    Diagnostic::error(format!("internal error: naga's {part} failed on the {}", stage_word(s.stage)))
+        .at(s.file, out.main_span.unwrap_or_default(), "in this shader")
+        .note("naga stopped on a bug of its own; please report this with the shader")
 }
 
 fn stage_word(s: Stage) -> &'static str {

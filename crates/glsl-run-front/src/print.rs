@@ -422,7 +422,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 if let Some((n, s)) = &p.name {
                     self.ident(n, *s);
                 }
-                self.range(p.arr.clone());
+                self.dims(p.arr.clone(), &p.ty, name_span);
             }
         }
         self.out.t(")", name_span);
@@ -1955,6 +1955,28 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
     /// Writes user tokens `r`, rewriting what naga needs rewritten. Every rewrite here (and in
     /// `ident_in_body`, `bool_read`) must also make [`Printer::plain`] answer false for its
     /// tokens, or they would be copied unchanged.
+    /// Array dimensions written after a name (tokens `arr`), of a declaration of type `ty`: as
+    /// written when they are literals, else the sizes `ty` holds, outermost first (`[]` sized
+    /// by uses or an initializer, and sizes that are constant expressions: naga evaluates
+    /// those at global scope wrongly when they index a constant).
+    pub fn dims(&mut self, arr: Range<usize>, ty: &GlType, span: Span) {
+        let toks = &self.src.toks;
+        let written = arr.clone().filter(|&k| toks[k].is("[")).count();
+        let computed = arr.clone().any(|k| toks[k].kind == Kind::Ident || (toks[k].is("[") && toks.get(k + 1).is_some_and(|t| t.is("]"))));
+        if !computed {
+            self.range(arr);
+            return;
+        }
+        let mut t = ty;
+        let mut text = String::new();
+        for _ in 0..written {
+            let GlType::Array(e, n) = t else { break };
+            text.push_str(&format!("[ {n} ] "));
+            t = e;
+        }
+        self.out.ts(text.trim_end(), span);
+    }
+
     pub fn range(&mut self, r: Range<usize>) {
         self.range_in_call(r, None);
     }

@@ -87,8 +87,15 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
         for item in &src.parsed.items {
             match item {
                 Item::Raw(r) => {
-                    self.p.range(r.clone());
-                    self.p.out.nl();
+                    // `precision highp sampler2D;` means nothing in desktop GL, and naga's
+                    // GLSL front end refuses it.
+                    let toks = &src.toks;
+                    let sampler_precision = toks.get(r.start).is_some_and(|t| t.is("precision"))
+                        && r.clone().any(|k| GlType::sampler_from_keyword(toks[k].text).is_some());
+                    if !sampler_precision {
+                        self.p.range(r.clone());
+                        self.p.out.nl();
+                    }
                 }
                 Item::Struct { name, span, members } => {
                     let structs = &src.parsed.structs;
@@ -482,13 +489,7 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
 
     /// A member's array dimensions as written, or its size where it was declared `[]`.
     fn member_dims(&mut self, m: &parse::MemberDecl) {
-        let toks = &self.p.src.toks;
-        let written_unsized = m.arr.clone().any(|k| toks[k].is("[") && toks.get(k + 1).is_some_and(|t| t.is("]")));
-        if written_unsized && let GlType::Array(_, n) = &m.ty {
-            self.p.out.ts(&format!("[ {n} ]"), m.span);
-        } else {
-            self.p.range(m.arr.clone());
-        }
+        self.p.dims(m.arr.clone(), &m.ty, m.span);
     }
 
     fn lowered_block(&mut self, v: &crate::link::PVarying, name: &str, members: &[parse::MemberDecl], instance: Option<&parse::Declarator>, span: Span) {
@@ -691,7 +692,8 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
     /// The array dimensions after a declared name: as written, or the sizes of an array
     /// declared `[]` (from its initializer or its uses).
     fn decl_dims(&mut self, d: &parse::Declarator) {
-        if d.implicit_size || self.written_unsized(d) {
+        let named = d.arr.clone().any(|k| self.p.src.toks[k].kind == crate::lex::Kind::Ident);
+        if d.implicit_size || self.written_unsized(d) || named {
             let mut dims = String::new();
             let mut t = &d.ty;
             // The type's own dimensions (`float[2] a[3]`) are in its tokens.
@@ -798,14 +800,8 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
             } else if let Some(d) = u.decl(stage) {
                 self.p.range(d.ty_range.clone());
                 self.p.ident(&u.name, d.span);
-                let toks = &self.p.src.toks;
-                let declared_unsized = d.arr.clone().any(|k| toks[k].is("[") && toks.get(k + 1).is_some_and(|t| t.is("]")));
-                if declared_unsized && let GlType::Array(_, n) = &u.ty {
-                    // Declared `[]`, sized by its uses.
-                    self.p.out.ts(&format!("[ {n} ]"), d.span);
-                } else {
-                    self.p.range(d.arr.clone());
-                }
+                // Declared `[]` (sized by its uses) or with a constant expression: the size.
+                self.p.dims(d.arr.clone(), &u.ty, d.span);
                 self.p.out.t(";", d.span);
             }
             self.p.out.nl();

@@ -116,6 +116,17 @@ pub(crate) struct Checked<'a> {
     pub case_values: HashMap<ExprId, i64>,
 }
 
+/// A struct (at any depth of `ty`) with an array of samplers as a member.
+fn sampler_array_in_struct(ty: &GlType, structs: &Structs) -> bool {
+    match ty {
+        GlType::Array(e, _) => sampler_array_in_struct(e, structs),
+        GlType::Struct(n) => structs.get(n.as_str()).is_some_and(|d| {
+            d.members.iter().any(|m| matches!(&m.ty, GlType::Array(e, _) if e.base().is_sampler()) || sampler_array_in_struct(&m.ty, structs))
+        }),
+        _ => false,
+    }
+}
+
 /// Built-in arrays GLSL declares without a size (`gl_TexCoord[]`, `gl_ClipDistance[]`): until a
 /// redeclaration gives one, only constant indices, and no `.length()`.
 fn unsized_builtin(name: &str) -> bool {
@@ -403,6 +414,11 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                         let value = self.parsed.consts.get(d.name.as_str());
                         let name: &'a str = self.intern(&d.name);
                         self.global_name_rules(name, &d.ty, d.span);
+                        if d.ty.contains_sampler(&self.parsed.structs) && quals.storage() != Some(Storage::Uniform) {
+                            self.error(d.span, format!("`{name}` holds a sampler, and is not a uniform: samplers are uniforms or function parameters"), "sampler");
+                        } else if quals.storage() == Some(Storage::Uniform) && sampler_array_in_struct(&d.ty, &self.parsed.structs) {
+                            self.error(d.span, format!("`{name}`: arrays of samplers inside a struct are not supported"), "sampler array member");
+                        }
                         if let GlType::Array(e, _) = &d.ty
                             && matches!(**e, GlType::Array(..))
                         {
@@ -424,6 +440,11 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                     self.blocks.insert(name.clone(), def);
                     match instance {
                         Some(i) => {
+                            if let GlType::Array(e, _) = &i.ty
+                                && matches!(**e, GlType::Array(..))
+                            {
+                                self.error(i.span, format!("`{}`: arrays of arrays need GLSL 4.30 (or GL_ARB_arrays_of_arrays)", i.name), "array of arrays");
+                            }
                             if self.version < 150 {
                                 self.error(i.span, format!("an instance name (`{}`) for an interface block needs GLSL 1.50", i.name), "instance name");
                             }
@@ -650,6 +671,8 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             for l in &quals.layout {
                 let name = l.name.as_str();
                 let allowed = match name {
+                    // A uniform block takes no location at all (`analyze::layout_rules` says so).
+                    "location" if block && storage == Some(Storage::Uniform) => true,
                     "location" => {
                         let interface = matches!((self.stage, storage), (Stage::Vertex, Some(Storage::In)) | (Stage::Fragment, Some(Storage::Out)));
                         if interface {
@@ -1092,8 +1115,8 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                     (None, GlType::Void) => {}
                     (None, t) => self.error(st.span, format!("this function returns `{t}`: `return` needs a value"), "return without a value"),
                     (Some(e), GlType::Void) => {
-                        let got = self.expr(e);
-                        if got.is_some_and(|g| g != GlType::Void) {
+                        // Not even a call of a `void` function (Mesa refuses `return f();`).
+                        if self.expr(e).is_some() {
                             self.error(self.span(e), "a `void` function cannot return a value", "value")
                         }
                     }
@@ -1291,6 +1314,10 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             }
             return;
         };
+        if base.contains_sampler(&self.parsed.structs) {
+            let span = decl.vars.first().map_or(Span::default(), |v| v.span);
+            self.error(span, format!("a local cannot be a sampler (`{base}`): samplers are uniforms or function parameters"), "sampler local");
+        }
         for v in &decl.vars {
             let n = self.text(v.name);
             let init_ty = v.init.and_then(|e| self.expr(e));
@@ -1482,6 +1509,10 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 let ta = self.expr(a);
                 let tb = self.expr(b);
                 let (ta, tb) = (ta?, tb?);
+                if ta.is_sampler() {
+                    self.error(ex.span, "`?:` cannot choose between samplers", "samplers are not values");
+                    return self.set(e, None, Ref::None);
+                }
                 let r = if ta == tb {
                     ta
                 } else if ops::converts(&ta, &tb, self.lang) {
