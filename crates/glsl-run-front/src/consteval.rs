@@ -206,6 +206,25 @@ impl Eval<'_, '_, '_> {
             let rhs = self.expr(p + 1)?;
             lhs = binary(&op, &lhs, &rhs).ok_or_else(|| (span, format!("cannot apply `{op}` to {} and {}", lhs.ty, rhs.ty)))?;
         }
+        // `c ? a : b`, right-associative and below every binary operator.
+        if min == 0 && self.peek() == Some("?") {
+            let span = self.here();
+            self.pos += 1;
+            let a = self.expr(0)?;
+            self.expect(":")?;
+            let b = self.expr(0)?;
+            lhs = match (&lhs.ty, lhs.data.as_slice()) {
+                (GlType::Scalar(Scalar::Bool), [Num::B(c)]) if a.ty == b.ty => {
+                    if *c {
+                        a
+                    } else {
+                        b
+                    }
+                }
+                (GlType::Scalar(Scalar::Bool), _) => return Err((span, format!("the two sides of `?:` have types {} and {}", a.ty, b.ty))),
+                _ => return Err((span, format!("the condition of `?:` is a {}, not a bool", lhs.ty))),
+            };
+        }
         self.depth -= 1;
         Ok(lhs)
     }
@@ -254,6 +273,28 @@ impl Eval<'_, '_, '_> {
                     let span = t.span;
                     let sw = t.text.to_string();
                     self.pos += 1;
+                    // `a.length()` of an array, and a struct's member.
+                    if sw == "length" && self.peek() == Some("(") && self.toks.get(self.pos + 1).is_some_and(|t| t.is(")")) {
+                        let GlType::Array(_, n) = v.ty else { return Err((span, format!("`.length()` applies to arrays, not {}", v.ty))) };
+                        self.pos += 2;
+                        v = Value { ty: GlType::INT, data: vec![Num::I(i64::from(n))] };
+                        continue;
+                    }
+                    if let GlType::Struct(name) = &v.ty {
+                        let def = self.structs.get(name.as_str()).ok_or_else(|| (span, format!("unknown struct `{name}`")))?;
+                        let mut start = 0;
+                        let mut found = None;
+                        for m in &def.members {
+                            let k = m.ty.component_count(self.structs);
+                            if m.name == sw.as_str() {
+                                found = Some(Value { ty: m.ty.clone(), data: v.data.get(start..start + k).map(<[Num]>::to_vec).unwrap_or_default() });
+                                break;
+                            }
+                            start += k;
+                        }
+                        v = found.ok_or_else(|| (span, format!("`{name}` has no member `{sw}`")))?;
+                        continue;
+                    }
                     v = swizzle(&v, &sw).ok_or_else(|| (span, format!("`.{sw}` is not a valid swizzle of {}", v.ty)))?;
                 }
                 Some("[") => {

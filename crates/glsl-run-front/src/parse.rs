@@ -1079,6 +1079,9 @@ impl<'a> Parser<'_, 'a, '_> {
         };
         // Function prototype or definition.
         if self.toks.get(self.pos).is_some_and(Tok::is_ident) && self.peek_at(1) == Some("(") {
+            if out.len() > first && matches!(out.last(), Some(Item::Struct { .. })) {
+                return Err((self.here(), "a function's return type cannot declare a struct".into(), "declare the struct before the function".into()));
+            }
             if let Some((_, sspan)) = quals.storage {
                 return Err((sspan, "a function cannot have a storage qualifier".into(), "remove this".into()));
             }
@@ -1100,6 +1103,13 @@ impl<'a> Parser<'_, 'a, '_> {
                     let Some(end) = self.matching(self.pos) else {
                         return self.fail(format!("the body of `{name}` is not closed"), "no matching `}`");
                     };
+                    // A definition names its parameters (a prototype need not).
+                    if params.iter().any(|p| p.name.is_none() && p.ty != GlType::Void) {
+                        let span = self.toks.get(open).map_or(name_span, |t| t.span);
+                        self.diags.push(
+                            Diagnostic::error(format!("a parameter of the definition of `{name}` has no name")).at(self.file, span, "name every parameter here"),
+                        );
+                    }
                     let b = self.pos..end + 1;
                     block = Some(self.body(b.clone(), &params));
                     self.pos = end + 1;

@@ -554,6 +554,15 @@ fn legacy_textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
     // the call), and texture2DLod in the fragment stage, as course shaders use it.
     let s2 = sampler("sampler2D");
     add(t, "texture2DGradARB", vec![s2.clone(), f(2), f(2), f(2)], v4.clone(), 110, None, true);
+    for n in [3, 4] {
+        add(t, "texture2DProjGradARB", vec![s2.clone(), f(n), f(2), f(2)], v4.clone(), 110, None, true);
+    }
+    add(t, "texture1DGradARB", vec![sampler("sampler1D"), GlType::FLOAT, GlType::FLOAT, GlType::FLOAT], v4.clone(), 110, None, true);
+    add(t, "texture3DGradARB", vec![sampler("sampler3D"), f(3), f(3), f(3)], v4.clone(), 110, None, true);
+    add(t, "texture3DProjGradARB", vec![sampler("sampler3D"), f(4), f(3), f(3)], v4.clone(), 110, None, true);
+    add(t, "textureCubeGradARB", vec![sampler("samplerCube"), f(3), f(3), f(3)], v4.clone(), 110, None, true);
+    add(t, "shadow2DGradARB", vec![sampler("sampler2DShadow"), f(3), f(2), f(2)], v4.clone(), 110, None, true);
+    add(t, "shadow2DProjGradARB", vec![sampler("sampler2DShadow"), f(4), f(2), f(2)], v4.clone(), 110, None, true);
     add(t, "texture2DLod", vec![s2, f(2), GlType::FLOAT], v4, 110, fs, true);
 }
 

@@ -489,6 +489,8 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                         self.error(*name_span, format!("`{fname}`: names starting with `gl_` are reserved"), "reserved name");
                     } else if self.blocks.contains_key(fname) {
                         self.error(*name_span, format!("`{fname}` is already declared as an interface block"), "a function of the same name");
+                    } else if self.parsed.structs.contains_key(fname) {
+                        self.error(*name_span, format!("`{fname}` is already declared as a struct"), "a function of the same name");
                     } else if self.globals.contains_key(fname) {
                         self.error(*name_span, format!("`{fname}` is already declared as a variable"), "a function of the same name");
                     }
@@ -2053,10 +2055,13 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 }
             }
         }
-        // A user function hides the built-in of the same signature.
+        // A user function hides every built-in of its name (GLSL 1.20 section 6.1, as Mesa
+        // resolves calls in desktop GLSL): once the program declares `sin(float, float)`,
+        // `sin(float)` is no longer there.
+        let user_declared = self.functions.get(name).is_some_and(|list| list.iter().any(|f| f.item < visible));
         let mut builtin_known = false;
         let mut gated: Option<String> = None;
-        if let Some(sigs) = builtins::lookup(name) {
+        if let Some(sigs) = builtins::lookup(name).filter(|_| !user_declared) {
             builtin_known = true;
             for s in sigs {
                 if s.params.len() != tys.len() {
@@ -2086,7 +2091,12 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                     gated.get_or_insert(format!("`{name}` with these arguments needs GLSL {}.{:02}", s.since / 100, s.since % 100));
                     continue;
                 }
-                if s.stage.is_some_and(|st| st != self.stage) {
+                // GL_ARB_shader_texture_lod brings the 1.10 `*Lod` lookups to the fragment stage.
+                let lod_extension = self.stage == Stage::Fragment
+                    && name.ends_with("Lod")
+                    && self.version < 130
+                    && self.extensions.contains(&"GL_ARB_shader_texture_lod");
+                if s.stage.is_some_and(|st| st != self.stage) && !lod_extension {
                     gated.get_or_insert(format!("`{name}` with these arguments is only available in the {} shader", s.stage.map_or("", |st| st.name())));
                     continue;
                 }
@@ -2285,10 +2295,10 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 self.out.offsets.insert(offset, v);
             }
         }
-        if name == "texture2DGradARB" && !self.extensions.contains(&"GL_ARB_shader_texture_lod") {
+        if name.ends_with("GradARB") && !self.extensions.contains(&"GL_ARB_shader_texture_lod") {
             let d = Diagnostic::error(format!("no function `{name}` is declared"))
                 .at(self.file, at, "unknown function")
-                .note("`texture2DGradARB` comes with `#extension GL_ARB_shader_texture_lod : enable`");
+                .note(format!("`{name}` comes with `#extension GL_ARB_shader_texture_lod : enable`"));
             if self.reported.insert(at) {
                 self.diags.push(d);
             }

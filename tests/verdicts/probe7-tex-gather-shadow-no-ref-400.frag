@@ -1,0 +1,8 @@
+// textureGather(sampler2DShadow, vec2) without the reference has no overload. GLSL 4.00 §8.9.3 "Texture Gather Instructions"
+// mesa: reject: 0:7(6): error: no matching function for call to `textureGather(sampler2DShadow, vec2)'; candidates are:
+#version 400
+out vec4 c;
+uniform sampler2DShadow s;
+void main() {
+    c = textureGather(s, vec2(0.5));
+}

@@ -1,0 +1,8 @@
+// An array of samplers passed to a function with a sampler-array parameter in 1.10. GLSL 1.10 §4.1.7 "Samplers"
+// mesa: accept
+#version 110
+uniform sampler2D s[2];
+vec4 look(sampler2D t[2]) { return texture2D(t[0], vec2(0.5)) + texture2D(t[1], vec2(0.5)); }
+void main() {
+    gl_FragColor = look(s);
+}

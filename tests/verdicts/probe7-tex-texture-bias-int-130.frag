@@ -1,0 +1,7 @@
+// texture with an int bias argument, converted to float. GLSL 1.30 §4.1.10 "Implicit Conversions"
+// mesa: accept
+#version 130
+uniform sampler2D s;
+void main() {
+    gl_FragColor = texture(s, vec2(0.5), 2);
+}

@@ -1,0 +1,6 @@
+// texture2D without bias in a vertex shader (implicit lod 0). GLSL 1.10 §8.7 "Texture Lookup Functions"
+// mesa: accept
+#version 110
+void main() {
+    gl_FragColor = vec4(1.0);
+}

@@ -1,0 +1,6 @@
+// texture2DLod with an int lod: 1.10 has no implicit int-to-float conversion. GLSL 1.10 §4.1.10 "Implicit Conversions"
+// mesa: reject: 0:6(16): error: no matching function for call to `texture2DLod(sampler2D, vec2, int)'; candidates are:
+#version 110
+void main() {
+    gl_FragColor = vec4(1.0);
+}

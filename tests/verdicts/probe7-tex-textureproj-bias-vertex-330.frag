@@ -1,0 +1,7 @@
+// textureProj with a bias in a vertex shader (bias forms are fragment-only). GLSL 3.30 §8.7 "Texture Lookup Functions"
+// mesa: reject: 0:6(16): error: no matching function for call to `textureProj(sampler2D, vec3, float)'; candidates are:
+#version 330
+out vec4 c;
+void main() {
+    c = vec4(1.0);
+}

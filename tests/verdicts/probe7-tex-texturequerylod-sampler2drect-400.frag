@@ -1,0 +1,9 @@
+// There is no textureQueryLod for sampler2DRect. GLSL 4.00 §8.9.1 "Texture Query Functions"
+// mesa: reject: 0:7(11): error: no matching function for call to `textureQueryLod(sampler2DRect, vec2)'; candidates are:
+#version 400
+out vec4 c;
+uniform sampler2DRect s;
+void main() {
+    vec2 l = textureQueryLod(s, vec2(0.5));
+    c = vec4(l, 0.0, 1.0);
+}

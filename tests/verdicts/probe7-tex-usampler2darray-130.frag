@@ -1,0 +1,8 @@
+// usampler2DArray with texture returns uvec4. GLSL 1.30 §4.1.7 "Samplers"
+// mesa: accept
+#version 130
+uniform usampler2DArray s;
+void main() {
+    uvec4 r = texture(s, vec3(0.5, 0.5, 1.0));
+    gl_FragColor = vec4(r);
+}

@@ -1,0 +1,10 @@
+// A `case` label outside a switch (GLSL 1.30 §6.2 "Selection")
+// mesa: reject: 0:8(16): error: syntax error, unexpected CASE
+#version 410
+out vec4 c;
+uniform int u;
+void main() {
+    float s = 0.0;
+    if (u == 0) { case 0: s = 0.5; }
+    c = vec4(s);
+}

@@ -1,0 +1,6 @@
+// A const array initialised by an array constructor, from 1.20 (GLSL 1.20 §4.3.2 "Constant Qualifier")
+// mesa: accept
+#version 120
+uniform int i;
+const float a[3] = float[3](0.25, 0.5, 0.75);
+void main() { gl_FragColor = vec4(a[i]); }

@@ -1,0 +1,6 @@
+// An array sized by `a.length()` of a const array (GLSL §4.1.9 "Arrays": length() of a sized array is a constant)
+// mesa: accept
+#version 120
+const float a[3] = float[3](0.25, 0.5, 0.75);
+uniform float u[a.length()];
+void main() { gl_FragColor = vec4(u[2] + a[0]); }

@@ -1,0 +1,6 @@
+// `discard` inside a function of a vertex shader: only allowed in fragment shaders (GLSL §6.4 "Jumps")
+// mesa: reject: 0:5(15): error: `discard' may only appear in a fragment shader
+#version 130
+uniform float u;
+void kill() { discard; }
+void main() { if (u > 0.5) kill(); gl_Position = vec4(u); }

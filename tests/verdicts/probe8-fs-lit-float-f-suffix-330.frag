@@ -1,0 +1,5 @@
+// The float suffix `0.5f` (GLSL 1.20 §4.1.4 "Floats" adds floating-suffix f F)
+// mesa: accept
+#version 330
+out vec4 c;
+void main() { float k = 0.5f; c = vec4(k); }

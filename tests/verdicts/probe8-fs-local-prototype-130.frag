@@ -1,0 +1,8 @@
+// A function prototype inside main's body (the GLSL grammar lets a function_prototype be a declaration statement; GLSL §6.1 "Function Definitions")
+// mesa: reject: 0:6(8): error: declaration of function `f' not allowed within function body
+#version 130
+float f(float x) { return x * 0.5; }
+void main() {
+    float f(float y);
+    gl_FragColor = vec4(f(1.0));
+}

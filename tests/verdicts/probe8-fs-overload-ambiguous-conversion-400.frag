@@ -1,0 +1,7 @@
+// `f(float, int)` and `f(int, float)` called with two ints: both need one conversion, so the call is ambiguous (GLSL 1.20 §6.1; GLSL 4.00 §6.1 "Function Definitions")
+// mesa: reject: 0:7(24): error: no matching function for call to `f(int, int)'; candidates are:
+#version 400
+out vec4 c;
+float f(float a, int b) { return a; }
+float f(int a, float b) { return b; }
+void main() { c = vec4(f(1, 1)); }

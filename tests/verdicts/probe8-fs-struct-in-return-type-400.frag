@@ -1,0 +1,6 @@
+// A struct declared in a function's return type (GLSL §4.1.8 "Structures" and §6.1)
+// mesa: reject: 0:5(23): error: function `f' has undeclared return type `S'
+#version 400
+out vec4 c;
+struct S { float a; } f(float x) { return S(x); }
+void main() { c = vec4(f(0.5).a); }

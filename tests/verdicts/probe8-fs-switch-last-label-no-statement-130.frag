@@ -1,0 +1,9 @@
+// No statement after the last case label: "it is a compile-time error ... if there are no statements between the last case label and the end of the switch" (GLSL 1.30+ §6.2 "Selection")
+// mesa: reject: 0:7(47): error: syntax error, unexpected '}'
+#version 130
+uniform int u;
+void main() {
+    float s = 0.0;
+    switch (u) { case 0: s = 0.5; break; case 1: }
+    gl_FragColor = vec4(s);
+}
