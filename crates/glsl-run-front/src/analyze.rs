@@ -229,7 +229,7 @@ fn redeclared_after_use(s: &StageSrc<'_>, diags: &mut Vec<Diagnostic>) {
     for (k, t) in toks.iter().enumerate() {
         if t.text == "invariant"
             && let (Some(n), Some(semi)) = (toks.get(k + 1), toks.get(k + 2))
-            && n.text.starts_with("gl_")
+            && n.is_ident()
             && semi.text == ";"
             && used_before(n.text, k, &redeclarations)
         {
@@ -308,6 +308,17 @@ fn qualifier_rules(s: &StageSrc<'_>, diags: &mut Vec<Diagnostic>) {
         };
         let at = quals.span.unwrap_or_else(|| decls.first().map_or(Span::default(), |d| d.span));
         let name = decls.first().map_or("", |d| d.name.as_str());
+        if let (Some((interp, span)), Some(Storage::Varying)) = (quals.interp, storage) {
+            let d = Diagnostic::error(format!("`{}` cannot qualify a `varying`: declare it `in` or `out` (GLSL 1.30)", interp.word())).at(s.file, span, "interpolation qualifier");
+            diags.push(d);
+        }
+        // Inputs and outputs take no initializer (GLSL 1.30 section 4.3.4/4.3.6).
+        if matches!(storage, Some(Storage::In | Storage::Out | Storage::Varying | Storage::Attribute))
+            && let Some(d) = decls.iter().find(|d| d.init.is_some())
+        {
+            let what = if matches!(storage, Some(Storage::Out)) || (storage == Some(Storage::Varying) && s.stage == Stage::Vertex) { "an output" } else { "an input" };
+            diags.push(Diagnostic::error(format!("`{}` is {what} of the stage, which cannot have an initializer", d.name)).at(s.file, d.span, "initializer"));
+        }
         let mut refuse = |message: String, label: &str| diags.push(Diagnostic::error(message).at(s.file, at, label));
         if quals.invariant && !between_stages {
             refuse(format!("`{name}` cannot be `invariant`: only what passes between shader stages can"), "invariant");

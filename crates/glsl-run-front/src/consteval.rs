@@ -767,7 +767,9 @@ pub(crate) fn builtin(name: &str, ty: &GlType, args: &[Value]) -> Option<Value> 
         "dot" => vec![f(0)?.iter().zip(f(1)?).map(|(a, b)| a * b).sum()],
         "cross" => {
             let (a, b) = (f(0)?, f(1)?);
-            vec![a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+            // Only of two vec3s (anything else is a type error the checker reports).
+            let ([a0, a1, a2], [b0, b1, b2]) = (a.as_slice(), b.as_slice()) else { return None };
+            vec![a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0]
         }
         "normalize" => {
             let a = f(0)?;

@@ -877,7 +877,7 @@ fn side_of(s: &StageSrc<'_>, name: &str, span: Span, quals: &crate::parse::Quals
         location: quals.layout("location").and_then(|l| l.value).map(|v| v.max(0) as u32),
         centroid: quals.centroid,
         sample: quals.sample,
-        invariant: quals.invariant || (s.stage == Stage::Vertex && s.invariant_all),
+        invariant: quals.invariant || (s.stage == Stage::Vertex && s.invariant_all) || s.parsed.invariant_names.iter().any(|n| n == name),
     }
 }
 
@@ -1086,7 +1086,16 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
                 }
                 list.push(v);
             }
-            Stage::Fragment => match list.iter_mut().find(|v| v.vs.is_some() && v.name == name && v.is_block == is_block) {
+            // Both stages giving a location: they match by location (GLSL 4.10 section 4.4.1),
+            // whatever the names; else by name.
+            Stage::Fragment => match list
+                .iter()
+                .position(|v| {
+                    side.location.is_some() && !is_block && !v.is_block && v.fs.is_none() && v.vs.as_ref().is_some_and(|s| s.location == side.location)
+                })
+                .or_else(|| list.iter().position(|v| v.vs.is_some() && v.name == name && v.is_block == is_block))
+                .map(|k| &mut list[k])
+            {
                 Some(v) => {
                     let vsd = v.vs.as_ref().map_or((0, Span::default()), |s| (s.file, s.span));
                     let types_match = if is_block {
@@ -1097,6 +1106,9 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
                             let (fm, fq) = mems.as_ref().map_or((&[][..], &[][..]), |(m, q)| (m.as_slice(), q.as_slice()));
                             vm.len() == fm.len() && vm.iter().zip(fm).all(|(a, b)| a.name == b.name && a.ty == b.ty) && vq.as_slice() == fq && *vslots == slots
                         })
+                    } else if let Some(vst) = vs {
+                        // Struct varyings match member by member (names and types).
+                        same_type(&v.ty, &vst.parsed.structs, &ty, fs.map_or(&vst.parsed.structs, |f| &f.parsed.structs))
                     } else {
                         v.ty == ty
                     };
@@ -1208,6 +1220,18 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
             ))
             .at(fsd.file, fsd.span, format!("{} in the fragment shader", written(fi)))
             .also(vsd.file, vsd.span, format!("{} in the vertex shader", written(vi)));
+            diags.push(e);
+        }
+        // `sample` on one side only (GLSL 4.00 section 4.3.4: the auxiliary qualifiers match,
+        // as Mesa links them).
+        if let (Some(vsd), Some(fsd)) = (&v.vs, &v.fs)
+            && vsd.sample != fsd.sample
+            && !v.builtin
+        {
+            let (with, without) = if vsd.sample { ("vertex shader output", "fragment shader input") } else { ("fragment shader input", "vertex shader output") };
+            let e = Diagnostic::error(format!("varying `{}` is `sample` as the {with} but not as the {without}", v.name))
+                .at(fsd.file, fsd.span, "in the fragment shader")
+                .also(vsd.file, vsd.span, "in the vertex shader");
             diags.push(e);
         }
         // GLSL 4.10 section 4.6.1: "the invariance of outputs and inputs must match" (Mesa
@@ -1386,11 +1410,17 @@ fn outputs(fs: &StageSrc<'_>, plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
     }
     let legacy_color = fs.builtins_used.get("gl_FragColor").copied();
     let legacy_data = fs.builtins_used.get("gl_FragData").copied();
-    if let (Some((name, _, _, span)), Some(lspan)) = (pending.first(), legacy_color.or(legacy_data)) {
+    // Only an output the shader uses clashes with the built-ins (Mesa takes a declared,
+    // unused `out` beside gl_FragColor).
+    if let (Some((name, _, _, span)), Some(lspan)) = (pending.iter().find(|p| fs.is_used(&p.0)), legacy_color.or(legacy_data)) {
         let e = Diagnostic::error(format!("the shader writes both `out {name}` and a gl_FragColor/gl_FragData built-in"))
             .at(fs.file, lspan, "built-in output")
             .also(fs.file, *span, "declared output");
         diags.push(e);
+    }
+    if legacy_color.or(legacy_data).is_some() {
+        // The unused outputs beside the built-ins are not written to naga's text at all.
+        pending.retain(|p| fs.is_used(&p.0));
     }
     let mut used = Vec::new();
     for (name, ty, ex, span) in &pending {

@@ -205,6 +205,8 @@ pub(crate) struct Parsed {
     pub builtin_structs: Vec<Name>,
     /// The qualifiers of default declarations (`layout(std140) uniform;`).
     pub defaults: Vec<Quals>,
+    /// The names redeclared `invariant` (`invariant v;`, `invariant gl_Position;`).
+    pub invariant_names: Vec<Name>,
     pub consts: Env,
 }
 
@@ -251,6 +253,7 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, lang: Lang, compat: bool, di
         anonymous: Vec::new(),
         builtin_structs: Vec::new(),
         defaults: Vec::new(),
+        invariant_names: Vec::new(),
     };
     // GL's built-in struct types (`gl_DepthRangeParameters` in every profile, the fixed-function
     // state's in the compatibility profile) name types wherever the program writes them.
@@ -290,8 +293,10 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, lang: Lang, compat: bool, di
                 items.truncate(before);
                 let d = Diagnostic::error(msg).at(file, span, label);
                 p.diags.push(d);
-                // Resynchronise after the next `;` or `}` at depth 0.
-                p.pos = start.max(p.pos);
+                // Resynchronise after the item's `;` or `}` at depth 0, counting brackets from
+                // its start (an error inside a parameter list would otherwise end the skip at
+                // the first `;` of the body).
+                p.pos = start;
                 p.skip_to_item_end();
             }
         }
@@ -329,6 +334,7 @@ struct Parser<'t, 'a, 'd> {
     anonymous: Vec<(u32, Name)>,
     builtin_structs: Vec<Name>,
     defaults: Vec<Quals>,
+    invariant_names: Vec<Name>,
 }
 
 impl<'a> Parser<'_, 'a, '_> {
@@ -344,6 +350,7 @@ impl<'a> Parser<'_, 'a, '_> {
             consts: self.consts,
             builtin_structs: self.builtin_structs,
             defaults: self.defaults,
+            invariant_names: self.invariant_names,
         }
     }
 
@@ -987,6 +994,9 @@ impl<'a> Parser<'_, 'a, '_> {
             && (self.peek_at(1) == Some(";") || self.peek_at(1) == Some(","))
         {
             while !matches!(self.peek(), Some(";") | None) {
+                if let Some(t) = self.toks.get(self.pos).filter(|t| t.is_ident()) {
+                    self.invariant_names.push(Name::new(t.text));
+                }
                 self.pos += 1;
             }
             self.expect(";", "")?;
@@ -1087,6 +1097,9 @@ impl<'a> Parser<'_, 'a, '_> {
             }
             if let Some(l) = quals.layout.first() {
                 return Err((l.span, "a function's return type cannot have a layout qualifier".into(), "remove this".into()));
+            }
+            if ty.contains_sampler(&self.structs) {
+                return Err((self.toks[ty_range.start].span, "a function cannot return a sampler".into(), "samplers are uniforms or parameters".into()));
             }
             let (name, name_span) = self.ident("a function name")?;
             let open = self.pos;
@@ -1245,7 +1258,17 @@ impl<'a> Parser<'_, 'a, '_> {
                 self.pos += 1;
             }
             let quals = qs..self.pos;
+            match self.peek() {
+                Some(q @ ("uniform" | "attribute" | "varying" | "centroid" | "flat" | "smooth" | "noperspective" | "invariant" | "layout")) => {
+                    return self.fail(format!("a parameter cannot be `{q}`"), "parameters take `in`, `out`, `inout`, `const` and precision qualifiers only");
+                }
+                Some("struct") => return self.fail("a struct cannot be declared in a parameter list", "declare it before the function"),
+                _ => {}
+            }
             let (ty, ty_range) = self.type_spec()?;
+            if ty.contains_sampler(&self.structs) && self.toks[quals.clone()].iter().any(|t| matches!(t.text, "out" | "inout")) {
+                return Err((self.toks[ty_range.start].span, "a sampler parameter cannot be `out` or `inout`".into(), "samplers are read-only".into()));
+            }
             let mut name = None;
             let arr_start;
             let mut pty = ty;

@@ -1,0 +1,8 @@
+// VS writes a member of an output block, FS reads a loose `in` of the member's name (GLSL 1.50 §4.3.7: blocks match blocks by block name; link error).
+// mesa: accept
+#version 150
+out Data { vec4 v; } d;
+void main() {
+    gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+    d.v = vec4(1.0);
+}

@@ -1,0 +1,8 @@
+// `centroid varying` in GLSL 1.20 (§4.3.6: centroid added in 1.20).
+// mesa: accept
+#version 120
+centroid varying vec4 v;
+void main() {
+    gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+    v = vec4(1.0);
+}

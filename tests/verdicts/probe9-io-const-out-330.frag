@@ -1,0 +1,8 @@
+// `const out` (GLSL §4.3: only one storage qualifier; error).
+// mesa: reject: 0:4(1): error: duplicate storage qualifier
+#version 330
+in vec4 v;
+out vec4 fragColor;
+void main() {
+    fragColor = v;
+}

@@ -1,0 +1,7 @@
+// `const varying` (error).
+// mesa: reject: 0:4(1): error: duplicate storage qualifier
+#version 110
+varying vec4 v;
+void main() {
+    gl_FragColor = v;
+}

@@ -1,0 +1,7 @@
+// `flat varying` in GLSL 1.20 (flat is a 1.30 keyword; error).
+// mesa: reject: 0:4(1): error: syntax error, unexpected NEW_IDENTIFIER
+#version 120
+flat varying vec4 v;
+void main() {
+    gl_FragColor = v;
+}

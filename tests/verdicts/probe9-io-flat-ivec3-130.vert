@@ -1,0 +1,8 @@
+// A flat ivec3 varying (GLSL 1.30 §4.3.4/§4.3.6: integer fragment inputs must be flat).
+// mesa: accept
+#version 130
+flat out ivec3 v;
+void main() {
+    gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+    v = ivec3(1);
+}

@@ -1,0 +1,8 @@
+// A flat uvec2 varying (GLSL 1.30 §4.3.4/§4.3.6: integer fragment inputs must be flat).
+// mesa: accept
+#version 130
+flat out uvec2 v;
+void main() {
+    gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+    v = uvec2(1u);
+}

@@ -1,0 +1,7 @@
+// A scalar int fragment output (allowed).
+// mesa: accept
+#version 330
+void main() {
+    gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+
+}

@@ -1,0 +1,7 @@
+// A mat2 fragment output (error).
+// mesa: reject: 0:4(1): error: fragment shader output cannot have struct or matrix type
+#version 150
+void main() {
+    gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+
+}

@@ -1,0 +1,8 @@
+// An int `varying` in GLSL 1.20 (§4.3.6: varyings are float, vectors, matrices only).
+// mesa: reject: 0:4(1): error: varying variables must be of base type float in GLSL 1.20
+#version 120
+varying int v;
+void main() {
+    gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+    v = 1;
+}

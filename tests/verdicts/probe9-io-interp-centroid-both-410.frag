@@ -1,0 +1,8 @@
+// centroid on both sides (GLSL §4.3.9).
+// mesa: accept
+#version 410
+centroid in vec4 v;
+out vec4 fragColor;
+void main() {
+    fragColor = v;
+}

@@ -1,0 +1,7 @@
+// vec4 varying: `centroid` in the vertex shader, `no qualifier` in the fragment shader (GLSL ≤4.30 §4.3.9/§4.5: interpolation qualifiers must match).
+// mesa: accept
+#version 130
+in vec4 v;
+void main() {
+    gl_FragColor = v;
+}

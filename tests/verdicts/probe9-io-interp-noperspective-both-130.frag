@@ -1,0 +1,7 @@
+// noperspective on both sides (GLSL §4.3.9).
+// mesa: accept
+#version 130
+noperspective in vec4 v;
+void main() {
+    gl_FragColor = v;
+}

@@ -1,0 +1,8 @@
+// `invariant varying` in GLSL 1.10 (invariant is 1.20+; error).
+// mesa: reject: 0:4(1): error: syntax error, unexpected NEW_IDENTIFIER
+#version 110
+invariant varying vec4 v;
+void main() {
+    gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+    v = vec4(1.0);
+}

@@ -1,0 +1,7 @@
+// `invariant` on the fragment input only (GLSL §4.6.1: must match before 4.20).
+// mesa: reject: error: vertex shader output `v' lacks invariant qualifier, but fragment shader input has invariant qualifier
+#version 120
+invariant varying vec4 v;
+void main() {
+    gl_FragColor = v;
+}

@@ -1,0 +1,9 @@
+// `invariant gl_Position;` in the vertex shader (GLSL §4.6.1).
+// mesa: accept
+#version 130
+invariant gl_Position;
+out vec4 v;
+void main() {
+    gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+    v = vec4(1.0);
+}

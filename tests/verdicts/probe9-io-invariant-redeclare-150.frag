@@ -1,0 +1,8 @@
+// `invariant v;` redeclaring a previously declared output (GLSL §4.6.1).
+// mesa: reject: error: vertex shader output `v' has invariant qualifier, but fragment shader input lacks invariant qualifier
+#version 150
+in vec4 v;
+out vec4 fragColor;
+void main() {
+    fragColor = v;
+}

@@ -1,0 +1,7 @@
+// flat `varying` ivec2 in GLSL 1.30 (varying is deprecated but allowed; flat may qualify varying? §4.3.6).
+// mesa: reject: 0:4(1): error: qualifier 'flat' cannot be applied to the deprecated storage qualifier 'varying'
+#version 130
+flat varying ivec2 v;
+void main() {
+    gl_FragColor = vec4(vec2(v), 0.0, 1.0);
+}

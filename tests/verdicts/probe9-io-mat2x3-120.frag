@@ -1,0 +1,7 @@
+// A non-square mat2x3 varying (GLSL 1.20 §4.3.6 adds non-square matrix varyings).
+// mesa: accept
+#version 120
+varying mat2x3 v;
+void main() {
+    gl_FragColor = vec4(v[0], 1.0);
+}

@@ -1,0 +1,8 @@
+// A non-square mat3x2 varying (GLSL 1.20 §4.3.6 adds non-square matrix varyings).
+// mesa: accept
+#version 120
+varying mat3x2 v;
+void main() {
+    gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+    v = mat3x2(1.0);
+}

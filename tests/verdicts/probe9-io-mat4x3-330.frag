@@ -1,0 +1,8 @@
+// A non-square mat4x3 varying (GLSL 1.20 §4.3.6 adds non-square matrix varyings).
+// mesa: accept
+#version 330
+in mat4x3 v;
+out vec4 fragColor;
+void main() {
+    fragColor = vec4(v[3], 1.0);
+}

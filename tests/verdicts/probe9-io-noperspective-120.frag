@@ -1,0 +1,7 @@
+// `noperspective varying` in GLSL 1.20 (1.30 keyword; error).
+// mesa: reject: 0:4(1): error: syntax error, unexpected NEW_IDENTIFIER
+#version 120
+noperspective varying vec4 v;
+void main() {
+    gl_FragColor = v;
+}

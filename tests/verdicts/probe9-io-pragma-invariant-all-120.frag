@@ -1,0 +1,7 @@
+// `#pragma STDGL invariant(all)` in the vertex shader only (GLSL §4.6.1).
+// mesa: reject: error: vertex shader output `v' has invariant qualifier, but fragment shader input lacks invariant qualifier
+#version 120
+varying vec4 v;
+void main() {
+    gl_FragColor = v;
+}

@@ -1,0 +1,9 @@
+// `#pragma STDGL invariant(all)` in the vertex shader only (GLSL §4.6.1).
+// mesa: reject: error: vertex shader output `v' has invariant qualifier, but fragment shader input lacks invariant qualifier
+#version 150
+#pragma STDGL invariant(all)
+out vec4 v;
+void main() {
+    gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+    v = vec4(1.0);
+}

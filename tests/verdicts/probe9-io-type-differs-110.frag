@@ -1,0 +1,7 @@
+// The same varying name with different types in the two stages (link error: types must match).
+// mesa: reject: error: vertex shader output `v' declared as type `vec4', but fragment shader input declared as type `vec3'
+#version 110
+varying vec3 v;
+void main() {
+    gl_FragColor = vec4(v, 1.0);
+}

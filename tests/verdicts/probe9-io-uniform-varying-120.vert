@@ -1,0 +1,8 @@
+// `uniform varying` (error).
+// mesa: reject: 0:4(1): error: duplicate storage qualifier
+#version 120
+varying vec4 v;
+void main() {
+    gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+    v = vec4(1.0);
+}

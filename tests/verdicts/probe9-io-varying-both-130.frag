@@ -1,0 +1,7 @@
+// `varying` in both stages (deprecated 1.30, not in 1.40+ core).
+// mesa: accept
+#version 130
+varying vec4 v;
+void main() {
+    gl_FragColor = v;
+}

@@ -1,0 +1,8 @@
+// A varying with an initializer (GLSL §4.3.6: error).
+// mesa: reject: 0:4(18): error: cannot initialize vertex shader output v
+#version 120
+varying vec4 v = vec4(1.0);
+void main() {
+    gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+
+}

@@ -1,0 +1,8 @@
+// `varying` in the vertex shader, `in` in the fragment shader (varying deprecated in 1.30, removed in core 1.40+; GLSL §4.3.6).
+// mesa: accept
+#version 150
+in vec4 v;
+out vec4 fragColor;
+void main() {
+    fragColor = v;
+}

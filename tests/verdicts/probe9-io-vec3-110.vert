@@ -1,0 +1,8 @@
+// A vec3 varying written by the vertex shader and read by the fragment shader (GLSL §4.3 storage qualifiers).
+// mesa: accept
+#version 110
+varying vec3 v;
+void main() {
+    gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+    v = vec3(1.0);
+}

@@ -1,0 +1,8 @@
+// Varying declared in both, written by VS, never read by FS (allowed).
+// mesa: accept
+#version 110
+varying vec4 v;
+void main() {
+    gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+    v = vec4(1.0);
+}
