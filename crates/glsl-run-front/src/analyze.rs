@@ -309,14 +309,19 @@ fn qualifier_rules(s: &StageSrc<'_>, diags: &mut Vec<Diagnostic>) {
         let at = quals.span.unwrap_or_else(|| decls.first().map_or(Span::default(), |d| d.span));
         let name = decls.first().map_or("", |d| d.name.as_str());
         if let (Some((interp, span)), Some(Storage::Varying)) = (quals.interp, storage) {
-            let d = Diagnostic::error(format!("`{}` cannot qualify a `varying`: declare it `in` or `out` (GLSL 1.30)", interp.word())).at(s.file, span, "interpolation qualifier");
+            let d = Diagnostic::error(format!("`{}` cannot qualify a `varying`: declare it `in` or `out` (GLSL 1.30)", interp.word())).at(
+                s.file,
+                span,
+                "interpolation qualifier",
+            );
             diags.push(d);
         }
         // Inputs and outputs take no initializer (GLSL 1.30 section 4.3.4/4.3.6).
         if matches!(storage, Some(Storage::In | Storage::Out | Storage::Varying | Storage::Attribute))
             && let Some(d) = decls.iter().find(|d| d.init.is_some())
         {
-            let what = if matches!(storage, Some(Storage::Out)) || (storage == Some(Storage::Varying) && s.stage == Stage::Vertex) { "an output" } else { "an input" };
+            let what =
+                if matches!(storage, Some(Storage::Out)) || (storage == Some(Storage::Varying) && s.stage == Stage::Vertex) { "an output" } else { "an input" };
             diags.push(Diagnostic::error(format!("`{}` is {what} of the stage, which cannot have an initializer", d.name)).at(s.file, d.span, "initializer"));
         }
         let mut refuse = |message: String, label: &str| diags.push(Diagnostic::error(message).at(s.file, at, label));
@@ -373,7 +378,8 @@ fn layout_rules(s: &StageSrc<'_>, diags: &mut Vec<Diagnostic>) {
     let limit = |name: &str| crate::consteval::gl_constant(name).map_or(16, |c| c.0);
     // (qualifiers, what is declared: `None` for a default declaration, the block flag, the
     // declared names and types)
-    let mut decls: Vec<(&parse::Quals, Option<(bool, Vec<(&str, &GlType, Span)>)>)> = s.parsed.defaults.iter().map(|q| (q, None)).collect();
+    type Declared<'s> = Option<(bool, Vec<(&'s str, &'s GlType, Span)>)>;
+    let mut decls: Vec<(&parse::Quals, Declared<'_>)> = s.parsed.defaults.iter().map(|q| (q, None)).collect();
     for item in &s.parsed.items {
         match item {
             Item::Var { quals, decls: ds, .. } => decls.push((quals, Some((false, ds.iter().map(|d| (d.name.as_str(), &d.ty, d.span)).collect())))),

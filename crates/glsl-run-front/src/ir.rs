@@ -26,8 +26,8 @@
 //! that WGSL's natural layout of every mirror type equals it, so the WGSL written from the
 //! module reads exactly the bytes the reflection describes.
 
-use crate::types::{GlType, Layout, Scalar, Structs, std140_place};
 use crate::conventions::SAMPLE_MASK_LOCATION;
+use crate::types::{GlType, Layout, Scalar, Structs, std140_place};
 use naga::{
     Arena, Block, Expression, Function, Handle, Module, Range, ScalarKind, Span, Statement, StructMember, SwizzleComponent, Type, TypeInner, VectorSize,
 };

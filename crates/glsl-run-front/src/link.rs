@@ -597,7 +597,9 @@ fn uniforms(stages: &[StageSrc<'_>], live: &[Option<Liveness<'_>>], plan: &mut P
                                     };
                                     let e = Diagnostic::error(format!("uniform block `{name}` is declared differently in the two shaders: {what}"))
                                         .at(s.file, *name_span, "this declaration differs")
-                                        .note("a uniform block's declarations in the stages of a program match in members, layout qualifiers and instance name");
+                                        .note(
+                                            "a uniform block's declarations in the stages of a program match in members, layout qualifiers and instance name",
+                                        );
                                     diags.push(e);
                                     break;
                                 }
@@ -665,7 +667,7 @@ fn uniforms(stages: &[StageSrc<'_>], live: &[Option<Liveness<'_>>], plan: &mut P
         if s.frag_coord.upper_left {
             let span = s.builtins_used.get("gl_FragCoord").copied().unwrap_or_default();
             let decl = UDecl { stage: s.stage, file: s.file, span, ty_range: 0..0, arr: 0..0, referenced: true, active: true };
-            let default = Some(crate::consteval::Value { ty: GlType::FLOAT, data: vec![crate::consteval::Num::F(0.0)].into() });
+            let default = Some(crate::consteval::Value { ty: GlType::FLOAT, data: vec![crate::consteval::Num::F(0.0)] });
             let name = Name::from(conventions::FRAMEBUFFER_HEIGHT);
             plan.uniforms.push(PUniform { name, ty: GlType::FLOAT, builtin: true, decls: smallvec::smallvec![decl], default, structs_of: si });
         }
@@ -678,7 +680,7 @@ fn uniforms(stages: &[StageSrc<'_>], live: &[Option<Liveness<'_>>], plan: &mut P
             match plan.uniforms.iter_mut().find(|u| u.name == conventions::NUM_SAMPLES) {
                 Some(u) => u.decls.push(decl),
                 None => {
-                    let default = Some(crate::consteval::Value { ty: GlType::INT, data: vec![crate::consteval::Num::I(1)].into() });
+                    let default = Some(crate::consteval::Value { ty: GlType::INT, data: vec![crate::consteval::Num::I(1)] });
                     let name = Name::from(conventions::NUM_SAMPLES);
                     plan.uniforms.push(PUniform { name, ty: GlType::INT, builtin: true, decls: smallvec::smallvec![decl], default, structs_of: si })
                 }
@@ -693,8 +695,11 @@ fn uniforms(stages: &[StageSrc<'_>], live: &[Option<Liveness<'_>>], plan: &mut P
             if let Some(u) = plan.uniforms.iter().find(|u| u.name == m.name && !u.builtin)
                 && let Some(d) = u.decls.first()
             {
-                let e = Diagnostic::error(format!("uniform `{}` is a member of uniform block `{}` in one shader and outside any block in the other", m.name, b.name))
-                    .at(d.file, d.span, "declared outside a block here");
+                let e = Diagnostic::error(format!(
+                    "uniform `{}` is a member of uniform block `{}` in one shader and outside any block in the other",
+                    m.name, b.name
+                ))
+                .at(d.file, d.span, "declared outside a block here");
                 diags.push(e);
             }
         }
@@ -907,12 +912,17 @@ fn explicit_uniform_locations(stages: &[StageSrc<'_>], diags: &mut Vec<Diagnosti
             for d in decls {
                 let n = uniform_locations(&d.ty, &s.parsed.structs);
                 if loc < 0 || loc + n > MAX_UNIFORM_LOCATIONS {
-                    let e = Diagnostic::error(format!("uniform `{}` takes locations past the last one ({})", d.name, MAX_UNIFORM_LOCATIONS - 1))
-                        .at(s.file, d.span, format!("location {loc}"));
+                    let e = Diagnostic::error(format!("uniform `{}` takes locations past the last one ({})", d.name, MAX_UNIFORM_LOCATIONS - 1)).at(
+                        s.file,
+                        d.span,
+                        format!("location {loc}"),
+                    );
                     diags.push(e);
                     continue;
                 }
-                let clash = placed.iter().find(|p| (p.0 == d.name.as_str()) != (p.1 == loc && p.2 == n) || (p.0 != d.name.as_str() && loc < p.1 + p.2 && p.1 < loc + n));
+                let clash = placed
+                    .iter()
+                    .find(|p| (p.0 == d.name.as_str()) != (p.1 == loc && p.2 == n) || (p.0 != d.name.as_str() && loc < p.1 + p.2 && p.1 < loc + n));
                 match clash {
                     Some(p) if p.0 == d.name.as_str() => {
                         let e = Diagnostic::error(format!("uniform `{}` has location {} in one shader and {loc} in the other", d.name, p.1))
@@ -1028,11 +1038,18 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
                     // fragment input is `flat`.
                     for m in members {
                         if matches!(m.ty.base(), GlType::Scalar(Scalar::Bool) | GlType::Vector(Scalar::Bool, _)) || m.ty.contains_bool(&s.parsed.structs) {
-                            let e = Diagnostic::error(format!("member `{}` of interface block `{name}` cannot be a bool", m.name)).at(s.file, m.span, "GLSL forbids bool varyings");
+                            let e = Diagnostic::error(format!("member `{}` of interface block `{name}` cannot be a bool", m.name)).at(
+                                s.file,
+                                m.span,
+                                "GLSL forbids bool varyings",
+                            );
                             diags.push(e);
                         } else if s.stage == Stage::Fragment && m.ty.needs_flat() && m.interp != Some(Interp::Flat) {
-                            let e = Diagnostic::error(format!("integer member `{}` of fragment input block `{name}` must be declared `flat`", m.name))
-                                .at(s.file, m.span, "integers cannot be interpolated");
+                            let e = Diagnostic::error(format!("integer member `{}` of fragment input block `{name}` must be declared `flat`", m.name)).at(
+                                s.file,
+                                m.span,
+                                "integers cannot be interpolated",
+                            );
                             diags.push(e);
                         }
                     }
@@ -1075,7 +1092,9 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
             decls.push((Stage::Fragment, CLIP_DISTANCE.into(), ty, n, false, side_of(f, CLIP_DISTANCE, fs_span, &quals), None));
         }
     }
-    let mut block_members: Vec<(Name, (Vec<Member>, Vec<(Option<Interp>, bool)>), u32)> = Vec::new();
+    // (block name, members with their qualifiers, locations taken)
+    type BlockDecl = (Name, (Vec<Member>, Vec<(Option<Interp>, bool)>), u32);
+    let mut block_members: Vec<BlockDecl> = Vec::new();
     for (stage, name, ty, slots, is_block, side, mems) in decls {
         match stage {
             Stage::Vertex => {
@@ -1228,7 +1247,8 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
             && vsd.sample != fsd.sample
             && !v.builtin
         {
-            let (with, without) = if vsd.sample { ("vertex shader output", "fragment shader input") } else { ("fragment shader input", "vertex shader output") };
+            let (with, without) =
+                if vsd.sample { ("vertex shader output", "fragment shader input") } else { ("fragment shader input", "vertex shader output") };
             let e = Diagnostic::error(format!("varying `{}` is `sample` as the {with} but not as the {without}", v.name))
                 .at(fsd.file, fsd.span, "in the fragment shader")
                 .also(vsd.file, vsd.span, "in the vertex shader");

@@ -312,7 +312,12 @@ pub(crate) fn plan(src: &StageSrc<'_>, trace: Option<u32>) -> Lowering {
 fn naga_global_const_fails(src: &StageSrc<'_>, d: &crate::parse::Declarator) -> bool {
     let toks = &src.toks;
     let indexes = d.init.clone().is_some_and(|r| {
-        r.clone().any(|k| toks[k].is("[") && k > r.start && crate::types::GlType::from_keyword(toks[k - 1].text).is_none() && !src.parsed.structs.contains_key(toks[k - 1].text))
+        r.clone().any(|k| {
+            toks[k].is("[")
+                && k > r.start
+                && crate::types::GlType::from_keyword(toks[k - 1].text).is_none()
+                && !src.parsed.structs.contains_key(toks[k - 1].text)
+        })
     });
     indexes || struct_holds_array(&d.ty, &src.parsed.structs)
 }
@@ -320,7 +325,9 @@ fn naga_global_const_fails(src: &StageSrc<'_>, d: &crate::parse::Declarator) -> 
 fn struct_holds_array(ty: &GlType, structs: &crate::types::Structs) -> bool {
     match ty {
         GlType::Array(e, _) => struct_holds_array(e, structs),
-        GlType::Struct(n) => structs.get(n).is_some_and(|def| def.members.iter().any(|m| matches!(m.ty, GlType::Array(..)) || struct_holds_array(&m.ty, structs))),
+        GlType::Struct(n) => {
+            structs.get(n).is_some_and(|def| def.members.iter().any(|m| matches!(m.ty, GlType::Array(..)) || struct_holds_array(&m.ty, structs)))
+        }
         _ => false,
     }
 }

@@ -853,7 +853,10 @@ impl<'a> Parser<'_, 'a, '_> {
                 _ => {}
             }
             if self.peek() == Some("struct") {
-                return self.fail(format!("a struct cannot be defined inside {}", if what == "struct" { "a struct" } else { "a block" }), "declare it before, at global scope");
+                return self.fail(
+                    format!("a struct cannot be defined inside {}", if what == "struct" { "a struct" } else { "a block" }),
+                    "declare it before, at global scope",
+                );
             }
             // Members' precision qualifiers are dropped; a block member's interpolation is kept.
             let q_start = self.pos;
@@ -883,7 +886,16 @@ impl<'a> Parser<'_, 'a, '_> {
                     "column_major" => Some(false),
                     _ => None,
                 });
-                members.push(MemberDecl { interp, centroid: q.centroid || q.sample, row_major, name, span, ty: mty, ty_range: ty_range.clone(), arr: arr_start..self.pos });
+                members.push(MemberDecl {
+                    interp,
+                    centroid: q.centroid || q.sample,
+                    row_major,
+                    name,
+                    span,
+                    ty: mty,
+                    ty_range: ty_range.clone(),
+                    arr: arr_start..self.pos,
+                });
                 if self.peek() == Some(",") {
                     self.pos += 1;
                     continue;
@@ -910,9 +922,11 @@ impl<'a> Parser<'_, 'a, '_> {
         let mut errors: Vec<(Span, String, &str)> = Vec::new();
         match q.storage {
             Some((Storage::Const, span)) => errors.push((span, "`const` cannot qualify a member of an interface block".into(), "const")),
-            Some((s, span)) if s != block => {
-                errors.push((span, format!("a member of a `{}` block cannot be `{}`: a member's storage is its block's", word(block), word(s)), "storage qualifier"))
-            }
+            Some((s, span)) if s != block => errors.push((
+                span,
+                format!("a member of a `{}` block cannot be `{}`: a member's storage is its block's", word(block), word(s)),
+                "storage qualifier",
+            )),
             _ => {}
         }
         if block == Storage::Uniform
@@ -1119,9 +1133,11 @@ impl<'a> Parser<'_, 'a, '_> {
                     // A definition names its parameters (a prototype need not).
                     if params.iter().any(|p| p.name.is_none() && p.ty != GlType::Void) {
                         let span = self.toks.get(open).map_or(name_span, |t| t.span);
-                        self.diags.push(
-                            Diagnostic::error(format!("a parameter of the definition of `{name}` has no name")).at(self.file, span, "name every parameter here"),
-                        );
+                        self.diags.push(Diagnostic::error(format!("a parameter of the definition of `{name}` has no name")).at(
+                            self.file,
+                            span,
+                            "name every parameter here",
+                        ));
                     }
                     let b = self.pos..end + 1;
                     block = Some(self.body(b.clone(), &params));

@@ -92,7 +92,8 @@ impl StageOutput {
         self.module.entry_points.iter().any(|ep| {
             ep.function.arguments.iter().any(|a| mask(&a.binding))
                 || ep.function.result.as_ref().is_some_and(|r| {
-                    mask(&r.binding) || matches!(&self.module.types[r.ty].inner, naga::TypeInner::Struct { members, .. } if members.iter().any(|m| mask(&m.binding)))
+                    mask(&r.binding)
+                        || matches!(&self.module.types[r.ty].inner, naga::TypeInner::Struct { members, .. } if members.iter().any(|m| mask(&m.binding)))
                 })
         })
     }
@@ -439,7 +440,9 @@ fn naga_half(
         timings.fixup += t.elapsed();
         let t = Instant::now();
         let caps = naga::valid::Capabilities::MULTISAMPLED_SHADING | naga::valid::Capabilities::PRIMITIVE_INDEX | naga::valid::Capabilities::FLOAT64;
-        let validated = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| naga::valid::Validator::new(naga::valid::ValidationFlags::all(), caps).validate(&module)));
+        let validated = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            naga::valid::Validator::new(naga::valid::ValidationFlags::all(), caps).validate(&module).map_err(Box::new)
+        }));
         let Ok(validated) = validated else {
             timings.naga_validate += t.elapsed();
             diags.push(naga_panicked(s, out, "validator"));
@@ -462,7 +465,8 @@ fn naga_half(
         // that an error in Tint. naga's writer does not write module diagnostics, so the
         // directive is put first. (`write_string` is naga's own entry point, so the writer is
         // naga's code as naga's crate compiles it.)
-        let written = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty())));
+        let written =
+            std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty())));
         timings.naga_write += t.elapsed();
         let Ok(written) = written else {
             diags.push(naga_panicked(s, out, "WGSL writer"));

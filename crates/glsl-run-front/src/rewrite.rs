@@ -8,7 +8,9 @@
 //! Every written token maps back to a user token (see `emit.rs`).
 
 use crate::analyze::StageSrc;
-use crate::conventions::{DEFAULT_BLOCK_BINDING, FRAMEBUFFER_HEIGHT, NONFINITE_OUTPUT, NUM_SAMPLES, SAMPLE_MASK_IN, SAMPLE_MASK_LOCATION, SAMPLE_MASK_OUT, sampler_binding_names};
+use crate::conventions::{
+    DEFAULT_BLOCK_BINDING, FRAMEBUFFER_HEIGHT, NONFINITE_OUTPUT, NUM_SAMPLES, SAMPLE_MASK_IN, SAMPLE_MASK_LOCATION, SAMPLE_MASK_OUT, sampler_binding_names,
+};
 use crate::diag::Diagnostic;
 use crate::emit::Out;
 use crate::legacy;
@@ -90,8 +92,8 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                     // `precision highp sampler2D;` means nothing in desktop GL, and naga's
                     // GLSL front end refuses it.
                     let toks = &src.toks;
-                    let sampler_precision = toks.get(r.start).is_some_and(|t| t.is("precision"))
-                        && r.clone().any(|k| GlType::sampler_from_keyword(toks[k].text).is_some());
+                    let sampler_precision =
+                        toks.get(r.start).is_some_and(|t| t.is("precision")) && r.clone().any(|k| GlType::sampler_from_keyword(toks[k].text).is_some());
                     if !sampler_precision {
                         self.p.range(r.clone());
                         self.p.out.nl();
@@ -968,7 +970,8 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                 chain.push_str(&format!("s == {k} ? vec2 ( {x} , {y} ) : "));
             }
             chain.push_str(&format!("vec2 ( {} , {} )", pattern[3].0, pattern[3].1));
-            let f = format!("vec2 glsl_run_SamplePosition ( ) {{ int s = int ( gl_SampleID ) ; return {NUM_SAMPLES} == 4 ? ( {chain} ) : vec2 ( 0.5 , 0.5 ) ; }}");
+            let f =
+                format!("vec2 glsl_run_SamplePosition ( ) {{ int s = int ( gl_SampleID ) ; return {NUM_SAMPLES} == 4 ? ( {chain} ) : vec2 ( 0.5 , 0.5 ) ; }}");
             self.p.out.ts(&f, span);
             self.p.out.nl();
         }

@@ -415,7 +415,11 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                         let name: &'a str = self.intern(&d.name);
                         self.global_name_rules(name, &d.ty, d.span);
                         if d.ty.contains_sampler(&self.parsed.structs) && quals.storage() != Some(Storage::Uniform) {
-                            self.error(d.span, format!("`{name}` holds a sampler, and is not a uniform: samplers are uniforms or function parameters"), "sampler");
+                            self.error(
+                                d.span,
+                                format!("`{name}` holds a sampler, and is not a uniform: samplers are uniforms or function parameters"),
+                                "sampler",
+                            );
                         } else if quals.storage() == Some(Storage::Uniform) && sampler_array_in_struct(&d.ty, &self.parsed.structs) {
                             self.error(d.span, format!("`{name}`: arrays of samplers inside a struct are not supported"), "sampler array member");
                         }
@@ -851,7 +855,14 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
     /// An interface block's names (GLSL 1.50 section 4.3.7): the block's, not another name of
     /// the global scope (its instance's and members' neither), none starting with `gl_` but
     /// `gl_PerVertex` and its members.
-    fn block_name_rules(&mut self, name: &str, span: Span, storage: Option<Storage>, members: &[crate::parse::MemberDecl], instance: Option<&crate::parse::Declarator>) {
+    fn block_name_rules(
+        &mut self,
+        name: &str,
+        span: Span,
+        storage: Option<Storage>,
+        members: &[crate::parse::MemberDecl],
+        instance: Option<&crate::parse::Declarator>,
+    ) {
         // GLSL 1.50 section 4.3.7: no input block in a vertex shader, no output block in a
         // fragment shader; no opaque types in a block.
         match (self.stage, storage) {
@@ -874,7 +885,9 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 self.error(i.span, "the redeclared `gl_PerVertex` block cannot have an instance name", "instance name");
             }
             for m in members {
-                match builtins::variable(&m.name, Stage::Vertex, 8).filter(|_| matches!(m.name.as_str(), "gl_Position" | "gl_PointSize" | "gl_ClipDistance" | "gl_ClipVertex")) {
+                match builtins::variable(&m.name, Stage::Vertex, 8)
+                    .filter(|_| matches!(m.name.as_str(), "gl_Position" | "gl_PointSize" | "gl_ClipDistance" | "gl_ClipVertex"))
+                {
                     None => self.error(m.span, format!("`{}` is not a member of `gl_PerVertex`", m.name), "not a built-in output"),
                     Some(b) if b.ty.base() != m.ty.base() || matches!(b.ty, GlType::Array(..)) != matches!(m.ty, GlType::Array(..)) => {
                         self.error(m.span, format!("`{}` is redeclared as `{}`; it is `{}`", m.name, m.ty, b.ty), "another type")
@@ -1560,7 +1573,12 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                     && unsized_builtin(self.text(t))
                 {
                     let name = self.text(t);
-                    self.unsized_builtin_error(ex.span, format!("`.length()` of `{name}`, which is declared without a size"), "its size is not known here", name);
+                    self.unsized_builtin_error(
+                        ex.span,
+                        format!("`.length()` of `{name}`, which is declared without a size"),
+                        "its size is not known here",
+                        name,
+                    );
                 }
                 match t {
                     GlType::Array(..) => self.set(e, Some(GlType::INT), Ref::None),
@@ -1649,8 +1667,11 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             // A redeclared `out gl_PerVertex` block declares only the members it lists.
             if self.stage == Stage::Vertex
                 && matches!(name, "gl_Position" | "gl_PointSize" | "gl_ClipDistance" | "gl_ClipVertex")
-                && let Some(Item::Block { members, .. }) =
-                    self.parsed.items.iter().find(|i| matches!(i, Item::Block { name, quals, .. } if name == "gl_PerVertex" && quals.storage() == Some(Storage::Out)))
+                && let Some(Item::Block { members, .. }) = self
+                    .parsed
+                    .items
+                    .iter()
+                    .find(|i| matches!(i, Item::Block { name, quals, .. } if name == "gl_PerVertex" && quals.storage() == Some(Storage::Out)))
                 && !members.iter().any(|m| m.name == name)
             {
                 self.error(span, format!("`{name}` is not declared: the redeclared `gl_PerVertex` block leaves it out"), "not a member of gl_PerVertex");
@@ -2092,10 +2113,8 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                     continue;
                 }
                 // GL_ARB_shader_texture_lod brings the 1.10 `*Lod` lookups to the fragment stage.
-                let lod_extension = self.stage == Stage::Fragment
-                    && name.ends_with("Lod")
-                    && self.version < 130
-                    && self.extensions.contains(&"GL_ARB_shader_texture_lod");
+                let lod_extension =
+                    self.stage == Stage::Fragment && name.ends_with("Lod") && self.version < 130 && self.extensions.contains(&"GL_ARB_shader_texture_lod");
                 if s.stage.is_some_and(|st| st != self.stage) && !lod_extension {
                     gated.get_or_insert(format!("`{name}` with these arguments is only available in the {} shader", s.stage.map_or("", |st| st.name())));
                     continue;
