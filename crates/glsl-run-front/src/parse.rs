@@ -1077,7 +1077,8 @@ impl<'a> Parser<'_, 'a, '_> {
             self.expect("{", "after the struct name")?;
             let members = self.members("struct", None)?;
             if members.is_empty() {
-                return Err((span, format!("struct `{name}` has no members"), "GLSL structs need a member".into()));
+                let what = if anonymous { "this struct".to_string() } else { format!("struct `{name}`") };
+                return Err((span, format!("{what} has no members"), "GLSL structs need a member".into()));
             }
             let def = StructDef::new(name.clone(), members.iter().map(|m| Member { name: m.name.clone(), ty: m.ty.clone() }).collect(), &self.structs);
             self.structs.insert(name.clone(), def);
