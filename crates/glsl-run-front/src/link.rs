@@ -1241,32 +1241,23 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
             .also(vsd.file, vsd.span, format!("{} in the vertex shader", written(vi)));
             diags.push(e);
         }
-        // `sample` on one side only (GLSL 4.00 section 4.3.4: the auxiliary qualifiers match,
-        // as Mesa links them).
+        // `sample` (GLSL 4.00 section 4.3.4, as Mesa links) and `invariant` (GLSL 4.10
+        // section 4.6.1: "the invariance of outputs and inputs must match"; Mesa from 1.10 on)
+        // are on both sides or on neither.
         if let (Some(vsd), Some(fsd)) = (&v.vs, &v.fs)
-            && vsd.sample != fsd.sample
             && !v.builtin
         {
-            let (with, without) =
-                if vsd.sample { ("vertex shader output", "fragment shader input") } else { ("fragment shader input", "vertex shader output") };
-            let e = Diagnostic::error(format!("varying `{}` is `sample` as the {with} but not as the {without}", v.name))
-                .at(fsd.file, fsd.span, "in the fragment shader")
-                .also(vsd.file, vsd.span, "in the vertex shader");
-            diags.push(e);
-        }
-        // GLSL 4.10 section 4.6.1: "the invariance of outputs and inputs must match" (Mesa
-        // refuses the link from 1.10 on).
-        if let (Some(vsd), Some(fsd)) = (&v.vs, &v.fs)
-            && vsd.invariant != fsd.invariant
-            && !v.builtin
-        {
-            let (with, without) =
-                if vsd.invariant { ("vertex shader output", "fragment shader input") } else { ("fragment shader input", "vertex shader output") };
-            let e = Diagnostic::error(format!("varying `{}` is `invariant` as the {with} but not as the {without}", v.name))
-                .at(fsd.file, fsd.span, "in the fragment shader")
-                .also(vsd.file, vsd.span, "in the vertex shader")
-                .note("declare it `invariant` in both shaders, or in neither");
-            diags.push(e);
+            for (word, in_vs, in_fs) in [("sample", vsd.sample, fsd.sample), ("invariant", vsd.invariant, fsd.invariant)] {
+                if in_vs == in_fs {
+                    continue;
+                }
+                let (with, without) = if in_vs { ("vertex shader output", "fragment shader input") } else { ("fragment shader input", "vertex shader output") };
+                let e = Diagnostic::error(format!("varying `{}` is `{word}` as the {with} but not as the {without}", v.name))
+                    .at(fsd.file, fsd.span, "in the fragment shader")
+                    .also(vsd.file, vsd.span, "in the vertex shader")
+                    .note(format!("declare it `{word}` in both shaders, or in neither"));
+                diags.push(e);
+            }
         }
         v.interp = fi.or(vi).unwrap_or(Interp::Smooth);
         if v.ty.needs_flat() && (v.interp != Interp::Flat || (v.fs.is_some() && fi != Some(Interp::Flat))) {
