@@ -893,8 +893,8 @@ const MAX_UNIFORM_LOCATIONS: i64 = 1024;
 /// per member of a struct, one for anything else (a matrix included).
 fn uniform_locations(ty: &GlType, structs: &Structs) -> i64 {
     match ty {
-        GlType::Array(e, n) => i64::from(*n) * uniform_locations(e, structs),
-        GlType::Struct(name) => structs.get(name.as_str()).map_or(1, |d| d.members.iter().map(|m| uniform_locations(&m.ty, structs)).sum()),
+        GlType::Array(e, n) => i64::from(*n).saturating_mul(uniform_locations(e, structs)),
+        GlType::Struct(name) => structs.get(name.as_str()).map_or(1, |d| i64::from(d.uniform_locations)),
         _ => 1,
     }
 }

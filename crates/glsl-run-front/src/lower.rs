@@ -323,11 +323,8 @@ fn naga_global_const_fails(src: &StageSrc<'_>, d: &crate::parse::Declarator) -> 
 }
 
 fn struct_holds_array(ty: &GlType, structs: &crate::types::Structs) -> bool {
-    match ty {
-        GlType::Array(e, _) => struct_holds_array(e, structs),
-        GlType::Struct(n) => {
-            structs.get(n).is_some_and(|def| def.members.iter().any(|m| matches!(m.ty, GlType::Array(..)) || struct_holds_array(&m.ty, structs)))
-        }
+    match ty.base() {
+        GlType::Struct(n) => structs.get(n).is_some_and(|def| def.has_array),
         _ => false,
     }
 }

@@ -432,6 +432,11 @@ pub struct StructDef {
     pub has_bool: bool,
     pub has_matcx2: bool,
     pub has_double: bool,
+    /// Whether a member (at any depth) is an array, and an array of samplers.
+    pub has_array: bool,
+    pub has_sampler_array: bool,
+    /// Uniform locations one value takes (one per leaf member and array element).
+    pub uniform_locations: u32,
 }
 
 impl StructDef {
@@ -443,7 +448,22 @@ impl StructDef {
         let mut components = 0usize;
         let mut slots = 0u32;
         let (mut has_sampler, mut has_bool, mut has_matcx2, mut has_double) = (false, false, false, false);
+        let (mut has_array, mut has_sampler_array, mut uniform_locations) = (false, false, 0u32);
         for m in &members {
+            let (mut t, mut elements) = (&m.ty, 1u32);
+            while let GlType::Array(e, n) = t {
+                has_array = true;
+                has_sampler_array |= e.base().is_sampler();
+                elements = elements.saturating_mul(*n);
+                t = e;
+            }
+            let inner = match t {
+                GlType::Struct(n) => structs.get(n.as_str()),
+                _ => None,
+            };
+            has_array |= inner.is_some_and(|d| d.has_array);
+            has_sampler_array |= inner.is_some_and(|d| d.has_sampler_array);
+            uniform_locations = uniform_locations.saturating_add(elements.saturating_mul(inner.map_or(1, |d| d.uniform_locations)));
             slots = slots.saturating_add(m.ty.location_slots(structs));
             has_sampler |= m.ty.contains_sampler(structs);
             has_bool |= m.ty.contains_bool(structs);
@@ -470,6 +490,9 @@ impl StructDef {
             has_bool,
             has_matcx2,
             has_double,
+            has_array,
+            has_sampler_array,
+            uniform_locations,
         }
     }
 }

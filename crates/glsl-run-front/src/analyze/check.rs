@@ -118,11 +118,8 @@ pub(crate) struct Checked<'a> {
 
 /// A struct (at any depth of `ty`) with an array of samplers as a member.
 fn sampler_array_in_struct(ty: &GlType, structs: &Structs) -> bool {
-    match ty {
-        GlType::Array(e, _) => sampler_array_in_struct(e, structs),
-        GlType::Struct(n) => structs.get(n.as_str()).is_some_and(|d| {
-            d.members.iter().any(|m| matches!(&m.ty, GlType::Array(e, _) if e.base().is_sampler()) || sampler_array_in_struct(&m.ty, structs))
-        }),
+    match ty.base() {
+        GlType::Struct(n) => structs.get(n.as_str()).is_some_and(|d| d.has_sampler_array),
         _ => false,
     }
 }
