@@ -83,12 +83,18 @@ impl StageSrc<'_> {
     }
 
     pub fn compat(&self) -> bool {
-        self.version.number <= 130 || self.version.profile == Profile::Compatibility && self.version.number >= 150
+        has_compatibility(&self.version)
     }
 
     pub fn has_main(&self) -> bool {
         self.parsed.items.iter().any(|i| matches!(i, Item::Function { name, body: Some(_), .. } if name == "main"))
     }
+}
+
+/// Whether a `#version` line gives the compatibility profile's built-ins (1.30 and older, or
+/// `compatibility` from 1.50).
+fn has_compatibility(v: &Version) -> bool {
+    v.number <= 130 || v.profile == Profile::Compatibility && v.number >= 150
 }
 
 /// Preprocesses, parses and scans one stage.
@@ -107,7 +113,7 @@ pub(crate) fn analyze<'a>(
     let pp_failed = diags.iter().filter(|d| d.is_error()).count() > before;
     reserved_words(&pre, file, diags);
     let lang = crate::types::Lang::new(pre.version.number, &pre.extensions);
-    let compat = pre.version.number <= 130 || pre.version.profile == Profile::Compatibility && pre.version.number >= 150;
+    let compat = has_compatibility(&pre.version);
     let parsed = if pp_failed { parse::parse(&[], file, lang, compat, diags) } else { parse::parse(&pre.toks, file, lang, compat, diags) };
     let mut s = StageSrc {
         stage,
