@@ -172,22 +172,24 @@ pub(crate) fn lookup_rewrite(name: &str, arg_types: &[Option<&GlType>], stage: S
     (biased && (st.dim == Dim::D1 || depth)).then_some(LookupRewrite { name: modern, wrap, inserted: None, drop_bias: true })
 }
 
-/// A lookup on a 2D array texture: GL reads layer `floor(z + 0.5)` of the coordinate's `z`
-/// (GL 4.6 section 8.14.2), naga's GLSL front end the layer `int(z)`, which truncates, so an
-/// interpolated `1.9999` reads layer 1. The coordinate (argument 1) goes through
-/// `glsl_run_layer`, which rounds its `z`; the result is its size (3, or 4 with a shadow
-/// reference).
-pub(crate) fn layer_coordinate(name: &str, arg_types: &[Option<&GlType>]) -> Option<u8> {
+/// A lookup on an array texture: GL reads layer `floor(z + 0.5)` of a 2D array coordinate's
+/// `z` (GL 4.6 section 8.14.2) and of a cube-map array coordinate's `w`, naga's GLSL front end
+/// the layer `int(z)`, which truncates, so an interpolated `1.9999` reads layer 1. The
+/// coordinate (argument 1) goes through a helper that rounds the layer: `glsl_run_layer`
+/// (2D arrays: size 3, or 4 with a shadow reference) or `glsl_run_cube_layer` (cube arrays: 4).
+/// The result is the helper's [`Helper::builtin`] and the coordinate's size.
+pub(crate) fn layer_coordinate(name: &str, arg_types: &[Option<&GlType>]) -> Option<(&'static str, u8)> {
     let Some(Some(GlType::Sampler(st))) = arg_types.first() else { return None };
     let lookup = matches!(
         name,
         "texture" | "textureLod" | "textureOffset" | "textureLodOffset" | "textureGrad" | "textureGradOffset" | "textureGather" | "textureGatherOffset"
     );
-    if !(lookup && st.array && st.dim == Dim::D2 && !st.multisampled) {
+    if !(lookup && st.array && !st.multisampled) {
         return None;
     }
-    match arg_types.get(1) {
-        Some(Some(GlType::Vector(Scalar::Float, n @ (3 | 4)))) => Some(*n),
+    match (st.dim, arg_types.get(1)) {
+        (Dim::D2, Some(Some(GlType::Vector(Scalar::Float, n @ (3 | 4))))) => Some(("layer", *n)),
+        (Dim::Cube, Some(Some(GlType::Vector(Scalar::Float, 4)))) => Some(("cube_layer", 4)),
         _ => None,
     }
 }
@@ -815,9 +817,9 @@ impl<'a> Planner<'_, 'a> {
                         let name = self.src.toks[tok as usize].text;
                         let tys: smallvec::SmallVec<[Option<&GlType>; 4]> = ast.list(args).iter().map(|&a| self.checked.ty(a)).collect();
                         needs |= lookup_rewrite(name, &tys, self.src.stage).is_some();
-                        if let Some(n) = layer_coordinate(name, &tys) {
+                        if let Some((builtin, n)) = layer_coordinate(name, &tys) {
                             needs = true;
-                            self.helper(Helper { builtin: "layer", ty: GlType::Vector(Scalar::Float, n), ty2: None });
+                            self.helper(Helper { builtin, ty: GlType::Vector(Scalar::Float, n), ty2: None });
                         }
                         if rewritten_builtin(name, &tys) {
                             needs = true;

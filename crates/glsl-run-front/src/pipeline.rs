@@ -439,7 +439,11 @@ fn naga_half(
         }
         timings.fixup += t.elapsed();
         let t = Instant::now();
-        let caps = naga::valid::Capabilities::MULTISAMPLED_SHADING | naga::valid::Capabilities::PRIMITIVE_INDEX | naga::valid::Capabilities::FLOAT64;
+        // What the renderer checks the adapter for (`glsl-run-gpu`: doubles, cube-map arrays).
+        let caps = naga::valid::Capabilities::MULTISAMPLED_SHADING
+            | naga::valid::Capabilities::PRIMITIVE_INDEX
+            | naga::valid::Capabilities::FLOAT64
+            | naga::valid::Capabilities::CUBE_ARRAY_TEXTURES;
         let validated = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
             naga::valid::Validator::new(naga::valid::ValidationFlags::all(), caps).validate(&module).map_err(Box::new)
         }));

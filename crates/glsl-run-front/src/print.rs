@@ -69,8 +69,9 @@ pub(crate) struct Printer<'s, 'a, 'p, 'd> {
     pub diags: &'d mut Vec<Diagnostic>,
     /// The sampler parameters of the function being written.
     sampler_params: HashMap<Name, SamplerType>,
-    /// Coordinates of 2D array lookups, written through `glsl_run_layer` (`lower::layer_coordinate`).
-    layer_args: rustc_hash::FxHashSet<ExprId>,
+    /// Coordinates of array lookups, written through the helper that rounds their layer
+    /// (`lower::layer_coordinate`).
+    layer_args: HashMap<ExprId, &'static str>,
     /// Hoisted expressions and the temporaries holding them (`""` for a `void` one).
     hoisted: HashMap<ExprId, String>,
     /// `out` arguments written through a copy, and the copy.
@@ -88,7 +89,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             out: Out::with_capacity(src.toks.len() * 8 + 512),
             diags,
             sampler_params: HashMap::default(),
-            layer_args: rustc_hash::FxHashSet::default(),
+            layer_args: HashMap::default(),
             hoisted: HashMap::default(),
             arg_temps: HashMap::default(),
             temps: 0,
@@ -218,6 +219,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             "opaque" => format!("{t} glsl_run_opaque ( {t} x ) {{ return x ; }}"),
             "layer" if n == 4 => "vec4 glsl_run_layer ( vec4 p ) { return vec4 ( p . xy , floor ( p . z + 0.5 ) , p . w ) ; }".to_string(),
             "layer" => "vec3 glsl_run_layer ( vec3 p ) { return vec3 ( p . xy , floor ( p . z + 0.5 ) ) ; }".to_string(),
+            "cube_layer" => "vec4 glsl_run_cube_layer ( vec4 p ) { return vec4 ( p . xyz , floor ( p . w + 0.5 ) ) ; }".to_string(),
             "frexp" => {
                 let it = if n == 1 { "int".to_string() } else { format!("ivec{n}") };
                 if n == 1 {
@@ -1695,8 +1697,8 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 match self.src.checked.reference(e) {
                     Ref::BuiltinCall(_) => {
                         let tys: Vec<Option<&GlType>> = args_l.iter().map(|&a| self.ty(a)).collect();
-                        if lower::layer_coordinate(name, &tys).is_some() {
-                            self.layer_args.insert(args_l[1]);
+                        if let Some((builtin, _)) = lower::layer_coordinate(name, &tys) {
+                            self.layer_args.insert(args_l[1], if builtin == "cube_layer" { "glsl_run_cube_layer" } else { "glsl_run_layer" });
                         }
                         if lower::rewritten_builtin(name, &tys) {
                             self.rewritten_builtin(e, name, &args_l, span);
@@ -1798,13 +1800,19 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             self.out.ts("vec4 (", name_span);
             let start = self.out.next_start();
             self.out.gathers.push((start, component));
-            let n = 2 + u8::from(st.array || st.dim == Dim::Cube) + 1;
             self.out.t(if offset { "textureOffset" } else { "texture" }, name_span);
             self.out.t("(", span);
-            self.args(&args[..1], None, span);
-            self.out.ts(&format!(", vec{n} ("), span);
-            self.args(&args[1..3.min(args.len())], None, span);
-            self.out.t(")", span);
+            if st.dim == Dim::Cube && st.array {
+                // A cube array's reference is an argument of its own (its coordinate has 4
+                // components already).
+                self.args(&args[..3.min(args.len())], None, span);
+            } else {
+                let n = 2 + u8::from(st.array || st.dim == Dim::Cube) + 1;
+                self.args(&args[..1], None, span);
+                self.out.ts(&format!(", vec{n} ("), span);
+                self.args(&args[1..3.min(args.len())], None, span);
+                self.out.t(")", span);
+            }
             if offset && args.len() > 3 {
                 self.out.t(",", span);
                 self.args(&args[3..4], None, span);
@@ -1837,9 +1845,9 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 self.out.t(",", span);
             }
             let k = first + k;
-            let layer = !self.layer_args.is_empty() && self.layer_args.contains(&a);
-            if layer {
-                self.out.t("glsl_run_layer", span);
+            let layer = if self.layer_args.is_empty() { None } else { self.layer_args.get(&a).copied() };
+            if let Some(helper) = layer {
+                self.out.t(helper, span);
                 self.out.t("(", span);
             }
             if let Some(t) = self.arg_temps.get(&a) {
@@ -1853,7 +1861,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             } else {
                 self.expr_top(a);
             }
-            if layer {
+            if layer.is_some() {
                 self.out.t(")", span);
             }
         }

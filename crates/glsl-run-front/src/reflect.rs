@@ -168,7 +168,7 @@ pub struct Texture {
     pub name: String,
     #[serde(rename = "type")]
     pub gl_type: String,
-    /// `1d`, `2d`, `2d-array`, `3d`, `cube`.
+    /// `1d`, `2d`, `2d-array`, `3d`, `cube`, `cube-array`.
     pub dimension: String,
     /// `float`, `int`, `uint` or `depth` (a shadow sampler: compare sampling).
     pub sample_type: String,

@@ -51,6 +51,8 @@ pub(crate) struct Lang {
     pub doubles: bool,
     /// Qualifiers in any order (`GL_ARB_shading_language_420pack`; GLSL 4.20).
     pub any_qualifier_order: bool,
+    /// The cube-map array samplers (GLSL 4.00, or `GL_ARB_texture_cube_map_array` from 1.30).
+    pub cube_arrays: bool,
 }
 
 impl Lang {
@@ -59,6 +61,7 @@ impl Lang {
             version,
             doubles: version >= 400 || extensions.contains(&"GL_ARB_gpu_shader_fp64"),
             any_qualifier_order: version >= 420 || extensions.contains(&"GL_ARB_shading_language_420pack"),
+            cube_arrays: version >= 400 || version >= 130 && extensions.contains(&"GL_ARB_texture_cube_map_array"),
         }
     }
 
@@ -123,9 +126,12 @@ impl GlType {
 
     /// Whether `k` is a type keyword in GLSL `version` (a type keyword of a later version is an
     /// identifier before it: `float mat4x2;` is a variable in GLSL 1.10, `uint` a name in 1.20).
-    /// [`GlType::is_type_keyword`] in `lang`: the double types also where an extension adds them.
+    /// [`GlType::is_type_keyword`] in `lang`: the double and cube-array types also where an
+    /// extension adds them.
     pub(crate) fn is_type_keyword_in(k: &str, lang: Lang) -> bool {
-        GlType::is_type_keyword(k, lang.version) || lang.doubles && GlType::from_keyword(k).is_some_and(|t| t.scalar() == Some(Scalar::Double))
+        GlType::is_type_keyword(k, lang.version)
+            || lang.doubles && GlType::from_keyword(k).is_some_and(|t| t.scalar() == Some(Scalar::Double))
+            || lang.cube_arrays && k.contains("samplerCubeArray") && GlType::sampler_from_keyword(k).is_some()
     }
 
     pub fn is_type_keyword(k: &str, version: u32) -> bool {
@@ -192,9 +198,6 @@ impl GlType {
         }
         if dim == Dim::D1 && array {
             return Some(Err("WebGPU has no 1D array textures"));
-        }
-        if dim == Dim::Cube && array {
-            return Some(Err("cube map arrays are not in WebGPU's core feature set"));
         }
         let kind = if shadow { SampleKind::Depth } else { kind };
         Some(Ok(SamplerType { kind, dim, array, multisampled: ms }))

@@ -130,6 +130,8 @@ pub struct Gpu {
     /// 1×1 (0, 0, 0, 1) textures for units with nothing bound (GL samples an incomplete texture
     /// as black with alpha 1); one per dimension.
     pub(crate) fallbacks: texture::Fallbacks,
+    /// Whether the adapter has cube-map array textures (GLSL's `samplerCubeArray`).
+    cube_arrays: bool,
 }
 
 impl Gpu {
@@ -182,8 +184,14 @@ impl Gpu {
         // never a panic.
         device.on_uncaptured_error(Arc::new(|e| eprintln!("glsl-run: unexpected wgpu error: {e}")));
         let device = Serialised::new(device, queue, info.backend == "gl");
-        let fallbacks = texture::Fallbacks::new(&device.hold());
-        Ok(Gpu { device, info, fallbacks })
+        let cube_arrays = adapter.get_downlevel_capabilities().flags.contains(wgpu::DownlevelFlags::CUBE_ARRAY_TEXTURES);
+        let fallbacks = texture::Fallbacks::new(&device.hold(), cube_arrays);
+        Ok(Gpu { device, info, fallbacks, cube_arrays })
+    }
+
+    /// Whether the adapter has cube-map array textures (wgpu's downlevel flag CUBE_ARRAY_TEXTURES).
+    pub fn has_cube_arrays(&self) -> bool {
+        self.cube_arrays
     }
 
     /// Whether the device computes with 64-bit floats (GLSL's `double`: wgpu's SHADER_F64).

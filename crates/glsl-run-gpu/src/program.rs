@@ -130,6 +130,14 @@ impl Program {
                 gpu.info.name, gpu.info.backend
             )));
         }
+        if let Some(tx) = t.reflection.textures.iter().find(|tx| tx.dimension == "cube-array")
+            && !gpu.has_cube_arrays()
+        {
+            return Err(GpuError::Input(format!(
+                "`{}` is a cube-map array sampler, and this adapter ({} on {}) has no cube-map array textures (wgpu's downlevel flag CUBE_ARRAY_TEXTURES)",
+                tx.name, gpu.info.name, gpu.info.backend
+            )));
+        }
         if gpu.info.backend == "gl" && t.stages.iter().any(|s| s.uses_sample_mask()) {
             return Err(GpuError::Input(
                 "the fragment shader uses the sample mask (`gl_SampleMaskIn` or `gl_SampleMask`), which wgpu's OpenGL backend cannot pass: naga's GLSL writer declares it as a `uint`, where GLSL has an `int` array (gfx-rs/wgpu#6085); the Vulkan backend has it (`--backend vulkan`)"

@@ -34,7 +34,8 @@ pub(crate) struct Fallbacks {
 }
 
 impl Fallbacks {
-    pub fn new(held: &Held<'_>) -> Fallbacks {
+    /// `cube_arrays`: whether the adapter has cube-map array textures (else none is made).
+    pub fn new(held: &Held<'_>, cube_arrays: bool) -> Fallbacks {
         let (device, queue) = (held.device(), held.queue());
         let mut by_kind = Vec::new();
         let kinds: [(&'static str, wgpu::TextureFormat, [u8; 4]); 4] = [
@@ -50,9 +51,13 @@ impl Fallbacks {
                 (wgpu::TextureViewDimension::D2Array, wgpu::TextureDimension::D2, 1),
                 (wgpu::TextureViewDimension::D3, wgpu::TextureDimension::D3, 1),
                 (wgpu::TextureViewDimension::Cube, wgpu::TextureDimension::D2, 6),
+                (wgpu::TextureViewDimension::CubeArray, wgpu::TextureDimension::D2, 6),
             ] {
                 let depth = kind == "depth";
                 if depth && matches!(dim, wgpu::TextureDimension::D1 | wgpu::TextureDimension::D3) {
+                    continue;
+                }
+                if vd == wgpu::TextureViewDimension::CubeArray && !cube_arrays {
                     continue;
                 }
                 let t = device.create_texture(&wgpu::TextureDescriptor {

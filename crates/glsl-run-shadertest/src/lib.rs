@@ -233,6 +233,10 @@ fn requirements(lines: &[Line], limits: &Limits) -> Result<Requirements, Stop> {
                     if !limits.doubles {
                         return Err(skip(format!("requires extension {ext}: this device has no 64-bit floats (wgpu's SHADER_F64)")));
                     }
+                } else if *ext == "GL_ARB_texture_cube_map_array" {
+                    if !limits.cube_arrays {
+                        return Err(skip(format!("requires extension {ext}: this device has no cube-map array textures")));
+                    }
                 } else if !EXTENSIONS.contains(ext) {
                     return Err(skip(format!("requires extension {ext}")));
                 }
@@ -1266,8 +1270,8 @@ pub fn run_text_with(gpu: &Gpu, name: &str, text: &str, shaders: &Shaders) -> Fi
 /// limits are answered with OpenGL 3.3's minimums (the driver's own are not queried).
 pub fn run_text_gl(gl: &mut glsl_run_gl::Gl, name: &str, text: &str) -> FileResult {
     let shaders = Shaders::default();
-    // GL 4.0 made doubles core, and the OpenGL this compares with is 4.5 (llvmpipe).
-    let c = match check(name, text, &shaders, &Limits::gl_3_3_minimums().with_doubles(true)) {
+    // GL 4.0 made doubles and cube-map arrays core, and the OpenGL this compares with is 4.5 (llvmpipe).
+    let c = match check(name, text, &shaders, &Limits::gl_3_3_minimums().with_doubles(true).with_cube_arrays(true)) {
         Ok(c) => c,
         Err(r) => return *r,
     };

@@ -24,6 +24,8 @@ pub struct Limits {
     limits: Vec<Limit>,
     /// The device computes with 64-bit floats (`GL_ARB_gpu_shader_fp64`: wgpu's SHADER_F64).
     pub doubles: bool,
+    /// The device has cube-map array textures (`GL_ARB_texture_cube_map_array`).
+    pub cube_arrays: bool,
 }
 
 /// OpenGL 3.3 core's minimum values of its implementation-dependent limits (the specification's
@@ -56,12 +58,21 @@ const GL_3_3_MINIMUMS: &[(&str, i64)] = &[
 impl Limits {
     /// OpenGL 3.3's minimum for every limit.
     pub fn gl_3_3_minimums() -> Limits {
-        Limits { limits: GL_3_3_MINIMUMS.iter().map(|&(name, value)| Limit { name, value, source: "OpenGL 3.3's minimum".into() }).collect(), doubles: false }
+        Limits {
+            limits: GL_3_3_MINIMUMS.iter().map(|&(name, value)| Limit { name, value, source: "OpenGL 3.3's minimum".into() }).collect(),
+            doubles: false,
+            cube_arrays: false,
+        }
     }
 
     /// The same limits, with or without 64-bit floats.
     pub fn with_doubles(self, doubles: bool) -> Limits {
         Limits { doubles, ..self }
+    }
+
+    /// The same limits, with or without cube-map array textures.
+    pub fn with_cube_arrays(self, cube_arrays: bool) -> Limits {
+        Limits { cube_arrays, ..self }
     }
 
     /// The limits of glsl-run on this device: the device's own where wgpu reports one, OpenGL
@@ -79,7 +90,7 @@ impl Limits {
         );
         let size = i64::from(d.max_texture_dimension_2d.min(crate::MAX_SIZE));
         let attachments = i64::from(d.max_color_attachments);
-        let mut l = Limits { doubles: gpu.has_doubles(), ..Limits::gl_3_3_minimums() }
+        let mut l = Limits { doubles: gpu.has_doubles(), cube_arrays: gpu.has_cube_arrays(), ..Limits::gl_3_3_minimums() }
             .with("GL_MAX_VARYING_COMPONENTS", varyings.0, &varyings.1)
             .with("GL_MAX_VARYING_FLOATS", varyings.0, &varyings.1)
             .with("GL_MAX_VERTEX_OUTPUT_COMPONENTS", varyings.0, &varyings.1)

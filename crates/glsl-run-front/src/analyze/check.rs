@@ -16,7 +16,7 @@ use crate::diag::{Diagnostic, FileId};
 use crate::parse::{Item, Parsed, Storage};
 use crate::pp::Tok;
 use crate::source::{Span, Stage};
-use crate::types::{GlType, Member, Name, SampleKind, Scalar, StructDef, Structs};
+use crate::types::{Dim, GlType, Member, Name, SampleKind, Scalar, StructDef, Structs};
 use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
 use std::collections::BTreeMap;
 
@@ -2094,7 +2094,9 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 let gather = self.texture_gather
                     && matches!((name, s.params.len()), ("textureGather", 2) | ("textureGatherOffset", 3))
                     && matches!(s.params.first(), Some(GlType::Sampler(st)) if st.kind != SampleKind::Depth);
-                let since = if bit_cast || gather {
+                // GL_ARB_texture_cube_map_array brings the cube-array lookups to GLSL 1.30.
+                let cube_array = self.lang.cube_arrays && matches!(s.params.first(), Some(GlType::Sampler(st)) if st.dim == Dim::Cube && st.array);
+                let since = if bit_cast || gather || cube_array && s.since == 400 && name != "textureGather" {
                     130
                 } else if self.lang.doubles
                     && s.since == 400
