@@ -1030,6 +1030,21 @@ pub(crate) fn make_gathers(module: &mut Module, gathers: &[(u32, u8)]) -> Result
     Ok(())
 }
 
+/// A vertex shader's implicit-level lookups read the base level in GL (there are no
+/// derivatives outside the fragment stage), and WGSL takes only explicit levels there: every
+/// lookup naga left at an automatic level reads level 0. (`print.rs` writes most of them with
+/// an explicit level already; a compared cube-array lookup has no GLSL form that names one.)
+pub(crate) fn vertex_base_level(module: &mut Module) {
+    let functions = module.functions.iter_mut().map(|(_, f)| f).chain(module.entry_points.iter_mut().map(|ep| &mut ep.function));
+    for f in functions {
+        for (_, e) in f.expressions.iter_mut() {
+            if let Expression::ImageSample { level: level @ naga::SampleLevel::Auto, .. } = e {
+                *level = naga::SampleLevel::Zero;
+            }
+        }
+    }
+}
+
 /// The fragment stage's sample mask, in and out (`rewrite::sample_decls`): the interface
 /// variables naga's text declares at [`SAMPLE_MASK_LOCATION`] become WGSL's `sample_mask`
 /// built-in (a `u32` both ways, as they are declared). Nothing changes in a stage without them.

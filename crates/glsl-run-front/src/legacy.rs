@@ -222,6 +222,14 @@ pub(crate) fn texture_call(name: &str) -> Option<(&'static str, bool)> {
         "shadow2DProj" => ("textureProj", true),
         "shadow2DLod" => ("textureLod", true),
         "shadow2DProjLod" => ("textureProjLod", true),
+        "texture2DRect" => ("texture", false),
+        "texture2DRectGradARB" => ("textureGrad", false),
+        "texture2DRectProjGradARB" => ("textureProjGrad", false),
+        "shadow2DRectGradARB" => ("textureGrad", true),
+        "shadow2DRectProjGradARB" => ("textureProjGrad", true),
+        "texture2DRectProj" => ("textureProj", false),
+        "shadow2DRect" => ("texture", true),
+        "shadow2DRectProj" => ("textureProj", true),
         _ => return None,
     })
 }

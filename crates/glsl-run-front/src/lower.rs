@@ -144,6 +144,17 @@ pub(crate) struct LookupRewrite {
 /// the user wrote it (beyond the renames of `legacy::texture_call`).
 pub(crate) fn lookup_rewrite(name: &str, arg_types: &[Option<&GlType>], stage: Stage) -> Option<LookupRewrite> {
     let Some(Some(GlType::Sampler(st))) = arg_types.first() else { return None };
+    // A rectangle texture has one level, which naga's 2D `textureSize` and `texelFetch` name.
+    if st.dim == Dim::Rect {
+        let at = match name {
+            "textureSize" => 1,
+            "texelFetch" => 2,
+            _ => 0,
+        };
+        if at > 0 {
+            return Some(LookupRewrite { name: if at == 1 { "textureSize" } else { "texelFetch" }, wrap: false, inserted: Some((at, "0")), drop_bias: false });
+        }
+    }
     let (modern, wrap) = match crate::legacy::texture_call(name) {
         Some(renamed) => renamed,
         None => (static_lookup_name(name)?, false),
@@ -191,6 +202,28 @@ pub(crate) fn layer_coordinate(name: &str, arg_types: &[Option<&GlType>]) -> Opt
         (Dim::D2, Some(Some(GlType::Vector(Scalar::Float, n @ (3 | 4))))) => Some(("layer", *n)),
         (Dim::Cube, Some(Some(GlType::Vector(Scalar::Float, 4)))) => Some(("cube_layer", 4)),
         _ => None,
+    }
+}
+
+/// The arguments of a lookup on a rectangle texture that are in texels (the coordinate, and
+/// a gradient lookup's gradients): naga is given them divided by the texture's size
+/// (`glsl_run_rect`), as a 2D texture is addressed. `None` for other calls.
+pub(crate) fn rect_coordinates(name: &str, arg_types: &[Option<&GlType>]) -> Option<&'static [usize]> {
+    let Some(Some(GlType::Sampler(st))) = arg_types.first() else { return None };
+    if st.dim != Dim::Rect {
+        return None;
+    }
+    match name {
+        "textureSize" | "texelFetch" | "texelFetchOffset" => None,
+        "textureGrad"
+        | "textureGradOffset"
+        | "textureProjGrad"
+        | "textureProjGradOffset"
+        | "texture2DRectGradARB"
+        | "texture2DRectProjGradARB"
+        | "shadow2DRectGradARB"
+        | "shadow2DRectProjGradARB" => Some(&[1, 2, 3]),
+        _ => Some(&[1]),
     }
 }
 
@@ -820,6 +853,11 @@ impl<'a> Planner<'_, 'a> {
                         if let Some((builtin, n)) = layer_coordinate(name, &tys) {
                             needs = true;
                             self.helper(Helper { builtin, ty: GlType::Vector(Scalar::Float, n), ty2: None });
+                        }
+                        for &k in rect_coordinates(name, &tys).unwrap_or(&[]) {
+                            needs = true;
+                            let ty = tys.get(k).copied().flatten().cloned().unwrap_or(GlType::Vector(Scalar::Float, 2));
+                            self.helper(Helper { builtin: "rect", ty, ty2: None });
                         }
                         if rewritten_builtin(name, &tys) {
                             needs = true;

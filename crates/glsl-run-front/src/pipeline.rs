@@ -436,6 +436,8 @@ fn naga_half(
         }
         if s.stage == Stage::Fragment {
             ir::sample_mask_builtins(&mut module);
+        } else {
+            ir::vertex_base_level(&mut module);
         }
         timings.fixup += t.elapsed();
         let t = Instant::now();

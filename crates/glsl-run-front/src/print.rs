@@ -72,6 +72,9 @@ pub(crate) struct Printer<'s, 'a, 'p, 'd> {
     /// Coordinates of array lookups, written through the helper that rounds their layer
     /// (`lower::layer_coordinate`).
     layer_args: HashMap<ExprId, &'static str>,
+    /// Texel coordinates of rectangle-texture lookups, with the sampler argument whose size
+    /// divides them (`lower::rect_coordinates`).
+    rect_args: HashMap<ExprId, ExprId>,
     /// Hoisted expressions and the temporaries holding them (`""` for a `void` one).
     hoisted: HashMap<ExprId, String>,
     /// `out` arguments written through a copy, and the copy.
@@ -90,6 +93,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             diags,
             sampler_params: HashMap::default(),
             layer_args: HashMap::default(),
+            rect_args: HashMap::default(),
             hoisted: HashMap::default(),
             arg_temps: HashMap::default(),
             temps: 0,
@@ -220,6 +224,11 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             "layer" if n == 4 => "vec4 glsl_run_layer ( vec4 p ) { return vec4 ( p . xy , floor ( p . z + 0.5 ) , p . w ) ; }".to_string(),
             "layer" => "vec3 glsl_run_layer ( vec3 p ) { return vec3 ( p . xy , floor ( p . z + 0.5 ) ) ; }".to_string(),
             "cube_layer" => "vec4 glsl_run_cube_layer ( vec4 p ) { return vec4 ( p . xyz , floor ( p . w + 0.5 ) ) ; }".to_string(),
+            "rect" => match n {
+                3 => "vec3 glsl_run_rect ( vec3 p , vec2 size ) { return vec3 ( p . xy / size , p . z ) ; }".to_string(),
+                4 => "vec4 glsl_run_rect ( vec4 p , vec2 size ) { return vec4 ( p . xy / size , p . zw ) ; }".to_string(),
+                _ => "vec2 glsl_run_rect ( vec2 p , vec2 size ) { return p / size ; }".to_string(),
+            },
             "frexp" => {
                 let it = if n == 1 { "int".to_string() } else { format!("ivec{n}") };
                 if n == 1 {
@@ -1700,6 +1709,11 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                         if let Some((builtin, _)) = lower::layer_coordinate(name, &tys) {
                             self.layer_args.insert(args_l[1], if builtin == "cube_layer" { "glsl_run_cube_layer" } else { "glsl_run_layer" });
                         }
+                        for &k in lower::rect_coordinates(name, &tys).unwrap_or(&[]) {
+                            if let Some(&a) = args_l.get(k) {
+                                self.rect_args.insert(a, args_l[0]);
+                            }
+                        }
                         if lower::rewritten_builtin(name, &tys) {
                             self.rewritten_builtin(e, name, &args_l, span);
                             return;
@@ -1850,6 +1864,11 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 self.out.t(helper, span);
                 self.out.t("(", span);
             }
+            let rect = if self.rect_args.is_empty() { None } else { self.rect_args.get(&a).copied() };
+            if rect.is_some() {
+                self.out.t("glsl_run_rect", span);
+                self.out.t("(", span);
+            }
             if let Some(t) = self.arg_temps.get(&a) {
                 let t = t.clone();
                 self.out.t(&t, self.ast().expr(a).span);
@@ -1860,6 +1879,11 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 self.range_in_call(ex.toks.0 as usize..ex.toks.1 as usize, Some(frame));
             } else {
                 self.expr_top(a);
+            }
+            if let Some(sampler) = rect {
+                self.out.ts(", vec2 ( textureSize (", span);
+                self.args(&[sampler], None, span);
+                self.out.ts(", 0 ) ) )", span);
             }
             if layer.is_some() {
                 self.out.t(")", span);
@@ -1896,6 +1920,17 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                         self.out.ts(&format!(") & uvec{n} ( 2147483647u ) , uvec{n} ( 2139095040u ) )"), span);
                     }
                 }
+            }
+            // A rectangle texture's (no level: its one level is read).
+            "texelFetchOffset" if args.len() == 3 => {
+                self.out.t("texelFetch", span);
+                self.out.t("(", span);
+                self.args(&args[..1], None, span);
+                self.out.ts(", (", span);
+                self.args(&args[1..2], None, span);
+                self.out.ts(") + (", span);
+                self.args(&args[2..3], None, span);
+                self.out.ts(") , 0 )", span);
             }
             "texelFetchOffset" if args.len() == 4 => {
                 self.out.t("texelFetch", span);
@@ -2288,7 +2323,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             // Multisampled textures are only read with texelFetch, which takes the texture.
             self.out.t(tex, span);
         } else {
-            self.out.t(&st.keyword(), span);
+            self.out.t(&st.naga_keyword(), span);
             self.out.t("(", span);
             self.out.t(tex, span);
             self.out.t(",", span);

@@ -23,6 +23,9 @@ pub enum Dim {
     D2,
     D3,
     Cube,
+    /// A rectangle texture (`sampler2DRect`): 2D, one level, addressed in texels. glsl-run
+    /// binds it as a 2D texture and divides its lookups' coordinates by its size.
+    Rect,
 }
 
 /// What a texture's texels read as.
@@ -153,6 +156,10 @@ impl GlType {
             400
         } else if rest.contains("MS") {
             150
+        } else if rest.contains("Rect") && !integer {
+            // GL_ARB_texture_rectangle, which Mesa enables in every desktop version (GLSL 1.40
+            // made it core).
+            110
         } else if rest.contains("Rect") || rest.contains("Buffer") {
             140
         } else if integer || rest.contains("Array") || rest == "CubeShadow" {
@@ -185,7 +192,7 @@ impl GlType {
             "3D" => (Dim::D3, false, false),
             "Cube" => (Dim::Cube, false, false),
             "CubeArray" => (Dim::Cube, true, false),
-            "2DRect" => return Some(Err("rectangle textures (unnormalized coordinates) have no WebGPU equivalent")),
+            "2DRect" => (Dim::Rect, false, false),
             "Buffer" => return Some(Err("buffer textures have no WebGPU equivalent")),
             "2DMSArray" => return Some(Err("multisampled array textures have no WebGPU equivalent")),
             _ => return None,
@@ -381,6 +388,7 @@ impl SamplerType {
             Dim::D2 => "2D",
             Dim::D3 => "3D",
             Dim::Cube => "Cube",
+            Dim::Rect => "2DRect",
         };
         let ms = if self.multisampled { "MS" } else { "" };
         let arr = if self.array { "Array" } else { "" };
@@ -388,9 +396,16 @@ impl SamplerType {
         format!("{prefix}sampler{dim}{ms}{arr}{shadow}")
     }
 
+    /// The combined sampler keyword naga is given: the GL keyword, with a rectangle texture's
+    /// `2DRect` written `2D` (naga has no rectangle textures; glsl-run binds a 2D texture).
+    pub fn naga_keyword(&self) -> String {
+        let k = self.keyword();
+        if self.dim == Dim::Rect { k.replace("2DRect", "2D") } else { k }
+    }
+
     /// naga's separate texture type keyword (`texture2D`, `itexture3D`).
     pub fn texture_keyword(&self) -> String {
-        self.keyword().replacen("sampler", "texture", 1).replace("Shadow", "")
+        self.naga_keyword().replacen("sampler", "texture", 1).replace("Shadow", "")
     }
 
     /// naga's sampler type keyword.
@@ -401,8 +416,8 @@ impl SamplerType {
     pub fn dimension_name(&self) -> &'static str {
         match (self.dim, self.array) {
             (Dim::D1, _) => "1d",
-            (Dim::D2, false) => "2d",
-            (Dim::D2, true) => "2d-array",
+            (Dim::D2 | Dim::Rect, false) => "2d",
+            (Dim::D2 | Dim::Rect, true) => "2d-array",
             (Dim::D3, _) => "3d",
             (Dim::Cube, false) => "cube",
             (Dim::Cube, true) => "cube-array",
@@ -662,7 +677,12 @@ mod tests {
         let s = GlType::sampler_from_keyword("sampler2DShadow");
         assert!(matches!(s, Some(Ok(SamplerType { kind: SampleKind::Depth, dim: Dim::D2, .. }))));
         assert_eq!(GlType::sampler_from_keyword("usampler3D").and_then(Result::ok).map(|s| s.texture_keyword()).as_deref(), Some("utexture3D"));
-        assert!(matches!(GlType::sampler_from_keyword("sampler2DRect"), Some(Err(_))));
+        let rect = GlType::sampler_from_keyword("sampler2DRectShadow").and_then(Result::ok);
+        assert_eq!(
+            rect.map(|s| (s.keyword(), s.naga_keyword(), s.texture_keyword())),
+            Some(("sampler2DRectShadow".into(), "sampler2DShadow".into(), "texture2D".into()))
+        );
+        assert!(matches!(GlType::sampler_from_keyword("samplerBuffer"), Some(Err(_))));
     }
 
     #[test]

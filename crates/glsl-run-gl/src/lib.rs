@@ -527,7 +527,8 @@ impl Gl {
         let (target, faces) = match d.dim {
             TextureDim::D2 => (glow::TEXTURE_2D, 1),
             TextureDim::Cube => (glow::TEXTURE_CUBE_MAP, 6),
-            _ => return Err(GlError::Call("only 2D and cube textures are uploaded to the GL reference".into())),
+            TextureDim::Rect => (glow::TEXTURE_RECTANGLE, 1),
+            _ => return Err(GlError::Call("only 2D, rectangle and cube textures are uploaded to the GL reference".into())),
         };
         let face_bytes = (d.width as usize) * (d.height as usize) * 4;
         if d.data.len() != face_bytes * faces as usize {
@@ -543,12 +544,13 @@ impl Gl {
         unsafe {
             let t = gl.create_texture().map_err(GlError::Call)?;
             gl.bind_texture(target, Some(t));
-            let levels = if d.mipmaps { 32 - d.width.max(d.height).leading_zeros() } else { 1 };
+            // A rectangle texture has one level.
+            let levels = if d.mipmaps && target != glow::TEXTURE_RECTANGLE { 32 - d.width.max(d.height).leading_zeros() } else { 1 };
             let (mut data, mut w, mut h) = (d.data.clone(), d.width, d.height);
             for level in 0..levels {
                 let face = (w as usize) * (h as usize) * 4;
                 for f in 0..faces {
-                    let image = if faces == 1 { glow::TEXTURE_2D } else { glow::TEXTURE_CUBE_MAP_POSITIVE_X + f };
+                    let image = if faces == 1 { target } else { glow::TEXTURE_CUBE_MAP_POSITIVE_X + f };
                     gl.tex_image_2d(
                         image,
                         level as i32,
@@ -788,7 +790,15 @@ impl Gl {
             // incomplete texture, as glsl-run's do.
             for unit in 0..32 {
                 gl.active_texture(glow::TEXTURE0 + unit);
-                for target in [glow::TEXTURE_1D, glow::TEXTURE_2D, glow::TEXTURE_3D, glow::TEXTURE_CUBE_MAP, glow::TEXTURE_2D_ARRAY] {
+                for target in [
+                    glow::TEXTURE_1D,
+                    glow::TEXTURE_2D,
+                    glow::TEXTURE_3D,
+                    glow::TEXTURE_CUBE_MAP,
+                    glow::TEXTURE_2D_ARRAY,
+                    glow::TEXTURE_RECTANGLE,
+                    glow::TEXTURE_CUBE_MAP_ARRAY,
+                ] {
                     gl.bind_texture(target, None);
                 }
             }

@@ -744,12 +744,15 @@ impl Gpu {
             let bound = units.units.get(&unit).filter(|tex| {
                 let d = match tex.dim {
                     crate::TextureDim::D1 => wgpu::TextureViewDimension::D1,
-                    crate::TextureDim::D2 => wgpu::TextureViewDimension::D2,
+                    crate::TextureDim::D2 | crate::TextureDim::Rect => wgpu::TextureViewDimension::D2,
                     crate::TextureDim::D2Array => wgpu::TextureViewDimension::D2Array,
                     crate::TextureDim::D3 => wgpu::TextureViewDimension::D3,
                     crate::TextureDim::Cube => wgpu::TextureViewDimension::Cube,
                 };
-                d == want && t.sample_type == "float"
+                // A GL unit holds a texture per target: a rectangle sampler reads the unit's
+                // rectangle texture, a 2D sampler its 2D texture, never the other.
+                let rect = tex.dim == crate::TextureDim::Rect;
+                d == want && rect == t.gl_type.contains("2DRect") && t.sample_type == "float"
             });
             if t.sample_type != "float" && units.units.contains_key(&unit) {
                 return Err(GpuError::Input(format!(

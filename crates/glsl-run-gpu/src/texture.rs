@@ -139,7 +139,8 @@ impl Gpu {
             TextureDim::D3 => wgpu::TextureDimension::D3,
             _ => wgpu::TextureDimension::D2,
         };
-        let levels = if d.mipmaps && d.dim != TextureDim::D1 && d.dim != TextureDim::D3 { 32 - d.width.max(d.height).leading_zeros() } else { 1 };
+        let levels =
+            if d.mipmaps && !matches!(d.dim, TextureDim::D1 | TextureDim::D3 | TextureDim::Rect) { 32 - d.width.max(d.height).leading_zeros() } else { 1 };
         let tex = held.checked("texture", || {
             held.device().create_texture(&wgpu::TextureDescriptor {
                 label: Some("glsl-run texture"),
@@ -166,7 +167,7 @@ impl Gpu {
         }
         let vd = match d.dim {
             TextureDim::D1 => wgpu::TextureViewDimension::D1,
-            TextureDim::D2 => wgpu::TextureViewDimension::D2,
+            TextureDim::D2 | TextureDim::Rect => wgpu::TextureViewDimension::D2,
             TextureDim::D2Array => wgpu::TextureViewDimension::D2Array,
             TextureDim::D3 => wgpu::TextureViewDimension::D3,
             TextureDim::Cube => wgpu::TextureViewDimension::Cube,

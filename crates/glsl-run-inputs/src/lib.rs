@@ -165,6 +165,9 @@ pub enum TextureDim {
     D2Array,
     D3,
     Cube,
+    /// A rectangle texture (GL_TEXTURE_RECTANGLE: one level, read by `sampler2DRect` in
+    /// texel coordinates); WebGPU holds it as a 2D texture.
+    Rect,
 }
 
 /// An RGBA8 texture to upload. `data` holds `width × height × layers` texels, row 0 first: row 0

@@ -765,10 +765,16 @@ impl Runner<'_> {
     }
 
     /// `texture rgbw UNIT (W, H)` and `texture checkerboard UNIT LEVEL (W, H) (R, G, B, A)
-    /// (R, G, B, A)`, read with shader_runner's `sscanf` patterns.
+    /// (R, G, B, A)`, read with shader_runner's `sscanf` patterns; and glsl-run's own
+    /// `texture rgbw Rect UNIT (W, H)`, the same texels as a rectangle texture (shader_runner
+    /// makes rectangle textures only of depth, `texture shadowRect`).
     fn texture(&mut self, line: usize, rest: &str) -> Result<(), Stop> {
         let kind = rest.split_whitespace().next().unwrap_or_default();
-        let text = after_words(rest, 1);
+        let mut text = after_words(rest, 1);
+        let rect = kind == "rgbw" && text.split_whitespace().next() == Some("Rect");
+        if rect {
+            text = after_words(text, 1);
+        }
         let bad = |form: &str| Stop::Fail(format!("line {line}: cannot read `texture {rest}`: the command is `texture {kind} {form}`"));
         let (form, pattern, needed) = match kind {
             "rgbw" => {
@@ -855,8 +861,8 @@ impl Runner<'_> {
             }
             other => return Err(Stop::Skip(format!("line {line}: unsupported texture kind `{other}`"))),
         };
-        let desc =
-            TextureDesc { width, height, layers: 1, dim: TextureDim::D2, data, filter: glsl_run_gpu::Filter::Nearest, wrap: Wrap::ClampToEdge, mipmaps: false };
+        let dim = if rect { TextureDim::Rect } else { TextureDim::D2 };
+        let desc = TextureDesc { width, height, layers: 1, dim, data, filter: glsl_run_gpu::Filter::Nearest, wrap: Wrap::ClampToEdge, mipmaps: false };
         self.api.texture(unit, &desc).map_err(|e| Stop::Fail(format!("line {line}: {e}")))?;
         self.texture_bytes.retain(|(u, _)| *u != unit);
         self.texture_bytes.push((unit, bytes));

@@ -323,7 +323,7 @@ fn matrices(t: &mut HashMap<&'static str, Vec<Sig>>) {
 fn coord_size(s: &SamplerType) -> u8 {
     let base = match s.dim {
         Dim::D1 => 1,
-        Dim::D2 => 2,
+        Dim::D2 | Dim::Rect => 2,
         Dim::D3 | Dim::Cube => 3,
     };
     base + u8::from(s.array)
@@ -332,7 +332,7 @@ fn coord_size(s: &SamplerType) -> u8 {
 fn size_size(s: &SamplerType) -> u8 {
     let base = match s.dim {
         Dim::D1 => 1,
-        Dim::D2 | Dim::Cube => 2,
+        Dim::D2 | Dim::Cube | Dim::Rect => 2,
         Dim::D3 => 3,
     };
     base + u8::from(s.array)
@@ -343,7 +343,7 @@ fn size_size(s: &SamplerType) -> u8 {
 fn offset_size(s: &SamplerType) -> u8 {
     match s.dim {
         Dim::D1 => 1,
-        Dim::D2 => 2,
+        Dim::D2 | Dim::Rect => 2,
         Dim::D3 | Dim::Cube => 3,
     }
 }
@@ -493,7 +493,71 @@ fn textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
         }
         add(t, "textureQueryLod", vec![st.clone(), f(offset_size(&s))], f(2), 400, fs, false);
     }
+    rect_textures(t);
     legacy_textures(t);
+}
+
+/// The lookups of rectangle textures (GLSL 1.40 section 8.7; GL_ARB_texture_rectangle's
+/// `texture2DRect*` and `shadow2DRect*`): one level, so no level, bias or level query, and
+/// `textureSize` and `texelFetch` without a level.
+fn rect_textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
+    let f = |n: u8| vec_of(Scalar::Float, n);
+    let i = |n: u8| vec_of(Scalar::Int, n);
+    let v4 = GlType::Vector(Scalar::Float, 4);
+    for kind in [SampleKind::Float, SampleKind::Int, SampleKind::Uint, SampleKind::Depth] {
+        let s = SamplerType { kind, dim: Dim::Rect, array: false, multisampled: false };
+        let st = GlType::Sampler(s);
+        let shadow = kind == SampleKind::Depth;
+        // Integer rectangle samplers came with GLSL 1.40; the others with the extension.
+        let since = if matches!(kind, SampleKind::Int | SampleKind::Uint) { 140 } else { 110 };
+        let texel = match kind {
+            SampleKind::Int => GlType::Vector(Scalar::Int, 4),
+            SampleKind::Uint => GlType::Vector(Scalar::Uint, 4),
+            _ => v4.clone(),
+        };
+        let result = if shadow { GlType::FLOAT } else { texel.clone() };
+        let p = if shadow { f(3) } else { f(2) };
+        // GLSL 1.30's lookup functions take them from 1.30 (Mesa; GLSL 1.40 has them core).
+        let modern = since.max(130);
+        add(t, "textureSize", vec![st.clone()], i(2), modern, None, false);
+        add(t, "texture", vec![st.clone(), p.clone()], result.clone(), modern, None, false);
+        add(t, "textureOffset", vec![st.clone(), p.clone(), i(2)], result.clone(), modern, None, false);
+        add(t, "textureGrad", vec![st.clone(), p.clone(), f(2), f(2)], result.clone(), modern, None, false);
+        add(t, "textureGradOffset", vec![st.clone(), p.clone(), f(2), f(2), i(2)], result.clone(), modern, None, false);
+        let projs = if shadow { vec![f(4)] } else { vec![f(3), f(4)] };
+        for pp in projs {
+            add(t, "textureProj", vec![st.clone(), pp.clone()], result.clone(), modern, None, false);
+            add(t, "textureProjOffset", vec![st.clone(), pp.clone(), i(2)], result.clone(), modern, None, false);
+            add(t, "textureProjGrad", vec![st.clone(), pp.clone(), f(2), f(2)], result.clone(), modern, None, false);
+            add(t, "textureProjGradOffset", vec![st.clone(), pp.clone(), f(2), f(2), i(2)], result.clone(), modern, None, false);
+            // GL_ARB_shader_texture_lod's gradient forms (`check.rs` asks for the extension).
+            if kind == SampleKind::Float {
+                add(t, "texture2DRectProj", vec![st.clone(), pp.clone()], v4.clone(), 110, None, false);
+                add(t, "texture2DRectProjGradARB", vec![st.clone(), pp.clone(), f(2), f(2)], v4.clone(), 110, None, false);
+            }
+            if shadow {
+                add(t, "shadow2DRectProj", vec![st.clone(), pp.clone()], v4.clone(), 110, None, false);
+                add(t, "shadow2DRectProjGradARB", vec![st.clone(), pp.clone(), f(2), f(2)], v4.clone(), 110, None, false);
+            }
+        }
+        if shadow {
+            add(t, "shadow2DRect", vec![st.clone(), f(3)], v4.clone(), 110, None, false);
+            add(t, "shadow2DRectGradARB", vec![st.clone(), f(3), f(2), f(2)], v4.clone(), 110, None, false);
+            add(t, "textureGather", vec![st.clone(), f(2), GlType::FLOAT], v4.clone(), 400, None, false);
+            add(t, "textureGatherOffset", vec![st.clone(), f(2), GlType::FLOAT, i(2)], v4.clone(), 400, None, false);
+        } else {
+            add(t, "texelFetch", vec![st.clone(), i(2)], texel.clone(), modern, None, false);
+            add(t, "texelFetchOffset", vec![st.clone(), i(2), i(2)], texel.clone(), modern, None, false);
+            add(t, "textureGather", vec![st.clone(), f(2)], texel.clone(), 400, None, false);
+            add(t, "textureGather", vec![st.clone(), f(2), GlType::INT], texel.clone(), 400, None, false);
+            add(t, "textureGatherOffset", vec![st.clone(), f(2), i(2)], texel.clone(), 400, None, false);
+            add(t, "textureGatherOffset", vec![st.clone(), f(2), i(2), GlType::INT], texel.clone(), 400, None, false);
+        }
+        if kind == SampleKind::Float {
+            add(t, "texture2DRect", vec![st.clone(), f(2)], v4.clone(), 110, None, false);
+            add(t, "texture2DRectGradARB", vec![st.clone(), f(2), f(2), f(2)], v4.clone(), 110, None, false);
+        }
+    }
 }
 
 /// The GLSL 1.10–1.20 texture functions (compatibility only from 1.40 on).
