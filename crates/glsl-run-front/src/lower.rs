@@ -36,7 +36,7 @@ use crate::ast::{Ast, BinOp, Callee, Cond, ExprId, ExprKind, StmtId, StmtKind, U
 use crate::nonfinite::{FoundSite, MAX_SITES, site_kind};
 use crate::parse::{Item, Storage};
 use crate::source::Stage;
-use crate::types::{Dim, GlType, Name, SampleKind, Scalar};
+use crate::types::{Dim, GlType, Name, SampleKind, SamplerType, Scalar};
 use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
 
 /// Expression flags.
@@ -138,6 +138,9 @@ pub(crate) struct LookupRewrite {
     /// texture glsl-run binds, so a bias cannot change the level read; WGSL has no biased 1D
     /// or depth lookup.
     pub drop_bias: bool,
+    /// Written after the call: the components of `textureSize` of the 2D texture that stands
+    /// for a 1D array or 1D shadow texture (` . xz`, ` . x`).
+    pub suffix: &'static str,
 }
 
 /// How the built-in lookup `name` with these argument types is written for naga, when not as
@@ -152,8 +155,18 @@ pub(crate) fn lookup_rewrite(name: &str, arg_types: &[Option<&GlType>], stage: S
             _ => 0,
         };
         if at > 0 {
-            return Some(LookupRewrite { name: if at == 1 { "textureSize" } else { "texelFetch" }, wrap: false, inserted: Some((at, "0")), drop_bias: false });
+            let name = if at == 1 { "textureSize" } else { "texelFetch" };
+            return Some(LookupRewrite { name, wrap: false, inserted: Some((at, "0")), drop_bias: false, suffix: "" });
         }
+    }
+    // naga's 2D array shadow lookups have no level; every depth texture glsl-run binds has
+    // one, read with zero gradients.
+    if one_d_as_2d(st) && st.array && st.kind == SampleKind::Depth && name == "textureLod" {
+        return Some(LookupRewrite { name: "textureGrad", wrap: false, inserted: Some((2, "vec2 ( 0.0 ) , vec2 ( 0.0 )")), drop_bias: true, suffix: "" });
+    }
+    if one_d_as_2d(st) && name == "textureSize" {
+        let suffix = if st.array { " . xz" } else { " . x" };
+        return Some(LookupRewrite { name: "textureSize", wrap: false, inserted: None, drop_bias: false, suffix });
     }
     let (modern, wrap) = match crate::legacy::texture_call(name) {
         Some(renamed) => renamed,
@@ -178,53 +191,98 @@ pub(crate) fn lookup_rewrite(name: &str, arg_types: &[Option<&GlType>], stage: S
             ("texture", true) => ("textureGrad", "vec2 ( 0.0 ) , vec2 ( 0.0 )"),
             _ => ("textureGradOffset", "vec2 ( 0.0 ) , vec2 ( 0.0 )"),
         };
-        return Some(LookupRewrite { name: explicit, wrap, inserted: Some((2, inserted)), drop_bias: false });
+        return Some(LookupRewrite { name: explicit, wrap, inserted: Some((2, inserted)), drop_bias: false, suffix: "" });
     }
-    (biased && (st.dim == Dim::D1 || depth)).then_some(LookupRewrite { name: modern, wrap, inserted: None, drop_bias: true })
+    (biased && (st.dim == Dim::D1 || depth)).then_some(LookupRewrite { name: modern, wrap, inserted: None, drop_bias: true, suffix: "" })
 }
 
-/// A lookup on an array texture: GL reads layer `floor(z + 0.5)` of a 2D array coordinate's
-/// `z` (GL 4.6 section 8.14.2) and of a cube-map array coordinate's `w`, naga's GLSL front end
-/// the layer `int(z)`, which truncates, so an interpolated `1.9999` reads layer 1. The
-/// coordinate (argument 1) goes through a helper that rounds the layer: `glsl_run_layer`
-/// (2D arrays: size 3, or 4 with a shadow reference) or `glsl_run_cube_layer` (cube arrays: 4).
-/// The result is the helper's [`Helper::builtin`] and the coordinate's size.
-pub(crate) fn layer_coordinate(name: &str, arg_types: &[Option<&GlType>]) -> Option<(&'static str, u8)> {
-    let Some(Some(GlType::Sampler(st))) = arg_types.first() else { return None };
-    let lookup = matches!(
+/// How the printer writes one argument of a texture lookup for the texture glsl-run binds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum ArgWrap {
+    /// Through the helper `glsl_run_<builtin>` made for the argument's type ([`Helper`]).
+    Helper(&'static str),
+    /// A rectangle texture's texel coordinate, divided by the size of the texture (argument 0):
+    /// `glsl_run_rect ( arg , vec2 ( textureSize ( s , 0 ) ) )`.
+    Rect,
+    /// A 1D offset or gradient as the 2D one of the 2D texture standing for a 1D array or
+    /// 1D shadow texture: `ivec2 ( arg , 0 )`, `vec2 ( arg , 0.0 )`.
+    Widened { before: &'static str, after: &'static str },
+}
+
+/// Whether a sampler is bound as a 2D texture of height 1 (a 1D array texture as a 2D array,
+/// a 1D depth texture as a 2D one): WebGPU has neither; its 1D textures have no layers and
+/// cannot be depth.
+pub(crate) fn one_d_as_2d(st: &SamplerType) -> bool {
+    st.dim == Dim::D1 && (st.array || st.kind == SampleKind::Depth)
+}
+
+/// The arguments of a built-in lookup the printer writes otherwise than the user did, and how
+/// (empty for most calls):
+/// - the layer of an array coordinate: GL reads layer `floor(z + 0.5)` of a 2D array
+///   coordinate's `z` (GL 4.6 section 8.14.2) and of a cube-map array coordinate's `w`, naga's
+///   GLSL front end the layer `int(z)`, which truncates (an interpolated `1.9999` reads layer 1):
+///   `glsl_run_layer` (size 3, or 4 with a shadow reference) and `glsl_run_cube_layer` round it;
+/// - a rectangle texture's coordinate and gradients, in texels, divided by its size;
+/// - a 1D array or 1D shadow texture's coordinate, offset and gradients, as those of the 2D
+///   texture of height 1 that stands for it (its `t` is 0.5, the one row's centre; a 1D array's
+///   layer rounded as above).
+pub(crate) fn arg_wraps(name: &str, arg_types: &[Option<&GlType>]) -> smallvec::SmallVec<[(usize, ArgWrap); 3]> {
+    let mut out = smallvec::SmallVec::new();
+    let Some(Some(GlType::Sampler(st))) = arg_types.first() else { return out };
+    if st.multisampled || name == "textureSize" || name == "textureQueryLod" {
+        return out;
+    }
+    let name = crate::legacy::texture_call(name).map_or(name, |(modern, _)| modern);
+    let grad = name.contains("Grad");
+    // Where the offset is: after the coordinate, the level or the gradients.
+    let offset_at = if !name.ends_with("Offset") {
+        None
+    } else if grad {
+        Some(4)
+    } else if name.contains("Lod") {
+        Some(3)
+    } else {
+        Some(2)
+    };
+    let coordinate = arg_types.get(1).copied().flatten();
+    if one_d_as_2d(st) {
+        if name.starts_with("texelFetch") {
+            // `texelFetchOffset` adds its offset first (`print.rs`).
+            out.push((1, ArgWrap::Helper("1d_fetch")));
+            return out;
+        }
+        out.push((1, ArgWrap::Helper(if st.array { "1d_array" } else { "1d_shadow" })));
+        if grad {
+            out.push((2, ArgWrap::Widened { before: "vec2 (", after: ", 0.0 )" }));
+            out.push((3, ArgWrap::Widened { before: "vec2 (", after: ", 0.0 )" }));
+        }
+        if let Some(k) = offset_at {
+            out.push((k, ArgWrap::Widened { before: "ivec2 (", after: ", 0 )" }));
+        }
+        return out;
+    }
+    if st.dim == Dim::Rect {
+        if !name.starts_with("texelFetch") {
+            out.push((1, ArgWrap::Rect));
+            if grad {
+                out.push((2, ArgWrap::Rect));
+                out.push((3, ArgWrap::Rect));
+            }
+        }
+        return out;
+    }
+    let layered = matches!(
         name,
         "texture" | "textureLod" | "textureOffset" | "textureLodOffset" | "textureGrad" | "textureGradOffset" | "textureGather" | "textureGatherOffset"
     );
-    if !(lookup && st.array && !st.multisampled) {
-        return None;
+    if layered && st.array {
+        match (st.dim, coordinate) {
+            (Dim::D2, Some(GlType::Vector(Scalar::Float, 3 | 4))) => out.push((1, ArgWrap::Helper("layer"))),
+            (Dim::Cube, Some(GlType::Vector(Scalar::Float, 4))) => out.push((1, ArgWrap::Helper("cube_layer"))),
+            _ => {}
+        }
     }
-    match (st.dim, arg_types.get(1)) {
-        (Dim::D2, Some(Some(GlType::Vector(Scalar::Float, n @ (3 | 4))))) => Some(("layer", *n)),
-        (Dim::Cube, Some(Some(GlType::Vector(Scalar::Float, 4)))) => Some(("cube_layer", 4)),
-        _ => None,
-    }
-}
-
-/// The arguments of a lookup on a rectangle texture that are in texels (the coordinate, and
-/// a gradient lookup's gradients): naga is given them divided by the texture's size
-/// (`glsl_run_rect`), as a 2D texture is addressed. `None` for other calls.
-pub(crate) fn rect_coordinates(name: &str, arg_types: &[Option<&GlType>]) -> Option<&'static [usize]> {
-    let Some(Some(GlType::Sampler(st))) = arg_types.first() else { return None };
-    if st.dim != Dim::Rect {
-        return None;
-    }
-    match name {
-        "textureSize" | "texelFetch" | "texelFetchOffset" => None,
-        "textureGrad"
-        | "textureGradOffset"
-        | "textureProjGrad"
-        | "textureProjGradOffset"
-        | "texture2DRectGradARB"
-        | "texture2DRectProjGradARB"
-        | "shadow2DRectGradARB"
-        | "shadow2DRectProjGradARB" => Some(&[1, 2, 3]),
-        _ => Some(&[1]),
-    }
+    out
 }
 
 fn static_lookup_name(name: &str) -> Option<&'static str> {
@@ -850,14 +908,15 @@ impl<'a> Planner<'_, 'a> {
                         let name = self.src.toks[tok as usize].text;
                         let tys: smallvec::SmallVec<[Option<&GlType>; 4]> = ast.list(args).iter().map(|&a| self.checked.ty(a)).collect();
                         needs |= lookup_rewrite(name, &tys, self.src.stage).is_some();
-                        if let Some((builtin, n)) = layer_coordinate(name, &tys) {
+                        for (k, wrap) in arg_wraps(name, &tys) {
                             needs = true;
-                            self.helper(Helper { builtin, ty: GlType::Vector(Scalar::Float, n), ty2: None });
-                        }
-                        for &k in rect_coordinates(name, &tys).unwrap_or(&[]) {
-                            needs = true;
+                            let builtin = match wrap {
+                                ArgWrap::Helper(builtin) => builtin,
+                                ArgWrap::Rect => "rect",
+                                ArgWrap::Widened { .. } => continue,
+                            };
                             let ty = tys.get(k).copied().flatten().cloned().unwrap_or(GlType::Vector(Scalar::Float, 2));
-                            self.helper(Helper { builtin: "rect", ty, ty2: None });
+                            self.helper(Helper { builtin, ty, ty2: None });
                         }
                         if rewritten_builtin(name, &tys) {
                             needs = true;

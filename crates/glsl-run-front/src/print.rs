@@ -22,7 +22,9 @@ use crate::emit::Out;
 use crate::legacy;
 use crate::lex::Kind;
 use crate::link::Plan;
-use crate::lower::{self, EFFECTS, HAS_HOIST, HOIST, Helper, LOWER_DO, LOWER_LOOP, LOWER_STEP, LOWER_SWITCH, Lowering, NEEDS, STMT_HOISTS, SWITCH_CONTINUES};
+use crate::lower::{
+    self, ArgWrap, EFFECTS, HAS_HOIST, HOIST, Helper, LOWER_DO, LOWER_LOOP, LOWER_STEP, LOWER_SWITCH, Lowering, NEEDS, STMT_HOISTS, SWITCH_CONTINUES,
+};
 use crate::nonfinite::{self, SITE_BLOCK, SITE_WORDS};
 use crate::parse::{self, Item, Storage};
 use crate::source::Span;
@@ -69,12 +71,9 @@ pub(crate) struct Printer<'s, 'a, 'p, 'd> {
     pub diags: &'d mut Vec<Diagnostic>,
     /// The sampler parameters of the function being written.
     sampler_params: HashMap<Name, SamplerType>,
-    /// Coordinates of array lookups, written through the helper that rounds their layer
-    /// (`lower::layer_coordinate`).
-    layer_args: HashMap<ExprId, &'static str>,
-    /// Texel coordinates of rectangle-texture lookups, with the sampler argument whose size
-    /// divides them (`lower::rect_coordinates`).
-    rect_args: HashMap<ExprId, ExprId>,
+    /// Arguments of texture lookups written for the texture glsl-run binds (`lower::arg_wraps`),
+    /// with the lookup's sampler argument.
+    wrapped_args: HashMap<ExprId, (ArgWrap, ExprId)>,
     /// Hoisted expressions and the temporaries holding them (`""` for a `void` one).
     hoisted: HashMap<ExprId, String>,
     /// `out` arguments written through a copy, and the copy.
@@ -92,8 +91,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             out: Out::with_capacity(src.toks.len() * 8 + 512),
             diags,
             sampler_params: HashMap::default(),
-            layer_args: HashMap::default(),
-            rect_args: HashMap::default(),
+            wrapped_args: HashMap::default(),
             hoisted: HashMap::default(),
             arg_temps: HashMap::default(),
             temps: 0,
@@ -224,6 +222,11 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             "layer" if n == 4 => "vec4 glsl_run_layer ( vec4 p ) { return vec4 ( p . xy , floor ( p . z + 0.5 ) , p . w ) ; }".to_string(),
             "layer" => "vec3 glsl_run_layer ( vec3 p ) { return vec3 ( p . xy , floor ( p . z + 0.5 ) ) ; }".to_string(),
             "cube_layer" => "vec4 glsl_run_cube_layer ( vec4 p ) { return vec4 ( p . xyz , floor ( p . w + 0.5 ) ) ; }".to_string(),
+            "1d_array" if n == 3 => "vec4 glsl_run_1d_array ( vec3 p ) { return vec4 ( p . x , 0.5 , floor ( p . y + 0.5 ) , p . z ) ; }".to_string(),
+            "1d_array" => "vec3 glsl_run_1d_array ( vec2 p ) { return vec3 ( p . x , 0.5 , floor ( p . y + 0.5 ) ) ; }".to_string(),
+            "1d_shadow" if n == 4 => "vec4 glsl_run_1d_shadow ( vec4 p ) { return vec4 ( p . x , 0.5 * p . w , p . z , p . w ) ; }".to_string(),
+            "1d_shadow" => "vec3 glsl_run_1d_shadow ( vec3 p ) { return vec3 ( p . x , 0.5 , p . z ) ; }".to_string(),
+            "1d_fetch" => "ivec3 glsl_run_1d_fetch ( ivec2 p ) { return ivec3 ( p . x , 0 , p . y ) ; }".to_string(),
             "rect" => match n {
                 3 => "vec3 glsl_run_rect ( vec3 p , vec2 size ) { return vec3 ( p . xy / size , p . z ) ; }".to_string(),
                 4 => "vec4 glsl_run_rect ( vec4 p , vec2 size ) { return vec4 ( p . xy / size , p . zw ) ; }".to_string(),
@@ -1706,12 +1709,9 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 match self.src.checked.reference(e) {
                     Ref::BuiltinCall(_) => {
                         let tys: Vec<Option<&GlType>> = args_l.iter().map(|&a| self.ty(a)).collect();
-                        if let Some((builtin, _)) = lower::layer_coordinate(name, &tys) {
-                            self.layer_args.insert(args_l[1], if builtin == "cube_layer" { "glsl_run_cube_layer" } else { "glsl_run_layer" });
-                        }
-                        for &k in lower::rect_coordinates(name, &tys).unwrap_or(&[]) {
+                        for (k, wrap) in lower::arg_wraps(name, &tys) {
                             if let Some(&a) = args_l.get(k) {
-                                self.rect_args.insert(a, args_l[0]);
+                                self.wrapped_args.insert(a, (wrap, args_l[0]));
                             }
                         }
                         if lower::rewritten_builtin(name, &tys) {
@@ -1744,6 +1744,9 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                             self.out.t(")", span);
                             if rw.wrap {
                                 self.out.ts(") , 1.0 )", span);
+                            }
+                            if !rw.suffix.is_empty() {
+                                self.out.ts(rw.suffix, span);
                             }
                             return;
                         }
@@ -1859,15 +1862,12 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 self.out.t(",", span);
             }
             let k = first + k;
-            let layer = if self.layer_args.is_empty() { None } else { self.layer_args.get(&a).copied() };
-            if let Some(helper) = layer {
-                self.out.t(helper, span);
-                self.out.t("(", span);
-            }
-            let rect = if self.rect_args.is_empty() { None } else { self.rect_args.get(&a).copied() };
-            if rect.is_some() {
-                self.out.t("glsl_run_rect", span);
-                self.out.t("(", span);
+            let wrap = if self.wrapped_args.is_empty() { None } else { self.wrapped_args.get(&a).copied() };
+            match wrap {
+                Some((ArgWrap::Helper(builtin), _)) => self.out.ts(&format!("glsl_run_{builtin} ("), span),
+                Some((ArgWrap::Rect, _)) => self.out.ts("glsl_run_rect (", span),
+                Some((ArgWrap::Widened { before, .. }, _)) => self.out.ts(before, span),
+                None => {}
             }
             if let Some(t) = self.arg_temps.get(&a) {
                 let t = t.clone();
@@ -1880,13 +1880,15 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             } else {
                 self.expr_top(a);
             }
-            if let Some(sampler) = rect {
-                self.out.ts(", vec2 ( textureSize (", span);
-                self.args(&[sampler], None, span);
-                self.out.ts(", 0 ) ) )", span);
-            }
-            if layer.is_some() {
-                self.out.t(")", span);
+            match wrap {
+                Some((ArgWrap::Helper(_), _)) => self.out.t(")", span),
+                Some((ArgWrap::Rect, sampler)) => {
+                    self.out.ts(", vec2 ( textureSize (", span);
+                    self.args(&[sampler], None, span);
+                    self.out.ts(", 0 ) ) )", span);
+                }
+                Some((ArgWrap::Widened { after, .. }, _)) => self.out.ts(after, span),
+                None => {}
             }
         }
     }
@@ -1933,10 +1935,12 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 self.out.ts(") , 0 )", span);
             }
             "texelFetchOffset" if args.len() == 4 => {
+                // A 1D array's coordinate becomes its 2D array's after the offset is added.
+                let one_d = self.wrapped_args.remove(&args[1]).is_some();
                 self.out.t("texelFetch", span);
                 self.out.t("(", span);
                 self.args(&args[..1], None, span);
-                self.out.ts(", (", span);
+                self.out.ts(if one_d { ", glsl_run_1d_fetch ( (" } else { ", (" }, span);
                 self.args(&args[1..2], None, span);
                 // An array's layer is not offset.
                 let widen = match (self.ty(args[1]), self.ty(args[3])) {
@@ -1952,7 +1956,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 if widen.is_some() {
                     self.out.ts(", 0 )", span);
                 }
-                self.out.ts(") ,", span);
+                self.out.ts(if one_d { ") ) ," } else { ") ," }, span);
                 self.args(&args[2..3], None, span);
                 self.out.t(")", span);
             }

@@ -200,12 +200,6 @@ impl GlType {
         if shadow && (kind != SampleKind::Float || ms || dim == Dim::D3) {
             return None;
         }
-        if shadow && dim == Dim::D1 {
-            return Some(Err("WebGPU has no 1D depth textures (sampler1DShadow)"));
-        }
-        if dim == Dim::D1 && array {
-            return Some(Err("WebGPU has no 1D array textures"));
-        }
         let kind = if shadow { SampleKind::Depth } else { kind };
         Some(Ok(SamplerType { kind, dim, array, multisampled: ms }))
     }
@@ -400,10 +394,19 @@ impl SamplerType {
     /// `2DRect` written `2D` (naga has no rectangle textures; glsl-run binds a 2D texture).
     pub fn naga_keyword(&self) -> String {
         let k = self.keyword();
-        if self.dim == Dim::Rect { k.replace("2DRect", "2D") } else { k }
+        // WebGPU's 1D textures have no layers and no depth: a 2D texture of height 1 stands
+        // for those (`lower::arg_wraps`).
+        if self.dim == Dim::Rect {
+            k.replace("2DRect", "2D")
+        } else if self.dim == Dim::D1 && (self.array || self.kind == SampleKind::Depth) {
+            k.replace("1D", "2D")
+        } else {
+            k
+        }
     }
 
-    /// naga's separate texture type keyword (`texture2D`, `itexture3D`).
+    /// naga's separate texture type keyword (`texture2D`, `itexture3D`), of the texture glsl-run
+    /// binds.
     pub fn texture_keyword(&self) -> String {
         self.naga_keyword().replacen("sampler", "texture", 1).replace("Shadow", "")
     }
@@ -415,7 +418,9 @@ impl SamplerType {
 
     pub fn dimension_name(&self) -> &'static str {
         match (self.dim, self.array) {
-            (Dim::D1, _) => "1d",
+            (Dim::D1, false) if self.kind != SampleKind::Depth => "1d",
+            (Dim::D1, false) => "2d",
+            (Dim::D1, true) => "2d-array",
             (Dim::D2 | Dim::Rect, false) => "2d",
             (Dim::D2 | Dim::Rect, true) => "2d-array",
             (Dim::D3, _) => "3d",

@@ -528,7 +528,8 @@ impl Gl {
             TextureDim::D2 => (glow::TEXTURE_2D, 1),
             TextureDim::Cube => (glow::TEXTURE_CUBE_MAP, 6),
             TextureDim::Rect => (glow::TEXTURE_RECTANGLE, 1),
-            _ => return Err(GlError::Call("only 2D, rectangle and cube textures are uploaded to the GL reference".into())),
+            TextureDim::D1Array | TextureDim::D2Array => return self.array_texture(d, compat),
+            _ => return Err(GlError::Call("only 2D, rectangle, cube and array textures are uploaded to the GL reference".into())),
         };
         let face_bytes = (d.width as usize) * (d.height as usize) * 4;
         if d.data.len() != face_bytes * faces as usize {
@@ -586,6 +587,63 @@ impl Gl {
             if faces == 6 {
                 gl.tex_parameter_i32(target, glow::TEXTURE_WRAP_R, wrap);
             }
+            Ok(GlTexture { texture: t, target, compat })
+        }
+    }
+
+    /// A 2D array texture (GL_TEXTURE_2D_ARRAY) or a 1D array texture (GL_TEXTURE_1D_ARRAY:
+    /// its layers are the rows of a 2D image), one level, the layers following each other in
+    /// `data`.
+    fn array_texture(&mut self, d: &TextureDesc, compat: bool) -> Result<GlTexture, GlError> {
+        let layers = d.layers.max(1);
+        let bytes = (d.width as usize) * (d.height as usize) * (layers as usize) * 4;
+        if d.data.len() != bytes || d.dim == TextureDim::D1Array && d.height != 1 {
+            return Err(GlError::Call(format!(
+                "array texture data has {} bytes; {} layer(s) of {}×{} RGBA8 need {bytes}",
+                d.data.len(),
+                layers,
+                d.width,
+                d.height
+            )));
+        }
+        let gl = self.ctx();
+        let data = glow::PixelUnpackData::Slice(Some(&d.data));
+        unsafe {
+            let t = gl.create_texture().map_err(GlError::Call)?;
+            let target = if d.dim == TextureDim::D1Array {
+                gl.bind_texture(glow::TEXTURE_1D_ARRAY, Some(t));
+                gl.tex_image_2d(glow::TEXTURE_1D_ARRAY, 0, glow::RGBA8 as i32, d.width as i32, layers as i32, 0, glow::RGBA, glow::UNSIGNED_BYTE, data);
+                glow::TEXTURE_1D_ARRAY
+            } else {
+                gl.bind_texture(glow::TEXTURE_2D_ARRAY, Some(t));
+                gl.tex_image_3d(
+                    glow::TEXTURE_2D_ARRAY,
+                    0,
+                    glow::RGBA8 as i32,
+                    d.width as i32,
+                    d.height as i32,
+                    layers as i32,
+                    0,
+                    glow::RGBA,
+                    glow::UNSIGNED_BYTE,
+                    data,
+                );
+                glow::TEXTURE_2D_ARRAY
+            };
+            gl.tex_parameter_i32(target, glow::TEXTURE_MAX_LEVEL, 0);
+            let filter = match d.filter {
+                Filter::Nearest => glow::NEAREST,
+                Filter::Linear => glow::LINEAR,
+            } as i32;
+            gl.tex_parameter_i32(target, glow::TEXTURE_MIN_FILTER, filter);
+            gl.tex_parameter_i32(target, glow::TEXTURE_MAG_FILTER, filter);
+            let wrap = match d.wrap {
+                Wrap::ClampToEdge => glow::CLAMP_TO_EDGE,
+                Wrap::Repeat => glow::REPEAT,
+                Wrap::MirroredRepeat => glow::MIRRORED_REPEAT,
+            } as i32;
+            gl.tex_parameter_i32(target, glow::TEXTURE_WRAP_S, wrap);
+            gl.tex_parameter_i32(target, glow::TEXTURE_WRAP_T, wrap);
             Ok(GlTexture { texture: t, target, compat })
         }
     }

@@ -741,19 +741,10 @@ impl Gpu {
                 )));
             }
             let want = view_dimension(&t.dimension);
-            let bound = units.units.get(&unit).filter(|tex| {
-                let d = match tex.dim {
-                    crate::TextureDim::D1 => wgpu::TextureViewDimension::D1,
-                    crate::TextureDim::D2 | crate::TextureDim::Rect => wgpu::TextureViewDimension::D2,
-                    crate::TextureDim::D2Array => wgpu::TextureViewDimension::D2Array,
-                    crate::TextureDim::D3 => wgpu::TextureViewDimension::D3,
-                    crate::TextureDim::Cube => wgpu::TextureViewDimension::Cube,
-                };
-                // A GL unit holds a texture per target: a rectangle sampler reads the unit's
-                // rectangle texture, a 2D sampler its 2D texture, never the other.
-                let rect = tex.dim == crate::TextureDim::Rect;
-                d == want && rect == t.gl_type.contains("2DRect") && t.sample_type == "float"
-            });
+            // A GL unit holds a texture per target: a sampler reads the unit's texture of its
+            // own target (a rectangle sampler the rectangle texture, a 1D array sampler the 1D
+            // array texture), never one of another.
+            let bound = units.units.get(&unit).filter(|tex| reads_target(tex.dim, &t.gl_type) && t.sample_type == "float");
             if t.sample_type != "float" && units.units.contains_key(&unit) {
                 return Err(GpuError::Input(format!(
                     "sampler `{}` ({}) needs a {} texture; glsl-run's textures are RGBA8 colour",
@@ -798,6 +789,22 @@ impl Gpu {
         })?);
         cache.bind = Some((program.id, key, bg.clone()));
         Ok(bg)
+    }
+}
+
+/// Whether a sampler of GL type `gl_type` (`sampler2D`, `isampler1DArray`, ...) reads a
+/// texture of dimension `dim`: the texture target its type names.
+fn reads_target(dim: crate::TextureDim, gl_type: &str) -> bool {
+    let Some(at) = gl_type.find("sampler") else { return false };
+    let rest = gl_type[at + "sampler".len()..].trim_end_matches("Shadow");
+    match dim {
+        crate::TextureDim::D1 => rest == "1D",
+        crate::TextureDim::D1Array => rest == "1DArray",
+        crate::TextureDim::D2 => rest == "2D",
+        crate::TextureDim::D2Array => rest == "2DArray",
+        crate::TextureDim::D3 => rest == "3D",
+        crate::TextureDim::Cube => rest == "Cube",
+        crate::TextureDim::Rect => rest == "2DRect",
     }
 }
 

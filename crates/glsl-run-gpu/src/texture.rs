@@ -127,9 +127,12 @@ impl Gpu {
         let held = self.device.hold();
         let layers = match d.dim {
             TextureDim::Cube => 6,
-            TextureDim::D2Array | TextureDim::D3 => d.layers.max(1),
+            TextureDim::D2Array | TextureDim::D1Array | TextureDim::D3 => d.layers.max(1),
             _ => 1,
         };
+        if d.dim == TextureDim::D1Array && d.height != 1 {
+            return Err(GpuError::Input(format!("a 1D array texture has height 1, not {}", d.height)));
+        }
         let expected = (d.width * d.height * layers * 4) as usize;
         if d.width == 0 || d.height == 0 || d.data.len() != expected {
             return Err(GpuError::Input(format!("texture data has {} bytes; {}×{}×{layers} RGBA8 texels need {expected}", d.data.len(), d.width, d.height)));
@@ -139,8 +142,11 @@ impl Gpu {
             TextureDim::D3 => wgpu::TextureDimension::D3,
             _ => wgpu::TextureDimension::D2,
         };
-        let levels =
-            if d.mipmaps && !matches!(d.dim, TextureDim::D1 | TextureDim::D3 | TextureDim::Rect) { 32 - d.width.max(d.height).leading_zeros() } else { 1 };
+        let levels = if d.mipmaps && !matches!(d.dim, TextureDim::D1 | TextureDim::D1Array | TextureDim::D3 | TextureDim::Rect) {
+            32 - d.width.max(d.height).leading_zeros()
+        } else {
+            1
+        };
         let tex = held.checked("texture", || {
             held.device().create_texture(&wgpu::TextureDescriptor {
                 label: Some("glsl-run texture"),
@@ -168,7 +174,7 @@ impl Gpu {
         let vd = match d.dim {
             TextureDim::D1 => wgpu::TextureViewDimension::D1,
             TextureDim::D2 | TextureDim::Rect => wgpu::TextureViewDimension::D2,
-            TextureDim::D2Array => wgpu::TextureViewDimension::D2Array,
+            TextureDim::D2Array | TextureDim::D1Array => wgpu::TextureViewDimension::D2Array,
             TextureDim::D3 => wgpu::TextureViewDimension::D3,
             TextureDim::Cube => wgpu::TextureViewDimension::Cube,
         };

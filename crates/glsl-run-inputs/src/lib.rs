@@ -165,6 +165,9 @@ pub enum TextureDim {
     D2Array,
     D3,
     Cube,
+    /// A 1D array texture (`height` 1, `layers` layers); WebGPU holds it as a 2D array texture
+    /// of height 1.
+    D1Array,
     /// A rectangle texture (GL_TEXTURE_RECTANGLE: one level, read by `sampler2DRect` in
     /// texel coordinates); WebGPU holds it as a 2D texture.
     Rect,

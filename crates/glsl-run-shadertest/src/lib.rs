@@ -37,6 +37,10 @@ pub const MAX_SIZE: u32 = 8192;
 /// file cannot make the runner build an index list of any size.
 const MAX_ATTRIBUTELESS_VERTICES: usize = 1 << 20;
 
+/// The most layers of an array texture the runner makes: WebGPU's default
+/// `max_texture_array_layers`.
+const MAX_LAYERS: u32 = 256;
+
 /// Texture units a `texture` command may name, 0..31 (as scenes and the OpenGL path use).
 const TEXTURE_UNITS: u32 = 32;
 
@@ -778,8 +782,11 @@ impl Runner<'_> {
         let bad = |form: &str| Stop::Fail(format!("line {line}: cannot read `texture {rest}`: the command is `texture {kind} {form}`"));
         let (form, pattern, needed) = match kind {
             "rgbw" => {
-                if let Some(dim) = text.split_whitespace().next().filter(|w| matches!(*w, "1D" | "3D" | "1DArray" | "2DArray")) {
-                    return Err(Stop::Skip(format!("line {line}: `texture rgbw {dim}`: the runner makes 2D textures only")));
+                if let Some(dim) = text.split_whitespace().next().filter(|w| matches!(*w, "1DArray" | "2DArray")) {
+                    return self.array_texture(line, dim, after_words(text, 1));
+                }
+                if let Some(dim) = text.split_whitespace().next().filter(|w| matches!(*w, "1D" | "3D")) {
+                    return Err(Stop::Skip(format!("line {line}: `texture rgbw {dim}`: the runner makes 2D, rectangle and array textures only")));
                 }
                 ("UNIT (WIDTH, HEIGHT)", "%d ( %d , %d ) %31s", 3)
             }
@@ -863,6 +870,49 @@ impl Runner<'_> {
         };
         let dim = if rect { TextureDim::Rect } else { TextureDim::D2 };
         let desc = TextureDesc { width, height, layers: 1, dim, data, filter: glsl_run_gpu::Filter::Nearest, wrap: Wrap::ClampToEdge, mipmaps: false };
+        self.api.texture(unit, &desc).map_err(|e| Stop::Fail(format!("line {line}: {e}")))?;
+        self.texture_bytes.retain(|(u, _)| *u != unit);
+        self.texture_bytes.push((unit, bytes));
+        Ok(())
+    }
+
+    /// `texture rgbw 2DArray UNIT (W, H, LAYERS)` and `texture rgbw 1DArray UNIT (W, LAYERS)`:
+    /// shader_runner's `piglit_array_texture`, each layer one colour (red, green, blue, white,
+    /// red, ...), nearest filtering, clamped to the edge.
+    fn array_texture(&mut self, line: usize, dim: &str, text: &str) -> Result<(), Stop> {
+        let one_d = dim == "1DArray";
+        let (form, pattern, needed) =
+            if one_d { ("UNIT (WIDTH, LAYERS)", "%d ( %d , %d )", 3) } else { ("UNIT (WIDTH, HEIGHT, LAYERS)", "%d ( %d , %d , %d )", 4) };
+        let v = scan(text, pattern);
+        let bad = || Stop::Fail(format!("line {line}: cannot read `texture rgbw {dim} {text}`: the command is `texture rgbw {dim} {form}`"));
+        if v.len() < needed {
+            return Err(bad());
+        }
+        let mut numbers = Vec::with_capacity(needed);
+        for k in 0..needed {
+            let i = v.get(k).and_then(Scanned::int).ok_or_else(bad)?;
+            numbers.push(u32::try_from(i).map_err(|_| Stop::Fail(format!("line {line}: `texture rgbw {dim} {text}`: {i} is negative")))?);
+        }
+        let (unit, width, height, layers) = if one_d { (numbers[0], numbers[1], 1, numbers[2]) } else { (numbers[0], numbers[1], numbers[2], numbers[3]) };
+        if unit >= TEXTURE_UNITS {
+            return Err(Stop::Fail(format!("line {line}: texture unit {unit}: glsl-run's runner has units 0..{}", TEXTURE_UNITS - 1)));
+        }
+        let layer_bytes = rgba_bytes(width, height).filter(|_| (1..=MAX_LAYERS).contains(&layers)).ok_or_else(|| {
+            Stop::Fail(format!(
+                "line {line}: a {width}×{height} texture of {layers} layers: the width and height must each be 1..={MAX_SIZE}, the layers 1..={MAX_LAYERS}"
+            ))
+        })?;
+        let bytes = layer_bytes * layers as usize;
+        self.texture_budget(line, unit, bytes)?;
+        let colours: [[u8; 4]; 4] = [[255, 0, 0, 255], [0, 255, 0, 255], [0, 0, 255, 255], [255, 255, 255, 255]];
+        let mut data = Vec::with_capacity(bytes);
+        for layer in 0..layers {
+            for _ in 0..width * height {
+                data.extend_from_slice(&colours[layer as usize % 4]);
+            }
+        }
+        let dim = if one_d { TextureDim::D1Array } else { TextureDim::D2Array };
+        let desc = TextureDesc { width, height, layers, dim, data, filter: glsl_run_gpu::Filter::Nearest, wrap: Wrap::ClampToEdge, mipmaps: false };
         self.api.texture(unit, &desc).map_err(|e| Stop::Fail(format!("line {line}: {e}")))?;
         self.texture_bytes.retain(|(u, _)| *u != unit);
         self.texture_bytes.push((unit, bytes));

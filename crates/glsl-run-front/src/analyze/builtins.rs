@@ -411,7 +411,14 @@ fn textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
         // The lookup coordinate: shadow samplers append the reference, except cube arrays
         // (their reference is a separate argument).
         let cube_array_shadow = shadow && s.dim == Dim::Cube && s.array;
-        let p = if shadow && !cube_array_shadow { f(n + 1) } else { f(n) };
+        // A 1D shadow coordinate is a vec3 (its second component unused, GLSL 1.30 section 8.7).
+        let p = if shadow && s.dim == Dim::D1 && !s.array {
+            f(3)
+        } else if shadow && !cube_array_shadow {
+            f(n + 1)
+        } else {
+            f(n)
+        };
         if cube_array_shadow {
             add(t, "texture", vec![st.clone(), f(4), GlType::FLOAT], result.clone(), 400, None, false);
         } else {
