@@ -35,16 +35,20 @@ enum Value<'a> {
     Returned(u32),
     /// Whether the function at item `i` runs at all (the conditions around its calls).
     Called(u32),
-    /// Whether the statements under a condition run: the condition, and its enclosing one.
-    Control(u32),
-    /// What always counts: `discard`, stores the analysis cannot follow.
-    Effect,
     /// The value of a site of the NaN/infinity check (`nonfinite.rs`), by expression.
     Site(ExprId),
 }
 
+/// A value's dense number in the graph. The checker's locals are numbered as the checker
+/// numbers them, then comes what always counts (`discard`, the stores the analysis cannot
+/// follow: [`Graph::effect`]), and every other value gets the next free
+/// number the first time it is seen (the condition around a block of statements, which has
+/// no other name, gets a fresh one). Edges and the live set are then plain vectors: a value
+/// is hashed once, where it is named, never again per edge.
+type Id = u32;
+
 /// What an expression's value is computed from: most have a few sources.
-type Values<'s> = smallvec::SmallVec<[Value<'s>; 4]>;
+type Values = smallvec::SmallVec<[Id; 4]>;
 
 /// What the stage's outputs are.
 pub(crate) enum Outputs<'x> {
@@ -68,38 +72,54 @@ pub(crate) struct Liveness<'s> {
 /// error elsewhere), where nothing can be dropped.
 pub(crate) fn liveness<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>) -> Option<Liveness<'s>> {
     let (graph, live) = live_values(src, outputs, &[])?;
-    let written = graph.deps.keys().filter_map(|v| if let Value::Global(n) = v { Some(*n) } else { None }).collect();
-    Some(Liveness { live: live.into_iter().filter_map(|v| if let Value::Global(n) = v { Some(n) } else { None }).collect(), written })
+    let mut written: HashSet<&'s str> = HashSet::with_capacity_and_hasher(graph.globals.len(), Default::default());
+    let mut live_globals: HashSet<&'s str> = HashSet::with_capacity_and_hasher(graph.globals.len(), Default::default());
+    for &(name, id) in &graph.globals {
+        if graph.is_target[id as usize] {
+            written.insert(name);
+        }
+        if live[id as usize] {
+            live_globals.insert(name);
+        }
+    }
+    Some(Liveness { live: live_globals, written })
 }
 
 /// For each of `sites` (expressions of the stage), whether its value can reach one of the
 /// stage's outputs (every output counts); all true when the stage was not fully checked.
 pub(crate) fn reaching_sites(src: &StageSrc<'_>, sites: &[ExprId]) -> Vec<bool> {
     match live_values(src, &Outputs::All, sites) {
-        Some((_, live)) => sites.iter().map(|&e| live.contains(&Value::Site(e))).collect(),
+        // A site no edge names was never reached by the walk: it cannot be live.
+        Some((graph, live)) => sites.iter().map(|&e| graph.ids.get(&Value::Site(e)).is_some_and(|&id| live[id as usize])).collect(),
         None => vec![true; sites.len()],
     }
 }
 
-/// The dependence graph of the stage (sites as values of their own) and the values the
-/// outputs depend on.
-fn live_values<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>, sites: &[ExprId]) -> Option<(Graph<'s, 's>, HashSet<Value<'s>>)> {
+/// The dependence graph of the stage (sites as values of their own) and, by id, whether the
+/// outputs depend on each value.
+fn live_values<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>, sites: &[ExprId]) -> Option<(Graph<'s, 's>, Vec<bool>)> {
     let ast = &src.parsed.ast;
     if src.checked.refs.len() < ast.exprs.len() {
         return None;
     }
     let main = src.parsed.items.iter().position(|i| matches!(i, Item::Function { name, block: Some(_), .. } if name == "main"))? as u32;
+    let locals = src.checked.locals.len() as Id;
     let mut graph = Graph {
         src,
-        deps: HashMap::default(),
+        edges: Vec::with_capacity(ast.exprs.len()),
+        next_id: locals + 1,
+        locals,
+        ids: HashMap::default(),
+        globals: Vec::new(),
         function: main,
-        control: Value::Called(main),
-        controls: 0,
+        control: 0,
         called: vec![main],
         called_set: HashSet::default(),
         definitions: HashMap::default(),
         sites: sites.iter().copied().collect(),
+        is_target: Vec::new(),
     };
+    graph.control = graph.id(Value::Called(main));
     graph.called_set.insert(main);
     // Global initializers that are not constant run before `main`.
     for item in &src.parsed.items {
@@ -109,7 +129,8 @@ fn live_values<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>, sites: &[ExprId
             for d in decls {
                 if let Some(init) = d.init_expr {
                     let read = graph.read(init);
-                    graph.depend(Value::Global(d.name.as_str()), read);
+                    let target = graph.id(Value::Global(d.name.as_str()));
+                    graph.depend(target, read);
                 }
             }
         }
@@ -121,22 +142,37 @@ fn live_values<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>, sites: &[ExprId
         k += 1;
         if let Some(Item::Function { block: Some(body), .. }) = src.parsed.items.get(f as usize) {
             graph.function = f;
-            graph.control = Value::Called(f);
+            graph.control = graph.id(Value::Called(f));
             graph.stmt(*body);
         }
     }
-    let mut live: HashSet<Value<'s>> = HashSet::with_capacity_and_hasher(graph.deps.len() + 8, Default::default());
-    let mut work = vec![Value::Effect];
+    let mut work = vec![graph.effect()];
     for name in roots(src, outputs) {
-        work.push(Value::Global(name));
+        work.push(graph.id(Value::Global(name)));
     }
+    // The edges grouped by target (a counting sort): each value's sources side by side.
+    let count = graph.next_id as usize;
+    let mut first = vec![0u32; count + 1];
+    for &(target, _) in &graph.edges {
+        first[target as usize + 1] += 1;
+    }
+    for i in 0..count {
+        first[i + 1] += first[i];
+    }
+    let mut fill = first.clone();
+    let mut sources = vec![0 as Id; graph.edges.len()];
+    for &(target, source) in &graph.edges {
+        sources[fill[target as usize] as usize] = source;
+        fill[target as usize] += 1;
+    }
+    graph.is_target = (0..count).map(|i| first[i + 1] > first[i]).collect();
+    let mut live = vec![false; count];
     while let Some(v) = work.pop() {
-        if !live.insert(v) {
+        if std::mem::replace(&mut live[v as usize], true) {
             continue;
         }
-        if let Some(deps) = graph.deps.get(&v) {
-            work.extend(deps.iter().copied().filter(|d| !live.contains(d)));
-        }
+        let deps = &sources[first[v as usize] as usize..first[v as usize + 1] as usize];
+        work.extend(deps.iter().copied().filter(|&d| !live[d as usize]));
     }
     Some((graph, live))
 }
@@ -204,12 +240,19 @@ fn roots<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>) -> Vec<&'s str> {
 
 struct Graph<'s, 'a> {
     src: &'s StageSrc<'a>,
-    /// What each value was computed from (each write adds what it read and its control).
-    deps: HashMap<Value<'s>, Values<'s>>,
+    /// `(target, source)`: each write adds what it read and its control.
+    edges: Vec<(Id, Id)>,
+    /// The number the next new value gets.
+    next_id: Id,
+    /// How many locals the checker numbered (ids below are locals).
+    locals: Id,
+    /// The ids of the values other than locals and conditions, found once each.
+    ids: HashMap<Value<'s>, Id>,
+    /// The globals and built-ins named so far, with their ids.
+    globals: Vec<(&'s str, Id)>,
     function: u32,
     /// The condition the statements being walked run under.
-    control: Value<'s>,
-    controls: u32,
+    control: Id,
     /// Function items called so far (definitions), `main` first.
     called: Vec<u32>,
     called_set: HashSet<u32>,
@@ -217,6 +260,8 @@ struct Graph<'s, 'a> {
     definitions: HashMap<u32, u32>,
     /// Sites of the NaN/infinity check, followed as values of their own.
     sites: HashSet<ExprId>,
+    /// By id, whether some write has the value as its target (filled after the walk).
+    is_target: Vec<bool>,
 }
 
 impl<'s, 'a> Graph<'s, 'a> {
@@ -224,15 +269,45 @@ impl<'s, 'a> Graph<'s, 'a> {
         self.src.toks.get(t as usize).map_or("", |t| t.text)
     }
 
-    fn depend(&mut self, target: Value<'s>, mut read: Values<'s>) {
-        read.push(self.control);
-        self.deps.entry(target).or_default().extend(read);
+    /// The id of `discard`'s effect (and of the stores the analysis cannot follow).
+    fn effect(&self) -> Id {
+        self.locals
+    }
+
+    /// A new id, for a value no other place names.
+    fn fresh(&mut self) -> Id {
+        let id = self.next_id;
+        self.next_id += 1;
+        id
+    }
+
+    /// The id of `v`.
+    fn id(&mut self, v: Value<'s>) -> Id {
+        match v {
+            Value::Local(i) if i < self.locals => i,
+            _ => {
+                if let Some(&id) = self.ids.get(&v) {
+                    return id;
+                }
+                let id = self.fresh();
+                self.ids.insert(v, id);
+                if let Value::Global(name) = v {
+                    self.globals.push((name, id));
+                }
+                id
+            }
+        }
+    }
+
+    fn depend(&mut self, target: Id, read: Values) {
+        self.edges.reserve(read.len() + 1);
+        self.edges.extend(read.into_iter().map(|r| (target, r)));
+        self.edges.push((target, self.control));
     }
 
     /// Runs `f` under a new condition computed from `read` (and the current condition).
-    fn under(&mut self, read: Values<'s>, f: impl FnOnce(&mut Self)) {
-        let control = Value::Control(self.controls);
-        self.controls += 1;
+    fn under(&mut self, read: Values, f: impl FnOnce(&mut Self)) {
+        let control = self.fresh();
         self.depend(control, read);
         let outer = std::mem::replace(&mut self.control, control);
         f(self);
@@ -253,7 +328,8 @@ impl<'s, 'a> Graph<'s, 'a> {
                 for (k, v) in decl.vars.iter().enumerate() {
                     if let Some(init) = v.init {
                         let read = self.read(init);
-                        self.depend(Value::Local(first + k as u32), read);
+                        let target = self.id(Value::Local(first + k as u32));
+                        self.depend(target, read);
                     }
                 }
             }
@@ -303,31 +379,36 @@ impl<'s, 'a> Graph<'s, 'a> {
             StmtKind::Break | StmtKind::Continue => {
                 // Whether the rest of the loop runs depends on the conditions around it.
                 let control = self.control;
-                self.depend(Value::Called(self.function), smallvec::smallvec![control]);
+                let called = self.id(Value::Called(self.function));
+                self.depend(called, smallvec::smallvec![control]);
             }
             StmtKind::Discard => {
                 let control = self.control;
-                self.depend(Value::Effect, smallvec::smallvec![control]);
+                let effect = self.effect();
+                self.depend(effect, smallvec::smallvec![control]);
             }
             StmtKind::Return(value) => {
                 let read = value.map(|e| self.read(e)).unwrap_or_default();
-                self.depend(Value::Returned(self.function), read);
+                let returned = self.id(Value::Returned(self.function));
+                self.depend(returned, read);
                 let control = self.control;
-                self.depend(Value::Called(self.function), smallvec::smallvec![control]);
+                let called = self.id(Value::Called(self.function));
+                self.depend(called, smallvec::smallvec![control]);
             }
         }
     }
 
     /// A loop condition: an expression, or a declaration whose value is the condition.
-    fn cond(&mut self, s: StmtId, cond: Cond) -> Values<'s> {
+    fn cond(&mut self, s: StmtId, cond: Cond) -> Values {
         match cond {
             Cond::Expr(e) => self.read(e),
             Cond::Decl { init, .. } => {
                 let read = self.read(init);
                 match self.src.checked.cond_locals.get(&s) {
                     Some(&local) => {
-                        self.depend(Value::Local(local), read);
-                        smallvec::smallvec![Value::Local(local)]
+                        let local = self.id(Value::Local(local));
+                        self.depend(local, read);
+                        smallvec::smallvec![local]
                     }
                     None => read,
                 }
@@ -335,20 +416,21 @@ impl<'s, 'a> Graph<'s, 'a> {
         }
     }
 
-    fn ident(&self, e: ExprId, t: u32) -> Option<Value<'s>> {
-        match self.src.checked.reference(e) {
-            Ref::Local(i) => Some(Value::Local(i)),
-            Ref::Param(k) => Some(Value::Param(self.function, k)),
-            Ref::Global | Ref::Builtin => Some(Value::Global(self.text(t))),
-            _ => None,
-        }
+    fn ident(&mut self, e: ExprId, t: u32) -> Option<Id> {
+        let v = match self.src.checked.reference(e) {
+            Ref::Local(i) => Value::Local(i),
+            Ref::Param(k) => Value::Param(self.function, k),
+            Ref::Global | Ref::Builtin => Value::Global(self.text(t)),
+            _ => return None,
+        };
+        Some(self.id(v))
     }
 
     /// The variable an l-value stores to, and what its indices read.
-    fn place(&mut self, e: ExprId) -> (Value<'s>, Values<'s>) {
+    fn place(&mut self, e: ExprId) -> (Id, Values) {
         let kind = self.src.parsed.ast.expr(e).kind;
         match kind {
-            ExprKind::Ident(t) => (self.ident(e, t).unwrap_or(Value::Effect), Values::new()),
+            ExprKind::Ident(t) => (self.ident(e, t).unwrap_or(self.effect()), Values::new()),
             ExprKind::Index(base, index) => {
                 let (target, mut read) = self.place(base);
                 read.extend(self.read(index));
@@ -358,12 +440,12 @@ impl<'s, 'a> Graph<'s, 'a> {
             // Not an l-value the checker allowed: whatever it is, it counts.
             _ => {
                 let read = self.read(e);
-                (Value::Effect, read)
+                (self.effect(), read)
             }
         }
     }
 
-    fn store(&mut self, lhs: ExprId, mut read: Values<'s>, reads_itself: bool) -> Value<'s> {
+    fn store(&mut self, lhs: ExprId, mut read: Values, reads_itself: bool) -> Id {
         let (target, index_read) = self.place(lhs);
         read.extend(index_read);
         if reads_itself {
@@ -374,11 +456,11 @@ impl<'s, 'a> Graph<'s, 'a> {
     }
 
     /// What the value of `e` is computed from; the writes inside it are recorded.
-    fn read(&mut self, e: ExprId) -> Values<'s> {
+    fn read(&mut self, e: ExprId) -> Values {
         if self.sites.is_empty() || !self.sites.contains(&e) {
             return self.read_value(e);
         }
-        let site = Value::Site(e);
+        let site = self.id(Value::Site(e));
         if let ExprKind::Assign { lhs, rhs, .. } = self.src.parsed.ast.expr(e).kind {
             // `a /= b`: the site reads `b` and `a`, and is stored into `a`.
             let read = self.read(rhs);
@@ -391,7 +473,7 @@ impl<'s, 'a> Graph<'s, 'a> {
         smallvec::smallvec![site]
     }
 
-    fn read_value(&mut self, e: ExprId) -> Values<'s> {
+    fn read_value(&mut self, e: ExprId) -> Values {
         let ast = &self.src.parsed.ast;
         let kind = ast.expr(e).kind;
         match kind {
@@ -450,17 +532,18 @@ impl<'s, 'a> Graph<'s, 'a> {
         }
     }
 
-    fn user_call(&mut self, f: u32, args: &[ExprId]) -> Values<'s> {
-        let dirs = self.src.checked.param_dirs.get(&f).cloned().unwrap_or_default();
+    fn user_call(&mut self, f: u32, args: &[ExprId]) -> Values {
         let src = self.src;
+        let dirs: &[Dir] = src.checked.param_dirs.get(&f).map_or(&[], Vec::as_slice);
         let f = *self.definitions.entry(f).or_insert_with(|| definition(src, f));
         if self.called_set.insert(f) {
             self.called.push(f);
         }
         let control = self.control;
-        self.deps.entry(Value::Called(f)).or_default().push(control);
+        let called = self.id(Value::Called(f));
+        self.edges.push((called, control));
         for (k, &arg) in args.iter().enumerate() {
-            let param = Value::Param(f, k as u16);
+            let param = self.id(Value::Param(f, k as u16));
             match dirs.get(k).copied().unwrap_or(Dir::In) {
                 Dir::In | Dir::ConstIn => {
                     let read = self.read(arg);
@@ -476,10 +559,10 @@ impl<'s, 'a> Graph<'s, 'a> {
                 }
             }
         }
-        smallvec::smallvec![Value::Returned(f)]
+        smallvec::smallvec![self.id(Value::Returned(f))]
     }
 
-    fn builtin_call(&mut self, sig: &Sig, args: &[ExprId]) -> Values<'s> {
+    fn builtin_call(&mut self, sig: &Sig, args: &[ExprId]) -> Values {
         let mut read = Values::new();
         for (k, &arg) in args.iter().enumerate() {
             if sig.outs & (1 << k) == 0 {
