@@ -225,6 +225,11 @@ pub(crate) fn texture_call(name: &str) -> Option<(&'static str, bool)> {
         "shadow2DProj" => ("textureProj", true),
         "shadow2DLod" => ("textureLod", true),
         "shadow2DProjLod" => ("textureProjLod", true),
+        // GL_EXT_texture_array's.
+        "texture1DArray" | "texture2DArray" => ("texture", false),
+        "texture1DArrayLod" | "texture2DArrayLod" => ("textureLod", false),
+        "shadow1DArray" | "shadow2DArray" => ("texture", true),
+        "shadow1DArrayLod" => ("textureLod", true),
         "texture2DRect" => ("texture", false),
         "texture2DRectGradARB" => ("textureGrad", false),
         "texture2DRectProjGradARB" => ("textureProjGrad", false),

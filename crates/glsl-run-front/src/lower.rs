@@ -161,8 +161,9 @@ pub(crate) fn lookup_rewrite(name: &str, arg_types: &[Option<&GlType>], stage: S
     }
     // naga's 2D array shadow lookups have no level; every depth texture glsl-run binds has
     // one, read with zero gradients.
-    if one_d_as_2d(st) && st.array && st.kind == SampleKind::Depth && name == "textureLod" {
-        return Some(LookupRewrite { name: "textureGrad", wrap: false, inserted: Some((2, "vec2 ( 0.0 ) , vec2 ( 0.0 )")), drop_bias: true, suffix: "" });
+    let (modern_name, legacy_wrap): (&str, bool) = crate::legacy::texture_call(name).map_or((name, false), |(m, w)| (m, w));
+    if one_d_as_2d(st) && st.array && st.kind == SampleKind::Depth && modern_name == "textureLod" {
+        return Some(LookupRewrite { name: "textureGrad", wrap: legacy_wrap, inserted: Some((2, "vec2 ( 0.0 ) , vec2 ( 0.0 )")), drop_bias: true, suffix: "" });
     }
     if one_d_as_2d(st) && name == "textureSize" {
         let suffix = if st.array { " . xz" } else { " . x" };

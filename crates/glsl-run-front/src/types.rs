@@ -56,6 +56,8 @@ pub(crate) struct Lang {
     pub any_qualifier_order: bool,
     /// The cube-map array samplers (GLSL 4.00, or `GL_ARB_texture_cube_map_array` from 1.30).
     pub cube_arrays: bool,
+    /// `GL_EXT_texture_array`: the 1D and 2D array samplers before GLSL 1.30.
+    pub texture_arrays: bool,
 }
 
 impl Lang {
@@ -65,6 +67,7 @@ impl Lang {
             doubles: version >= 400 || extensions.contains(&"GL_ARB_gpu_shader_fp64"),
             any_qualifier_order: version >= 420 || extensions.contains(&"GL_ARB_shading_language_420pack"),
             cube_arrays: version >= 400 || version >= 130 && extensions.contains(&"GL_ARB_texture_cube_map_array"),
+            texture_arrays: extensions.contains(&"GL_EXT_texture_array"),
         }
     }
 
@@ -129,12 +132,13 @@ impl GlType {
 
     /// Whether `k` is a type keyword in GLSL `version` (a type keyword of a later version is an
     /// identifier before it: `float mat4x2;` is a variable in GLSL 1.10, `uint` a name in 1.20).
-    /// [`GlType::is_type_keyword`] in `lang`: the double and cube-array types also where an
-    /// extension adds them.
+    /// [`GlType::is_type_keyword`] in `lang`: the double, cube-array and array sampler types
+    /// also where an extension adds them.
     pub(crate) fn is_type_keyword_in(k: &str, lang: Lang) -> bool {
         GlType::is_type_keyword(k, lang.version)
             || lang.doubles && GlType::from_keyword(k).is_some_and(|t| t.scalar() == Some(Scalar::Double))
             || lang.cube_arrays && k.contains("samplerCubeArray") && GlType::sampler_from_keyword(k).is_some()
+            || lang.texture_arrays && matches!(k, "sampler1DArray" | "sampler2DArray" | "sampler1DArrayShadow" | "sampler2DArrayShadow")
     }
 
     pub fn is_type_keyword(k: &str, version: u32) -> bool {

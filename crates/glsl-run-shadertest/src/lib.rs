@@ -125,7 +125,9 @@ const MAX_GLSL: u32 = 410;
 const MAX_GL: u32 = 41;
 
 /// Extensions whose behaviour glsl-run provides.
-const EXTENSIONS: [&str; 6] = [
+const EXTENSIONS: [&str; 8] = [
+    "GL_ARB_texture_rectangle",
+    "GL_EXT_texture_array",
     "GL_ARB_explicit_attrib_location",
     "GL_ARB_separate_shader_objects",
     "GL_ARB_uniform_buffer_object",

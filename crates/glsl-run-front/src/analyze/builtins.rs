@@ -501,7 +501,33 @@ fn textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
         add(t, "textureQueryLod", vec![st.clone(), f(offset_size(&s))], f(2), 400, fs, false);
     }
     rect_textures(t);
+    array_extension_textures(t);
     legacy_textures(t);
+}
+
+/// GL_EXT_texture_array's lookups (`check.rs` asks for the extension): each returns a `vec4`
+/// (a compared lookup's result in every component but the last, 1); the bias forms in the
+/// fragment stage (`shadow2DArray` too, which has no level form), the level forms in the
+/// vertex stage (as GLSL 1.10's `*Lod`).
+fn array_extension_textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
+    let f = |n: u8| vec_of(Scalar::Float, n);
+    let v4 = GlType::Vector(Scalar::Float, 4);
+    let array = |dim: Dim, kind: SampleKind| GlType::Sampler(SamplerType { kind, dim, array: true, multisampled: false });
+    let fs = Some(Stage::Fragment);
+    let vs = Some(Stage::Vertex);
+    let families: [(&'static str, &'static str, Dim, SampleKind, u8); 3] = [
+        ("texture1DArray", "texture1DArrayLod", Dim::D1, SampleKind::Float, 2),
+        ("texture2DArray", "texture2DArrayLod", Dim::D2, SampleKind::Float, 3),
+        ("shadow1DArray", "shadow1DArrayLod", Dim::D1, SampleKind::Depth, 3),
+    ];
+    for (name, lod, dim, kind, n) in families {
+        let s = array(dim, kind);
+        add(t, name, vec![s.clone(), f(n)], v4.clone(), 110, None, false);
+        add(t, name, vec![s.clone(), f(n), GlType::FLOAT], v4.clone(), 110, fs, false);
+        add(t, lod, vec![s.clone(), f(n), GlType::FLOAT], v4.clone(), 110, vs, false);
+    }
+    add(t, "shadow2DArray", vec![array(Dim::D2, SampleKind::Depth), f(4)], v4.clone(), 110, None, false);
+    add(t, "shadow2DArray", vec![array(Dim::D2, SampleKind::Depth), f(4), GlType::FLOAT], v4, 110, fs, false);
 }
 
 /// The lookups of rectangle textures (GLSL 1.40 section 8.7; GL_ARB_texture_rectangle's
