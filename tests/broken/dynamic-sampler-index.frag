@@ -1,5 +1,5 @@
 #version 330 core
-// expect-error: 8:31 constant
+// expect-error: 8:32 constant
 uniform sampler2D layers[3];
 uniform int layer;
 in vec2 uv;

@@ -74,6 +74,9 @@ pub(crate) struct Printer<'s, 'a, 'p, 'd> {
     /// Arguments of texture lookups written for the texture glsl-run binds (`lower::arg_wraps`),
     /// with the lookup's sampler argument.
     wrapped_args: HashMap<ExprId, (ArgWrap, ExprId)>,
+    /// While a lookup on a sampler array element chosen at run time is written for one element
+    /// (`Checked::sampler_picks`): the `s[i]` expression and the element written for it.
+    picked: Option<(ExprId, u32)>,
     /// Hoisted expressions and the temporaries holding them (`""` for a `void` one).
     hoisted: HashMap<ExprId, String>,
     /// `out` arguments written through a copy, and the copy.
@@ -92,6 +95,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             diags,
             sampler_params: HashMap::default(),
             wrapped_args: HashMap::default(),
+            picked: None,
             hoisted: HashMap::default(),
             arg_temps: HashMap::default(),
             temps: 0,
@@ -227,6 +231,18 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             "1d_shadow" if n == 4 => "vec4 glsl_run_1d_shadow ( vec4 p ) { return vec4 ( p . x , 0.5 * p . w , p . z , p . w ) ; }".to_string(),
             "1d_shadow" => "vec3 glsl_run_1d_shadow ( vec3 p ) { return vec3 ( p . x , 0.5 , p . z ) ; }".to_string(),
             "1d_fetch" => "ivec3 glsl_run_1d_fetch ( ivec2 p ) { return ivec3 ( p . x , 0 , p . y ) ; }".to_string(),
+            "pick" => {
+                let count = match &h.ty2 {
+                    Some(GlType::Array(_, count)) => *count,
+                    _ => 1,
+                };
+                let params: Vec<String> = (0..count).map(|k| format!(", {t} v{k}")).collect();
+                let mut body = "v0".to_string();
+                for k in (1..count).rev() {
+                    body = format!("i == {k} ? v{k} : ( {body} )");
+                }
+                format!("{t} glsl_run_pick ( int i {} ) {{ return {body} ; }}", params.join(" "))
+            }
             "rect" => match n {
                 3 => "vec3 glsl_run_rect ( vec3 p , vec2 size ) { return vec3 ( p . xy / size , p . z ) ; }".to_string(),
                 4 => "vec4 glsl_run_rect ( vec4 p , vec2 size ) { return vec4 ( p . xy / size , p . zw ) ; }".to_string(),
@@ -1708,6 +1724,12 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 let name_span = self.src.toks[tok as usize].span;
                 match self.src.checked.reference(e) {
                     Ref::BuiltinCall(_) => {
+                        if let Some(&n) = args_l.first().and_then(|a| self.src.checked.sampler_picks.get(a))
+                            && self.picked.is_none_or(|(p, _)| p != args_l[0])
+                        {
+                            self.sampler_pick(e, &args_l, n, span);
+                            return;
+                        }
                         let tys: Vec<Option<&GlType>> = args_l.iter().map(|&a| self.ty(a)).collect();
                         for (k, wrap) in lower::arg_wraps(name, &tys) {
                             if let Some(&a) = args_l.get(k) {
@@ -1802,6 +1824,33 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 self.out.t(")", span);
             }
         }
+    }
+
+    /// A lookup on `s[i]`, an element of a sampler array chosen at run time
+    /// (`Checked::sampler_picks`): the lookup on each element, all made where the user's is (so
+    /// that implicit levels have their derivatives), and the one `i` names kept by
+    /// `glsl_run_pick` (element 0 for an index out of range, which GL leaves undefined). The
+    /// other arguments are written once per element: they cannot have side effects.
+    fn sampler_pick(&mut self, e: ExprId, args: &[ExprId], n: u32, span: Span) {
+        let ExprKind::Index(_, index) = self.ast().expr(args[0]).kind else { return };
+        if let Some(&a) = args[1..].iter().find(|&&a| self.low.expr_has(a, EFFECTS)) {
+            let d = Diagnostic::error("this lookup's sampler is chosen at run time, and an argument has a side effect")
+                .at(self.src.file, self.ast().expr(a).span, "a side effect")
+                .note("glsl-run makes the lookup on every element of the sampler array (WebGPU binds each texture on its own), which would repeat it; compute the argument before the lookup");
+            self.diags.push(d);
+            return;
+        }
+        self.out.ts("glsl_run_pick ( int (", span);
+        self.expr_top(index);
+        self.out.t(")", span);
+        let outer = self.picked;
+        for k in 0..n {
+            self.out.t(",", span);
+            self.picked = Some((args[0], k));
+            self.call(e);
+        }
+        self.picked = outer;
+        self.out.t(")", span);
     }
 
     /// `textureGather` / `textureGatherOffset` (naga's GLSL front end has neither) as the
@@ -2391,6 +2440,8 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                             Some(consteval::Num::U(k)) => flat.push_str(&format!("_{k}")),
                             _ => dynamic = Some(span),
                         },
+                        // The element a run-time index is being written for (`sampler_pick`).
+                        Err(_) if let Some((_, k)) = self.picked => flat.push_str(&format!("_{k}")),
                         Err(_) => dynamic = Some(span),
                     }
                     ty = (**e).clone();

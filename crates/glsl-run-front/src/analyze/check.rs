@@ -114,6 +114,11 @@ pub(crate) struct Checked<'a> {
     pub block_elements: HashMap<ExprId, u32>,
     /// The value of each `case` label.
     pub case_values: HashMap<ExprId, i64>,
+    /// `s[i]` on an array of `n` samplers with an index that is not constant (GLSL 1.10 and 1.20,
+    /// and from 4.00 a dynamically uniform one, as Mesa takes them), with `n`: WebGPU binds each
+    /// texture on its own, so a lookup through it is made on every element and the one `i`
+    /// names kept (`print.rs`, `glsl_run_pick`).
+    pub sampler_picks: HashMap<ExprId, u32>,
 }
 
 /// A struct (at any depth of `ty`) with an array of samplers as a member.
@@ -1844,6 +1849,19 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             && (k < 0 || (len > 0 && k >= i64::from(len)))
         {
             self.error(self.span(index), format!("index {k} is out of bounds: `{tb}` has {len} elements"), "out of bounds");
+        }
+        if matches!(elem, GlType::Sampler(_)) && constant.is_none() && len > 0 {
+            if self.version < 130 || self.version >= 400 || self.extensions.contains(&"GL_ARB_gpu_shader5") {
+                self.out.sampler_picks.insert(e, len);
+            } else {
+                let at = self.span(index);
+                if self.reported.insert(at) {
+                    let d = Diagnostic::error("samplers can only be indexed with constant expressions in GLSL 1.30 to 3.30")
+                        .at(self.file, at, "not a constant index")
+                        .note("GLSL 4.00 (or GL_ARB_gpu_shader5) takes a dynamically uniform index; GLSL 1.10 and 1.20 any index");
+                    self.diags.push(d);
+                }
+            }
         }
         if self.is_uniform_block_array(base, &elem) {
             match constant {
