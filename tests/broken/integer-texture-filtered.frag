@@ -1,11 +1,12 @@
 #version 330 core
-// An integer texture cannot be filtered in WGSL: `texture()` on an isampler2D is refused at the
-// call (OpenGL reads it with nearest filtering); `texelFetch` is what runs.
-// expect-error: 9:16 `texture` is not supported by glsl-run
-uniform isampler2D labels;
-in vec2 uv;
+// WGSL filters no integer texture; glsl-run makes GL's nearest-texel lookup from gathers, which
+// WGSL has for 2D textures only: `texture()` on an isampler3D is refused at the call
+// (`texelFetch` is what runs).
+// expect-error: 10:16 `texture` is not supported by glsl-run
+uniform isampler3D labels;
+in vec3 uvw;
 out vec4 colour;
 void main() {
-    ivec4 id = texture(labels, uv);
+    ivec4 id = texture(labels, uvw);
     colour = vec4(id) / 255.0;
 }

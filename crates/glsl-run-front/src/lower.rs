@@ -909,6 +909,11 @@ impl<'a> Planner<'_, 'a> {
                         let name = self.src.toks[tok as usize].text;
                         let tys: smallvec::SmallVec<[Option<&GlType>; 4]> = ast.list(args).iter().map(|&a| self.checked.ty(a)).collect();
                         needs |= lookup_rewrite(name, &tys, self.src.stage).is_some();
+                        if crate::analyze::builtins::integer_nearest(name, &tys).is_some() {
+                            needs = true;
+                            let ty = self.checked.ty(e).cloned().unwrap_or(GlType::Void);
+                            self.helper(Helper { builtin: "nearest", ty, ty2: None });
+                        }
                         if let Some(&n) = ast.list(args).first().and_then(|a| self.checked.sampler_picks.get(a)) {
                             needs = true;
                             let ty = self.checked.ty(e).cloned().unwrap_or(GlType::Void);

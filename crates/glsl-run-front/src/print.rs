@@ -231,6 +231,11 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             "1d_shadow" if n == 4 => "vec4 glsl_run_1d_shadow ( vec4 p ) { return vec4 ( p . x , 0.5 * p . w , p . z , p . w ) ; }".to_string(),
             "1d_shadow" => "vec3 glsl_run_1d_shadow ( vec3 p ) { return vec3 ( p . x , 0.5 , p . z ) ; }".to_string(),
             "1d_fetch" => "ivec3 glsl_run_1d_fetch ( ivec2 p ) { return ivec3 ( p . x , 0 , p . y ) ; }".to_string(),
+            // The nearest of a gather's four texels, (u_min, v_max), (u_max, v_max), (u_max, v_min),
+            // (u_min, v_min), by the fraction `f` of the coordinate in texels less a half.
+            "nearest" => format!(
+                "{t} glsl_run_nearest ( {t} r , {t} g , {t} b , {t} a , vec2 f ) {{ int k = f . y >= 0.5 ? ( f . x >= 0.5 ? 1 : 0 ) : ( f . x >= 0.5 ? 2 : 3 ) ; return {t} ( r [ k ] , g [ k ] , b [ k ] , a [ k ] ) ; }}"
+            ),
             "pick" => {
                 let count = match &h.ty2 {
                     Some(GlType::Array(_, count)) => *count,
@@ -1736,6 +1741,10 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                                 self.wrapped_args.insert(a, (wrap, args_l[0]));
                             }
                         }
+                        if let Some(lookup) = crate::analyze::builtins::integer_nearest(name, &tys) {
+                            self.integer_nearest(&args_l, lookup, name_span, span);
+                            return;
+                        }
                         if lower::rewritten_builtin(name, &tys) {
                             self.rewritten_builtin(e, name, &args_l, span);
                             return;
@@ -1824,6 +1833,55 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 self.out.t(")", span);
             }
         }
+    }
+
+    /// A filtered lookup on an integer texture (`builtins::integer_nearest`): four gathers of
+    /// the coordinate, one per component, recorded in `Out::gathers` as `gather` records them,
+    /// and the nearest texel of the four chosen by the coordinate's fraction in texels
+    /// (`glsl_run_nearest`). A level, bias or gradients are left out (the base level is read).
+    /// The coordinate is written once per gather: it cannot have side effects.
+    fn integer_nearest(&mut self, args: &[ExprId], lookup: crate::analyze::builtins::NearestLookup, name_span: Span, span: Span) {
+        if let Some(&a) = args[1..].iter().find(|&&a| self.low.expr_has(a, EFFECTS)) {
+            let d = Diagnostic::error("this lookup on an integer texture has an argument with a side effect")
+                .at(self.src.file, self.ast().expr(a).span, "a side effect")
+                .note("glsl-run makes it from four gathers of the coordinate (WGSL filters no integer texture), which would repeat it; compute the argument before the lookup");
+            self.diags.push(d);
+            return;
+        }
+        let coordinate = |p: &mut Self| match lookup.proj {
+            Some(n) => {
+                p.out.ts("( (", span);
+                p.args(&args[1..2], None, span);
+                p.out.ts(") . xy / (", span);
+                p.args(&args[1..2], None, span);
+                p.out.ts(if n == 3 { ") . z )" } else { ") . w )" }, span);
+            }
+            None => p.args(&args[1..2], None, span),
+        };
+        self.out.ts("glsl_run_nearest (", name_span);
+        for component in 0..4u8 {
+            if component > 0 {
+                self.out.t(",", span);
+            }
+            let start = self.out.next_start();
+            self.out.gathers.push((start, component));
+            self.out.t(if lookup.offset_at.is_some() { "textureLodOffset" } else { "textureLod" }, name_span);
+            self.out.t("(", span);
+            self.args(&args[..1], None, span);
+            self.out.t(",", span);
+            coordinate(self);
+            self.out.ts(", 0.0", span);
+            if let Some(k) = lookup.offset_at.filter(|&k| k < args.len()) {
+                self.out.t(",", span);
+                self.args(&args[k..k + 1], None, span);
+            }
+            self.out.t(")", span);
+        }
+        self.out.ts(", fract ( (", span);
+        coordinate(self);
+        self.out.ts(") . xy * vec2 ( textureSize (", span);
+        self.args(&args[..1], None, span);
+        self.out.ts(", 0 ) . xy ) - 0.5 ) )", span);
     }
 
     /// A lookup on `s[i]`, an element of a sampler array chosen at run time

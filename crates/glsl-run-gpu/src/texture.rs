@@ -38,13 +38,17 @@ impl Fallbacks {
     pub fn new(held: &Held<'_>, cube_arrays: bool) -> Fallbacks {
         let (device, queue) = (held.device(), held.queue());
         let mut by_kind = Vec::new();
-        let kinds: [(&'static str, wgpu::TextureFormat, [u8; 4]); 4] = [
-            ("float", wgpu::TextureFormat::Rgba8Unorm, [0, 0, 0, 255]),
-            ("sint", wgpu::TextureFormat::Rgba8Sint, [0, 0, 0, 1]),
-            ("uint", wgpu::TextureFormat::Rgba8Uint, [0, 0, 0, 1]),
-            ("depth", wgpu::TextureFormat::Depth32Float, [0; 4]),
+        // An integer sampler reads the bits of (0.0, 0.0, 0.0, 1.0) from an incomplete texture
+        // in Mesa (GL leaves the value undefined): 1.0's bits, 0x3f800000, in the alpha.
+        let one_bits = 1.0f32.to_bits().to_le_bytes();
+        let integer_texel: Vec<u8> = [0u8; 12].into_iter().chain(one_bits).collect();
+        let kinds: [(&'static str, wgpu::TextureFormat, Vec<u8>); 4] = [
+            ("float", wgpu::TextureFormat::Rgba8Unorm, vec![0, 0, 0, 255]),
+            ("sint", wgpu::TextureFormat::Rgba32Sint, integer_texel.clone()),
+            ("uint", wgpu::TextureFormat::Rgba32Uint, integer_texel),
+            ("depth", wgpu::TextureFormat::Depth32Float, vec![0; 4]),
         ];
-        for (kind, format, texel) in kinds {
+        for (kind, format, texel) in kinds.iter().map(|(k, f, t)| (*k, *f, t)) {
             for (vd, dim, layers) in [
                 (wgpu::TextureViewDimension::D1, wgpu::TextureDimension::D1, 1),
                 (wgpu::TextureViewDimension::D2, wgpu::TextureDimension::D2, 1),
@@ -76,11 +80,11 @@ impl Fallbacks {
                     view_formats: &[],
                 });
                 if !depth {
-                    let data: Vec<u8> = texel.iter().copied().cycle().take(4 * layers as usize).collect();
+                    let data: Vec<u8> = texel.iter().copied().cycle().take(texel.len() * layers as usize).collect();
                     queue.write_texture(
                         wgpu::TexelCopyTextureInfo { texture: &t, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
                         &data,
-                        wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(4), rows_per_image: Some(1) },
+                        wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(texel.len() as u32), rows_per_image: Some(1) },
                         wgpu::Extent3d { width: 1, height: 1, depth_or_array_layers: layers },
                     );
                 }

@@ -31,6 +31,50 @@ pub(crate) struct Sig {
     pub compat: bool,
 }
 
+/// A filtered lookup on an integer texture that glsl-run makes from gathers: GL reads the
+/// nearest texel (an integer texture is complete only with nearest filtering), which is one of
+/// the four a gather of the same coordinate returns, chosen by the coordinate's fraction
+/// (`print.rs`, `glsl_run_nearest`), at the base level, with the sampler's wrapping. WGSL
+/// gathers 2D textures (arrays too, and the 2D textures standing for 1D arrays and rectangles),
+/// not 1D, 3D or cube ones. The result: the projective coordinate's size, if any, and where the
+/// offset argument is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct NearestLookup {
+    pub proj: Option<u8>,
+    pub offset_at: Option<usize>,
+}
+
+pub(crate) fn integer_nearest(name: &str, arg_types: &[Option<&GlType>]) -> Option<NearestLookup> {
+    let Some(Some(GlType::Sampler(st))) = arg_types.first() else { return None };
+    let integer = matches!(st.kind, SampleKind::Int | SampleKind::Uint) && !st.multisampled;
+    let gathered = matches!(st.dim, Dim::D2 | Dim::Rect) || st.dim == Dim::D1 && st.array;
+    if !integer || !gathered {
+        return None;
+    }
+    let base = name.strip_prefix("texture")?;
+    let (proj, rest) = match base.strip_prefix("Proj") {
+        Some(r) => (true, r),
+        None => (false, base),
+    };
+    let offset = rest.ends_with("Offset");
+    let rest = rest.strip_suffix("Offset").unwrap_or(rest);
+    let offset_at = match rest {
+        "" => offset.then_some(2),
+        "Lod" => offset.then_some(3),
+        "Grad" => offset.then_some(4),
+        _ => return None,
+    };
+    let proj = if proj {
+        match arg_types.get(1) {
+            Some(Some(GlType::Vector(_, n @ (3 | 4)))) => Some(*n),
+            _ => return None,
+        }
+    } else {
+        None
+    };
+    Some(NearestLookup { proj, offset_at })
+}
+
 /// Built-in functions by name.
 pub(crate) fn functions() -> &'static HashMap<&'static str, Vec<Sig>> {
     static TABLE: OnceLock<HashMap<&'static str, Vec<Sig>>> = OnceLock::new();

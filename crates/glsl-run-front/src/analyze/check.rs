@@ -2360,8 +2360,12 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             ("textureGatherOffsets", _) => "WGSL gathers with one offset for the four texels, not one offset each",
             ("textureQueryLod" | "textureQueryLOD", _) => "WGSL has no query of the level of detail a lookup would use",
             ("packDouble2x32" | "unpackDouble2x32", _) => "naga, which glsl-run translates through, has no 64-bit bit casts",
-            (_, Some(GlType::Sampler(st))) if matches!(st.kind, SampleKind::Int | SampleKind::Uint) && filtered_lookup(name) => {
-                "WGSL filters only float textures: read an integer texture with `texelFetch`"
+            (_, Some(GlType::Sampler(st)))
+                if matches!(st.kind, SampleKind::Int | SampleKind::Uint)
+                    && filtered_lookup(name)
+                    && builtins::integer_nearest(name, &sig.params.iter().map(Some).collect::<Vec<_>>()).is_none() =>
+            {
+                "WGSL reads integer textures only with `texelFetch` and gathers, and gathers only 2D textures: glsl-run makes the nearest-texel lookup GL makes from a gather on 2D integer textures, not on 1D, 3D or cube ones"
             }
             _ => return,
         };
