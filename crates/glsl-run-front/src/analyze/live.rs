@@ -75,7 +75,7 @@ pub(crate) fn liveness<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>) -> Opti
     let mut written: HashSet<&'s str> = HashSet::with_capacity_and_hasher(graph.globals.len(), Default::default());
     let mut live_globals: HashSet<&'s str> = HashSet::with_capacity_and_hasher(graph.globals.len(), Default::default());
     for &(name, id) in &graph.globals {
-        if graph.is_target[id as usize] {
+        if graph.is_target(id) {
             written.insert(name);
         }
         if live[id as usize] {
@@ -117,7 +117,7 @@ fn live_values<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>, sites: &[ExprId
         called_set: HashSet::default(),
         definitions: HashMap::default(),
         sites: sites.iter().copied().collect(),
-        is_target: Vec::new(),
+        first: Vec::new(),
     };
     graph.control = graph.id(Value::Called(main));
     graph.called_set.insert(main);
@@ -150,22 +150,22 @@ fn live_values<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>, sites: &[ExprId
     for name in roots(src, outputs) {
         work.push(graph.id(Value::Global(name)));
     }
-    // The edges grouped by target (a counting sort): each value's sources side by side.
+    // The edges grouped by target (a counting sort): the sources of value `v` are
+    // `sources[first[v]..first[v + 1]]`. `first[v]` counts the edges up to and including
+    // `v`'s, then each edge placed moves it back by one, to where `v`'s start.
     let count = graph.next_id as usize;
     let mut first = vec![0u32; count + 1];
     for &(target, _) in &graph.edges {
-        first[target as usize + 1] += 1;
+        first[target as usize] += 1;
     }
-    for i in 0..count {
-        first[i + 1] += first[i];
+    for i in 1..=count {
+        first[i] += first[i - 1];
     }
-    let mut fill = first.clone();
     let mut sources = vec![0 as Id; graph.edges.len()];
     for &(target, source) in &graph.edges {
-        sources[fill[target as usize] as usize] = source;
-        fill[target as usize] += 1;
+        first[target as usize] -= 1;
+        sources[first[target as usize] as usize] = source;
     }
-    graph.is_target = (0..count).map(|i| first[i + 1] > first[i]).collect();
     let mut live = vec![false; count];
     while let Some(v) = work.pop() {
         if std::mem::replace(&mut live[v as usize], true) {
@@ -174,6 +174,7 @@ fn live_values<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>, sites: &[ExprId
         let deps = &sources[first[v as usize] as usize..first[v as usize + 1] as usize];
         work.extend(deps.iter().copied().filter(|&d| !live[d as usize]));
     }
+    graph.first = first;
     Some((graph, live))
 }
 
@@ -260,13 +261,19 @@ struct Graph<'s, 'a> {
     definitions: HashMap<u32, u32>,
     /// Sites of the NaN/infinity check, followed as values of their own.
     sites: HashSet<ExprId>,
-    /// By id, whether some write has the value as its target (filled after the walk).
-    is_target: Vec<bool>,
+    /// By id, where the value's sources start in the edges grouped by target (filled after
+    /// the walk; one more entry than there are ids).
+    first: Vec<u32>,
 }
 
 impl<'s, 'a> Graph<'s, 'a> {
     fn text(&self, t: u32) -> &'s str {
         self.src.toks.get(t as usize).map_or("", |t| t.text)
+    }
+
+    /// Whether some write has value `id` as its target (after the walk).
+    fn is_target(&self, id: Id) -> bool {
+        self.first[id as usize + 1] > self.first[id as usize]
     }
 
     /// The id of `discard`'s effect (and of the stores the analysis cannot follow).
