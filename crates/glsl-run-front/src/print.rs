@@ -1917,14 +1917,68 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
     /// joins the coordinate, as `texture` on a shadow sampler takes it.
     fn gather(&mut self, name: &str, args: &[ExprId], component: u8, name_span: Span, span: Span) {
         let Some(GlType::Sampler(st)) = args.first().and_then(|&a| self.ty(a)).cloned() else { return };
-        let offset = name == "textureGatherOffset";
+        let offset_at = if st.kind == SampleKind::Depth { 3 } else { 2 };
+        match name {
+            "textureGatherOffset" => self.gather_lookup(&st, args, component, args.get(offset_at).map(|&a| GatherOffset::Argument(a)), name_span, span),
+            "textureGatherOffsets" => self.gather_offsets(&st, args, component, offset_at, name_span, span),
+            _ => self.gather_lookup(&st, args, component, None, name_span, span),
+        }
+    }
+
+    /// `textureGatherOffsets`: each texel from the gather at its own offset, the one at the
+    /// footprint's (u_min, v_min) corner (GLSL 4.00 section 8.9.3): the `w` of four gathers.
+    /// The coordinate is written once per gather: it cannot have side effects.
+    fn gather_offsets(&mut self, st: &SamplerType, args: &[ExprId], component: u8, offset_at: usize, name_span: Span, span: Span) {
+        if let Some(&a) = args[1..offset_at.min(args.len())].iter().find(|&&a| self.low.expr_has(a, EFFECTS)) {
+            let d = Diagnostic::error("this `textureGatherOffsets` has an argument with a side effect")
+                .at(self.src.file, self.ast().expr(a).span, "a side effect")
+                .note("glsl-run makes it from four gathers (WGSL gathers with one offset each), which would repeat it; compute the argument before the lookup");
+            self.diags.push(d);
+            return;
+        }
+        let values: Vec<i64> = args
+            .get(offset_at)
+            .and_then(|a| self.src.checked.offsets.get(a))
+            .map(|v| v.data.iter().filter_map(|n| if let crate::consteval::Num::I(k) = n { Some(*k) } else { None }).collect())
+            .unwrap_or_default();
+        if values.len() != 8 {
+            return;
+        }
+        let result = match st.kind {
+            SampleKind::Int => "ivec4",
+            SampleKind::Uint => "uvec4",
+            _ => "vec4",
+        };
+        self.out.ts(&format!("{result} ("), name_span);
+        for k in 0..4 {
+            if k > 0 {
+                self.out.t(",", span);
+            }
+            self.out.t("(", span);
+            let offset = format!("ivec2 ( {} , {} )", values[2 * k], values[2 * k + 1]);
+            self.gather_lookup(st, args, component, Some(GatherOffset::Text(offset)), name_span, span);
+            self.out.ts(") . w", span);
+        }
+        self.out.t(")", span);
+    }
+
+    /// One gather, written as the level-0 lookup `ir::make_gathers` makes a gather of.
+    fn gather_lookup(&mut self, st: &SamplerType, args: &[ExprId], component: u8, offset: Option<GatherOffset>, name_span: Span, span: Span) {
+        let st = *st;
+        let offset_text = |p: &mut Self, o: &GatherOffset| {
+            p.out.t(",", span);
+            match o {
+                GatherOffset::Argument(a) => p.args(&[*a], None, span),
+                GatherOffset::Text(t) => p.out.ts(t, span),
+            }
+        };
         if st.kind == SampleKind::Depth {
             // A `vec4` for naga, which types the lookup as a `float` (`ir::make_gathers` makes
             // the splat a plain read of the gathered `vec4`).
             self.out.ts("vec4 (", name_span);
             let start = self.out.next_start();
             self.out.gathers.push((start, component));
-            self.out.t(if offset { "textureOffset" } else { "texture" }, name_span);
+            self.out.t(if offset.is_some() { "textureOffset" } else { "texture" }, name_span);
             self.out.t("(", span);
             if st.dim == Dim::Cube && st.array {
                 // A cube array's reference is an argument of its own (its coordinate has 4
@@ -1937,21 +1991,19 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 self.args(&args[1..3.min(args.len())], None, span);
                 self.out.t(")", span);
             }
-            if offset && args.len() > 3 {
-                self.out.t(",", span);
-                self.args(&args[3..4], None, span);
+            if let Some(o) = &offset {
+                offset_text(self, o);
             }
             self.out.t(")", span);
         } else {
             let start = self.out.next_start();
             self.out.gathers.push((start, component));
-            self.out.t(if offset { "textureLodOffset" } else { "textureLod" }, name_span);
+            self.out.t(if offset.is_some() { "textureLodOffset" } else { "textureLod" }, name_span);
             self.out.t("(", span);
             self.args(&args[..2.min(args.len())], None, span);
             self.out.ts(", 0.0", span);
-            if offset && args.len() > 2 {
-                self.out.t(",", span);
-                self.args(&args[2..3], None, span);
+            if let Some(o) = &offset {
+                offset_text(self, o);
             }
         }
         self.out.t(")", span);
@@ -2533,6 +2585,12 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
         }
         j
     }
+}
+
+/// The offset of one gather: the user's argument, or one of `textureGatherOffsets`'s four.
+enum GatherOffset {
+    Argument(ExprId),
+    Text(String),
 }
 
 /// A double literal as naga's GLSL front end reads it: it has no 64-bit literals, but folds

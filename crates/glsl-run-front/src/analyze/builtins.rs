@@ -540,6 +540,14 @@ fn textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
                     offset.push(GlType::INT);
                     add(t, "textureGatherOffset", offset, gathered.clone(), 400, None, false);
                 }
+                // One offset per texel, a constant array of four.
+                let mut offsets = with_ref(vec![st.clone(), f(n)]);
+                offsets.push(GlType::Array(Box::new(i(2)), 4));
+                add(t, "textureGatherOffsets", offsets.clone(), gathered.clone(), 400, None, false);
+                if !shadow {
+                    offsets.push(GlType::INT);
+                    add(t, "textureGatherOffsets", offsets, gathered.clone(), 400, None, false);
+                }
             }
         }
         add(t, "textureQueryLod", vec![st.clone(), f(offset_size(&s))], f(2), 400, fs, false);
@@ -622,6 +630,7 @@ fn rect_textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
             add(t, "shadow2DRectGradARB", vec![st.clone(), f(3), f(2), f(2)], v4.clone(), 110, None, false);
             add(t, "textureGather", vec![st.clone(), f(2), GlType::FLOAT], v4.clone(), 400, None, false);
             add(t, "textureGatherOffset", vec![st.clone(), f(2), GlType::FLOAT, i(2)], v4.clone(), 400, None, false);
+            add(t, "textureGatherOffsets", vec![st.clone(), f(2), GlType::FLOAT, GlType::Array(Box::new(i(2)), 4)], v4.clone(), 400, None, false);
         } else {
             add(t, "texelFetch", vec![st.clone(), i(2)], texel.clone(), modern, None, false);
             add(t, "texelFetchOffset", vec![st.clone(), i(2), i(2)], texel.clone(), modern, None, false);
@@ -629,6 +638,8 @@ fn rect_textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
             add(t, "textureGather", vec![st.clone(), f(2), GlType::INT], texel.clone(), 400, None, false);
             add(t, "textureGatherOffset", vec![st.clone(), f(2), i(2)], texel.clone(), 400, None, false);
             add(t, "textureGatherOffset", vec![st.clone(), f(2), i(2), GlType::INT], texel.clone(), 400, None, false);
+            add(t, "textureGatherOffsets", vec![st.clone(), f(2), GlType::Array(Box::new(i(2)), 4)], texel.clone(), 400, None, false);
+            add(t, "textureGatherOffsets", vec![st.clone(), f(2), GlType::Array(Box::new(i(2)), 4), GlType::INT], texel.clone(), 400, None, false);
         }
         if kind == SampleKind::Float {
             add(t, "texture2DRect", vec![st.clone(), f(2)], v4.clone(), 110, None, false);

@@ -2257,9 +2257,9 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         self.set(e, Some(ret), r)
     }
 
-    /// `textureGather` and `textureGatherOffset` (GLSL 4.00 section
-    /// 8.9.3): the component must be a constant integral expression (0 to 3, or a warning), and the offset
-    /// a constant expression within WGSL's range (GLSL 4.00 also allows a varying one; WGSL
+    /// `textureGather`, `textureGatherOffset` and `textureGatherOffsets` (GLSL 4.00 section
+    /// 8.9.3): the component must be a constant integral expression (0 to 3, or a warning), and the
+    /// offset (each of the four offsets) a constant expression within WGSL's range (GLSL 4.00 also allows a varying one; WGSL
     /// does not). The lookup is written for naga as a level-0 one and made a gather in its
     /// module (`ir::make_gathers`).
     fn gather(&mut self, call: ExprId, name: &str, shadow: bool, args: &[ExprId]) {
@@ -2284,7 +2284,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 _ => self.error(span, format!("the component of `{name}` must be a constant integral expression"), "not a constant expression"),
             }
         }
-        if name == "textureGatherOffset"
+        if matches!(name, "textureGatherOffset" | "textureGatherOffsets")
             && let Some(&offset) = args.get(if shadow { 3 } else { 2 })
         {
             let span = self.ast.expr(offset).span;
@@ -2315,7 +2315,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
     /// values, written in their place).
     fn builtin_limits(&mut self, call: ExprId, name: &str, sig: &Sig, args: &[ExprId], tok: u32) {
         let at = self.tok_span(tok);
-        if matches!(name, "textureGather" | "textureGatherOffset")
+        if matches!(name, "textureGather" | "textureGatherOffset" | "textureGatherOffsets")
             && let Some(GlType::Sampler(st)) = sig.params.first()
         {
             self.gather(call, name, st.kind == SampleKind::Depth, args);
@@ -2357,7 +2357,6 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             ("interpolateAtCentroid" | "interpolateAtSample" | "interpolateAtOffset", _) => {
                 "WGSL interpolates a fragment input only where its declaration says (`centroid`, `sample` or the pixel centre), not at a point chosen in code"
             }
-            ("textureGatherOffsets", _) => "WGSL gathers with one offset for the four texels, not one offset each",
             ("textureQueryLod" | "textureQueryLOD", _) => "WGSL has no query of the level of detail a lookup would use",
             ("packDouble2x32" | "unpackDouble2x32", _) => "naga, which glsl-run translates through, has no 64-bit bit casts",
             (_, Some(GlType::Sampler(st)))
