@@ -61,7 +61,7 @@ pub(crate) struct Preprocessed<'a> {
 pub const SUPPORTED_VERSIONS: [u32; 8] = [110, 120, 130, 140, 150, 330, 400, 410];
 
 /// Extensions whose effect glsl-run provides (the others may be enabled but are not required).
-const KNOWN_EXTENSIONS: [&str; 14] = [
+const KNOWN_EXTENSIONS: [&str; 15] = [
     "GL_ARB_explicit_attrib_location",
     "GL_ARB_separate_shader_objects",
     "GL_ARB_shading_language_420pack",
@@ -74,6 +74,7 @@ const KNOWN_EXTENSIONS: [&str; 14] = [
     "GL_ARB_texture_cube_map_array",
     "GL_ARB_texture_rectangle",
     "GL_EXT_texture_array",
+    "GL_ARB_gpu_shader5",
     "GL_ARB_sample_shading",
     // Its depth layouts are promises a driver may use or ignore: glsl-run ignores them.
     "GL_ARB_conservative_depth",

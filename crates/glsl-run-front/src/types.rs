@@ -58,6 +58,10 @@ pub(crate) struct Lang {
     pub cube_arrays: bool,
     /// `GL_EXT_texture_array`: the 1D and 2D array samplers before GLSL 1.30.
     pub texture_arrays: bool,
+    /// `GL_ARB_gpu_shader5`: GLSL 4.00's gathers, integer functions,
+    /// `fma`, `frexp`, `ldexp`, 8-bit packing, `int` to `uint` conversions and sampler arrays
+    /// indexed at run time, in earlier versions.
+    pub gpu_shader5: bool,
 }
 
 impl Lang {
@@ -68,6 +72,8 @@ impl Lang {
             any_qualifier_order: version >= 420 || extensions.contains(&"GL_ARB_shading_language_420pack"),
             cube_arrays: version >= 400 || version >= 130 && extensions.contains(&"GL_ARB_texture_cube_map_array"),
             texture_arrays: extensions.contains(&"GL_EXT_texture_array"),
+            // The extension asks for GLSL 1.50; Mesa provides it in every version.
+            gpu_shader5: extensions.contains(&"GL_ARB_gpu_shader5"),
         }
     }
 

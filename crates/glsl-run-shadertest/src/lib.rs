@@ -125,7 +125,8 @@ const MAX_GLSL: u32 = 410;
 const MAX_GL: u32 = 41;
 
 /// Extensions whose behaviour glsl-run provides.
-const EXTENSIONS: [&str; 8] = [
+const EXTENSIONS: [&str; 9] = [
+    "GL_ARB_gpu_shader5",
     "GL_ARB_texture_rectangle",
     "GL_EXT_texture_array",
     "GL_ARB_explicit_attrib_location",

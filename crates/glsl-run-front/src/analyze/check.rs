@@ -156,6 +156,30 @@ fn state_struct(name: &str) -> Option<&'static StructDef> {
     all.iter().find(|d| d.name == name)
 }
 
+/// The GLSL 4.00 built-in functions `GL_ARB_gpu_shader5` brings to earlier versions.
+const GPU_SHADER5_FUNCTIONS: [&str; 20] = [
+    "textureGather",
+    "textureGatherOffset",
+    "textureGatherOffsets",
+    "bitfieldExtract",
+    "bitfieldInsert",
+    "bitfieldReverse",
+    "bitCount",
+    "findLSB",
+    "findMSB",
+    "uaddCarry",
+    "usubBorrow",
+    "umulExtended",
+    "imulExtended",
+    "fma",
+    "frexp",
+    "ldexp",
+    "packUnorm4x8",
+    "packSnorm4x8",
+    "unpackUnorm4x8",
+    "unpackSnorm4x8",
+];
+
 /// Lookups that sample (filter) rather than fetch a texel.
 fn filtered_lookup(name: &str) -> bool {
     name.starts_with("texture") && !matches!(name, "textureSize" | "textureQueryLevels" | "textureSamples")
@@ -1851,7 +1875,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             self.error(self.span(index), format!("index {k} is out of bounds: `{tb}` has {len} elements"), "out of bounds");
         }
         if matches!(elem, GlType::Sampler(_)) && constant.is_none() && len > 0 {
-            if self.version < 130 || self.version >= 400 || self.extensions.contains(&"GL_ARB_gpu_shader5") {
+            if self.version < 130 || self.version >= 400 || self.lang.gpu_shader5 {
                 self.out.sampler_picks.insert(e, len);
             } else {
                 let at = self.span(index);
@@ -1869,7 +1893,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                     self.out.block_elements.insert(e, k as u32);
                 }
                 Some(_) => {}
-                None if self.version < 400 && !self.extensions.contains(&"GL_ARB_gpu_shader5") => {
+                None if self.version < 400 && !self.lang.gpu_shader5 => {
                     self.error(self.span(index), "an array of uniform blocks is indexed with a constant integral expression before GLSL 4.00", "not constant")
                 }
                 None => self.error(self.span(index), "glsl-run supports only constant indices into an array of uniform blocks", "not constant"),
@@ -2116,6 +2140,8 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 let cube_array = self.lang.cube_arrays && matches!(s.params.first(), Some(GlType::Sampler(st)) if st.dim == Dim::Cube && st.array);
                 let since = if bit_cast || gather || cube_array && s.since == 400 && name != "textureGather" {
                     130
+                } else if self.lang.gpu_shader5 && s.since == 400 && GPU_SHADER5_FUNCTIONS.contains(&name) {
+                    110
                 } else if self.lang.doubles
                     && s.since == 400
                     && (s.ret.scalar() == Some(Scalar::Double) || s.params.iter().any(|p| p.scalar() == Some(Scalar::Double)))

@@ -20,7 +20,7 @@ pub(crate) fn converts(from: &GlType, to: &GlType, lang: Lang) -> bool {
     let scalar = |a: Scalar, b: Scalar| match (a, b) {
         (Scalar::Int, Scalar::Float) => true,
         (Scalar::Uint, Scalar::Float) => version >= 130,
-        (Scalar::Int, Scalar::Uint) => version >= 400,
+        (Scalar::Int, Scalar::Uint) => version >= 400 || lang.gpu_shader5,
         (Scalar::Int | Scalar::Uint | Scalar::Float, Scalar::Double) => lang.doubles,
         _ => false,
     };
