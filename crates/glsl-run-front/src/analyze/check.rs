@@ -438,7 +438,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                             }
                         }
                         let value = self.parsed.consts.get(d.name.as_str());
-                        let name: &'a str = self.intern(&d.name);
+                        let name: &'a str = self.intern(&d.name, d.span);
                         self.global_name_rules(name, &d.ty, d.span);
                         if d.ty.contains_sampler(&self.parsed.structs) && quals.storage() != Some(Storage::Uniform) {
                             self.error(
@@ -478,7 +478,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                             if self.version < 150 {
                                 self.error(i.span, format!("an instance name (`{}`) for an interface block needs GLSL 1.50", i.name), "instance name");
                             }
-                            let iname: &'a str = self.intern(&i.name);
+                            let iname: &'a str = self.intern(&i.name, i.span);
                             if self.globals.contains_key(iname) || self.functions.contains_key(iname) {
                                 self.error(i.span, format!("`{iname}` is already declared at global scope"), "an instance of the same name");
                             }
@@ -490,7 +490,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                         }
                         None => {
                             for m in members {
-                                let mname: &'a str = self.intern(&m.name);
+                                let mname: &'a str = self.intern(&m.name, m.span);
                                 // A block without an instance name puts its members in the global scope.
                                 if self.globals.contains_key(mname) {
                                     self.error(
@@ -514,7 +514,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                         }
                     }
                     self.out.param_dirs.insert(k as u32, dirs.clone());
-                    let fname: &'a str = self.intern(name);
+                    let fname: &'a str = self.intern(name, *name_span);
                     if fname.starts_with("gl_") {
                         self.error(*name_span, format!("`{fname}`: names starting with `gl_` are reserved"), "reserved name");
                     } else if self.blocks.contains_key(fname) {
@@ -809,21 +809,25 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 }
             };
             if let Some(i) = chosen {
-                let n: &'a str = self.intern(&u.name);
+                let n: &'a str = self.intern(&u.name, u.span);
                 self.subroutine_choice.insert(n, i);
             }
         }
     }
 
-    fn intern(&self, name: &str) -> &'a str {
-        self.toks.iter().find(|t| t.text == name).map_or("", |t| t.text)
+    /// The stage's own text of `name`, declared at `at`: found from the tokens at that position
+    /// (tokens are in source order), or by a scan of all tokens where a macro made the name.
+    fn intern(&self, name: &str, at: Span) -> &'a str {
+        let from = self.toks.partition_point(|t| t.span.start < at.start);
+        let near = self.toks[from..].iter().take(4).find(|t| t.text == name);
+        near.or_else(|| self.toks.iter().find(|t| t.text == name)).map_or("", |t| t.text)
     }
 
     fn function(&mut self, item: usize, params: &[crate::parse::Param], ret: &GlType, body: StmtId, dirs: &[Dir]) {
         self.params.clear();
         for (p, d) in params.iter().zip(dirs) {
-            if let Some((n, _)) = &p.name {
-                let n: &'a str = self.intern(n);
+            if let Some((n, at)) = &p.name {
+                let n: &'a str = self.intern(n, *at);
                 self.params.push((n, p.ty.clone(), *d));
             }
         }
