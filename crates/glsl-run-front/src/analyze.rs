@@ -289,7 +289,26 @@ fn pragma_rules(s: &mut StageSrc<'_>, diags: &mut Vec<Diagnostic>) {
 /// Mesa's lexer does, the first use of each is an error.
 fn reserved_words(pre: &pp::Preprocessed<'_>, file: FileId, diags: &mut Vec<Diagnostic>) {
     let mut seen: smallvec::SmallVec<[&str; 4]> = smallvec::SmallVec::new();
-    for t in pre.toks.iter().filter(|t| t.is_ident()) {
+    let precise_qualifier = pre.version.number >= 400 || pre.extensions.contains(&"GL_ARB_gpu_shader5");
+    for (k, t) in pre.toks.iter().enumerate().filter(|(_, t)| t.is_ident()) {
+        // `precise` before a type or qualifier is the qualifier (GLSL 4.00 section 4.9), a name
+        // in earlier versions.
+        if t.text == "precise"
+            && !precise_qualifier
+            && pre.toks.get(k + 1).is_some_and(|n| {
+                n.is_ident()
+                    && (crate::types::GlType::from_keyword(n.text).is_some()
+                        || matches!(
+                            n.text,
+                            "in" | "out" | "uniform" | "const" | "flat" | "smooth" | "noperspective" | "centroid" | "invariant" | "highp" | "mediump" | "lowp"
+                        ))
+            })
+        {
+            let d = Diagnostic::error("the `precise` qualifier needs GLSL 4.00 or GL_ARB_gpu_shader5")
+                .at(file, t.span, "precise")
+                .note(format!("in GLSL {} `precise` is a name", pre.version.number));
+            diags.push(d);
+        }
         if crate::lex::reserved_word(t.text, pre.version.number, &pre.extensions) && !seen.contains(&t.text) {
             seen.push(t.text);
             let d = Diagnostic::error(format!("illegal use of reserved word `{}`", t.text))

@@ -141,6 +141,8 @@ pub(crate) struct LookupRewrite {
     /// Written after the call: the components of `textureSize` of the 2D texture that stands
     /// for a 1D array or 1D shadow texture (` . xz`, ` . x`).
     pub suffix: &'static str,
+    /// The user's argument left out (a level that zero gradients stand for).
+    pub skip: Option<usize>,
 }
 
 /// How the built-in lookup `name` with these argument types is written for naga, when not as
@@ -156,18 +158,41 @@ pub(crate) fn lookup_rewrite(name: &str, arg_types: &[Option<&GlType>], stage: S
         };
         if at > 0 {
             let name = if at == 1 { "textureSize" } else { "texelFetch" };
-            return Some(LookupRewrite { name, wrap: false, inserted: Some((at, "0")), drop_bias: false, suffix: "" });
+            return Some(LookupRewrite { name, wrap: false, inserted: Some((at, "0")), drop_bias: false, suffix: "", skip: None });
         }
     }
     // naga's 2D array shadow lookups have no level; every depth texture glsl-run binds has
     // one, read with zero gradients.
     let (modern_name, legacy_wrap): (&str, bool) = crate::legacy::texture_call(name).map_or((name, false), |(m, w)| (m, w));
-    if one_d_as_2d(st) && st.array && st.kind == SampleKind::Depth && modern_name == "textureLod" {
-        return Some(LookupRewrite { name: "textureGrad", wrap: legacy_wrap, inserted: Some((2, "vec2 ( 0.0 ) , vec2 ( 0.0 )")), drop_bias: true, suffix: "" });
+    if one_d_as_2d(st) && st.array && st.kind == SampleKind::Depth {
+        match modern_name {
+            "textureLod" => {
+                return Some(LookupRewrite {
+                    name: "textureGrad",
+                    wrap: legacy_wrap,
+                    inserted: Some((2, "vec2 ( 0.0 ) , vec2 ( 0.0 )")),
+                    drop_bias: true,
+                    suffix: "",
+                    skip: None,
+                });
+            }
+            // The level (argument 2) becomes zero gradients; the offset follows them.
+            "textureLodOffset" => {
+                return Some(LookupRewrite {
+                    name: "textureGradOffset",
+                    wrap: false,
+                    inserted: Some((2, "vec2 ( 0.0 ) , vec2 ( 0.0 )")),
+                    drop_bias: false,
+                    suffix: "",
+                    skip: Some(2),
+                });
+            }
+            _ => {}
+        }
     }
     if one_d_as_2d(st) && name == "textureSize" {
         let suffix = if st.array { " . xz" } else { " . x" };
-        return Some(LookupRewrite { name: "textureSize", wrap: false, inserted: None, drop_bias: false, suffix });
+        return Some(LookupRewrite { name: "textureSize", wrap: false, inserted: None, drop_bias: false, suffix, skip: None });
     }
     let (modern, wrap) = match crate::legacy::texture_call(name) {
         Some(renamed) => renamed,
@@ -192,9 +217,9 @@ pub(crate) fn lookup_rewrite(name: &str, arg_types: &[Option<&GlType>], stage: S
             ("texture", true) => ("textureGrad", "vec2 ( 0.0 ) , vec2 ( 0.0 )"),
             _ => ("textureGradOffset", "vec2 ( 0.0 ) , vec2 ( 0.0 )"),
         };
-        return Some(LookupRewrite { name: explicit, wrap, inserted: Some((2, inserted)), drop_bias: false, suffix: "" });
+        return Some(LookupRewrite { name: explicit, wrap, inserted: Some((2, inserted)), drop_bias: false, suffix: "", skip: None });
     }
-    (biased && (st.dim == Dim::D1 || depth)).then_some(LookupRewrite { name: modern, wrap, inserted: None, drop_bias: true, suffix: "" })
+    (biased && (st.dim == Dim::D1 || depth)).then_some(LookupRewrite { name: modern, wrap, inserted: None, drop_bias: true, suffix: "", skip: None })
 }
 
 /// How the printer writes one argument of a texture lookup for the texture glsl-run binds.
@@ -362,6 +387,16 @@ pub(crate) fn plan(src: &StageSrc<'_>, trace: Option<u32>) -> Lowering {
     // declarations that use it, written as the name the parser gave it.
     for (tok, name) in &src.parsed.anonymous_structs {
         p.out.tok_renames.insert(*tok, name.clone());
+    }
+    // `precise` (GLSL 4.00, GL_ARB_gpu_shader5): naga has no such qualifier; it is written as
+    // nothing (it forbids reassociating the expressions it qualifies, which glsl-run leaves as
+    // written in any case).
+    if src.lang().version >= 400 || src.lang().gpu_shader5 {
+        for (k, t) in src.toks.iter().enumerate() {
+            if t.text == "precise" && t.is_ident() {
+                p.out.tok_renames.insert(k as u32, Name::new(""));
+            }
+        }
     }
     // The checker did not run (the stage has errors): nothing is printed anyway.
     if src.checked.expr_ty.len() != ast.exprs.len() {
@@ -944,6 +979,7 @@ impl<'a> Planner<'_, 'a> {
                             }
                         }
                         effects |= sig.outs != 0;
+                        needs |= !builtin_uint_conversions(self.src, sig, ast.list(args)).is_empty();
                     }
                     (Callee::Name(tok), Ref::UserCall(item)) => {
                         effects = true;
@@ -951,6 +987,7 @@ impl<'a> Planner<'_, 'a> {
                         needs |=
                             matches!(self.src.parsed.items.get(item as usize), Some(Item::Function { name, .. }) if name != self.src.toks[tok as usize].text);
                         needs |= !overload_conversions(self.src, item, ast.list(args)).is_empty();
+                        needs |= overload_rename(self.src, item as usize).is_some();
                     }
                     (Callee::Type(t), _) => {
                         // `float[](...)` gets its size; `vec4(b)` from one bool converts it first.
@@ -1365,6 +1402,52 @@ pub(crate) fn block_members<'s>(src: &'s StageSrc<'_>, name: &str) -> Option<&'s
 /// implicitly (`f(i)` calling `f(float)` beside `f(uint)`), with the parameter's type: naga
 /// resolves overloads with GLSL 4.50's conversions, which can find another function or none,
 /// so these are written converted (`f(float(i))`). Empty for a function of one overload.
+/// A user function written under a name of its own: its parameters are another overload's to
+/// naga, which binds `sampler2D` and `sampler2DRect` (or `sampler1DArray` and `sampler2DArray`)
+/// each as a `texture2D` and a `sampler`, and would take the two for one function defined
+/// twice. The overload whose signature comes first keeps its name; the others are
+/// `glsl_run_<name>_<parameter types>`.
+pub(crate) fn overload_rename(src: &StageSrc<'_>, item: usize) -> Option<String> {
+    let items = &src.parsed.items;
+    let Some(Item::Function { name, params, .. }) = items.get(item) else { return None };
+    if !params.iter().any(|p| p.ty.is_sampler()) {
+        return None;
+    }
+    let naga_key = |ps: &[crate::parse::Param]| -> Vec<String> {
+        ps.iter()
+            .map(|p| match &p.ty {
+                GlType::Sampler(st) => format!("{} {}", st.texture_keyword(), st.sampler_keyword()),
+                t => t.to_string(),
+            })
+            .collect()
+    };
+    let mine = naga_key(params);
+    let first = items.iter().find_map(|i| match i {
+        Item::Function { name: n, params: ps, .. } if n == name && naga_key(ps) == mine => Some(ps),
+        _ => None,
+    })?;
+    if first.iter().map(|p| &p.ty).eq(params.iter().map(|p| &p.ty)) {
+        return None;
+    }
+    let types: Vec<String> = params.iter().map(|p| p.ty.to_string().replace(|c: char| !c.is_ascii_alphanumeric(), "_")).collect();
+    Some(format!("glsl_run_{name}_{}", types.join("_")))
+}
+
+/// The arguments of a built-in call converted from `int` to `uint` (GLSL 4.00, or
+/// GL_ARB_gpu_shader5): written as conversions, since naga's overload resolution finds
+/// `max(uvec2, ivec2)` ambiguous where GLSL's picks `max(uvec2, uvec2)`.
+pub(crate) fn builtin_uint_conversions(src: &StageSrc<'_>, sig: &crate::analyze::builtins::Sig, args: &[ExprId]) -> Vec<(usize, GlType)> {
+    args.iter()
+        .zip(&sig.params)
+        .enumerate()
+        .filter(|(k, _)| sig.outs & (1 << k) == 0)
+        .filter_map(|(k, (&a, p))| {
+            let given = src.checked.ty(a)?;
+            (given.scalar() == Some(Scalar::Int) && p.scalar() == Some(Scalar::Uint) && !p.is_sampler()).then(|| (k, p.clone()))
+        })
+        .collect()
+}
+
 pub(crate) fn overload_conversions(src: &StageSrc<'_>, item: u32, args: &[ExprId]) -> Vec<(usize, GlType)> {
     let items = &src.parsed.items;
     let Some(Item::Function { name, params, .. }) = items.get(item as usize) else { return Vec::new() };

@@ -425,6 +425,8 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
         self.range(ret);
         if name == "main" && wrapped_main {
             self.out.t("glsl_run_main", name_span);
+        } else if let Some(renamed) = lower::overload_rename(self.src, item) {
+            self.out.t(&renamed, name_span);
         } else {
             self.ident(name, name_span);
         }
@@ -1760,6 +1762,14 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                             self.out.t(rw.name, name_span);
                             self.out.t("(", span);
                             let given = if rw.drop_bias { &args_l[..args_l.len() - 1] } else { &args_l[..] };
+                            let kept: Vec<ExprId>;
+                            let given = match rw.skip {
+                                Some(k) if k < given.len() => {
+                                    kept = given.iter().enumerate().filter(|(j, _)| *j != k).map(|(_, &a)| a).collect();
+                                    &kept[..]
+                                }
+                                _ => given,
+                            };
                             match rw.inserted {
                                 Some((k, inserted)) if k <= given.len() => {
                                     self.args(&given[..k], None, span);
@@ -1798,7 +1808,10 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                     }
                     // The function called (for a subroutine uniform, the one chosen for it).
                     Ref::UserCall(item) => match self.src.parsed.items.get(item as usize) {
-                        Some(crate::parse::Item::Function { name: callee, .. }) => self.ident(callee, name_span),
+                        Some(crate::parse::Item::Function { name: callee, .. }) => match lower::overload_rename(self.src, item as usize) {
+                            Some(renamed) => self.out.t(&renamed, name_span),
+                            None => self.ident(callee, name_span),
+                        },
                         _ => self.ident(name, name_span),
                     },
                     _ => self.range(tok as usize..tok as usize + 1),
@@ -1810,6 +1823,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 let callee_name = self.src.fn_samplers.contains_key(name).then(|| Name::new(name));
                 let conversions = match self.src.checked.reference(e) {
                     Ref::UserCall(item) => lower::overload_conversions(self.src, item, &args_l),
+                    Ref::BuiltinCall(sig) => lower::builtin_uint_conversions(self.src, sig, &args_l),
                     _ => Vec::new(),
                 };
                 if conversions.is_empty() {
@@ -2528,9 +2542,16 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
         loop {
             if let GlType::Sampler(st) = ty {
                 if let Some(span) = dynamic {
-                    let d = Diagnostic::error("samplers can only be indexed with constant expressions")
-                        .at(src.file, span, "not a constant index")
-                        .note("GLSL 3.30 requires a constant index into sampler arrays; WebGPU has no arrays of bindings");
+                    let lang = src.lang();
+                    let d = if lang.version < 130 || lang.version >= 400 || lang.gpu_shader5 {
+                        Diagnostic::error("a sampler array element chosen at run time can only be read by a lookup")
+                            .at(src.file, span, "not a constant index")
+                            .note("glsl-run makes the lookup on every element and keeps the one the index names (WebGPU binds each texture on its own); it cannot pass such an element to a function: pass the array's elements, or do the lookup here")
+                    } else {
+                        Diagnostic::error("samplers can only be indexed with constant expressions")
+                            .at(src.file, span, "not a constant index")
+                            .note("GLSL 3.30 requires a constant index into sampler arrays; WebGPU has no arrays of bindings")
+                    };
                     self.diags.push(d);
                 }
                 let (tex, smp) = sampler_binding_names(&flat);

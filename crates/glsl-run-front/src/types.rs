@@ -54,7 +54,7 @@ pub(crate) struct Lang {
     pub doubles: bool,
     /// Qualifiers in any order (`GL_ARB_shading_language_420pack`; GLSL 4.20).
     pub any_qualifier_order: bool,
-    /// The cube-map array samplers (GLSL 4.00, or `GL_ARB_texture_cube_map_array` from 1.30).
+    /// The cube-map array samplers (GLSL 4.00, or `GL_ARB_texture_cube_map_array`).
     pub cube_arrays: bool,
     /// `GL_EXT_texture_array`: the 1D and 2D array samplers before GLSL 1.30.
     pub texture_arrays: bool,
@@ -70,7 +70,8 @@ impl Lang {
             version,
             doubles: version >= 400 || extensions.contains(&"GL_ARB_gpu_shader_fp64"),
             any_qualifier_order: version >= 420 || extensions.contains(&"GL_ARB_shading_language_420pack"),
-            cube_arrays: version >= 400 || version >= 130 && extensions.contains(&"GL_ARB_texture_cube_map_array"),
+            // The extension asks for GLSL 1.30; Mesa provides it in every version.
+            cube_arrays: version >= 400 || extensions.contains(&"GL_ARB_texture_cube_map_array"),
             texture_arrays: extensions.contains(&"GL_EXT_texture_array"),
             // The extension asks for GLSL 1.50; Mesa provides it in every version.
             gpu_shader5: extensions.contains(&"GL_ARB_gpu_shader5"),

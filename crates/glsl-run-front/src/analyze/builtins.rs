@@ -455,6 +455,7 @@ fn textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
         // The lookup coordinate: shadow samplers append the reference, except cube arrays
         // (their reference is a separate argument).
         let cube_array_shadow = shadow && s.dim == Dim::Cube && s.array;
+        let two_d_array_shadow = shadow && s.array && s.dim == Dim::D2;
         // A 1D shadow coordinate is a vec3 (its second component unused, GLSL 1.30 section 8.7).
         let p = if shadow && s.dim == Dim::D1 && !s.array {
             f(3)
@@ -467,8 +468,9 @@ fn textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
             add(t, "texture", vec![st.clone(), f(4), GlType::FLOAT], result.clone(), 400, None, false);
         } else {
             add(t, "texture", vec![st.clone(), p.clone()], result.clone(), since, None, false);
-            // No bias for sampler2DArrayShadow (GLSL 4.10 section 8.9.2 lists none).
-            if !(shadow && s.array) {
+            // No bias for sampler2DArrayShadow (GLSL 4.10 section 8.9.2 lists none);
+            // sampler1DArrayShadow has one.
+            if !two_d_array_shadow {
                 add(t, "texture", vec![st.clone(), p.clone(), GlType::FLOAT], result.clone(), since, fs, false);
             }
         }
@@ -506,10 +508,10 @@ fn textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
         if s.dim != Dim::Cube {
             let o = i(offset_size(&s));
             add(t, "textureOffset", vec![st.clone(), p.clone(), o.clone()], result.clone(), since, None, false);
-            if !(shadow && s.array) {
+            if !two_d_array_shadow {
                 add(t, "textureOffset", vec![st.clone(), p.clone(), o.clone(), GlType::FLOAT], result.clone(), since, fs, false);
             }
-            if !shadow || !s.array {
+            if !two_d_array_shadow {
                 add(t, "textureLodOffset", vec![st.clone(), p.clone(), GlType::FLOAT, o.clone()], result.clone(), since, None, false);
             }
             add(t, "textureGradOffset", vec![st.clone(), p.clone(), f(offset_size(&s)), f(offset_size(&s)), o.clone()], result.clone(), since, None, false);

@@ -157,7 +157,9 @@ fn state_struct(name: &str) -> Option<&'static StructDef> {
 }
 
 /// The GLSL 4.00 built-in functions `GL_ARB_gpu_shader5` brings to earlier versions.
-const GPU_SHADER5_FUNCTIONS: [&str; 20] = [
+const GPU_SHADER5_FUNCTIONS: [&str; 22] = [
+    "packUnorm2x16",
+    "unpackUnorm2x16",
     "textureGather",
     "textureGatherOffset",
     "textureGatherOffsets",
@@ -2140,9 +2142,11 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 let gather = self.texture_gather
                     && matches!((name, s.params.len()), ("textureGather", 2) | ("textureGatherOffset", 3))
                     && matches!(s.params.first(), Some(GlType::Sampler(st)) if st.kind != SampleKind::Depth);
-                // GL_ARB_texture_cube_map_array brings the cube-array lookups to GLSL 1.30.
+                // GL_ARB_texture_cube_map_array brings the cube-array lookups to earlier versions.
                 let cube_array = self.lang.cube_arrays && matches!(s.params.first(), Some(GlType::Sampler(st)) if st.dim == Dim::Cube && st.array);
-                let since = if bit_cast || gather || cube_array && s.since == 400 && name != "textureGather" {
+                let since = if cube_array && s.since == 400 && name != "textureGather" {
+                    110
+                } else if bit_cast || gather {
                     130
                 } else if self.lang.gpu_shader5 && s.since == 400 && GPU_SHADER5_FUNCTIONS.contains(&name) {
                     110

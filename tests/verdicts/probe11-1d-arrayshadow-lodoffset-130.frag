@@ -1,0 +1,7 @@
+// textureLodOffset on sampler1DArrayShadow. GLSL 1.30 §8.7
+// mesa: accept
+#version 130
+uniform sampler1DArrayShadow s;
+in vec3 q;
+out vec4 c;
+void main() { c = vec4(textureLodOffset(s, q, 0.0, 1)); }

@@ -1,0 +1,6 @@
+// an array of samplers indexed by a uniform in a 1.50 vertex shader. GLSL 1.50 §4.1.7
+// mesa: reject: 0:8(30): error: sampler arrays indexed with non-constant expressions are forbidden in GLSL 1.30 and later
+#version 150
+in vec4 v;
+out vec4 c;
+void main() { c = v; }

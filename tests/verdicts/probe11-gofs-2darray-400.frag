@@ -1,0 +1,8 @@
+// textureGatherOffsets on sampler2DArray, with a component. GLSL 4.00 §8.9.3
+// mesa: accept
+#version 400
+uniform sampler2DArray s;
+const ivec2 o[4] = ivec2[4](ivec2(0, 0), ivec2(1, 0), ivec2(0, 1), ivec2(1, 1));
+in vec3 q;
+out vec4 c;
+void main() { c = textureGatherOffsets(s, q, o) + textureGatherOffsets(s, q, o, 3); }

@@ -1,0 +1,9 @@
+// textureGatherOffsets on sampler2DRect and isampler2DRect. GLSL 4.00 §8.9.3
+// mesa: accept
+#version 400
+uniform sampler2DRect s;
+uniform isampler2DRect t;
+const ivec2 o[4] = ivec2[4](ivec2(0, 0), ivec2(1, 0), ivec2(0, 1), ivec2(1, 1));
+in vec2 q;
+out vec4 c;
+void main() { c = textureGatherOffsets(s, q, o) + vec4(textureGatherOffsets(t, q, o, 1)); }

@@ -1,0 +1,7 @@
+// textureProjGradOffset on sampler2DRectShadow. GLSL 1.40 §8.7
+// mesa: accept
+#version 140
+uniform sampler2DRectShadow s;
+in vec4 q;
+out vec4 c;
+void main() { c = vec4(textureProjGradOffset(s, q, vec2(1.0), vec2(1.0), ivec2(0, 1))); }
