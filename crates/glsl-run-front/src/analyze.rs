@@ -333,6 +333,13 @@ fn qualifier_rules(s: &StageSrc<'_>, diags: &mut Vec<Diagnostic>) {
         };
         let at = quals.span.unwrap_or_else(|| decls.first().map_or(Span::default(), |d| d.span));
         let name = decls.first().map_or("", |d| d.name.as_str());
+        if let (Some((Storage::Attribute, span)), Stage::Fragment) = (quals.storage, s.stage) {
+            let d = Diagnostic::error(format!("`attribute` variables may only be declared in the vertex shader (`{name}`)"))
+                .at(s.file, span, "attribute in a fragment shader")
+                .note("a fragment shader reads what the vertex shader passes it: declare `varying` (or `in` from GLSL 1.30) here, `attribute` in the vertex shader");
+            diags.push(d);
+            continue;
+        }
         if let (Some((interp, span)), Some(Storage::Varying)) = (quals.interp, storage) {
             let d = Diagnostic::error(format!("`{}` cannot qualify a `varying`: declare it `in` or `out` (GLSL 1.30)", interp.word())).at(
                 s.file,
