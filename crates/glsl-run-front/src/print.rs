@@ -1849,17 +1849,29 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
         }
     }
 
+    /// A lookup written several times for naga (`integer_nearest`, `sampler_pick`,
+    /// `gather_offsets`) cannot repeat an argument's side effect: an error at the first such
+    /// argument, `true` when there is one. `what` names the call, `how` what glsl-run does.
+    fn refuse_repeated_effects(&mut self, args: &[ExprId], what: &str, how: &str) -> bool {
+        let Some(&a) = args.iter().find(|&&a| self.low.expr_has(a, EFFECTS)) else { return false };
+        let d = Diagnostic::error(format!("{what} has an argument with a side effect"))
+            .at(self.src.file, self.ast().expr(a).span, "a side effect")
+            .note(format!("glsl-run {how}, which would repeat it; compute the argument before the lookup"));
+        self.diags.push(d);
+        true
+    }
+
     /// A filtered lookup on an integer texture (`builtins::integer_nearest`): four gathers of
     /// the coordinate, one per component, recorded in `Out::gathers` as `gather` records them,
     /// and the nearest texel of the four chosen by the coordinate's fraction in texels
     /// (`glsl_run_nearest`). A level, bias or gradients are left out (the base level is read).
     /// The coordinate is written once per gather: it cannot have side effects.
     fn integer_nearest(&mut self, args: &[ExprId], lookup: crate::analyze::builtins::NearestLookup, name_span: Span, span: Span) {
-        if let Some(&a) = args[1..].iter().find(|&&a| self.low.expr_has(a, EFFECTS)) {
-            let d = Diagnostic::error("this lookup on an integer texture has an argument with a side effect")
-                .at(self.src.file, self.ast().expr(a).span, "a side effect")
-                .note("glsl-run makes it from four gathers of the coordinate (WGSL filters no integer texture), which would repeat it; compute the argument before the lookup");
-            self.diags.push(d);
+        if self.refuse_repeated_effects(
+            &args[1..],
+            "this lookup on an integer texture",
+            "makes it from four gathers of the coordinate (WGSL filters no integer texture)",
+        ) {
             return;
         }
         let coordinate = |p: &mut Self| match lookup.proj {
@@ -1905,11 +1917,11 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
     /// other arguments are written once per element: they cannot have side effects.
     fn sampler_pick(&mut self, e: ExprId, args: &[ExprId], n: u32, span: Span) {
         let ExprKind::Index(_, index) = self.ast().expr(args[0]).kind else { return };
-        if let Some(&a) = args[1..].iter().find(|&&a| self.low.expr_has(a, EFFECTS)) {
-            let d = Diagnostic::error("this lookup's sampler is chosen at run time, and an argument has a side effect")
-                .at(self.src.file, self.ast().expr(a).span, "a side effect")
-                .note("glsl-run makes the lookup on every element of the sampler array (WebGPU binds each texture on its own), which would repeat it; compute the argument before the lookup");
-            self.diags.push(d);
+        if self.refuse_repeated_effects(
+            &args[1..],
+            "this lookup, whose sampler is chosen at run time,",
+            "makes the lookup on every element of the sampler array (WebGPU binds each texture on its own)",
+        ) {
             return;
         }
         self.out.ts("glsl_run_pick ( int (", span);
@@ -1943,11 +1955,11 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
     /// footprint's (u_min, v_min) corner (GLSL 4.00 section 8.9.3): the `w` of four gathers.
     /// The coordinate is written once per gather: it cannot have side effects.
     fn gather_offsets(&mut self, st: &SamplerType, args: &[ExprId], component: u8, offset_at: usize, name_span: Span, span: Span) {
-        if let Some(&a) = args[1..offset_at.min(args.len())].iter().find(|&&a| self.low.expr_has(a, EFFECTS)) {
-            let d = Diagnostic::error("this `textureGatherOffsets` has an argument with a side effect")
-                .at(self.src.file, self.ast().expr(a).span, "a side effect")
-                .note("glsl-run makes it from four gathers (WGSL gathers with one offset each), which would repeat it; compute the argument before the lookup");
-            self.diags.push(d);
+        if self.refuse_repeated_effects(
+            &args[1..offset_at.min(args.len())],
+            "this `textureGatherOffsets`",
+            "makes it from four gathers (WGSL gathers with one offset each)",
+        ) {
             return;
         }
         let values: Vec<i64> = args

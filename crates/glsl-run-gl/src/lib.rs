@@ -577,11 +577,7 @@ impl Gl {
             };
             gl.tex_parameter_i32(target, glow::TEXTURE_MIN_FILTER, min as i32);
             gl.tex_parameter_i32(target, glow::TEXTURE_MAG_FILTER, mag as i32);
-            let wrap = match d.wrap {
-                Wrap::ClampToEdge => glow::CLAMP_TO_EDGE,
-                Wrap::Repeat => glow::REPEAT,
-                Wrap::MirroredRepeat => glow::MIRRORED_REPEAT,
-            } as i32;
+            let wrap = gl_wrap(d.wrap);
             gl.tex_parameter_i32(target, glow::TEXTURE_WRAP_S, wrap);
             gl.tex_parameter_i32(target, glow::TEXTURE_WRAP_T, wrap);
             if faces == 6 {
@@ -637,11 +633,7 @@ impl Gl {
             } as i32;
             gl.tex_parameter_i32(target, glow::TEXTURE_MIN_FILTER, filter);
             gl.tex_parameter_i32(target, glow::TEXTURE_MAG_FILTER, filter);
-            let wrap = match d.wrap {
-                Wrap::ClampToEdge => glow::CLAMP_TO_EDGE,
-                Wrap::Repeat => glow::REPEAT,
-                Wrap::MirroredRepeat => glow::MIRRORED_REPEAT,
-            } as i32;
+            let wrap = gl_wrap(d.wrap);
             gl.tex_parameter_i32(target, glow::TEXTURE_WRAP_S, wrap);
             gl.tex_parameter_i32(target, glow::TEXTURE_WRAP_T, wrap);
             Ok(GlTexture { texture: t, target, compat })
@@ -1107,4 +1099,13 @@ fn write_block(bytes: &mut [u8], off: i32, astride: i32, mstride: i32, ty: u32, 
             }
         }
     }
+}
+
+/// GL's wrap mode for a texture's.
+fn gl_wrap(w: Wrap) -> i32 {
+    (match w {
+        Wrap::ClampToEdge => glow::CLAMP_TO_EDGE,
+        Wrap::Repeat => glow::REPEAT,
+        Wrap::MirroredRepeat => glow::MIRRORED_REPEAT,
+    }) as i32
 }
