@@ -165,29 +165,21 @@ pub(crate) fn lookup_rewrite(name: &str, arg_types: &[Option<&GlType>], stage: S
     // one, read with zero gradients.
     let (modern_name, legacy_wrap): (&str, bool) = crate::legacy::texture_call(name).map_or((name, false), |(m, w)| (m, w));
     if one_d_as_2d(st) && st.array && st.kind == SampleKind::Depth {
-        match modern_name {
-            "textureLod" => {
-                return Some(LookupRewrite {
-                    name: "textureGrad",
-                    wrap: legacy_wrap,
-                    inserted: Some((2, "vec2 ( 0.0 ) , vec2 ( 0.0 )")),
-                    drop_bias: true,
-                    suffix: "",
-                    skip: None,
-                });
-            }
-            // The level (argument 2) becomes zero gradients; the offset follows them.
-            "textureLodOffset" => {
-                return Some(LookupRewrite {
-                    name: "textureGradOffset",
-                    wrap: false,
-                    inserted: Some((2, "vec2 ( 0.0 ) , vec2 ( 0.0 )")),
-                    drop_bias: false,
-                    suffix: "",
-                    skip: Some(2),
-                });
-            }
-            _ => {}
+        // The level (argument 2) becomes zero gradients; an offset follows them.
+        let gradient_form = match modern_name {
+            "textureLod" => Some("textureGrad"),
+            "textureLodOffset" => Some("textureGradOffset"),
+            _ => None,
+        };
+        if let Some(name) = gradient_form {
+            return Some(LookupRewrite {
+                name,
+                wrap: legacy_wrap,
+                inserted: Some((2, "vec2 ( 0.0 ) , vec2 ( 0.0 )")),
+                drop_bias: false,
+                suffix: "",
+                skip: Some(2),
+            });
         }
     }
     if one_d_as_2d(st) && name == "textureSize" {
