@@ -254,6 +254,7 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, lang: Lang, compat: bool, di
         builtin_structs: Vec::new(),
         defaults: Vec::new(),
         invariant_names: Vec::new(),
+        type_name_texts: Vec::new(),
     };
     // GL's built-in struct types (`gl_DepthRangeParameters` in every profile, the fixed-function
     // state's in the compatibility profile) name types wherever the program writes them.
@@ -268,6 +269,7 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, lang: Lang, compat: bool, di
         {
             p.structs.insert(Name::from(text), def);
             p.builtin_structs.push(Name::from(text));
+            p.type_name_texts.push(text);
         }
     }
     let mut items = Vec::with_capacity(toks.len() / 24 + 4);
@@ -335,6 +337,9 @@ struct Parser<'t, 'a, 'd> {
     builtin_structs: Vec<Name>,
     defaults: Vec<Quals>,
     invariant_names: Vec<Name>,
+    /// The struct types declared so far as the program writes their names: the built-in ones
+    /// it names, then its own in order (the type names a body or initializer starts with).
+    type_name_texts: Vec<&'a str>,
 }
 
 impl<'a> Parser<'_, 'a, '_> {
@@ -460,7 +465,7 @@ impl<'a> Parser<'_, 'a, '_> {
 
     /// Parses the expression in tokens `range` (a global initializer) into the stage's AST.
     fn expression_at(&mut self, range: Range<usize>) -> PResult<crate::ast::ExprId> {
-        let type_names = self.type_names_before(range.start);
+        let type_names = self.type_names();
         let mut bp = body::BodyParser::new(&self.toks[..range.end], &mut self.ast, self.file, self.lang, self.diags, type_names);
         bp.pos = range.start;
         let e = bp.assignment()?;
@@ -471,23 +476,12 @@ impl<'a> Parser<'_, 'a, '_> {
         Ok(e)
     }
 
-    /// The structs declared before token `at`, as type names for the body parser.
-    fn type_names_before(&self, at: usize) -> Vec<(&'a str, bool)> {
-        let mut type_names: Vec<(&'a str, bool)> = Vec::with_capacity(self.structs.len());
-        if self.structs.is_empty() {
-            return type_names;
-        }
-        // The built-in struct types are declared before any of the program's text.
-        if !self.builtin_structs.is_empty() {
-            for t in self.toks.iter().filter(|t| self.builtin_structs.iter().any(|n| n == t.text)) {
-                if !type_names.iter().any(|(n, _)| *n == t.text) {
-                    type_names.push((t.text, true));
-                }
-            }
-        }
-        for t in &self.toks[..at] {
-            if t.kind == Kind::Ident && self.structs.contains_key(t.text) && !type_names.iter().any(|(n, _)| *n == t.text) {
-                type_names.push((t.text, true));
+    /// The structs declared so far, as type names for the body parser.
+    fn type_names(&self) -> Vec<(&'a str, bool)> {
+        let mut type_names: Vec<(&'a str, bool)> = Vec::with_capacity(self.type_name_texts.len());
+        for &text in &self.type_name_texts {
+            if !type_names.iter().any(|(n, _)| *n == text) {
+                type_names.push((text, true));
             }
         }
         type_names
@@ -497,7 +491,7 @@ impl<'a> Parser<'_, 'a, '_> {
     fn body(&mut self, range: Range<usize>, params: &[Param]) -> StmtId {
         // The structs declared so far are types in the body; a parameter named like one
         // hides it.
-        let mut type_names = self.type_names_before(range.start);
+        let mut type_names = self.type_names();
         for p in params {
             if let Some((n, _)) = &p.name
                 && let Some(&(text, _)) = type_names.iter().find(|(t, _)| *t == n.as_str())
@@ -1082,6 +1076,9 @@ impl<'a> Parser<'_, 'a, '_> {
             }
             let def = StructDef::new(name.clone(), members.iter().map(|m| Member { name: m.name.clone(), ty: m.ty.clone() }).collect(), &self.structs);
             self.structs.insert(name.clone(), def);
+            if !anonymous {
+                self.type_name_texts.push(self.toks[struct_tok + 1].text);
+            }
             self.struct_spans.insert(name.clone(), span);
             out.push(Item::Struct { name: name.clone(), span, members });
             if self.peek() == Some(";") && quals.storage.is_none() {

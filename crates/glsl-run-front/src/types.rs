@@ -101,6 +101,34 @@ pub enum GlType {
     Array(Box<GlType>, u32),
 }
 
+/// Lengths of the type keywords by first byte, as bit masks (`sampler2D`: bit 9 of `s`'s):
+/// most identifiers are ruled out by two loads before any comparison of text.
+const TYPE_KEYWORD_LENGTHS: [u32; 128] = {
+    const fn range(from: u32, to: u32) -> u32 {
+        (u32::MAX >> (31 - to)) & !((1u32 << from) - 1)
+    }
+    let mut t = [0u32; 128];
+    t[b'v' as usize] = 1 << 4;
+    t[b'b' as usize] = 1 << 4 | 1 << 5;
+    t[b'f' as usize] = 1 << 5;
+    t[b'd' as usize] = 1 << 5 | 1 << 6 | 1 << 7;
+    t[b'm' as usize] = 1 << 4 | 1 << 6;
+    // `int`, `ivec3`, `isampler1D` to `isampler2DMSArrayShadow` (refused later, with the reason); the same for `u`.
+    t[b'i' as usize] = 1 << 3 | 1 << 5 | range(10, 23);
+    t[b'u' as usize] = 1 << 4 | 1 << 5 | range(10, 23);
+    // `sampler1D` to `samplerCubeArrayShadow`.
+    t[b's' as usize] = range(9, 22);
+    t
+};
+
+/// Whether `k` can be a type keyword at all (a filter on its first byte and length).
+fn maybe_type_keyword(k: &str) -> bool {
+    match k.as_bytes().first() {
+        Some(&b) if b < 128 && k.len() < 32 => TYPE_KEYWORD_LENGTHS[b as usize] >> k.len() & 1 == 1,
+        _ => false,
+    }
+}
+
 impl GlType {
     pub const FLOAT: GlType = GlType::Scalar(Scalar::Float);
     pub const INT: GlType = GlType::Scalar(Scalar::Int);
@@ -142,6 +170,9 @@ impl GlType {
     /// [`GlType::is_type_keyword`] in `lang`: the double, cube-array and array sampler types
     /// also where an extension adds them.
     pub(crate) fn is_type_keyword_in(k: &str, lang: Lang) -> bool {
+        if !maybe_type_keyword(k) {
+            return false;
+        }
         GlType::is_type_keyword(k, lang.version)
             || lang.doubles && GlType::from_keyword(k).is_some_and(|t| t.scalar() == Some(Scalar::Double))
             || lang.cube_arrays && k.contains("samplerCubeArray") && GlType::sampler_from_keyword(k).is_some()
@@ -149,6 +180,9 @@ impl GlType {
     }
 
     pub fn is_type_keyword(k: &str, version: u32) -> bool {
+        if !maybe_type_keyword(k) {
+            return false;
+        }
         if let Some(t) = GlType::from_keyword(k) {
             return match t {
                 GlType::Scalar(Scalar::Uint) | GlType::Vector(Scalar::Uint, _) => version >= 130,
@@ -677,6 +711,39 @@ pub(crate) fn output_slots(ty: &GlType) -> u32 {
 // Tests stop at the first surprise: `unwrap` is how they say so.
 #[allow(clippy::unwrap_used)]
 mod tests {
+    /// The length filter keeps every type keyword: all names made of the scalar, vector, matrix
+    /// and sampler spellings that `from_keyword` or `sampler_from_keyword` know.
+    #[test]
+    fn keyword_length_filter_keeps_every_type_keyword() {
+        let mut names: Vec<String> = ["void", "bool", "int", "uint", "float", "double"].iter().map(|s| s.to_string()).collect();
+        for n in 2..=4 {
+            for p in ["", "i", "u", "b", "d"] {
+                names.push(format!("{p}vec{n}"));
+            }
+            for m in 2..=4 {
+                names.push(format!("mat{n}x{m}"));
+                names.push(format!("dmat{n}x{m}"));
+            }
+            names.push(format!("mat{n}"));
+            names.push(format!("dmat{n}"));
+        }
+        for p in ["", "i", "u"] {
+            for d in ["1D", "1DArray", "2D", "2DArray", "2DMS", "2DMSArray", "3D", "Cube", "CubeArray", "2DRect", "Buffer"] {
+                for s in ["", "Shadow"] {
+                    names.push(format!("{p}sampler{d}{s}"));
+                }
+            }
+        }
+        let known = names.iter().filter(|n| GlType::from_keyword(n).is_some() || GlType::sampler_from_keyword(n).is_some()).count();
+        assert!(known > 90, "{known}");
+        for n in &names {
+            if GlType::from_keyword(n).is_some() || GlType::sampler_from_keyword(n).is_some() {
+                assert!(maybe_type_keyword(n), "{n}");
+            }
+        }
+        assert!(!maybe_type_keyword("lightDirection") && !maybe_type_keyword("") && !maybe_type_keyword("é"));
+    }
+
     use super::*;
 
     fn s(name: &str, members: &[(&str, &str)]) -> (Name, StructDef) {
