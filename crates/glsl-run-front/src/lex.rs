@@ -101,11 +101,6 @@ impl Sink for Vec<RawTok> {
     }
 }
 
-/// Lexes a whole file. Errors are pushed to `diags`; lexing always reaches the end.
-/// Whether `word` is reserved for future use in desktop GLSL `version` (with `extensions`
-/// enabled), so that a shader may not use it at all: the words of GLSL 1.10 section 3.6 and its
-/// successors, with the versions Mesa's lexer gives them (a word a later version makes a keyword
-/// is reserved until then). Keywords and type names of the version are not reserved words.
 /// Whether `word` is one of GLSL `version`'s keywords other than the type names (GLSL 1.10
 /// to 4.00 section 3.6): it can name nothing the shader declares.
 pub(crate) fn keyword(word: &str, version: u32) -> bool {
@@ -122,7 +117,98 @@ pub(crate) fn keyword(word: &str, version: u32) -> bool {
     }
 }
 
+/// The words `reserved_word` may name, as lengths by first byte (bit masks): most identifiers
+/// are ruled out by two loads before the word comparisons.
+const RESERVED_LENGTHS: [u32; 128] = {
+    const WORDS: [&str; 52] = [
+        "asm",
+        "class",
+        "union",
+        "enum",
+        "typedef",
+        "template",
+        "this",
+        "goto",
+        "inline",
+        "noinline",
+        "public",
+        "static",
+        "extern",
+        "external",
+        "interface",
+        "long",
+        "short",
+        "half",
+        "fixed",
+        "input",
+        "output",
+        "hvec2",
+        "fvec2",
+        "sampler3DRect",
+        "sizeof",
+        "cast",
+        "namespace",
+        "using",
+        "unsigned",
+        "packed",
+        "switch",
+        "default",
+        "volatile",
+        "lowp",
+        "mediump",
+        "highp",
+        "precision",
+        "common",
+        "partition",
+        "active",
+        "superp",
+        "filter",
+        "image1DShadow",
+        "image2DShadow",
+        "image1DArrayShadow",
+        "image2DArrayShadow",
+        "samplerBuffer",
+        "row_major",
+        "image",
+        "iimage",
+        "uimage",
+        "hvec",
+    ];
+    const IMAGE_SUFFIXES: [&str; 11] = ["1D", "2D", "3D", "2DRect", "Cube", "Buffer", "1DArray", "2DArray", "CubeArray", "2DMS", "2DMSArray"];
+    let mut t = [0u32; 128];
+    let mut k = 0;
+    while k < WORDS.len() {
+        let w = WORDS[k].as_bytes();
+        t[w[0] as usize] |= 1 << w.len();
+        k += 1;
+    }
+    // `image2D`, `iimage2D`, `uimage2D`, ...
+    let mut k = 0;
+    while k < IMAGE_SUFFIXES.len() {
+        let n = IMAGE_SUFFIXES[k].len();
+        t[b'i' as usize] |= 1 << (5 + n) | 1 << (6 + n);
+        t[b'u' as usize] |= 1 << (6 + n);
+        k += 1;
+    }
+    t
+};
+
+/// Whether `word` has the first byte and length of a word [`reserved_word`] knows.
+fn may_be_reserved(word: &str) -> bool {
+    match word.as_bytes().first() {
+        Some(&b) if b < 128 && word.len() < 32 => RESERVED_LENGTHS[b as usize] >> word.len() & 1 == 1,
+        _ => false,
+    }
+}
+
+/// Whether `word` is reserved for future use in desktop GLSL `version` (with `extensions`
+/// enabled), so that a shader may not use it at all: the words of GLSL 1.10 section 3.6 and its
+/// successors, with the versions Mesa's lexer gives them (a word a later version makes a keyword
+/// is reserved until then). Keywords and type names of the version are not reserved words.
 pub(crate) fn reserved_word(word: &str, version: u32, extensions: &[&str]) -> bool {
+    if !may_be_reserved(word) {
+        return false;
+    }
     let ext = |e: &str| extensions.contains(&e);
     match word {
         "asm" | "class" | "union" | "enum" | "typedef" | "template" | "this" | "goto" | "inline" | "noinline" | "public" | "static" | "extern" | "external"
@@ -145,10 +231,12 @@ pub(crate) fn reserved_word(word: &str, version: u32, extensions: &[&str]) -> bo
 
 /// `image2D`, `iimageCube`, `uimage2DMSArray`, ...: image types, keywords from GLSL 4.20.
 fn is_image_type(word: &str) -> bool {
-    let rest = word.strip_prefix('i').or_else(|| word.strip_prefix('u')).unwrap_or(word);
+    // `image2D` itself starts with `i`: the prefix is stripped only before another `image`.
+    let rest = if word.starts_with("image") { word } else { word.strip_prefix('i').or_else(|| word.strip_prefix('u')).unwrap_or(word) };
     matches!(rest.strip_prefix("image"), Some("1D" | "2D" | "3D" | "2DRect" | "Cube" | "Buffer" | "1DArray" | "2DArray" | "CubeArray" | "2DMS" | "2DMSArray"))
 }
 
+/// Lexes a whole file. Errors are pushed to `diags`; lexing always reaches the end.
 pub(crate) fn lex(text: &str, file: FileId, diags: &mut Vec<Diagnostic>) -> Vec<RawTok> {
     let mut toks = Vec::with_capacity(text.len() / 4);
     lex_into(text, file, diags, &mut toks);
@@ -396,6 +484,27 @@ pub fn tokens(text: &str) -> Vec<Token> {
 
 #[cfg(test)]
 mod tests {
+    /// The length filter keeps every word `reserved_word` matches (its arms' words, and the
+    /// image types).
+    #[test]
+    fn reserved_filter_keeps_every_reserved_word() {
+        let arms = "asm class union enum typedef template this goto inline noinline public static extern external interface long short half fixed \
+                    input output hvec2 hvec3 hvec4 fvec2 fvec3 fvec4 sampler3DRect sizeof cast namespace using unsigned packed switch default volatile \
+                    lowp mediump highp precision common partition active superp filter image1DShadow image2DShadow image1DArrayShadow \
+                    image2DArrayShadow samplerBuffer row_major";
+        let mut words: Vec<String> = arms.split_whitespace().map(str::to_string).collect();
+        for p in ["", "i", "u"] {
+            for d in ["1D", "2D", "3D", "2DRect", "Cube", "Buffer", "1DArray", "2DArray", "CubeArray", "2DMS", "2DMSArray"] {
+                words.push(format!("{p}image{d}"));
+            }
+        }
+        for w in &words {
+            assert!(may_be_reserved(w), "{w}");
+            assert!([110, 120, 130, 140, 150, 330, 400].iter().any(|&v| reserved_word(w, v, &[])), "{w}");
+        }
+        assert!(!may_be_reserved("lightDirection") && !may_be_reserved("") && !may_be_reserved("é"));
+    }
+
     use super::*;
 
     fn kinds(s: &str) -> Vec<(Kind, String)> {
