@@ -269,7 +269,8 @@ pub(crate) struct VarDecl {
 pub(crate) struct Decl {
     pub is_const: bool,
     pub ty: TypeSpec,
-    pub vars: Vec<VarDecl>,
+    /// Most declarations declare one name: held inline.
+    pub vars: smallvec::SmallVec<[VarDecl; 1]>,
     pub span: Span,
 }
 
@@ -358,6 +359,20 @@ impl Ast {
 
     pub fn dims(&self, l: List) -> &[Option<ExprId>] {
         &self.dims[l.range()]
+    }
+
+    /// An empty syntax with room for the nodes of a stage of `tokens` tokens (measured on the
+    /// lecture programs: about one expression per two tokens), so that the arenas rarely grow.
+    pub fn with_capacity(tokens: usize) -> Ast {
+        Ast {
+            exprs: Vec::with_capacity(tokens / 2 + 8),
+            stmts: Vec::with_capacity(tokens / 6 + 8),
+            lists: Vec::with_capacity(tokens / 4 + 8),
+            dims: Vec::new(),
+            types: Vec::with_capacity(tokens / 16 + 4),
+            decls: Vec::with_capacity(tokens / 16 + 4),
+            structs: Vec::new(),
+        }
     }
 
     pub fn push_expr(&mut self, kind: ExprKind, span: Span, toks: (u32, u32)) -> ExprId {

@@ -246,7 +246,7 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, lang: Lang, compat: bool, di
         top_braces: Vec::new(),
         version,
         lang,
-        ast: Ast::default(),
+        ast: Ast::with_capacity(toks.len()),
         implicit: HashMap::default(),
         subroutines: Subroutines::default(),
         anonymous_structs: 0,

@@ -446,7 +446,7 @@ impl<'t, 'a, 'd> BodyParser<'t, 'a, 'd> {
             self.pos += 1;
         }
         let ty = self.type_spec()?;
-        let mut vars = Vec::new();
+        let mut vars = smallvec::SmallVec::new();
         if self.peek() != Some(";") {
             loop {
                 let vstart = self.pos;
