@@ -26,8 +26,13 @@ pub(crate) struct RawTok {
 
 /// Length of the punctuator at the start of `rest` (0: not one). Longest match, as C lexes:
 /// `<<=`, then two-character operators, then single characters.
+#[inline(always)]
 fn punct_len(rest: &[u8]) -> usize {
     let c = rest[0];
+    // Brackets and separators are one byte whatever follows: most punctuators.
+    if matches!(c, b'(' | b')' | b'[' | b']' | b'{' | b'}' | b',' | b';' | b'.' | b'?' | b':' | b'~') {
+        return 1;
+    }
     let n = rest.get(1).copied().unwrap_or(0);
     match (c, n) {
         (b'<', b'<') | (b'>', b'>') if rest.get(2) == Some(&b'=') => 3,
@@ -290,8 +295,10 @@ pub(crate) fn lex_into(text: &str, file: FileId, diags: &mut Vec<Diagnostic>, si
             }
             b'a'..=b'z' | b'A'..=b'Z' | b'_' => {
                 let start = i;
-                let rest = b.get(i + 1..).unwrap_or(&[]);
-                i += 1 + rest.iter().position(|&c| !IDENT[c as usize]).unwrap_or(rest.len());
+                i += 1;
+                while i < b.len() && IDENT[b[i] as usize] {
+                    i += 1;
+                }
                 sink.tok(RawTok { kind: Kind::Ident, span: Span::new(start as u32, i as u32), line_start });
                 line_start = false;
             }
