@@ -414,6 +414,8 @@ fn layout_rules(s: &StageSrc<'_>, diags: &mut Vec<Diagnostic>) {
     let mut decls: Vec<(&parse::Quals, Declared<'_>)> = s.parsed.defaults.iter().map(|q| (q, None)).collect();
     for item in &s.parsed.items {
         match item {
+            // Only declarations with a `layout(...)` are checked here.
+            Item::Var { quals, .. } | Item::Block { quals, .. } if quals.layout.is_empty() => {}
             Item::Var { quals, decls: ds, .. } => decls.push((quals, Some((false, ds.iter().map(|d| (d.name.as_str(), &d.ty, d.span)).collect())))),
             Item::Block { quals, name, name_span, instance, .. } => {
                 let ty = instance.as_ref().map(|i| &i.ty);
