@@ -365,7 +365,7 @@ impl<'a> Parser<'_, 'a, '_> {
         let mut depth = 0usize;
         let mut controls = 0usize;
         // `else if` pairs seen at each brace depth.
-        let mut else_ifs: Vec<usize> = vec![0];
+        let mut else_ifs: smallvec::SmallVec<[usize; 16]> = smallvec::smallvec![0];
         let mut statement_start = 0usize;
         let mut braces = 0usize;
         for (i, t) in self.toks.iter().enumerate() {

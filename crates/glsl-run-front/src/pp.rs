@@ -269,7 +269,8 @@ impl<'a, 'd> Pp<'a, 'd> {
             file,
             diags,
             macros: HashMap::default(),
-            hidesets: vec![Vec::new()],
+            // Hide set 0, the empty one, is made with the first other (most files make none).
+            hidesets: Vec::new(),
             hs_union: HashMap::default(),
             budget: EXPANSION_BUDGET,
             version: Version { number: 110, profile: Profile::Compatibility, span: Span::default() },
@@ -615,12 +616,15 @@ impl<'a, 'd> Pp<'a, 'd> {
     }
 
     fn hs_contains(&self, hs: u32, id: u32) -> bool {
-        self.hidesets[hs as usize].contains(&id)
+        self.hidesets.get(hs as usize).is_some_and(|set| set.contains(&id))
     }
 
     fn hs_add(&mut self, hs: u32, id: u32) -> u32 {
         if let Some(&h) = self.hs_union.get(&(hs, id)) {
             return h;
+        }
+        if self.hidesets.is_empty() {
+            self.hidesets.push(Vec::new());
         }
         let mut v = self.hidesets[hs as usize].clone();
         v.push(id);

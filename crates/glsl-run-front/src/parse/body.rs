@@ -34,9 +34,9 @@ pub(crate) struct BodyParser<'t, 'a, 'd> {
     /// Names that are types here (structs), and locals that hide them (`false`), innermost last.
     pub type_names: Vec<(&'a str, bool)>,
     /// Where each open scope starts in `type_names`.
-    scopes: Vec<usize>,
+    scopes: smallvec::SmallVec<[usize; 16]>,
     /// Children being gathered for lists, innermost last.
-    scratch: Vec<u32>,
+    scratch: smallvec::SmallVec<[u32; 32]>,
     errors: usize,
 }
 
@@ -56,8 +56,8 @@ impl<'t, 'a, 'd> BodyParser<'t, 'a, 'd> {
             lang,
             diags,
             type_names,
-            scopes: Vec::new(),
-            scratch: Vec::new(),
+            scopes: smallvec::SmallVec::new(),
+            scratch: smallvec::SmallVec::new(),
             errors: 0,
         }
     }
