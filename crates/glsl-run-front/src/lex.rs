@@ -56,6 +56,24 @@ const IDENT: [bool; 256] = {
     t
 };
 
+/// Where the identifier continuing at `i` ends: eight bytes at a time (one bounds check per
+/// eight), then byte by byte at the end of the text.
+#[inline(always)]
+fn ident_end(b: &[u8], mut i: usize) -> usize {
+    while let Some(chunk) = b.get(i..i + 8) {
+        for (k, &c) in chunk.iter().enumerate() {
+            if !IDENT[c as usize] {
+                return i + k;
+            }
+        }
+        i += 8;
+    }
+    while i < b.len() && IDENT[b[i] as usize] {
+        i += 1;
+    }
+    i
+}
+
 /// A float of the plain form `digits [. digits] [(e|E) [+|-] digits] [f|F]` (a digit somewhere
 /// before the exponent): always a valid literal, so the full check (which parses it) is skipped.
 fn plain_float(t: &[u8], kind: Kind) -> bool {
@@ -295,10 +313,7 @@ pub(crate) fn lex_into(text: &str, file: FileId, diags: &mut Vec<Diagnostic>, si
             }
             b'a'..=b'z' | b'A'..=b'Z' | b'_' => {
                 let start = i;
-                i += 1;
-                while i < b.len() && IDENT[b[i] as usize] {
-                    i += 1;
-                }
+                i = ident_end(b, i + 1);
                 sink.tok(RawTok { kind: Kind::Ident, span: Span::new(start as u32, i as u32), line_start });
                 line_start = false;
             }
@@ -491,6 +506,16 @@ pub fn tokens(text: &str) -> Vec<Token> {
 
 #[cfg(test)]
 mod tests {
+    /// The eight-at-a-time scan ends identifiers where the byte-by-byte scan does.
+    #[test]
+    fn identifier_ends() {
+        for text in ["a", "abcdefg", "abcdefgh", "abcdefghi", "abcdefghijklmnopq", "abcdefgh+", "ab c", "x_1.y", "longer_name_here(1)", "é"] {
+            let b = text.as_bytes();
+            let plain = b.iter().position(|&c| !IDENT[c as usize]).unwrap_or(b.len());
+            assert_eq!(ident_end(b, 0), plain, "{text}");
+        }
+    }
+
     /// The length filter keeps every word `reserved_word` matches (its arms' words, and the
     /// image types).
     #[test]
