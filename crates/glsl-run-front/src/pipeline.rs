@@ -247,7 +247,11 @@ fn translate_here(files: &[SourceFile], stages: &[(Stage, FileId)], options: Opt
     }
     for s in &srcs {
         let members: Vec<(&str, &GlType, Span)> = plan.stage_uniforms(s.stage).filter_map(|u| Some((u.name.as_str(), &u.ty, u.decl(s.stage)?.span))).collect();
-        limits::check_uniform_block(&format!("the uniforms of the {}", stage_word(s.stage)), &members, &s.parsed.structs, s.file, &mut diags);
+        let what = match s.stage {
+            Stage::Vertex => "the uniforms of the vertex shader",
+            Stage::Fragment => "the uniforms of the fragment shader",
+        };
+        limits::check_uniform_block(what, &members, &s.parsed.structs, s.file, &mut diags);
     }
     if diags.iter().any(Diagnostic::is_error) {
         return Err(Failed { diagnostics: diags, ..Failed::default() });
