@@ -175,7 +175,7 @@ impl GlType {
         }
         GlType::is_type_keyword(k, lang.version)
             || lang.doubles && GlType::from_keyword(k).is_some_and(|t| t.scalar() == Some(Scalar::Double))
-            || lang.cube_arrays && k.contains("samplerCubeArray") && GlType::sampler_from_keyword(k).is_some()
+            || lang.cube_arrays && k.strip_prefix(['i', 'u']).unwrap_or(k).starts_with("samplerCubeArray") && GlType::sampler_from_keyword(k).is_some()
             || lang.texture_arrays && matches!(k, "sampler1DArray" | "sampler2DArray" | "sampler1DArrayShadow" | "sampler2DArrayShadow")
     }
 
