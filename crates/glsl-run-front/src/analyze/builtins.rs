@@ -802,7 +802,8 @@ pub(crate) fn variable(name: &str, stage: Stage, tex_coords: u32) -> Option<Buil
             compat: false,
         });
     }
-    let tex_coord = arr(v4.clone(), tex_coords.max(1));
+    // Built only for `gl_TexCoord` (a box each time is an allocation for every built-in use).
+    let tex_coord = || arr(GlType::Vector(Scalar::Float, 4), tex_coords.max(1));
     Some(match (stage, name) {
         (Stage::Vertex, "gl_Position") => var(v4, true, 110, false),
         (Stage::Vertex, "gl_PointSize") => var(GlType::FLOAT, true, 110, false),
@@ -815,7 +816,7 @@ pub(crate) fn variable(name: &str, stage: Stage, tex_coords: u32) -> Option<Buil
         (Stage::Vertex, "gl_ClipVertex") => var(v4, true, 110, true),
         (Stage::Vertex, "gl_FrontColor" | "gl_BackColor" | "gl_FrontSecondaryColor" | "gl_BackSecondaryColor") => var(v4, true, 110, true),
         (Stage::Vertex, "gl_FogFragCoord") => var(GlType::FLOAT, true, 110, true),
-        (Stage::Vertex, "gl_TexCoord") => var(tex_coord, true, 110, true),
+        (Stage::Vertex, "gl_TexCoord") => var(tex_coord(), true, 110, true),
         (Stage::Vertex, "gl_FogCoord") => var(GlType::FLOAT, false, 110, true),
         (Stage::Vertex, n) if crate::legacy::attribute_type(n).is_some() => var(crate::legacy::attribute_type(n)?, false, 110, true),
         (Stage::Fragment, "gl_FragCoord") => var(v4, false, 110, false),
@@ -832,7 +833,7 @@ pub(crate) fn variable(name: &str, stage: Stage, tex_coords: u32) -> Option<Buil
         // A built-in uniform of GLSL 4.00 (section 7.4); Mesa declares it in every stage.
         (_, "gl_NumSamples") => var(GlType::INT, false, 400, false),
         (Stage::Fragment, "gl_Color" | "gl_SecondaryColor") => var(v4, false, 110, true),
-        (Stage::Fragment, "gl_TexCoord") => var(tex_coord, false, 110, true),
+        (Stage::Fragment, "gl_TexCoord") => var(tex_coord(), false, 110, true),
         (Stage::Fragment, "gl_FogFragCoord") => var(GlType::FLOAT, false, 110, true),
         _ => return None,
     })

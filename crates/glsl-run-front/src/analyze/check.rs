@@ -65,6 +65,25 @@ pub(crate) enum Dir {
     InOut,
 }
 
+/// What writes an l-value, in the words of an error about it.
+#[derive(Clone, Copy)]
+enum Written<'n> {
+    Assignment,
+    /// `++` or `--`.
+    Step(UnOp),
+    OutArgument(&'n str),
+}
+
+impl std::fmt::Display for Written<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Written::Assignment => f.write_str("an assignment"),
+            Written::Step(op) => write!(f, "`{}`", op.text()),
+            Written::OutArgument(name) => write!(f, "an `out` argument of `{name}`"),
+        }
+    }
+}
+
 /// The results of checking a stage.
 #[derive(Debug, Default)]
 pub(crate) struct Checked<'a> {
@@ -419,7 +438,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                             let want = d.ty.clone();
                             let got = self.expr(init);
                             if let Some(got) = got {
-                                self.convert_to(init, &got, &want, &format!("the initializer of `{}`", d.name));
+                                self.convert_to(init, &got, &want, || format!("the initializer of `{}`", d.name));
                                 if quals.storage() == Some(Storage::Const) && !self.is_constant(init) {
                                     let why = if self.version < 120 { " (before GLSL 1.20 a built-in function call is not one)" } else { "" };
                                     self.error(
@@ -1208,7 +1227,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 let Some(t) = self.resolve_type(&ty) else { return };
                 let got = self.expr(init);
                 if let Some(g) = got {
-                    self.convert_to(init, &g, &t, "the initializer");
+                    self.convert_to(init, &g, &t, || "the initializer".to_string());
                 }
                 if t != GlType::Scalar(Scalar::Bool) {
                     self.error(span, format!("the condition of {what} must be a `bool`, found `{t}`"), "condition");
@@ -1241,7 +1260,8 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             }
             TypeBase::Named(t) => GlType::Struct(Name::new(self.text(t))),
             TypeBase::Struct(k) => {
-                let sd = self.ast.structs[k as usize].clone();
+                let ast: &'s Ast = self.ast;
+                let sd = &ast.structs[k as usize];
                 let mut members = Vec::new();
                 for (mty, mname, mdims) in &sd.members {
                     let mt = self.resolve_type(mty)?;
@@ -1281,7 +1301,8 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
     /// array of arrays is an error at `at` (GLSL 4.30, which glsl-run does not take).
     fn apply_dims(&mut self, base: GlType, dims: &List, size: Option<u32>, at: Span) -> Option<GlType> {
         let mut t = base;
-        let dims: Vec<Option<ExprId>> = self.ast.dims(*dims).to_vec();
+        let ast: &'s Ast = self.ast;
+        let dims = ast.dims(*dims);
         if dims.len() > 1 || (!dims.is_empty() && matches!(t, GlType::Array(..))) {
             self.error(at, "arrays of arrays need GLSL 4.30 (or GL_ARB_arrays_of_arrays)", "array of arrays");
             return None;
@@ -1349,7 +1370,8 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
     }
 
     fn decl(&mut self, d: u32) {
-        let decl = self.ast.decls[d as usize].clone();
+        let ast: &'s Ast = self.ast;
+        let decl = &ast.decls[d as usize];
         self.out.decl_locals[d as usize] = self.out.locals.len() as u32;
         let Some(base) = self.resolve_type(&decl.ty) else {
             // Still declare the names, so their uses are not reported as unknown.
@@ -1393,7 +1415,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             };
             let mut value = None;
             if let (Some(ty), Some(init), Some(got)) = (&ty, v.init, &init_ty) {
-                self.convert_to(init, got, ty, &format!("the initializer of `{n}`"));
+                self.convert_to(init, got, ty, || format!("the initializer of `{n}`"));
                 if decl.is_const {
                     if !self.is_constant(init) {
                         let why = if self.version < 120 { " (before GLSL 1.20 a built-in function call is not one)" } else { "" };
@@ -1442,10 +1464,12 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
     }
 
     /// Reports a value of type `got` that does not convert to `want`.
-    fn convert_to(&mut self, e: ExprId, got: &GlType, want: &GlType, what: &str) -> bool {
+    /// `what` names the value in the error, formatted only when there is one.
+    fn convert_to(&mut self, e: ExprId, got: &GlType, want: &GlType, what: impl FnOnce() -> String) -> bool {
         if ops::converts(got, want, self.lang) {
             return true;
         }
+        let what = what();
         let hint = if got.scalar() == Some(Scalar::Int) && want.scalar() == Some(Scalar::Float) && self.version < 120 {
             format!(" (GLSL {} has no implicit conversions: write `{}(...)` or a float literal)", self.version_text(), want)
         } else {
@@ -1501,7 +1525,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             ExprKind::Unary(op, a) => {
                 let t = self.expr(a)?;
                 if op.is_step() {
-                    self.lvalue(a, &format!("`{}`", op.text()));
+                    self.lvalue(a, Written::Step(op));
                 }
                 match ops::unary(op, &t, self.lang) {
                     Ok(r) => self.set(e, Some(r), Ref::None),
@@ -1534,14 +1558,14 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             ExprKind::Assign { op, lhs, rhs } => {
                 let tl = self.expr(lhs);
                 let tr = self.expr(rhs);
-                self.lvalue(lhs, "an assignment");
+                self.lvalue(lhs, Written::Assignment);
                 let (tl, tr) = (tl?, tr?);
                 if matches!(tl, GlType::Array(..)) && self.version < 120 {
                     self.error(ex.span, "assigning a whole array needs GLSL 1.20", "array assignment");
                 }
                 match op {
                     None => {
-                        self.convert_to(rhs, &tr, &tl, "the assigned value");
+                        self.convert_to(rhs, &tr, &tl, || "the assigned value".to_string());
                     }
                     Some(op) => match ops::binary(op, &tl, &tr, self.lang) {
                         Ok(r) if ops::converts(&r, &tl, self.lang) => {}
@@ -1757,7 +1781,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         best.map(|b| b.1)
     }
 
-    fn lvalue(&mut self, e: ExprId, what: &str) {
+    fn lvalue(&mut self, e: ExprId, what: Written<'_>) {
         let ex = *self.ast.expr(e);
         match ex.kind {
             ExprKind::Ident(tok) => {
@@ -2277,7 +2301,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         }
         for (a, d) in args.iter().zip(&dirs) {
             if matches!(d, Dir::Out | Dir::InOut) {
-                self.lvalue(*a, &format!("an `out` argument of `{name}`"));
+                self.lvalue(*a, Written::OutArgument(name));
             }
         }
         if let (Ref::UserCall(callee), Some(caller)) = (r, self.current_fn) {
