@@ -415,10 +415,13 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         }
     }
 
-    fn set(&mut self, e: ExprId, ty: Option<GlType>, r: Ref) -> Option<GlType> {
-        self.out.expr_ty[e as usize] = ty.clone();
+    /// Records `e`'s type and reference; `Some(())` when it has a type (read it from
+    /// `out.expr_ty`: the type is stored, not copied for the caller).
+    fn set(&mut self, e: ExprId, ty: Option<GlType>, r: Ref) -> Option<()> {
+        let found = ty.is_some().then_some(());
+        self.out.expr_ty[e as usize] = ty;
         self.out.refs[e as usize] = r;
-        ty
+        found
     }
 
     fn struct_def(&self, name: &str) -> Option<&StructDef> {
@@ -1011,7 +1014,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         let st = *self.ast.stmt(s);
         match st.kind {
             StmtKind::Expr(e) => {
-                self.expr(e);
+                self.visit(e);
             }
             StmtKind::Decl(d) => self.decl(d),
             StmtKind::Block(list) => {
@@ -1213,10 +1216,12 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
     }
 
     fn condition_expr(&mut self, e: ExprId, what: &str) {
-        if let Some(t) = self.expr(e)
-            && t != GlType::Scalar(Scalar::Bool)
+        if self.visit(e).is_some()
+            && let Some(t) = self.out.ty(e)
+            && *t != GlType::Scalar(Scalar::Bool)
         {
-            self.error(self.span(e), format!("the condition of {what} must be a `bool`, found `{t}`"), "condition");
+            let msg = format!("the condition of {what} must be a `bool`, found `{t}`");
+            self.error(self.span(e), msg, "condition");
         }
     }
 
@@ -1495,7 +1500,14 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         self.globals.get(name).filter(|g| g.item < self.visible_items || self.current_fn.is_none() && g.item <= self.visible_items)
     }
 
+    /// `e`'s type, checked (a copy of what `out.expr_ty` records).
     fn expr(&mut self, e: ExprId) -> Option<GlType> {
+        self.visit(e)?;
+        self.out.expr_ty[e as usize].clone()
+    }
+
+    /// Checks `e`, recording its type in `out.expr_ty`; `Some(())` when it has one.
+    fn visit(&mut self, e: ExprId) -> Option<()> {
         let ex = *self.ast.expr(e);
         match ex.kind {
             ExprKind::Int { value, unsigned } => {
@@ -1536,10 +1548,12 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 }
             }
             ExprKind::Binary(op, a, b) => {
-                let ta = self.expr(a);
-                let tb = self.expr(b);
-                let (ta, tb) = (ta?, tb?);
-                match ops::binary(op, &ta, &tb, self.lang) {
+                let found_a = self.visit(a);
+                let found_b = self.visit(b);
+                found_a?;
+                found_b?;
+                let (Some(ta), Some(tb)) = (self.out.ty(a), self.out.ty(b)) else { return None };
+                match ops::binary(op, ta, tb, self.lang) {
                     Ok(r) => {
                         let r = self.set(e, Some(r), Ref::None);
                         // `1.0 / 0.0`.
@@ -1597,7 +1611,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 self.set(e, Some(r), Ref::None)
             }
             ExprKind::Comma(a, b) => {
-                self.expr(a);
+                self.visit(a);
                 let t = self.expr(b);
                 self.set(e, t, Ref::None)
             }
@@ -1694,7 +1708,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         }
     }
 
-    fn ident(&mut self, e: ExprId, tok: u32) -> Option<GlType> {
+    fn ident(&mut self, e: ExprId, tok: u32) -> Option<()> {
         let name = self.text(tok);
         let span = self.tok_span(tok);
         match self.lookup(name) {
@@ -1841,21 +1855,28 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         }
     }
 
-    fn index(&mut self, e: ExprId, base: ExprId, index: ExprId) -> Option<GlType> {
-        let tb = self.expr(base);
-        let ti = self.expr(index);
-        if let Some(ti) = &ti
+    fn index(&mut self, e: ExprId, base: ExprId, index: ExprId) -> Option<()> {
+        let found_base = self.visit(base);
+        let found_index = self.visit(index);
+        if found_index.is_some()
+            && let Some(ti) = self.out.ty(index)
             && !matches!(ti, GlType::Scalar(Scalar::Int | Scalar::Uint))
         {
-            self.error(self.span(index), format!("an index is an `int` or a `uint`, found `{ti}`"), "index");
+            let msg = format!("an index is an `int` or a `uint`, found `{ti}`");
+            self.error(self.span(index), msg, "index");
         }
-        let tb = tb?;
-        let (elem, len) = match &tb {
-            GlType::Array(el, n) => ((**el).clone(), *n),
-            GlType::Vector(s, n) => (GlType::Scalar(*s), u32::from(*n)),
-            GlType::Matrix { cols, rows, double } => (GlType::Vector(if *double { Scalar::Double } else { Scalar::Float }, *rows), u32::from(*cols)),
-            other => {
-                self.error(self.span(e), format!("`{other}` cannot be indexed"), "not an array, vector or matrix");
+        found_base?;
+        let shape = match self.out.ty(base) {
+            Some(GlType::Array(el, n)) => Ok(((**el).clone(), *n)),
+            Some(GlType::Vector(s, n)) => Ok((GlType::Scalar(*s), u32::from(*n))),
+            Some(GlType::Matrix { cols, rows, double }) => Ok((GlType::Vector(if *double { Scalar::Double } else { Scalar::Float }, *rows), u32::from(*cols))),
+            Some(other) => Err(format!("`{other}` cannot be indexed")),
+            None => return None,
+        };
+        let (elem, len) = match shape {
+            Ok(shape) => shape,
+            Err(msg) => {
+                self.error(self.span(e), msg, "not an array, vector or matrix");
                 return self.set(e, None, Ref::None);
             }
         };
@@ -1902,6 +1923,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         if let Some(k) = constant
             && (k < 0 || (len > 0 && k >= i64::from(len)))
         {
+            let tb = self.out.ty(base).map(ToString::to_string).unwrap_or_default();
             self.error(self.span(index), format!("index {k} is out of bounds: `{tb}` has {len} elements"), "out of bounds");
         }
         if matches!(elem, GlType::Sampler(_)) && constant.is_none() && len > 0 {
@@ -1941,11 +1963,12 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             && self.globals.get(self.text(t)).is_some_and(|g| g.storage == Some(Storage::Uniform))
     }
 
-    fn field(&mut self, e: ExprId, base: ExprId, name: u32) -> Option<GlType> {
-        let tb = self.expr(base)?;
+    fn field(&mut self, e: ExprId, base: ExprId, name: u32) -> Option<()> {
+        self.visit(base)?;
         let field = self.text(name);
         let span = self.tok_span(name);
-        match &tb {
+        let tb = self.out.ty(base)?;
+        match tb {
             GlType::Struct(sname) => {
                 let Some(def) = self.struct_def(sname) else { return self.set(e, None, Ref::None) };
                 match def.members.iter().position(|m| m.name == field) {
@@ -1981,7 +2004,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         }
     }
 
-    fn call(&mut self, e: ExprId, callee: Callee, args: List) -> Option<GlType> {
+    fn call(&mut self, e: ExprId, callee: Callee, args: List) -> Option<()> {
         let arg_ids: &[ExprId] = self.ast.list(args);
         let arg_tys: smallvec::SmallVec<[Option<GlType>; 4]> = arg_ids.iter().map(|a| self.expr(*a)).collect();
         let span = self.span(e);
@@ -2109,7 +2132,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
     }
 
     /// A call of a user or built-in function: the best overload for the argument types.
-    fn function_call(&mut self, e: ExprId, tok: u32, args: &[ExprId], tys: &[GlType]) -> Option<GlType> {
+    fn function_call(&mut self, e: ExprId, tok: u32, args: &[ExprId], tys: &[GlType]) -> Option<()> {
         let name = self.text(tok);
         let span = self.span(e);
         // (exact, conversions, ret, reference, directions)
