@@ -2176,26 +2176,35 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         let mut gated: Option<String> = None;
         if let Some(sigs) = builtins::lookup(name).filter(|_| !user_declared) {
             builtin_known = true;
+            // What depends on the name alone, found once rather than per signature.
+            // GL_ARB_shader_bit_encoding's bit casts and GL_ARB_texture_gather's gathers
+            // come to GLSL 1.30.
+            let bit_cast = self.bit_encoding && matches!(name, "floatBitsToInt" | "floatBitsToUint" | "intBitsToFloat" | "uintBitsToFloat");
+            let gather_name = self.texture_gather && matches!((name, tys.len()), ("textureGather", 2) | ("textureGatherOffset", 3));
+            let gpu_shader5 = self.lang.gpu_shader5 && GPU_SHADER5_FUNCTIONS.contains(&name);
+            // GL_ARB_shader_texture_lod brings the 1.10 `*Lod` lookups to the fragment stage.
+            let lod_extension =
+                self.stage == Stage::Fragment && name.ends_with("Lod") && self.version < 130 && self.extensions.contains(&"GL_ARB_shader_texture_lod");
+            // User candidates are all found above.
+            let user_candidate = candidates.iter().any(|(_, _, r)| matches!(r, Ref::UserCall(_)));
             for s in sigs {
                 if s.params.len() != tys.len() {
                     continue;
                 }
                 arity_ok = true;
+                if !shapes_match(tys, &s.params) {
+                    continue;
+                }
                 let dirs = (0..s.params.len()).map(|k| if s.outs & (1 << k) != 0 { Dir::Out } else { Dir::In });
                 let Some(c) = cost(tys, s.params.iter().zip(dirs), self.lang) else { continue };
-                // GL_ARB_shader_bit_encoding's bit casts and GL_ARB_texture_gather's gathers
-                // come to GLSL 1.30.
-                let bit_cast = self.bit_encoding && matches!(name, "floatBitsToInt" | "floatBitsToUint" | "intBitsToFloat" | "uintBitsToFloat");
-                let gather = self.texture_gather
-                    && matches!((name, s.params.len()), ("textureGather", 2) | ("textureGatherOffset", 3))
-                    && matches!(s.params.first(), Some(GlType::Sampler(st)) if st.kind != SampleKind::Depth);
+                let gather = gather_name && matches!(s.params.first(), Some(GlType::Sampler(st)) if st.kind != SampleKind::Depth);
                 // GL_ARB_texture_cube_map_array brings the cube-array lookups to earlier versions.
                 let cube_array = self.lang.cube_arrays && matches!(s.params.first(), Some(GlType::Sampler(st)) if st.dim == Dim::Cube && st.array);
                 let since = if cube_array && s.since == 400 && name != "textureGather" {
                     110
                 } else if bit_cast || gather {
                     130
-                } else if self.lang.gpu_shader5 && s.since == 400 && GPU_SHADER5_FUNCTIONS.contains(&name) {
+                } else if gpu_shader5 && s.since == 400 {
                     110
                 } else if self.lang.doubles
                     && s.since == 400
@@ -2210,15 +2219,12 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                     gated.get_or_insert(format!("`{name}` with these arguments needs GLSL {}.{:02}", s.since / 100, s.since % 100));
                     continue;
                 }
-                // GL_ARB_shader_texture_lod brings the 1.10 `*Lod` lookups to the fragment stage.
-                let lod_extension =
-                    self.stage == Stage::Fragment && name.ends_with("Lod") && self.version < 130 && self.extensions.contains(&"GL_ARB_shader_texture_lod");
                 if s.stage.is_some_and(|st| st != self.stage) && !lod_extension {
                     gated.get_or_insert(format!("`{name}` with these arguments is only available in the {} shader", s.stage.map_or("", |st| st.name())));
                     continue;
                 }
 
-                if candidates.iter().any(|(_, _, r)| matches!(r, Ref::UserCall(_))) && c == 0 {
+                if user_candidate && c == 0 {
                     continue;
                 }
                 // `clamp(genType, genType, genType)` and `clamp(genType, float, float)` are
@@ -2549,6 +2555,20 @@ fn cost<'t>(args: &[GlType], params: impl Iterator<Item = (&'t GlType, Dir)>, la
         n += 1;
     }
     Some(n)
+}
+
+/// Whether arguments of types `args` can be given to parameters of types `params` as far as
+/// their shapes go: an implicit conversion changes only the scalar kind of a scalar, vector or
+/// matrix, so a parameter of another shape takes no such argument (other types are left to
+/// [`cost`]). A cheap test before [`cost`], for the many overloads of a built-in.
+fn shapes_match(args: &[GlType], params: &[GlType]) -> bool {
+    args.iter().zip(params).all(|(a, p)| match (a, p) {
+        (GlType::Scalar(_), GlType::Scalar(_)) => true,
+        (GlType::Vector(_, n), GlType::Vector(_, m)) => n == m,
+        (GlType::Matrix { cols: c1, rows: r1, .. }, GlType::Matrix { cols: c2, rows: r2, .. }) => c1 == c2 && r1 == r2,
+        (GlType::Scalar(_) | GlType::Vector(..) | GlType::Matrix { .. }, GlType::Scalar(_) | GlType::Vector(..) | GlType::Matrix { .. }) => false,
+        _ => true,
+    })
 }
 
 /// Levenshtein distance (for "did you mean").
