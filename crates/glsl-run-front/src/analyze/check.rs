@@ -225,6 +225,8 @@ struct GlobalVar<'p> {
     storage: Option<Storage>,
     item: usize,
     value: Option<&'p Value>,
+    /// Read or written by a function.
+    used: bool,
 }
 
 struct UserFn<'p> {
@@ -379,6 +381,11 @@ pub(crate) fn check<'a>(toks: &[Tok<'a>], parsed: &Parsed, dialect: &Dialect<'_>
     c.array_of_array_rules();
     c.undefined_functions();
     c.recursion();
+    let used = c.globals.values().filter(|g| g.used).count();
+    if used > 0 {
+        c.out.globals_used = HashSet::with_capacity_and_hasher(used, Default::default());
+        c.out.globals_used.extend(c.globals.iter().filter(|(_, g)| g.used).map(|(name, _)| *name));
+    }
     c.out
 }
 
@@ -478,7 +485,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                         {
                             self.error(d.span, format!("`{name}`: arrays of arrays need GLSL 4.30 (or GL_ARB_arrays_of_arrays)"), "array of arrays");
                         }
-                        self.globals.insert(name, GlobalVar { ty: d.ty.clone(), storage: quals.storage(), item: k, value });
+                        self.insert_global(name, GlobalVar { ty: d.ty.clone(), storage: quals.storage(), item: k, value, used: false });
                     }
                 }
                 Item::Block { quals, name, name_span, members, instance, .. } => {
@@ -510,7 +517,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                                 GlType::Array(_, n) => GlType::Array(Box::new(GlType::Struct(name.clone())), *n),
                                 _ => GlType::Struct(name.clone()),
                             };
-                            self.globals.insert(iname, GlobalVar { ty, storage, item: k, value: None });
+                            self.insert_global(iname, GlobalVar { ty, storage, item: k, value: None, used: false });
                         }
                         None => {
                             for m in members {
@@ -523,7 +530,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                                         "declared again",
                                     );
                                 }
-                                self.globals.insert(mname, GlobalVar { ty: m.ty.clone(), storage, item: k, value: None });
+                                self.insert_global(mname, GlobalVar { ty: m.ty.clone(), storage, item: k, value: None, used: false });
                             }
                         }
                     }
@@ -537,7 +544,6 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                             self.error(span, "`const` may not be applied to `out` or `inout` parameters", "const out parameter");
                         }
                     }
-                    self.out.param_dirs.insert(k as u32, dirs.clone());
                     let fname: &'a str = self.intern(name, *name_span);
                     if fname.starts_with("gl_") {
                         self.error(*name_span, format!("`{fname}`: names starting with `gl_` are reserved"), "reserved name");
@@ -593,6 +599,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                         self.visible_items = k + 1;
                         self.function(k, params, ret_ty, *b, &dirs);
                     }
+                    self.out.param_dirs.insert(k as u32, dirs);
                 }
                 _ => {}
             }
@@ -1495,9 +1502,11 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         self.params.iter().position(|(n, _, _)| *n == name).map(|i| Sym::Param(i as u16))
     }
 
-    /// A global visible here.
-    fn global(&self, name: &str) -> Option<&GlobalVar<'s>> {
-        self.globals.get(name).filter(|g| g.item < self.visible_items || self.current_fn.is_none() && g.item <= self.visible_items)
+    /// Declares a global (a later declaration of the name replaces the earlier one, which keeps
+    /// its uses).
+    fn insert_global(&mut self, name: &'a str, mut var: GlobalVar<'s>) {
+        var.used = self.globals.get(name).is_some_and(|g| g.used);
+        self.globals.insert(name, var);
     }
 
     /// `e`'s type, checked (a copy of what `out.expr_ty` records).
@@ -1726,11 +1735,11 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             }
             None => {}
         }
-        if let Some(g) = self.global(name) {
+        let (visible, in_function) = (self.visible_items, self.current_fn.is_some());
+        if let Some(g) = self.globals.get_mut(name).filter(|g| g.item < visible || !in_function && g.item <= visible) {
             let t = g.ty.clone();
-            if self.current_fn.is_some() {
-                self.out.globals_used.insert(name);
-            }
+            // Marked here, gathered into `globals_used` once at the end (not hashed again per use).
+            g.used |= in_function;
             return self.set(e, Some(t), Ref::Global);
         }
         if let Some(b) = builtins::variable(name, self.stage, 8) {
