@@ -1,10 +1,11 @@
 //! GLSL's built-in functions (GLSL 4.10 chapter 8, and the compatibility profile's), each
 //! signature with the version that introduced it, the stage it is limited to and whether only
-//! the compatibility profile has it. Built once per process from the table below, in GLSL's
-//! own notation with its generic types expanded: `T` genType (float, vec2–4), `I` genIType,
-//! `U` genUType, `B` genBType, `D` genDType, `V` a float vector (vec2–4), `IV`, `UV`, `BV`
-//! likewise, `M` every float matrix; one letter stands for one size within a signature.
-//! Texture functions are generated per sampler type.
+//! the compatibility profile has it. Built once per process (the texture lookups apart, when a
+//! program first calls one) from the table below, in GLSL's own notation with its generic
+//! types expanded: `T` genType (float, vec2–4), `I` genIType, `U` genUType, `B` genBType, `D`
+//! genDType, `V` a float vector (vec2–4), `IV`, `UV`, `BV` likewise, `M` every float matrix;
+//! one letter stands for one size within a signature. Texture functions are generated per
+//! sampler type.
 //!
 //! Where Mesa differs from the specification, the table follows Mesa (measured with real GL
 //! on llvmpipe): the integer `abs`, `sign`, `min`, `max` and `clamp` compile from GLSL 1.10,
@@ -12,8 +13,11 @@
 
 use crate::source::Stage;
 use crate::types::{Dim, GlType, SampleKind, SamplerType, Scalar};
-use std::collections::HashMap;
+use rustc_hash::FxHashMap;
 use std::sync::OnceLock;
+
+/// Signatures by function name.
+type Table = FxHashMap<&'static str, Vec<Sig>>;
 
 /// One overload of a built-in function.
 #[derive(Clone, Debug, PartialEq)]
@@ -75,15 +79,40 @@ pub(crate) fn integer_nearest(name: &str, arg_types: &[Option<&GlType>]) -> Opti
     Some(NearestLookup { proj, offset_at })
 }
 
-/// Built-in functions by name.
-pub(crate) fn functions() -> &'static HashMap<&'static str, Vec<Sig>> {
-    static TABLE: OnceLock<HashMap<&'static str, Vec<Sig>>> = OnceLock::new();
-    TABLE.get_or_init(build)
+/// Built-in functions by name, but the texture lookups: the table below and the matrix
+/// functions.
+fn general() -> &'static Table {
+    static GENERAL: OnceLock<Table> = OnceLock::new();
+    GENERAL.get_or_init(build)
+}
+
+/// The texture lookups (and queries) by name, built apart from [`general`]: most programs call
+/// none, and they are most of the signatures.
+fn lookups() -> &'static Table {
+    static LOOKUPS: OnceLock<Table> = OnceLock::new();
+    LOOKUPS.get_or_init(|| {
+        let mut t = Table::default();
+        textures(&mut t);
+        t
+    })
+}
+
+/// A name of the texture lookups' table: every one of theirs starts so, and no other built-in
+/// function's does.
+fn is_lookup_name(name: &str) -> bool {
+    name.starts_with("texture") || name.starts_with("texel") || name.starts_with("shadow")
+}
+
+/// Both tables (for the tests that go through every overload).
+#[cfg(test)]
+pub(crate) fn functions() -> impl Iterator<Item = (&'static str, &'static [Sig])> {
+    general().iter().chain(lookups().iter()).map(|(name, sigs)| (*name, sigs.as_slice()))
 }
 
 /// The signatures of `name`, if it is a built-in function.
 pub(crate) fn lookup(name: &str) -> Option<&'static [Sig]> {
-    functions().get(name).map(Vec::as_slice)
+    let table = if is_lookup_name(name) { lookups() } else { general() };
+    table.get(name).map(Vec::as_slice)
 }
 
 /// The table: `since stage? compat? RET name(PARAMS)` per line.
@@ -282,25 +311,26 @@ fn table_type(word: &str, n: u8) -> Option<GlType> {
     })
 }
 
-fn build() -> HashMap<&'static str, Vec<Sig>> {
-    let mut t: HashMap<&'static str, Vec<Sig>> = HashMap::new();
+fn build() -> Table {
+    let mut t = Table::default();
     for line in TABLE.lines().map(str::trim).filter(|l| !l.is_empty()) {
-        let mut words = line.split_whitespace();
-        let since: u32 = words.next().and_then(|w| w.parse().ok()).unwrap_or(110);
-        let mut rest: Vec<&str> = words.collect();
+        // Slices of the table itself, whose words are one space apart: the names are
+        // `'static` as they are, not copied.
+        let Some((since, mut rest)) = line.split_once(' ') else { continue };
+        let since: u32 = since.parse().unwrap_or(110);
         let mut stage = None;
         let mut compat = false;
         loop {
-            match rest.first() {
-                Some(&"vs") => stage = Some(Stage::Vertex),
-                Some(&"fs") => stage = Some(Stage::Fragment),
-                Some(&"compat") => compat = true,
+            let (word, after) = rest.split_once(' ').unwrap_or((rest, ""));
+            match word {
+                "vs" => stage = Some(Stage::Vertex),
+                "fs" => stage = Some(Stage::Fragment),
+                "compat" => compat = true,
                 _ => break,
             }
-            rest.remove(0);
+            rest = after;
         }
-        let text = rest.join(" ");
-        let Some((head, params)) = text.split_once('(') else { continue };
+        let Some((head, params)) = rest.split_once('(') else { continue };
         let Some((ret, name)) = head.trim().rsplit_once(' ') else { continue };
         let params: Vec<(bool, &str)> = params
             .trim_end_matches(')')
@@ -322,7 +352,7 @@ fn build() -> HashMap<&'static str, Vec<Sig>> {
         } else {
             &[1, 2, 3, 4]
         };
-        let name: &'static str = Box::leak(name.trim().to_string().into_boxed_str());
+        let name: &'static str = name.trim();
         for &n in sizes {
             let Some(ret) = table_type(ret, n) else { continue };
             let mut ps = Vec::new();
@@ -338,15 +368,14 @@ fn build() -> HashMap<&'static str, Vec<Sig>> {
         }
     }
     matrices(&mut t);
-    textures(&mut t);
     t
 }
 
-fn add(t: &mut HashMap<&'static str, Vec<Sig>>, name: &'static str, params: Vec<GlType>, ret: GlType, since: u32, stage: Option<Stage>, compat: bool) {
+fn add(t: &mut Table, name: &'static str, params: Vec<GlType>, ret: GlType, since: u32, stage: Option<Stage>, compat: bool) {
     t.entry(name).or_default().push(Sig { params, outs: 0, ret, since, stage, compat });
 }
 
-fn matrices(t: &mut HashMap<&'static str, Vec<Sig>>) {
+fn matrices(t: &mut Table) {
     let mat = |c: u8, r: u8| GlType::Matrix { cols: c, rows: r, double: false };
     for c in 2..=4u8 {
         for r in 2..=4u8 {
@@ -430,7 +459,7 @@ fn sampler_types() -> Vec<(String, SamplerType)> {
     out
 }
 
-fn textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
+fn textures(t: &mut Table) {
     let f = |n: u8| vec_of(Scalar::Float, n);
     let i = |n: u8| vec_of(Scalar::Int, n);
     for (keyword, s) in sampler_types() {
@@ -563,7 +592,7 @@ fn textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
 /// (a compared lookup's result in every component but the last, 1); the bias forms in the
 /// fragment stage (`shadow2DArray` too, which has no level form), the level forms in the
 /// vertex stage (as GLSL 1.10's `*Lod`).
-fn array_extension_textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
+fn array_extension_textures(t: &mut Table) {
     let f = |n: u8| vec_of(Scalar::Float, n);
     let v4 = GlType::Vector(Scalar::Float, 4);
     let array = |dim: Dim, kind: SampleKind| GlType::Sampler(SamplerType { kind, dim, array: true, multisampled: false });
@@ -587,7 +616,7 @@ fn array_extension_textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
 /// The lookups of rectangle textures (GLSL 1.40 section 8.7; GL_ARB_texture_rectangle's
 /// `texture2DRect*` and `shadow2DRect*`): one level, so no level, bias or level query, and
 /// `textureSize` and `texelFetch` without a level.
-fn rect_textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
+fn rect_textures(t: &mut Table) {
     let f = |n: u8| vec_of(Scalar::Float, n);
     let i = |n: u8| vec_of(Scalar::Int, n);
     let v4 = GlType::Vector(Scalar::Float, 4);
@@ -651,7 +680,7 @@ fn rect_textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
 }
 
 /// The GLSL 1.10–1.20 texture functions (compatibility only from 1.40 on).
-fn legacy_textures(t: &mut HashMap<&'static str, Vec<Sig>>) {
+fn legacy_textures(t: &mut Table) {
     let f = |n: u8| vec_of(Scalar::Float, n);
     let v4 = GlType::Vector(Scalar::Float, 4);
     // `sampler1DShadow` is refused where it is declared (WebGPU has no 1D depth textures); its
@@ -748,6 +777,12 @@ mod tests {
                 && s.ret == GlType::Matrix { cols: 2, rows: 3, double: false })
         );
         assert!(lookup("texture2D").is_some_and(|s| s.iter().all(|x| x.compat)));
+    }
+
+    #[test]
+    fn lookups_are_apart_by_name() {
+        assert!(lookups().keys().all(|name| is_lookup_name(name)));
+        assert!(general().keys().all(|name| !is_lookup_name(name)));
     }
 }
 

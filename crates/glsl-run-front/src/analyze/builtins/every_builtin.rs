@@ -62,12 +62,12 @@ fn program(name: &str, sig: &Sig, stage: Stage) -> String {
 
 #[test]
 fn every_builtin_overload_translates_or_is_refused_before_naga() {
-    let mut names: Vec<&&str> = functions().keys().collect();
-    names.sort();
+    let mut names: Vec<(&str, &[Sig])> = functions().collect();
+    names.sort_by_key(|(name, _)| *name);
     let (mut translated, mut refused) = (0, 0);
     let mut leaks = Vec::new();
-    for name in names {
-        for (sig, stage) in functions()[*name].iter().flat_map(|sig| match sig.stage {
+    for (name, sigs) in names {
+        for (sig, stage) in sigs.iter().flat_map(|sig| match sig.stage {
             Some(only) => vec![(sig, only)],
             None => vec![(sig, Stage::Vertex), (sig, Stage::Fragment)],
         }) {
