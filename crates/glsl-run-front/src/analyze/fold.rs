@@ -69,17 +69,18 @@ pub(crate) fn value(c: &Checker<'_, '_, '_>, e: ExprId) -> Option<Value> {
     let ast = c.ast();
     let out = c.checked();
     let ex = ast.expr(e);
-    let ty = out.ty(e)?.clone();
+    // Copied only into a value found (most expressions checked for one are not constant).
+    let ty = out.ty(e)?;
     match ex.kind {
         ExprKind::Int { value, unsigned } => {
-            Some(Value { ty, data: vec![if unsigned { Num::U(value & 0xffff_ffff) } else { Num::I(value as u32 as i32 as i64) }] })
+            Some(Value { ty: ty.clone(), data: vec![if unsigned { Num::U(value & 0xffff_ffff) } else { Num::I(value as u32 as i32 as i64) }] })
         }
-        ExprKind::Float { value, .. } => Some(Value { ty, data: vec![Num::F(value as f32 as f64)] }),
-        ExprKind::Bool(b) => Some(Value { ty, data: vec![Num::B(b)] }),
+        ExprKind::Float { value, .. } => Some(Value { ty: ty.clone(), data: vec![Num::F(value as f32 as f64)] }),
+        ExprKind::Bool(b) => Some(Value { ty: ty.clone(), data: vec![Num::B(b)] }),
         ExprKind::Ident(tok) => match out.reference(e) {
             Ref::Local(id) => out.locals[id as usize].value.clone(),
             Ref::Global => c.global_value(c.token_text(tok)).cloned(),
-            Ref::Builtin => super::builtins::constant(c.token_text(tok)).map(|(v, _)| Value { ty, data: vec![Num::I(v)] }),
+            Ref::Builtin => super::builtins::constant(c.token_text(tok)).map(|(v, _)| Value { ty: ty.clone(), data: vec![Num::I(v)] }),
             _ => None,
         },
         ExprKind::Unary(op, a) => {
@@ -98,13 +99,13 @@ pub(crate) fn value(c: &Checker<'_, '_, '_>, e: ExprId) -> Option<Value> {
                     _ => None,
                 })
                 .collect::<Option<Vec<Num>>>()?;
-            Some(Value { ty, data })
+            Some(Value { ty: ty.clone(), data })
         }
-        ExprKind::Binary(op, a, b) => binary(op, value(c, a)?, value(c, b)?, ty),
+        ExprKind::Binary(op, a, b) => binary(op, value(c, a)?, value(c, b)?, ty.clone()),
         ExprKind::Ternary(k, a, b) => {
             let cond = value(c, k)?;
             let chosen = if matches!(cond.data.first(), Some(Num::B(true))) { a } else { b };
-            retype(value(c, chosen)?, &ty)
+            retype(value(c, chosen)?, ty)
         }
         ExprKind::Index(base, index) => {
             let v = value(c, base)?;
@@ -120,13 +121,13 @@ pub(crate) fn value(c: &Checker<'_, '_, '_>, e: ExprId) -> Option<Value> {
             }
             let start = (i * per) as usize;
             let data = v.data.get(start..start + per as usize)?.to_vec();
-            Some(Value { ty, data })
+            Some(Value { ty: ty.clone(), data })
         }
         ExprKind::Field { base, .. } => {
             let v = value(c, base)?;
             match out.reference(e) {
                 Ref::Swizzle(comps, n) => {
-                    Some(Value { ty, data: comps[..n as usize].iter().map(|k| v.data.get(*k as usize).copied()).collect::<Option<Vec<Num>>>()? })
+                    Some(Value { ty: ty.clone(), data: comps[..n as usize].iter().map(|k| v.data.get(*k as usize).copied()).collect::<Option<Vec<Num>>>()? })
                 }
                 Ref::Member(i) => {
                     let GlType::Struct(sname) = &v.ty else { return None };
@@ -134,20 +135,20 @@ pub(crate) fn value(c: &Checker<'_, '_, '_>, e: ExprId) -> Option<Value> {
                     let structs = c.structs();
                     let start: usize = def.members[..i as usize].iter().map(|m| m.ty.component_count(structs)).sum();
                     let len = def.members[i as usize].ty.component_count(structs);
-                    Some(Value { ty, data: v.data.get(start..start + len)?.to_vec() })
+                    Some(Value { ty: ty.clone(), data: v.data.get(start..start + len)?.to_vec() })
                 }
                 _ => None,
             }
         }
         ExprKind::Length(base) => match out.ty(base)? {
-            GlType::Array(_, n) => Some(Value { ty, data: vec![Num::I(i64::from(*n))] }),
+            GlType::Array(_, n) => Some(Value { ty: ty.clone(), data: vec![Num::I(i64::from(*n))] }),
             _ => None,
         },
         ExprKind::Call { callee, args } => {
             let args: Vec<Value> = ast.list(args).iter().map(|a| value(c, *a)).collect::<Option<Vec<_>>>()?;
             match (callee, out.reference(e)) {
-                (_, Ref::Construct) => construct(&ty, args, c.structs()),
-                (Callee::Name(t), Ref::BuiltinCall(_)) => crate::consteval::builtin(c.token_text(t), &ty, &args),
+                (_, Ref::Construct) => construct(ty, args, c.structs()),
+                (Callee::Name(t), Ref::BuiltinCall(_)) => crate::consteval::builtin(c.token_text(t), ty, &args),
                 _ => None,
             }
         }
