@@ -312,7 +312,8 @@ fn table_type(word: &str, n: u8) -> Option<GlType> {
 }
 
 fn build() -> Table {
-    let mut t = Table::default();
+    // Room for the table's hundred or so names: the map is not regrown as it fills.
+    let mut t = Table::with_capacity_and_hasher(100, Default::default());
     for line in TABLE.lines().map(str::trim).filter(|l| !l.is_empty()) {
         // Slices of the table itself, whose words are one space apart: the names are
         // `'static` as they are, not copied.
@@ -332,7 +333,7 @@ fn build() -> Table {
         }
         let Some((head, params)) = rest.split_once('(') else { continue };
         let Some((ret, name)) = head.trim().rsplit_once(' ') else { continue };
-        let params: Vec<(bool, &str)> = params
+        let params: smallvec::SmallVec<[(bool, &str); 4]> = params
             .trim_end_matches(')')
             .split(',')
             .map(str::trim)
@@ -355,7 +356,7 @@ fn build() -> Table {
         let name: &'static str = name.trim();
         for &n in sizes {
             let Some(ret) = table_type(ret, n) else { continue };
-            let mut ps = Vec::new();
+            let mut ps = Vec::with_capacity(params.len());
             let mut outs = 0u8;
             for (k, (out, p)) in params.iter().enumerate() {
                 let Some(ty) = table_type(p, n) else { continue };
@@ -364,7 +365,10 @@ fn build() -> Table {
                 }
                 ps.push(ty);
             }
-            t.entry(name).or_default().push(Sig { params: ps, outs, ret, since, stage, compat });
+            // Room for the line's other sizes too (one growth of the list, not one per size).
+            let list = t.entry(name).or_default();
+            list.reserve(sizes.len());
+            list.push(Sig { params: ps, outs, ret, since, stage, compat });
         }
     }
     matrices(&mut t);
