@@ -1018,7 +1018,8 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
     }
 
     fn stmt(&mut self, s: StmtId) {
-        let st = *self.ast.stmt(s);
+        let ast: &'s Ast = self.ast;
+        let st = ast.stmt(s);
         match st.kind {
             StmtKind::Expr(e) => {
                 self.visit(e);
@@ -1517,7 +1518,9 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
 
     /// Checks `e`, recording its type in `out.expr_ty`; `Some(())` when it has one.
     fn visit(&mut self, e: ExprId) -> Option<()> {
-        let ex = *self.ast.expr(e);
+        // Read in place (the AST outlives the checker's borrows), not copied.
+        let ast: &'s Ast = self.ast;
+        let ex = ast.expr(e);
         match ex.kind {
             ExprKind::Int { value, unsigned } => {
                 // Mesa takes the `u` suffix in every version (GLSL adds it in 1.30).
