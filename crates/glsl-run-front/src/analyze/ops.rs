@@ -5,6 +5,7 @@
 use crate::ast::{BinOp, UnOp};
 pub(crate) use crate::types::Lang;
 use crate::types::{GlType, Scalar};
+use std::borrow::Cow;
 
 /// Whether a value of type `from` converts implicitly to `to` in `lang`: none in 1.10; int →
 /// float from 1.20; uint → float from 1.30; int → uint from 4.00; anything → double where
@@ -58,27 +59,28 @@ fn integer(s: Scalar) -> bool {
     matches!(s, Scalar::Int | Scalar::Uint)
 }
 
-/// The common scalar kind two operands convert to (the one converts to the other's).
-fn common(a: &GlType, b: &GlType, lang: Lang) -> Option<(GlType, GlType)> {
+/// The common scalar kind two operands convert to (the one converts to the other's): each
+/// operand as it is (borrowed) or converted.
+fn common<'t>(a: &'t GlType, b: &'t GlType, lang: Lang) -> Option<(Cow<'t, GlType>, Cow<'t, GlType>)> {
     let (sa, sb) = (scalar_of(a)?, scalar_of(b)?);
     if sa == sb {
-        return Some((a.clone(), b.clone()));
+        return Some((Cow::Borrowed(a), Cow::Borrowed(b)));
     }
     // A float matrix converts to a double one (GLSL 4.00 section 4.1.10).
     let convertible =
         |t: &GlType, to: Scalar| matches!(t, GlType::Scalar(_) | GlType::Vector(..)) || matches!(t, GlType::Matrix { .. }) && to == Scalar::Double;
     if converts(&with_scalar(a, sa), &with_scalar(a, sb), lang) && convertible(a, sb) {
-        return Some((with_scalar(a, sb), b.clone()));
+        return Some((Cow::Owned(with_scalar(a, sb)), Cow::Borrowed(b)));
     }
     if converts(&with_scalar(b, sb), &with_scalar(b, sa), lang) && convertible(b, sa) {
-        return Some((a.clone(), with_scalar(b, sa)));
+        return Some((Cow::Borrowed(a), Cow::Owned(with_scalar(b, sa))));
     }
     // A float matrix with int scalars: the scalars convert.
     if matches!(a, GlType::Matrix { .. }) && matches!(b, GlType::Scalar(_) | GlType::Vector(..)) && converts(b, &with_scalar(b, sa), lang) {
-        return Some((a.clone(), with_scalar(b, sa)));
+        return Some((Cow::Borrowed(a), Cow::Owned(with_scalar(b, sa))));
     }
     if matches!(b, GlType::Matrix { .. }) && matches!(a, GlType::Scalar(_) | GlType::Vector(..)) && converts(a, &with_scalar(a, sb), lang) {
-        return Some((with_scalar(a, sb), b.clone()));
+        return Some((Cow::Owned(with_scalar(a, sb)), Cow::Borrowed(b)));
     }
     None
 }
