@@ -1547,14 +1547,16 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             ExprKind::Bool(_) => self.set(e, Some(GlType::Scalar(Scalar::Bool)), Ref::None),
             ExprKind::Ident(tok) => self.ident(e, tok),
             ExprKind::Unary(op, a) => {
-                let t = self.expr(a)?;
+                self.visit(a)?;
                 if op.is_step() {
                     self.lvalue(a, Written::Step(op));
                 }
-                match ops::unary(op, &t, self.lang) {
+                let t = self.out.ty(a)?;
+                match ops::unary(op, t, self.lang) {
                     Ok(r) => self.set(e, Some(r), Ref::None),
                     Err(m) => {
-                        self.error(ex.span, m, format!("`{t}`"));
+                        let label = format!("`{t}`");
+                        self.error(ex.span, m, label);
                         self.set(e, None, Ref::None)
                     }
                 }
@@ -2228,11 +2230,13 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                     s.since
                 };
                 if since > self.version {
-                    gated.get_or_insert(format!("`{name}` with these arguments needs GLSL {}.{:02}", s.since / 100, s.since % 100));
+                    // The first reason is kept: formatted once, not for every gated overload.
+                    gated.get_or_insert_with(|| format!("`{name}` with these arguments needs GLSL {}.{:02}", s.since / 100, s.since % 100));
                     continue;
                 }
                 if s.stage.is_some_and(|st| st != self.stage) && !lod_extension {
-                    gated.get_or_insert(format!("`{name}` with these arguments is only available in the {} shader", s.stage.map_or("", |st| st.name())));
+                    gated
+                        .get_or_insert_with(|| format!("`{name}` with these arguments is only available in the {} shader", s.stage.map_or("", |st| st.name())));
                     continue;
                 }
 
