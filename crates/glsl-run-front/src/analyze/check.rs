@@ -2171,8 +2171,13 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 return self.set(e, None, Ref::None);
             }
         }
+        // A user function hides every built-in of its name (GLSL 1.20 section 6.1, as Mesa
+        // resolves calls in desktop GLSL): once the program declares `sin(float, float)`,
+        // `sin(float)` is no longer there.
+        let mut user_declared = false;
         if let Some(list) = self.functions.get(name) {
             for f in list.iter().filter(|f| f.item < visible) {
+                user_declared = true;
                 if f.params.len() != tys.len() {
                     continue;
                 }
@@ -2182,10 +2187,6 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 }
             }
         }
-        // A user function hides every built-in of its name (GLSL 1.20 section 6.1, as Mesa
-        // resolves calls in desktop GLSL): once the program declares `sin(float, float)`,
-        // `sin(float)` is no longer there.
-        let user_declared = self.functions.get(name).is_some_and(|list| list.iter().any(|f| f.item < visible));
         let mut builtin_known = false;
         let mut gated: Option<String> = None;
         if let Some(sigs) = builtins::lookup(name).filter(|_| !user_declared) {
