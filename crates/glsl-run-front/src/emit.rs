@@ -56,7 +56,8 @@ impl Out {
     /// Writes several tokens (separated by spaces in `s`) for one span.
     pub fn ts(&mut self, s: &str, span: Span) {
         let s = s.trim_matches(' ');
-        if !s.contains("  ") {
+        // A byte scan: `str::contains` sets up a substring searcher, dear for these short texts.
+        if !s.as_bytes().windows(2).any(|w| w == b"  ") {
             // Single spaces already: one piece and one map entry, which maps every byte to
             // `span` as one entry per token would.
             if !s.is_empty() {

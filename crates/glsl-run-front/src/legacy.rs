@@ -247,18 +247,25 @@ pub(crate) fn texture_call(name: &str) -> Option<(&'static str, bool)> {
 /// a name is renamed to `name_`.
 pub(crate) fn needs_rename(name: &str, lang: Lang) -> bool {
     let version = lang.version;
+    let Some(&first) = name.as_bytes().first() else { return false };
     // Type keywords of later versions (`mat4x2`, `uint` are names in GLSL 1.10).
-    if (GlType::from_keyword(name).is_some() || GlType::sampler_from_keyword(name).is_some()) && !GlType::is_type_keyword_in(name, lang) {
-        return true;
+    if let Some(t) = GlType::from_keyword(name) {
+        // `GlType::is_type_keyword_in` without its sampler clauses (which no such name meets).
+        return !(GlType::is_type_keyword(name, version) || lang.doubles && t.scalar() == Some(Scalar::Double));
     }
-    let reserved_from = match name {
-        "lowp" | "mediump" | "highp" | "precision" | "flat" | "smooth" | "noperspective" => 130,
-        "layout" => 140,
-        "texture" => 130,
-        "sampler" | "samplerShadow" => u32::MAX,
-        "sample" | "subroutine" | "patch" | "precise" => 400,
-        "coherent" | "volatile" | "restrict" | "readonly" | "writeonly" => 420,
-        "buffer" | "shared" => 430,
+    if matches!(first, b's' | b'i' | b'u') && GlType::sampler_from_keyword(name).is_some() {
+        return !GlType::is_type_keyword_in(name, lang);
+    }
+    // By the first byte, so that a name meets at most a few of the words (this runs for every
+    // identifier written).
+    let reserved_from = match (first, name) {
+        (b'l', "lowp") | (b'm', "mediump") | (b'h', "highp") | (b'p', "precision") | (b'f', "flat") | (b's', "smooth") | (b'n', "noperspective") => 130,
+        (b'l', "layout") => 140,
+        (b't', "texture") => 130,
+        (b's', "sampler" | "samplerShadow") => u32::MAX,
+        (b's', "sample" | "subroutine") | (b'p', "patch" | "precise") => 400,
+        (b'c', "coherent") | (b'v', "volatile") | (b'r', "restrict" | "readonly") | (b'w', "writeonly") => 420,
+        (b'b', "buffer") | (b's', "shared") => 430,
         _ => return false,
     };
     version < reserved_from

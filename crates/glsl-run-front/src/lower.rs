@@ -350,6 +350,9 @@ struct Planner<'s, 'a> {
     /// while walking code that runs (not constant expressions).
     trace: Option<u32>,
     tracing: bool,
+    /// Some struct of the stage has a member stored differently (`stored_member`): else no
+    /// expression needs the struct lookups of `stored_value` and its kin.
+    stored: bool,
 }
 
 /// Decides what the printer rewrites in the stage.
@@ -374,6 +377,7 @@ pub(crate) fn plan(src: &StageSrc<'_>, trace: Option<u32>) -> Lowering {
         breakables: Vec::new(),
         trace,
         tracing: false,
+        stored: src.parsed.structs.values().any(|d| d.members.iter().any(|m| stored_member(&m.ty).is_some())),
     };
     // A struct type declared without a name: its `struct` keyword stands for the type in the
     // declarations that use it, written as the name the parser gave it.
@@ -531,7 +535,7 @@ impl<'a> Planner<'_, 'a> {
                 ExprKind::Field { base, .. } => plain(base) && matches!(self.checked.reference(lhs), Ref::Swizzle(..)),
                 _ => false,
             };
-            if !place || stored_value(self.src, lhs).is_some() {
+            if !place || self.stored && stored_value(self.src, lhs).is_some() {
                 return false;
             }
         }
@@ -604,8 +608,7 @@ impl<'a> Planner<'_, 'a> {
         match st.kind {
             StmtKind::Decl(d) => {
                 let first = self.checked.decl_locals.get(d as usize).copied().unwrap_or(0);
-                let vars: Vec<u32> = ast.decls[d as usize].vars.iter().map(|v| v.name).collect();
-                for (k, tok) in vars.into_iter().enumerate() {
+                for (k, tok) in ast.decls[d as usize].vars.iter().map(|v| v.name).enumerate() {
                     let id = first + k as u32;
                     // A redeclaration that sizes an earlier local is that local.
                     if let Some(&earlier) = self.checked.redeclared.get(&id) {
@@ -930,7 +933,7 @@ impl<'a> Planner<'_, 'a> {
             ExprKind::Call { callee, args } => {
                 children.extend(ast.list(args).iter().copied());
                 // A struct with members stored differently: those arguments converted.
-                needs |= stored_members(self.src, e).is_some();
+                needs |= self.stored && stored_members(self.src, e).is_some();
                 match (callee, self.checked.reference(e)) {
                     (Callee::Name(tok), Ref::BuiltinCall(sig)) => {
                         let name = self.src.toks[tok as usize].text;
@@ -1016,7 +1019,7 @@ impl<'a> Planner<'_, 'a> {
             ExprKind::Index(b, i) => {
                 children.push(b);
                 children.push(i);
-                needs |= stored_value(self.src, e).is_some();
+                needs |= self.stored && stored_value(self.src, e).is_some();
                 // `v.zyx[i]`: naga writes through no indexed swizzle (and reads are the same).
                 needs |= matches!(self.checked.reference(b), Ref::Swizzle(..));
                 // `b[1]` of an array of uniform blocks: the block of that element.
@@ -1025,7 +1028,7 @@ impl<'a> Planner<'_, 'a> {
             ExprKind::Field { base, .. } => {
                 children.push(base);
                 // A struct member stored differently (`Stored`): converted at each use.
-                needs |= stored_value(self.src, e).is_some() || stored_array(self.src, e).is_some();
+                needs |= self.stored && (stored_value(self.src, e).is_some() || stored_array(self.src, e).is_some());
                 // One component of a matrix column (`m[1].y`): naga writes through none (it
                 // reads them, and swizzles of several components are written by statements).
                 needs |= column_swizzle(ast, self.checked, e).is_some_and(|c| c.2 == 1);
@@ -1053,9 +1056,8 @@ impl<'a> Planner<'_, 'a> {
             // naga selects no arrays: an array `?:` is an `if` too.
             ExprKind::Ternary(_, a, b) => hoist = self.has(a, EFFECTS) || self.has(b, EFFECTS) || matches!(self.ty(e), Some(GlType::Void | GlType::Array(..))),
             ExprKind::Call { args, .. } => {
-                let dirs = self.arg_dirs(e);
-                for (&a, d) in ast.list(args).iter().zip(dirs) {
-                    if matches!(d, Dir::Out | Dir::InOut) && !self.whole_variable(a) {
+                for (k, &a) in ast.list(args).iter().enumerate() {
+                    if self.writes_arg(e, k) && !self.whole_variable(a) {
                         hoist = true;
                         self.hoist_indices(a);
                         has_hoist = true;
@@ -1125,11 +1127,12 @@ impl<'a> Planner<'_, 'a> {
     }
 
     /// The directions of a call's parameters (`In` for constructors).
-    fn arg_dirs(&self, e: ExprId) -> Vec<Dir> {
+    /// Whether the call `e` writes through its `k`-th argument (`out` or `inout`).
+    fn writes_arg(&self, e: ExprId, k: usize) -> bool {
         match self.checked.reference(e) {
-            Ref::UserCall(item) => self.checked.param_dirs.get(&item).cloned().unwrap_or_default(),
-            Ref::BuiltinCall(sig) => (0..sig.params.len()).map(|k| if sig.outs & (1 << k) != 0 { Dir::Out } else { Dir::In }).collect(),
-            _ => Vec::new(),
+            Ref::UserCall(item) => self.checked.param_dirs.get(&item).and_then(|d| d.get(k)).is_some_and(|d| matches!(d, Dir::Out | Dir::InOut)),
+            Ref::BuiltinCall(sig) => k < sig.params.len() && sig.outs & (1 << k) != 0,
+            _ => false,
         }
     }
 

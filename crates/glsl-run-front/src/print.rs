@@ -48,6 +48,9 @@ pub(crate) struct Frame {
     suffix: &'static str,
 }
 
+/// The open parentheses of a range being written, inline: a range nests a few calls at most.
+type Frames = smallvec::SmallVec<[Frame; 6]>;
+
 /// The value a swizzle of a matrix column is written with.
 enum Stored {
     Expr(ExprId),
@@ -2217,7 +2220,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
     fn range_in_call(&mut self, r: Range<usize>, frame: Option<Frame>) {
         let src = self.src;
         let toks = &src.toks;
-        let mut frames: Vec<Frame> = frame.into_iter().collect();
+        let mut frames: Frames = frame.into_iter().collect();
         let outer = frames.len();
         let mut pending_suffix: Option<&'static str> = None;
         // `)` to write before token `.0` (closing a `bool(` opened by `bool_read`), innermost last.
@@ -2317,7 +2320,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
     /// is a user function taking samplers, and the pending suffix), `,` moves to the next
     /// argument, `)` closes the frame (the full path writes its suffix itself). The `outer`
     /// frames are the caller's (an argument written alone): its `,` and `)` are not in `r`.
-    fn track_call(&self, i: usize, start: usize, frames: &mut Vec<Frame>, pending_suffix: &mut Option<&'static str>, outer: usize) -> Option<Frame> {
+    fn track_call(&self, i: usize, start: usize, frames: &mut Frames, pending_suffix: &mut Option<&'static str>, outer: usize) -> Option<Frame> {
         let toks = &self.src.toks;
         match toks[i].text {
             "(" => {
