@@ -39,7 +39,11 @@ impl Out {
             self.text.push(' ');
         }
         self.mid_line = true;
-        self.map.push((self.text.len() as u32, span, false));
+        // A token for the span of the entry before it needs none of its own: every byte up to
+        // the next entry maps to that span (most declarations glsl-run writes are one span).
+        if self.map.last().is_none_or(|e| e.2 || e.1 != span) {
+            self.map.push((self.text.len() as u32, span, false));
+        }
         self.text.push_str(s);
     }
 
@@ -56,8 +60,7 @@ impl Out {
     /// Writes several tokens (separated by spaces in `s`) for one span.
     pub fn ts(&mut self, s: &str, span: Span) {
         let s = s.trim_matches(' ');
-        // A byte scan: `str::contains` sets up a substring searcher, dear for these short texts.
-        if !s.as_bytes().windows(2).any(|w| w == b"  ") {
+        if single_spaced(s) {
             // Single spaces already: one piece and one map entry, which maps every byte to
             // `span` as one entry per token would.
             if !s.is_empty() {
@@ -100,9 +103,49 @@ impl Out {
     }
 }
 
+/// No two spaces in a row. Eight bytes at a time (the texts are written once per stage, some
+/// of them long): `str::contains` sets up a substring searcher, and a byte loop is slower.
+fn single_spaced(s: &str) -> bool {
+    const LOW7: u64 = 0x7f7f_7f7f_7f7f_7f7f;
+    const HIGH: u64 = 0x8080_8080_8080_8080;
+    const SPACES: u64 = 0x2020_2020_2020_2020;
+    let bytes = s.as_bytes();
+    let mut chunks = bytes.chunks_exact(8);
+    let mut space_before = false;
+    for chunk in &mut chunks {
+        let x = u64::from_le_bytes(chunk.try_into().unwrap_or([0; 8])) ^ SPACES;
+        // The high bit of each byte that was a space (exact: no carry crosses a byte).
+        let spaces = !(((x & LOW7) + LOW7) | x) & HIGH;
+        if spaces & (spaces >> 8) != 0 || space_before && spaces & 0x80 != 0 {
+            return false;
+        }
+        space_before = spaces >> 63 != 0;
+    }
+    for &b in chunks.remainder() {
+        let space = b == b' ';
+        if space && space_before {
+            return false;
+        }
+        space_before = space;
+    }
+    true
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn single_spaces() {
+        for (text, single) in [("", true), ("a b c", true), ("a  b", false), ("abcdefg  h", false), ("abcdefgh  ij", false), ("abcdefg ", true), ("abcdefg  ", false), ("a b c d e f g h i j k", true), ("!!!!!!! !!!!!!! !", true)] {
+            assert_eq!(single_spaced(text), single, "{text:?}");
+        }
+        for k in 0..23 {
+            let mut t = "x".repeat(24);
+            t.replace_range(k..k + 2, "  ");
+            assert!(!single_spaced(&t), "{t:?}");
+        }
+    }
 
     #[test]
     fn maps_back() {

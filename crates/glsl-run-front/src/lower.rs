@@ -549,21 +549,16 @@ impl<'a> Planner<'_, 'a> {
     /// type or a function of the stage.
     fn renames(&mut self) {
         let src = self.src;
-        let mut type_or_fn: HashSet<&str> = HashSet::default();
+        // Sorted, for `binary_search` (no hashing for a handful of names).
+        let mut type_or_fn: Vec<&str> = Vec::new();
         for item in &src.parsed.items {
             match item {
-                Item::Struct { name, .. } => {
-                    type_or_fn.insert(name.as_str());
-                }
-                Item::Function { name, .. } => {
-                    type_or_fn.insert(name.as_str());
-                }
+                Item::Struct { name, .. } | Item::Function { name, .. } => type_or_fn.push(name.as_str()),
                 _ => {}
             }
         }
-        for s in self.checked.local_structs.keys() {
-            type_or_fn.insert(s.as_str());
-        }
+        type_or_fn.extend(self.checked.local_structs.keys().map(|s| s.as_str()));
+        type_or_fn.sort_unstable();
         for item in &src.parsed.items {
             let Item::Function { block: Some(b), params, .. } = item else { continue };
             // Parameters by their tokens' text (the stage's lifetime).
@@ -591,9 +586,9 @@ impl<'a> Planner<'_, 'a> {
         }
     }
 
-    fn declare_local(&mut self, local: u32, tok: u32, scope: &mut Vec<&'a str>, type_or_fn: &HashSet<&str>) {
+    fn declare_local(&mut self, local: u32, tok: u32, scope: &mut Vec<&'a str>, type_or_fn: &[&str]) {
         let name = self.src.toks[tok as usize].text;
-        if scope.contains(&name) || type_or_fn.contains(name) {
+        if scope.contains(&name) || type_or_fn.binary_search(&name).is_ok() {
             let new = Name::from(format!("{name}_glsl_run{local}"));
             self.out.renames.insert(local, new.clone());
             self.out.tok_renames.insert(tok, new);
@@ -601,7 +596,7 @@ impl<'a> Planner<'_, 'a> {
         scope.push(name);
     }
 
-    fn rename_walk(&mut self, s: StmtId, scope: &mut Vec<&'a str>, type_or_fn: &HashSet<&str>) {
+    fn rename_walk(&mut self, s: StmtId, scope: &mut Vec<&'a str>, type_or_fn: &[&str]) {
         let ast = self.ast;
         let st = *ast.stmt(s);
         let mark = scope.len();
@@ -1175,39 +1170,43 @@ impl<'a> Planner<'_, 'a> {
     /// Function items with bodies, each after the functions it calls.
     fn order_functions(&mut self) {
         let items = &self.src.parsed.items;
-        let mut by_name: HashMap<&str, Vec<usize>> = HashMap::default();
+        // Sorted vectors rather than maps: a stage has few functions and calls. The sorts are
+        // stable, so overloads stay in item order and a caller's calls in the checker's.
+        let mut by_name: Vec<(&str, usize)> = Vec::new();
         for (k, item) in items.iter().enumerate() {
             if let Item::Function { name, block: Some(_), .. } = item {
-                by_name.entry(name.as_str()).or_default().push(k);
+                by_name.push((name.as_str(), k));
             }
         }
+        by_name.sort_by_key(|b| b.0);
         // Calls by caller item, as callee names (a prototype's item stands for its definition).
-        let mut calls: HashMap<usize, Vec<&str>> = HashMap::default();
+        let mut calls: Vec<(usize, &str)> = Vec::with_capacity(self.checked.calls.len());
         for &(caller, callee) in &self.checked.calls {
             if let Some(Item::Function { name, .. }) = items.get(callee as usize) {
-                calls.entry(caller as usize).or_default().push(name.as_str());
+                calls.push((caller as usize, name.as_str()));
             }
         }
+        calls.sort_by_key(|c| c.0);
         // Moved global initializers run in `main`: its callees include theirs.
-        let mut state: HashMap<usize, u8> = HashMap::default();
+        let mut seen = vec![false; items.len()];
         let mut order = Vec::new();
         for (k, item) in items.iter().enumerate() {
             if let Item::Function { block: Some(_), .. } = item {
-                visit(k, &by_name, &calls, &mut state, &mut order);
+                visit(k, &by_name, &calls, &mut seen, &mut order);
             }
         }
         self.out.fn_order = order;
 
-        fn visit(k: usize, by_name: &HashMap<&str, Vec<usize>>, calls: &HashMap<usize, Vec<&str>>, state: &mut HashMap<usize, u8>, order: &mut Vec<usize>) {
-            if state.contains_key(&k) {
+        fn visit(k: usize, by_name: &[(&str, usize)], calls: &[(usize, &str)], seen: &mut [bool], order: &mut Vec<usize>) {
+            if seen[k] {
                 return; // done, or on the stack (recursion, which GLSL forbids)
             }
-            state.insert(k, 1);
-            if let Some(names) = calls.get(&k) {
-                for n in names {
-                    for &callee in by_name.get(n).map(Vec::as_slice).unwrap_or(&[]) {
-                        visit(callee, by_name, calls, state, order);
-                    }
+            seen[k] = true;
+            let first = calls.partition_point(|c| c.0 < k);
+            for &(_, n) in calls[first..].iter().take_while(|c| c.0 == k) {
+                let from = by_name.partition_point(|b| b.0 < n);
+                for &(_, callee) in by_name[from..].iter().take_while(|b| b.0 == n) {
+                    visit(callee, by_name, calls, seen, order);
                 }
             }
             order.push(k);
