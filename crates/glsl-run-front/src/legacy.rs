@@ -209,6 +209,10 @@ pub(crate) const COMPAT_CONSTANTS: [&str; 4] = ["gl_MaxLights", "gl_MaxClipPlane
 
 /// Calls from older GLSL with their modern names: (old, new, wrap in `vec4(vec3(..), 1.0)`).
 pub(crate) fn texture_call(name: &str) -> Option<(&'static str, bool)> {
+    // Every name below starts `texture` or `shadow` (most calls are of neither).
+    if name.len() < 8 || !matches!(name.as_bytes()[0], b't' | b's') {
+        return None;
+    }
     Some(match name {
         "texture1D" | "texture2D" | "texture3D" | "textureCube" => ("texture", false),
         "texture1DProj" | "texture2DProj" | "texture3DProj" => ("textureProj", false),

@@ -38,10 +38,10 @@ fn is_octal(digits: &str) -> bool {
 }
 
 /// An open parenthesis in a function body.
-#[derive(Clone)]
-pub(crate) struct Frame {
-    /// The user function this `(` calls, if any.
-    callee: Option<Name>,
+#[derive(Clone, Copy)]
+pub(crate) struct Frame<'a> {
+    /// The user function this `(` calls, if any (its name's token text).
+    callee: Option<&'a str>,
     /// Index of the argument being written.
     arg: usize,
     /// Written after the matching `)`.
@@ -49,7 +49,7 @@ pub(crate) struct Frame {
 }
 
 /// The open parentheses of a range being written, inline: a range nests a few calls at most.
-type Frames = smallvec::SmallVec<[Frame; 6]>;
+type Frames<'a> = smallvec::SmallVec<[Frame<'a>; 6]>;
 
 /// The value a swizzle of a matrix column is written with.
 enum Stored {
@@ -1823,7 +1823,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                     return;
                 }
                 self.out.t("(", span);
-                let callee_name = self.src.fn_samplers.contains_key(name).then(|| Name::new(name));
+                let callee_name = self.src.fn_samplers.contains_key(name).then_some(name);
                 let conversions = match self.src.checked.reference(e) {
                     Ref::UserCall(item) => lower::overload_conversions(self.src, item, &args_l),
                     Ref::BuiltinCall(sig) => lower::builtin_uint_conversions(self.src, sig, &args_l),
@@ -1843,7 +1843,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                                 self.expr_top(a);
                                 self.out.t(")", span);
                             }
-                            None => self.args_from(&[a], k, callee_name.clone(), span),
+                            None => self.args_from(&[a], k, callee_name, span),
                         }
                     }
                 }
@@ -2038,13 +2038,13 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
         self.out.t(")", span);
     }
 
-    fn args(&mut self, args: &[ExprId], callee: Option<Name>, span: Span) {
+    fn args(&mut self, args: &[ExprId], callee: Option<&'a str>, span: Span) {
         self.args_from(args, 0, callee, span);
     }
 
     /// [`Printer::args`] for the arguments from the `first`-th of the call on (the index tells
     /// a user function's sampler parameters apart).
-    fn args_from(&mut self, args: &[ExprId], first: usize, callee: Option<Name>, span: Span) {
+    fn args_from(&mut self, args: &[ExprId], first: usize, callee: Option<&'a str>, span: Span) {
         for (k, &a) in args.iter().enumerate() {
             if k > 0 {
                 self.out.t(",", span);
@@ -2063,7 +2063,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             } else if callee.is_some() && !self.low.expr_has(a, NEEDS) {
                 // Through the token path, which splits a sampler passed to a user function.
                 let ex = self.ast().expr(a);
-                let frame = Frame { callee: callee.clone(), arg: k, suffix: "" };
+                let frame = Frame { callee, arg: k, suffix: "" };
                 self.range_in_call(ex.toks.0 as usize..ex.toks.1 as usize, Some(frame));
             } else {
                 self.expr_top(a);
@@ -2217,10 +2217,10 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
     }
 
     /// [`Printer::range`] for tokens that are an argument of a call (`frame`).
-    fn range_in_call(&mut self, r: Range<usize>, frame: Option<Frame>) {
+    fn range_in_call(&mut self, r: Range<usize>, frame: Option<Frame<'a>>) {
         let src = self.src;
         let toks = &src.toks;
-        let mut frames: Frames = frame.into_iter().collect();
+        let mut frames: Frames<'a> = frame.into_iter().collect();
         let outer = frames.len();
         let mut pending_suffix: Option<&'static str> = None;
         // `)` to write before token `.0` (closing a `bool(` opened by `bool_read`), innermost last.
@@ -2240,7 +2240,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             }
             let t = &toks[i];
             if self.plain(i, r.end, &frames) {
-                if t.kind == Kind::Punct {
+                if t.kind == Kind::Punct && matches!(t.text.as_bytes(), [b'(' | b')' | b',']) {
                     self.track_call(i, r.start, &mut frames, &mut pending_suffix, outer);
                 }
                 let (a, b) = (t.span.start, t.span.end);
@@ -2320,17 +2320,18 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
     /// is a user function taking samplers, and the pending suffix), `,` moves to the next
     /// argument, `)` closes the frame (the full path writes its suffix itself). The `outer`
     /// frames are the caller's (an argument written alone): its `,` and `)` are not in `r`.
-    fn track_call(&self, i: usize, start: usize, frames: &mut Frames, pending_suffix: &mut Option<&'static str>, outer: usize) -> Option<Frame> {
+    fn track_call(&self, i: usize, start: usize, frames: &mut Frames<'a>, pending_suffix: &mut Option<&'static str>, outer: usize) -> Option<Frame<'a>> {
         let toks = &self.src.toks;
-        match toks[i].text {
-            "(" => {
+        // By bytes: this runs for every punctuator written.
+        match toks[i].text.as_bytes() {
+            [b'('] => {
                 let prev = toks.get(i.wrapping_sub(1)).filter(|p| i > start && p.is_ident());
-                let callee = prev.filter(|p| !self.src.fn_samplers.is_empty() && self.src.fn_samplers.contains_key(p.text)).map(|p| Name::new(p.text));
+                let callee = prev.filter(|p| !self.src.fn_samplers.is_empty() && self.src.fn_samplers.contains_key(p.text)).map(|p| p.text);
                 frames.push(Frame { callee, arg: 0, suffix: pending_suffix.take().unwrap_or("") });
                 None
             }
-            ")" if frames.len() > outer => frames.pop(),
-            "," if frames.len() > outer => {
+            [b')'] if frames.len() > outer => frames.pop(),
+            [b','] if frames.len() > outer => {
                 if let Some(f) = frames.last_mut() {
                     f.arg += 1;
                 }
@@ -2350,7 +2351,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
     /// Whether token `i` is written exactly as the user wrote it (the rest of `range` then only
     /// tracks calls): it is the user's own text, and nothing below rewrites it. Anything this
     /// does not recognise takes the full path.
-    fn plain(&self, i: usize, end: usize, frames: &[Frame]) -> bool {
+    fn plain(&self, i: usize, end: usize, frames: &[Frame<'_>]) -> bool {
         let src = self.src;
         let t = &src.toks[i];
         // The user's own text: a slice of the file at the token's span (not a macro's, nor one
@@ -2433,7 +2434,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
 
     /// Writes the identifier at `i` (and whatever it takes with it); returns the next index.
     /// A new rewrite here needs its exclusion in [`Printer::plain`].
-    fn ident_in_body(&mut self, i: usize, end: usize, frames: &mut [Frame], pending_suffix: &mut Option<&'static str>) -> usize {
+    fn ident_in_body(&mut self, i: usize, end: usize, frames: &mut [Frame<'_>], pending_suffix: &mut Option<&'static str>) -> usize {
         let src = self.src;
         let toks = &src.toks;
         let t = &toks[i];
@@ -2498,7 +2499,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
     /// Writes a use of one sampler whose texture and sampler are named `tex`/`smp`. Tokens
     /// `i..after` are the user's expression for it.
     #[allow(clippy::too_many_arguments)]
-    fn sampler_use(&mut self, i: usize, after: usize, end: usize, frames: &[Frame], st: &SamplerType, tex: &str, smp: &str) {
+    fn sampler_use(&mut self, i: usize, after: usize, end: usize, frames: &[Frame<'_>], st: &SamplerType, tex: &str, smp: &str) {
         let toks = &self.src.toks;
         let span = toks[i].span.to(toks[after - 1].span);
         let prev = (i > 0).then(|| toks[i - 1].text);
@@ -2506,7 +2507,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
         let in_outer_frame = after == end && frames.len() == 1;
         let direct_arg = matches!(prev, Some("(" | ",")) && (matches!(next, Some(")" | ",")) || in_outer_frame);
         let to_user_fn = direct_arg
-            && frames.last().is_some_and(|f| f.callee.as_ref().and_then(|c| self.src.fn_samplers.get(c)).is_some_and(|flags| flags.get(f.arg) == Some(&true)));
+            && frames.last().is_some_and(|f| f.callee.and_then(|c| self.src.fn_samplers.get(c)).is_some_and(|flags| flags.get(f.arg) == Some(&true)));
         if to_user_fn {
             self.out.t(tex, span);
             self.out.t(",", span);
@@ -2546,7 +2547,7 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
     }
 
     /// A use of a uniform whose type holds samplers: `tex`, `material.diffuse`, `maps[1]`.
-    fn sampler_path(&mut self, i: usize, end: usize, frames: &[Frame], root_ty: GlType) -> usize {
+    fn sampler_path(&mut self, i: usize, end: usize, frames: &[Frame<'_>], root_ty: GlType) -> usize {
         let src = self.src;
         let toks = &src.toks;
         let structs = &src.parsed.structs;
