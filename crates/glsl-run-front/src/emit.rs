@@ -44,7 +44,11 @@ impl Out {
         if self.map.last().is_none_or(|e| e.2 || e.1 != span) {
             self.map.push((self.text.len() as u32, span, false));
         }
-        self.text.push_str(s);
+        // One-byte tokens (`;`, `(`, `,`) are most of them: pushed without a `memcpy` call.
+        match s.as_bytes() {
+            &[b] => self.text.push(char::from(b)),
+            _ => self.text.push_str(s),
+        }
     }
 
     /// Writes the user's text `s`, which starts at byte `at` of the user's file.
@@ -59,7 +63,11 @@ impl Out {
 
     /// Writes several tokens (separated by spaces in `s`) for one span.
     pub fn ts(&mut self, s: &str, span: Span) {
-        let s = s.trim_matches(' ');
+        // Trimmed by bytes (`trim_matches` decodes characters from both ends).
+        let bytes = s.as_bytes();
+        let start = bytes.iter().position(|&b| b != b' ').unwrap_or(bytes.len());
+        let end = bytes.iter().rposition(|&b| b != b' ').map_or(start, |k| k + 1);
+        let s = s.get(start..end).unwrap_or("");
         if single_spaced(s) {
             // Single spaces already: one piece and one map entry, which maps every byte to
             // `span` as one entry per token would.

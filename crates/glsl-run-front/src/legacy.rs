@@ -252,6 +252,11 @@ pub(crate) fn texture_call(name: &str) -> Option<(&'static str, bool)> {
 pub(crate) fn needs_rename(name: &str, lang: Lang) -> bool {
     let version = lang.version;
     let Some(&first) = name.as_bytes().first() else { return false };
+    // GLSL 1.10's own types, keywords in every version: the identifiers met here most often,
+    // answered by bytes (no `GlType` built, twice, as below).
+    if matches!(name.as_bytes(), [b'v', b'e', b'c', b'2'..=b'4'] | [b'm', b'a', b't', b'2'..=b'4'] | [b'f', b'l', b'o', b'a', b't'] | [b'i', b'n', b't']) {
+        return false;
+    }
     // Type keywords of later versions (`mat4x2`, `uint` are names in GLSL 1.10).
     if let Some(t) = GlType::from_keyword(name) {
         // `GlType::is_type_keyword_in` without its sampler clauses (which no such name meets).
