@@ -21,6 +21,7 @@ use crate::diag::Diagnostic;
 use crate::emit::Out;
 use crate::legacy;
 use crate::lex::Kind;
+use crate::pp::Tok;
 use crate::link::Plan;
 use crate::lower::{
     self, ArgWrap, EFFECTS, HAS_HOIST, HOIST, Helper, LOWER_DO, LOWER_LOOP, LOWER_STEP, LOWER_SWITCH, Lowering, NEEDS, STMT_HOISTS, SWITCH_CONTINUES,
@@ -2232,14 +2233,14 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
         while i < r.end {
             if closes.last().is_some_and(|c| c.0 <= i) {
                 self.flush(&mut run);
-            }
-            while closes.last().is_some_and(|c| c.0 <= i) {
-                if let Some((_, span)) = closes.pop() {
-                    self.out.t(")", span);
+                while closes.last().is_some_and(|c| c.0 <= i) {
+                    if let Some((_, span)) = closes.pop() {
+                        self.out.t(")", span);
+                    }
                 }
             }
             let t = &toks[i];
-            if self.plain(i, r.end, &frames) {
+            if self.plain(t, i, r.end, &frames) {
                 if t.kind == Kind::Punct && matches!(t.text.as_bytes(), [b'(' | b')' | b',']) {
                     self.track_call(i, r.start, &mut frames, &mut pending_suffix, outer);
                 }
@@ -2351,9 +2352,8 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
     /// Whether token `i` is written exactly as the user wrote it (the rest of `range` then only
     /// tracks calls): it is the user's own text, and nothing below rewrites it. Anything this
     /// does not recognise takes the full path.
-    fn plain(&self, i: usize, end: usize, frames: &[Frame<'_>]) -> bool {
+    fn plain(&self, t: &Tok<'_>, i: usize, end: usize, frames: &[Frame<'_>]) -> bool {
         let src = self.src;
-        let t = &src.toks[i];
         // The user's own text: a slice of the file at the token's span (not a macro's, nor one
         // the preprocessor made).
         let b = t.text;
@@ -2363,15 +2363,15 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
         }
         let text = t.text;
         match t.kind {
-            Kind::Punct => text != ")" || frames.last().is_none_or(|f| f.suffix.is_empty()),
+            Kind::Punct => text.as_bytes() != [b')'] || frames.last().is_none_or(|f| f.suffix.is_empty()),
             Kind::Float => !text.ends_with(['f', 'F']),
             Kind::Int => !is_octal(text.trim_end_matches(['u', 'U'])),
             Kind::Ident => {
-                let call = src.toks.get(i + 1).filter(|_| i + 1 < end).is_some_and(|n| n.is("("));
+                let call = || i + 1 < end && src.toks.get(i + 1).is_some_and(|n| n.text.as_bytes() == [b'(']);
                 !src.maybe_bool_root(text)
                     && !text.starts_with("gl_")
-                    && !(call && (legacy::texture_call(text).is_some() || text == "ftransform"))
-                    && !src.sampler_roots.contains_key(text)
+                    && !((legacy::texture_call(text).is_some() || text == "ftransform") && call())
+                    && (src.sampler_roots.is_empty() || !src.sampler_roots.contains_key(text))
                     && (self.sampler_params.is_empty() || !self.sampler_params.contains_key(text))
                     && !legacy::needs_rename(text, src.lang())
                     && (self.low.tok_renames.is_empty() || !self.low.tok_renames.contains_key(&(i as u32)))
