@@ -145,7 +145,17 @@ mod tests {
 
     #[test]
     fn single_spaces() {
-        for (text, single) in [("", true), ("a b c", true), ("a  b", false), ("abcdefg  h", false), ("abcdefgh  ij", false), ("abcdefg ", true), ("abcdefg  ", false), ("a b c d e f g h i j k", true), ("!!!!!!! !!!!!!! !", true)] {
+        for (text, single) in [
+            ("", true),
+            ("a b c", true),
+            ("a  b", false),
+            ("abcdefg  h", false),
+            ("abcdefgh  ij", false),
+            ("abcdefg ", true),
+            ("abcdefg  ", false),
+            ("a b c d e f g h i j k", true),
+            ("!!!!!!! !!!!!!! !", true),
+        ] {
             assert_eq!(single_spaced(text), single, "{text:?}");
         }
         for k in 0..23 {

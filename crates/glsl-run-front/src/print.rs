@@ -21,13 +21,13 @@ use crate::diag::Diagnostic;
 use crate::emit::Out;
 use crate::legacy;
 use crate::lex::Kind;
-use crate::pp::Tok;
 use crate::link::Plan;
 use crate::lower::{
     self, ArgWrap, EFFECTS, HAS_HOIST, HOIST, Helper, LOWER_DO, LOWER_LOOP, LOWER_STEP, LOWER_SWITCH, Lowering, NEEDS, STMT_HOISTS, SWITCH_CONTINUES,
 };
 use crate::nonfinite::{self, SITE_BLOCK, SITE_WORDS};
 use crate::parse::{self, Item, Storage};
+use crate::pp::Tok;
 use crate::source::Span;
 use crate::types::{Dim, GlType, Name, SampleKind, SamplerType, Scalar};
 use rustc_hash::FxHashMap as HashMap;
