@@ -334,7 +334,7 @@ fn unwritten(stages: &[StageSrc<'_>], live: &[Option<Liveness<'_>>], plan: &Plan
         match s.stage {
             Stage::Vertex => {
                 if let Some(span) = main_span
-                    && !l.written.contains("gl_Position")
+                    && !l.is_written("gl_Position")
                 {
                     // Before GLSL 1.40 the position must be written: Mesa's linker refuses the
                     // program (as GLSL 1.30 section 7.1 says "must write"); from 1.40 it is
@@ -352,7 +352,7 @@ fn unwritten(stages: &[StageSrc<'_>], live: &[Option<Liveness<'_>>], plan: &Plan
                 }
                 for v in plan.varyings.iter().filter(|v| !v.builtin && !v.is_block && v.fs.is_some()) {
                     let Some(side) = &v.vs else { continue };
-                    if !l.written.contains(side.name.as_str()) {
+                    if !l.is_written(side.name.as_str()) {
                         let w = Diagnostic::warning(format!("vertex shader output `{}` is read by the fragment shader but never written", side.name))
                             .at(side.file, side.span, "no code writes it")
                             .note("its value is undefined in OpenGL (glsl-run gives 0)");
@@ -366,7 +366,7 @@ fn unwritten(stages: &[StageSrc<'_>], live: &[Option<Liveness<'_>>], plan: &Plan
                     if quals.storage() != Some(Storage::Out) {
                         continue;
                     }
-                    for d in decls.iter().filter(|d| !l.written.contains(d.name.as_str())) {
+                    for d in decls.iter().filter(|d| !l.is_written(d.name.as_str())) {
                         let w = Diagnostic::warning(format!("fragment shader output `{}` is never written", d.name))
                             .at(s.file, d.span, "no code writes it")
                             .note("its value is undefined in OpenGL (glsl-run gives 0)");
@@ -400,7 +400,7 @@ fn live_per_stage<'s>(stages: &'s [StageSrc<'_>]) -> Vec<Option<Liveness<'s>>> {
                 None => live::liveness(s, &Outputs::All),
                 Some(f) => {
                     // The fragment stage's analysis, in its place in `out` or still to come.
-                    let read = if f < i { out[f].as_ref().map(|l| &l.live) } else { fs_live.as_ref().map(|l| &l.live) };
+                    let read = if f < i { out[f].as_ref() } else { fs_live.as_ref() };
                     match read {
                         Some(read) => live::liveness(s, &Outputs::ReadByFragment(read)),
                         None => None,
@@ -415,14 +415,14 @@ fn live_per_stage<'s>(stages: &'s [StageSrc<'_>]) -> Vec<Option<Liveness<'s>>> {
 
 fn uniforms(stages: &[StageSrc<'_>], live: &[Option<Liveness<'_>>], plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
     for (si, s) in stages.iter().enumerate() {
-        let live_here = live.get(si).and_then(Option::as_ref).map(|l| &l.live);
+        let live_here = live.get(si).and_then(Option::as_ref);
         let structs = &s.parsed.structs;
         for item in &s.parsed.items {
             match item {
                 Item::Var { quals, ty_range, decls, .. } if quals.storage() == Some(Storage::Uniform) => {
                     for d in decls {
                         let active = s.is_used(&d.name);
-                        let data_active = active && live_here.is_none_or(|l| l.contains(d.name.as_str()));
+                        let data_active = active && live_here.is_none_or(|l| l.is_live(d.name.as_str()));
                         // The sampler part.
                         let mut leaves = Vec::new();
                         sampler_leaves(&d.name, &d.name, &d.ty, structs, &mut leaves);

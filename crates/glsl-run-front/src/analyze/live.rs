@@ -23,66 +23,95 @@ use crate::parse::{Item, Storage};
 use crate::source::Stage;
 use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
 
-/// A value the analysis follows.
+/// A value the analysis follows that has no dense number of its own (see [`Graph::other`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-enum Value<'a> {
-    /// A global variable or a built-in, by name.
-    Global(&'a str),
+enum Value {
     Local(u32),
-    /// Parameter `k` of the function at item `i`.
+    /// Parameter `k` of the function at item `i`, past the parameters it declares.
     Param(u32, u16),
-    /// What the function at item `i` returns.
-    Returned(u32),
-    /// Whether the function at item `i` runs at all (the conditions around its calls).
-    Called(u32),
     /// The value of a site of the NaN/infinity check (`nonfinite.rs`), by expression.
     Site(ExprId),
 }
 
 /// A value's dense number in the graph. The checker's locals are numbered as the checker
 /// numbers them, then comes what always counts (`discard`, the stores the analysis cannot
-/// follow: [`Graph::effect`]), and every other value gets the next free
-/// number the first time it is seen (the condition around a block of statements, which has
-/// no other name, gets a fresh one). Edges and the live set are then plain vectors: a value
-/// is hashed once, where it is named, never again per edge.
+/// follow: [`Graph::effect`]), and every other value gets the next free number the first time
+/// it is seen: a global by its name, what a function returns, whether it runs and its
+/// parameters by the function's item (the condition around a block of statements, which has
+/// no other name, gets a fresh one). Edges and the live set are then plain vectors.
 type Id = u32;
 
-/// What an expression's value is computed from: most have a few sources.
-type Values = smallvec::SmallVec<[Id; 4]>;
+/// No id given yet.
+const NONE: Id = Id::MAX;
+
+/// How many names are looked up by a scan of a list before a hash map is built for them:
+/// nearly every stage names fewer globals, and a scan of a few is cheaper than hashing.
+const SCAN_LIMIT: usize = 24;
+
+/// Names in order, each with a value, found by a scan while there are few.
+struct Names<'s, T> {
+    list: Vec<(&'s str, T)>,
+    /// Position in `list` by name, once `list` is longer than [`SCAN_LIMIT`].
+    index: HashMap<&'s str, u32>,
+}
+
+impl<'s, T> Names<'s, T> {
+    fn new() -> Self {
+        Names { list: Vec::new(), index: HashMap::default() }
+    }
+
+    fn position(&self, name: &str) -> Option<usize> {
+        if self.list.len() <= SCAN_LIMIT { self.list.iter().position(|(n, _)| *n == name) } else { self.index.get(name).map(|&k| k as usize) }
+    }
+
+    fn push(&mut self, name: &'s str, value: T) {
+        self.list.push((name, value));
+        if self.list.len() == SCAN_LIMIT + 1 {
+            self.index = self.list.iter().enumerate().map(|(k, (n, _))| (*n, k as u32)).collect();
+        } else if self.list.len() > SCAN_LIMIT {
+            self.index.insert(name, self.list.len() as u32 - 1);
+        }
+    }
+}
 
 /// What the stage's outputs are.
 pub(crate) enum Outputs<'x> {
     /// Every output counts (the fragment stage; a vertex stage translated alone).
     All,
-    /// A vertex stage whose fragment stage reads these inputs (user names and `gl_*`
-    /// built-in varyings by their fragment-stage names): other outputs are dropped, as GL
-    /// drops them. Outputs in blocks or with a `location` always count.
-    ReadByFragment(&'x HashSet<&'x str>),
+    /// A vertex stage whose fragment stage reads the inputs live in this analysis of it (user
+    /// names and `gl_*` built-in varyings by their fragment-stage names): other outputs are
+    /// dropped, as GL drops them. Outputs in blocks or with a `location` always count.
+    ReadByFragment(&'x Liveness<'x>),
 }
 
-/// What the analysis finds in a stage.
+/// What the analysis finds in a stage: for each global and built-in the stage names, whether
+/// its outputs depend on it (live) and whether some reachable code (or an initializer) writes
+/// it.
 pub(crate) struct Liveness<'s> {
-    /// The globals and built-ins (by name) the stage's outputs depend on.
-    pub live: HashSet<&'s str>,
-    /// The globals and built-ins some reachable code (or an initializer) writes.
-    pub written: HashSet<&'s str>,
+    names: Names<'s, (bool, bool)>,
+}
+
+impl Liveness<'_> {
+    /// Whether the stage's outputs depend on the global or built-in `name`.
+    pub fn is_live(&self, name: &str) -> bool {
+        self.names.position(name).is_some_and(|k| self.names.list[k].1.0)
+    }
+
+    /// Whether some reachable code (or an initializer) writes the global or built-in `name`.
+    pub fn is_written(&self, name: &str) -> bool {
+        self.names.position(name).is_some_and(|k| self.names.list[k].1.1)
+    }
 }
 
 /// The liveness of the stage's globals; `None` when the stage was not fully checked (an
 /// error elsewhere), where nothing can be dropped.
 pub(crate) fn liveness<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>) -> Option<Liveness<'s>> {
     let (graph, live) = live_values(src, outputs, &[])?;
-    let mut written: HashSet<&'s str> = HashSet::with_capacity_and_hasher(graph.globals.len(), Default::default());
-    let mut live_globals: HashSet<&'s str> = HashSet::with_capacity_and_hasher(graph.globals.len(), Default::default());
-    for &(name, id) in &graph.globals {
-        if graph.is_target(id) {
-            written.insert(name);
-        }
-        if live[id as usize] {
-            live_globals.insert(name);
-        }
-    }
-    Some(Liveness { live: live_globals, written })
+    // The same names in the same order: the graph's index of them stays true.
+    let Names { list, index } = graph.globals;
+    let first = graph.first;
+    let list = list.into_iter().map(|(name, id)| (name, (live[id as usize], first[id as usize + 1] > first[id as usize]))).collect();
+    Some(Liveness { names: Names { list, index } })
 }
 
 /// For each of `sites` (expressions of the stage), whether its value can reach one of the
@@ -90,7 +119,7 @@ pub(crate) fn liveness<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>) -> Opti
 pub(crate) fn reaching_sites(src: &StageSrc<'_>, sites: &[ExprId]) -> Vec<bool> {
     match live_values(src, &Outputs::All, sites) {
         // A site no edge names was never reached by the walk: it cannot be live.
-        Some((graph, live)) => sites.iter().map(|&e| graph.ids.get(&Value::Site(e)).is_some_and(|&id| live[id as usize])).collect(),
+        Some((graph, live)) => sites.iter().map(|&e| graph.other.get(&Value::Site(e)).is_some_and(|&id| live[id as usize])).collect(),
         None => vec![true; sites.len()],
     }
 }
@@ -109,18 +138,18 @@ fn live_values<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>, sites: &[ExprId
         edges: Vec::with_capacity(ast.exprs.len()),
         next_id: locals + 1,
         locals,
-        ids: HashMap::default(),
-        globals: Vec::new(),
+        reads: Vec::with_capacity(32),
+        globals: Names::new(),
+        items: vec![ItemIds::default(); src.parsed.items.len()],
+        other: HashMap::default(),
         function: main,
         control: 0,
         called: vec![main],
-        called_set: HashSet::default(),
-        definitions: HashMap::default(),
         sites: sites.iter().copied().collect(),
         first: Vec::new(),
     };
-    graph.control = graph.id(Value::Called(main));
-    graph.called_set.insert(main);
+    graph.items[main as usize].is_called = true;
+    graph.control = graph.called_id(main);
     // Global initializers that are not constant run before `main`.
     for item in &src.parsed.items {
         if let Item::Var { quals, decls, .. } = item
@@ -128,9 +157,10 @@ fn live_values<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>, sites: &[ExprId
         {
             for d in decls {
                 if let Some(init) = d.init_expr {
-                    let read = graph.read(init);
-                    let target = graph.id(Value::Global(d.name.as_str()));
-                    graph.depend(target, read);
+                    let mark = graph.reads.len();
+                    graph.read(init);
+                    let target = graph.global_id(d.name.as_str());
+                    graph.depend_from(target, mark);
                 }
             }
         }
@@ -142,13 +172,13 @@ fn live_values<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>, sites: &[ExprId
         k += 1;
         if let Some(Item::Function { block: Some(body), .. }) = src.parsed.items.get(f as usize) {
             graph.function = f;
-            graph.control = graph.id(Value::Called(f));
+            graph.control = graph.called_id(f);
             graph.stmt(*body);
         }
     }
     let mut work = vec![graph.effect()];
     for name in roots(src, outputs) {
-        work.push(graph.id(Value::Global(name)));
+        work.push(graph.global_id(name));
     }
     // The edges grouped by target (a counting sort): the sources of value `v` are
     // `sources[first[v]..first[v + 1]]`. `first[v]` counts the edges up to and including
@@ -205,7 +235,7 @@ fn roots<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>) -> Vec<&'s str> {
         for (vs_name, fs_name, _) in crate::legacy::VARYINGS {
             let wanted = match outputs {
                 Outputs::All => true,
-                Outputs::ReadByFragment(read) => read.contains(fs_name),
+                Outputs::ReadByFragment(read) => read.is_live(fs_name),
             };
             if wanted && let Some(n) = builtin(vs_name) {
                 out.push(n);
@@ -222,7 +252,7 @@ fn roots<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>) -> Vec<&'s str> {
                 for d in decls {
                     let counts = match outputs {
                         Outputs::All => true,
-                        Outputs::ReadByFragment(read) => read.contains(d.name.as_str()) || quals.layout("location").is_some(),
+                        Outputs::ReadByFragment(read) => read.is_live(d.name.as_str()) || quals.layout("location").is_some(),
                     };
                     if counts {
                         out.push(d.name.as_str());
@@ -239,6 +269,29 @@ fn roots<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>) -> Vec<&'s str> {
     out
 }
 
+/// The ids of what a function item names, given the first time each is seen ([`NONE`] until
+/// then), and its definition.
+#[derive(Clone, Copy)]
+struct ItemIds {
+    /// Whether the function at the item runs at all (the conditions around its calls).
+    called: Id,
+    /// What it returns.
+    returned: Id,
+    /// Its declared parameters, numbered from this one on.
+    params: Id,
+    param_count: u16,
+    /// `definition` of the item, found once.
+    definition: u32,
+    /// In [`Graph::called`].
+    is_called: bool,
+}
+
+impl Default for ItemIds {
+    fn default() -> Self {
+        ItemIds { called: NONE, returned: NONE, params: NONE, param_count: 0, definition: NONE, is_called: false }
+    }
+}
+
 struct Graph<'s, 'a> {
     src: &'s StageSrc<'a>,
     /// `(target, source)`: each write adds what it read and its control.
@@ -247,18 +300,21 @@ struct Graph<'s, 'a> {
     next_id: Id,
     /// How many locals the checker numbered (ids below are locals).
     locals: Id,
-    /// The ids of the values other than locals and conditions, found once each.
-    ids: HashMap<Value<'s>, Id>,
+    /// What the expressions being read are computed from: reading one pushes its sources
+    /// here, and whoever asked takes them from where the buffer ended before (one buffer for
+    /// the whole walk instead of a small vector per expression).
+    reads: Vec<Id>,
     /// The globals and built-ins named so far, with their ids.
-    globals: Vec<(&'s str, Id)>,
+    globals: Names<'s, Id>,
+    /// By item: the ids of a function's values.
+    items: Vec<ItemIds>,
+    /// The ids of the rare values without a place of their own (sites, undeclared parameters).
+    other: HashMap<Value, Id>,
     function: u32,
     /// The condition the statements being walked run under.
     control: Id,
     /// Function items called so far (definitions), `main` first.
     called: Vec<u32>,
-    called_set: HashSet<u32>,
-    /// `definition` of each function item called, found once.
-    definitions: HashMap<u32, u32>,
     /// Sites of the NaN/infinity check, followed as values of their own.
     sites: HashSet<ExprId>,
     /// By id, where the value's sources start in the edges grouped by target (filled after
@@ -269,11 +325,6 @@ struct Graph<'s, 'a> {
 impl<'s, 'a> Graph<'s, 'a> {
     fn text(&self, t: u32) -> &'s str {
         self.src.toks.get(t as usize).map_or("", |t| t.text)
-    }
-
-    /// Whether some write has value `id` as its target (after the walk).
-    fn is_target(&self, id: Id) -> bool {
-        self.first[id as usize + 1] > self.first[id as usize]
     }
 
     /// The id of `discard`'s effect (and of the stores the analysis cannot follow).
@@ -288,37 +339,117 @@ impl<'s, 'a> Graph<'s, 'a> {
         id
     }
 
-    /// The id of `v`.
-    fn id(&mut self, v: Value<'s>) -> Id {
-        match v {
-            Value::Local(i) if i < self.locals => i,
-            _ => {
-                if let Some(&id) = self.ids.get(&v) {
-                    return id;
-                }
+    /// The id of a value kept in [`Graph::other`].
+    fn other_id(&mut self, v: Value) -> Id {
+        if let Some(&id) = self.other.get(&v) {
+            return id;
+        }
+        let id = self.fresh();
+        self.other.insert(v, id);
+        id
+    }
+
+    fn local_id(&mut self, i: u32) -> Id {
+        if i < self.locals { i } else { self.other_id(Value::Local(i)) }
+    }
+
+    /// The id of the global or built-in `name`.
+    fn global_id(&mut self, name: &'s str) -> Id {
+        if let Some(k) = self.globals.position(name) {
+            return self.globals.list[k].1;
+        }
+        let id = self.fresh();
+        self.globals.push(name, id);
+        id
+    }
+
+    /// The ids of item `f` (a function item: the checker's calls name only those).
+    fn item(&mut self, f: u32) -> &mut ItemIds {
+        let f = f as usize;
+        if f >= self.items.len() {
+            self.items.resize(f + 1, ItemIds::default());
+        }
+        &mut self.items[f]
+    }
+
+    /// The id of "the function at item `f` runs".
+    fn called_id(&mut self, f: u32) -> Id {
+        match self.item(f).called {
+            NONE => {
                 let id = self.fresh();
-                self.ids.insert(v, id);
-                if let Value::Global(name) = v {
-                    self.globals.push((name, id));
-                }
+                self.item(f).called = id;
                 id
             }
+            id => id,
         }
     }
 
-    fn depend(&mut self, target: Id, read: Values) {
-        self.edges.reserve(read.len() + 1);
-        self.edges.extend(read.into_iter().map(|r| (target, r)));
-        self.edges.push((target, self.control));
+    /// The id of what the function at item `f` returns.
+    fn returned_id(&mut self, f: u32) -> Id {
+        match self.item(f).returned {
+            NONE => {
+                let id = self.fresh();
+                self.item(f).returned = id;
+                id
+            }
+            id => id,
+        }
     }
 
-    /// Runs `f` under a new condition computed from `read` (and the current condition).
-    fn under(&mut self, read: Values, f: impl FnOnce(&mut Self)) {
+    /// The id of parameter `k` of the function at item `f`.
+    fn param_id(&mut self, f: u32, k: u16) -> Id {
+        let slot = *self.item(f);
+        let (first, count) = if slot.params == NONE {
+            let count = match self.src.parsed.items.get(f as usize) {
+                Some(Item::Function { params, .. }) => params.len().min(usize::from(u16::MAX)) as u16,
+                _ => 0,
+            };
+            let first = self.next_id;
+            self.next_id += Id::from(count);
+            let slot = self.item(f);
+            slot.params = first;
+            slot.param_count = count;
+            (first, count)
+        } else {
+            (slot.params, slot.param_count)
+        };
+        if k < count { first + Id::from(k) } else { self.other_id(Value::Param(f, k)) }
+    }
+
+    /// Adds an edge to `target` from each value read since `mark` (and from the current
+    /// condition).
+    fn edges_from(&mut self, target: Id, mark: usize) {
+        let (edges, reads) = (&mut self.edges, &self.reads);
+        edges.reserve(reads.len() - mark + 1);
+        edges.extend(reads[mark..].iter().map(|&r| (target, r)));
+        edges.push((target, self.control));
+    }
+
+    /// [`Graph::edges_from`], then forgets the values read since `mark`.
+    fn depend_from(&mut self, target: Id, mark: usize) {
+        self.edges_from(target, mark);
+        self.reads.truncate(mark);
+    }
+
+    /// Runs `f` under a new condition computed from the values read since `mark` (and the
+    /// current condition); `keep`: those values stay read (they are part of a value too).
+    fn under(&mut self, mark: usize, keep: bool, f: impl FnOnce(&mut Self)) {
         let control = self.fresh();
-        self.depend(control, read);
+        if keep {
+            self.edges_from(control, mark);
+        } else {
+            self.depend_from(control, mark);
+        }
         let outer = std::mem::replace(&mut self.control, control);
         f(self);
         self.control = outer;
+    }
+
+    /// Reads `e` for its effects only.
+    fn read_discarded(&mut self, e: ExprId) {
+        let mark = self.reads.len();
+        self.read(e);
+        self.reads.truncate(mark);
     }
 
     fn stmt(&mut self, s: StmtId) {
@@ -326,17 +457,16 @@ impl<'s, 'a> Graph<'s, 'a> {
         let checked = &self.src.checked;
         let stmt = *ast.stmt(s);
         match stmt.kind {
-            StmtKind::Expr(e) => {
-                self.read(e);
-            }
+            StmtKind::Expr(e) => self.read_discarded(e),
             StmtKind::Decl(d) => {
                 let first = checked.decl_locals.get(d as usize).copied().unwrap_or(0);
                 let Some(decl) = ast.decls.get(d as usize) else { return };
                 for (k, v) in decl.vars.iter().enumerate() {
                     if let Some(init) = v.init {
-                        let read = self.read(init);
-                        let target = self.id(Value::Local(first + k as u32));
-                        self.depend(target, read);
+                        let mark = self.reads.len();
+                        self.read(init);
+                        let target = self.local_id(first + k as u32);
+                        self.depend_from(target, mark);
                     }
                 }
             }
@@ -346,8 +476,9 @@ impl<'s, 'a> Graph<'s, 'a> {
                 }
             }
             StmtKind::If { cond, then, els } => {
-                let read = self.read(cond);
-                self.under(read, |g| {
+                let mark = self.reads.len();
+                self.read(cond);
+                self.under(mark, false, |g| {
                     g.stmt(then);
                     if let Some(e) = els {
                         g.stmt(e);
@@ -355,8 +486,9 @@ impl<'s, 'a> Graph<'s, 'a> {
                 });
             }
             StmtKind::Switch { selector, body } => {
-                let read = self.read(selector);
-                self.under(read, |g| {
+                let mark = self.reads.len();
+                self.read(selector);
+                self.under(mark, false, |g| {
                     for &child in ast.list(body) {
                         g.stmt(child);
                     }
@@ -364,168 +496,176 @@ impl<'s, 'a> Graph<'s, 'a> {
             }
             StmtKind::Case(_) | StmtKind::Default | StmtKind::Empty => {}
             StmtKind::While { cond, body } => {
-                let read = self.cond(s, cond);
-                self.under(read, |g| g.stmt(body));
+                let mark = self.reads.len();
+                self.cond(s, cond);
+                self.under(mark, false, |g| g.stmt(body));
             }
             StmtKind::DoWhile { body, cond } => {
-                let read = self.read(cond);
-                self.under(read, |g| g.stmt(body));
+                let mark = self.reads.len();
+                self.read(cond);
+                self.under(mark, false, |g| g.stmt(body));
             }
             StmtKind::For { init, cond, step, body } => {
                 if let Some(i) = init {
                     self.stmt(i);
                 }
-                let read = cond.map(|c| self.cond(s, c)).unwrap_or_default();
-                self.under(read, |g| {
+                let mark = self.reads.len();
+                if let Some(c) = cond {
+                    self.cond(s, c);
+                }
+                self.under(mark, false, |g| {
                     if let Some(st) = step {
-                        g.read(st);
+                        g.read_discarded(st);
                     }
                     g.stmt(body);
                 });
             }
             StmtKind::Break | StmtKind::Continue => {
                 // Whether the rest of the loop runs depends on the conditions around it.
-                let control = self.control;
-                let called = self.id(Value::Called(self.function));
-                self.depend(called, smallvec::smallvec![control]);
+                let called = self.called_id(self.function);
+                self.edges.push((called, self.control));
             }
             StmtKind::Discard => {
-                let control = self.control;
                 let effect = self.effect();
-                self.depend(effect, smallvec::smallvec![control]);
+                self.edges.push((effect, self.control));
             }
             StmtKind::Return(value) => {
-                let read = value.map(|e| self.read(e)).unwrap_or_default();
-                let returned = self.id(Value::Returned(self.function));
-                self.depend(returned, read);
-                let control = self.control;
-                let called = self.id(Value::Called(self.function));
-                self.depend(called, smallvec::smallvec![control]);
+                let mark = self.reads.len();
+                if let Some(e) = value {
+                    self.read(e);
+                }
+                let returned = self.returned_id(self.function);
+                self.depend_from(returned, mark);
+                let called = self.called_id(self.function);
+                self.edges.push((called, self.control));
             }
         }
     }
 
     /// A loop condition: an expression, or a declaration whose value is the condition.
-    fn cond(&mut self, s: StmtId, cond: Cond) -> Values {
+    fn cond(&mut self, s: StmtId, cond: Cond) {
         match cond {
             Cond::Expr(e) => self.read(e),
             Cond::Decl { init, .. } => {
-                let read = self.read(init);
-                match self.src.checked.cond_locals.get(&s) {
-                    Some(&local) => {
-                        let local = self.id(Value::Local(local));
-                        self.depend(local, read);
-                        smallvec::smallvec![local]
-                    }
-                    None => read,
+                let mark = self.reads.len();
+                self.read(init);
+                if let Some(&local) = self.src.checked.cond_locals.get(&s) {
+                    let local = self.local_id(local);
+                    self.depend_from(local, mark);
+                    self.reads.push(local);
                 }
             }
         }
     }
 
     fn ident(&mut self, e: ExprId, t: u32) -> Option<Id> {
-        let v = match self.src.checked.reference(e) {
-            Ref::Local(i) => Value::Local(i),
-            Ref::Param(k) => Value::Param(self.function, k),
-            Ref::Global | Ref::Builtin => Value::Global(self.text(t)),
+        Some(match self.src.checked.reference(e) {
+            Ref::Local(i) => self.local_id(i),
+            Ref::Param(k) => self.param_id(self.function, k),
+            Ref::Global | Ref::Builtin => self.global_id(self.text(t)),
             _ => return None,
-        };
-        Some(self.id(v))
+        })
     }
 
-    /// The variable an l-value stores to, and what its indices read.
-    fn place(&mut self, e: ExprId) -> (Id, Values) {
+    /// The variable an l-value stores to; what its indices read is pushed to `reads`.
+    fn place(&mut self, e: ExprId) -> Id {
         let kind = self.src.parsed.ast.expr(e).kind;
         match kind {
-            ExprKind::Ident(t) => (self.ident(e, t).unwrap_or(self.effect()), Values::new()),
+            ExprKind::Ident(t) => self.ident(e, t).unwrap_or(self.effect()),
             ExprKind::Index(base, index) => {
-                let (target, mut read) = self.place(base);
-                read.extend(self.read(index));
-                (target, read)
+                let target = self.place(base);
+                self.read(index);
+                target
             }
             ExprKind::Field { base, .. } => self.place(base),
             // Not an l-value the checker allowed: whatever it is, it counts.
             _ => {
-                let read = self.read(e);
-                (self.effect(), read)
+                self.read(e);
+                self.effect()
             }
         }
     }
 
-    fn store(&mut self, lhs: ExprId, mut read: Values, reads_itself: bool) -> Id {
-        let (target, index_read) = self.place(lhs);
-        read.extend(index_read);
+    /// Stores the values read since `mark` into `lhs` (and, `reads_itself`, its old value);
+    /// returns the variable stored to.
+    fn store(&mut self, lhs: ExprId, mark: usize, reads_itself: bool) -> Id {
+        let target = self.place(lhs);
         if reads_itself {
-            read.push(target);
+            self.reads.push(target);
         }
-        self.depend(target, read);
+        self.depend_from(target, mark);
         target
     }
 
-    /// What the value of `e` is computed from; the writes inside it are recorded.
-    fn read(&mut self, e: ExprId) -> Values {
+    /// Pushes to `reads` what the value of `e` is computed from; the writes inside it are
+    /// recorded.
+    fn read(&mut self, e: ExprId) {
         if self.sites.is_empty() || !self.sites.contains(&e) {
             return self.read_value(e);
         }
-        let site = self.id(Value::Site(e));
+        let site = self.other_id(Value::Site(e));
+        let mark = self.reads.len();
         if let ExprKind::Assign { lhs, rhs, .. } = self.src.parsed.ast.expr(e).kind {
             // `a /= b`: the site reads `b` and `a`, and is stored into `a`.
-            let read = self.read(rhs);
-            self.depend(site, read);
-            let target = self.store(lhs, smallvec::smallvec![site], true);
-            return smallvec::smallvec![target];
+            self.read(rhs);
+            self.depend_from(site, mark);
+            self.reads.push(site);
+            let target = self.store(lhs, mark, true);
+            self.reads.push(target);
+            return;
         }
-        let read = self.read_value(e);
-        self.depend(site, read);
-        smallvec::smallvec![site]
+        self.read_value(e);
+        self.depend_from(site, mark);
+        self.reads.push(site);
     }
 
-    fn read_value(&mut self, e: ExprId) -> Values {
+    fn read_value(&mut self, e: ExprId) {
         let ast = &self.src.parsed.ast;
         let kind = ast.expr(e).kind;
         match kind {
-            ExprKind::Ident(t) => self.ident(e, t).into_iter().collect(),
-            ExprKind::Int { .. } | ExprKind::Float { .. } | ExprKind::Bool(_) | ExprKind::Length(_) => Values::new(),
+            ExprKind::Ident(t) => {
+                if let Some(id) = self.ident(e, t) {
+                    self.reads.push(id);
+                }
+            }
+            ExprKind::Int { .. } | ExprKind::Float { .. } | ExprKind::Bool(_) | ExprKind::Length(_) => {}
             ExprKind::Unary(op, x) if op.is_step() => {
-                let target = self.store(x, Values::new(), true);
-                smallvec::smallvec![target]
+                let mark = self.reads.len();
+                let target = self.store(x, mark, true);
+                self.reads.push(target);
             }
             ExprKind::Unary(UnOp::Neg | UnOp::Plus | UnOp::Not | UnOp::BitNot | _, x) => self.read(x),
             ExprKind::Binary(op, a, b) => {
-                let mut read = self.read(a);
+                let mark = self.reads.len();
+                self.read(a);
                 if matches!(op, crate::ast::BinOp::And | crate::ast::BinOp::Or) {
                     // The right side runs only for some values of the left.
-                    let mut right = Values::new();
-                    self.under(read.clone(), |g| right = g.read(b));
-                    read.extend(right);
+                    self.under(mark, true, |g| g.read(b));
                 } else {
-                    read.extend(self.read(b));
+                    self.read(b);
                 }
-                read
             }
             ExprKind::Assign { op, lhs, rhs } => {
-                let read = self.read(rhs);
-                let target = self.store(lhs, read, op.is_some());
-                smallvec::smallvec![target]
+                let mark = self.reads.len();
+                self.read(rhs);
+                let target = self.store(lhs, mark, op.is_some());
+                self.reads.push(target);
             }
             ExprKind::Ternary(c, a, b) => {
-                let mut read = self.read(c);
-                let mut arms = Values::new();
-                self.under(read.clone(), |g| {
-                    arms = g.read(a);
-                    arms.extend(g.read(b));
+                let mark = self.reads.len();
+                self.read(c);
+                self.under(mark, true, |g| {
+                    g.read(a);
+                    g.read(b);
                 });
-                read.extend(arms);
-                read
             }
             ExprKind::Comma(a, b) => {
-                self.read(a);
-                self.read(b)
+                self.read_discarded(a);
+                self.read(b);
             }
             ExprKind::Index(base, index) => {
-                let mut read = self.read(base);
-                read.extend(self.read(index));
-                read
+                self.read(base);
+                self.read(index);
             }
             ExprKind::Field { base, .. } => self.read(base),
             ExprKind::Call { callee, args } => {
@@ -533,54 +673,71 @@ impl<'s, 'a> Graph<'s, 'a> {
                 match (callee, self.src.checked.reference(e)) {
                     (Callee::Name(_), Ref::UserCall(f)) => self.user_call(f, args),
                     (Callee::Name(_), Ref::BuiltinCall(sig)) => self.builtin_call(sig, args),
-                    _ => args.iter().flat_map(|&a| self.read(a)).collect(),
+                    _ => {
+                        for &a in args {
+                            self.read(a);
+                        }
+                    }
                 }
             }
         }
     }
 
-    fn user_call(&mut self, f: u32, args: &[ExprId]) -> Values {
+    fn user_call(&mut self, f: u32, args: &[ExprId]) {
         let src = self.src;
         let dirs: &[Dir] = src.checked.param_dirs.get(&f).map_or(&[], Vec::as_slice);
-        let f = *self.definitions.entry(f).or_insert_with(|| definition(src, f));
-        if self.called_set.insert(f) {
+        let f = match self.item(f).definition {
+            NONE => {
+                let d = definition(src, f);
+                self.item(f).definition = d;
+                d
+            }
+            d => d,
+        };
+        if !std::mem::replace(&mut self.item(f).is_called, true) {
             self.called.push(f);
         }
-        let control = self.control;
-        let called = self.id(Value::Called(f));
-        self.edges.push((called, control));
+        let called = self.called_id(f);
+        self.edges.push((called, self.control));
         for (k, &arg) in args.iter().enumerate() {
-            let param = self.id(Value::Param(f, k as u16));
+            let param = self.param_id(f, k as u16);
+            let mark = self.reads.len();
             match dirs.get(k).copied().unwrap_or(Dir::In) {
                 Dir::In | Dir::ConstIn => {
-                    let read = self.read(arg);
-                    self.depend(param, read);
+                    self.read(arg);
+                    self.depend_from(param, mark);
                 }
                 Dir::Out => {
-                    self.store(arg, smallvec::smallvec![param], false);
+                    self.reads.push(param);
+                    self.store(arg, mark, false);
                 }
                 Dir::InOut => {
-                    let read = self.read(arg);
-                    self.depend(param, read);
-                    self.store(arg, smallvec::smallvec![param], false);
+                    self.read(arg);
+                    self.depend_from(param, mark);
+                    self.reads.push(param);
+                    self.store(arg, mark, false);
                 }
             }
         }
-        smallvec::smallvec![self.id(Value::Returned(f))]
+        let returned = self.returned_id(f);
+        self.reads.push(returned);
     }
 
-    fn builtin_call(&mut self, sig: &Sig, args: &[ExprId]) -> Values {
-        let mut read = Values::new();
+    fn builtin_call(&mut self, sig: &Sig, args: &[ExprId]) {
+        let mark = self.reads.len();
         for (k, &arg) in args.iter().enumerate() {
             if sig.outs & (1 << k) == 0 {
-                read.extend(self.read(arg));
+                self.read(arg);
             }
         }
+        let end = self.reads.len();
         for (k, &arg) in args.iter().enumerate() {
             if sig.outs & (1 << k) != 0 {
-                self.store(arg, read.clone(), false);
+                // Each `out` argument is stored what the `in` ones read.
+                let at = self.reads.len();
+                self.reads.extend_from_within(mark..end);
+                self.store(arg, at, false);
             }
         }
-        read
     }
 }
