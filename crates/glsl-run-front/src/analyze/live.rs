@@ -56,8 +56,8 @@ struct Names<'s, T> {
 }
 
 impl<'s, T> Names<'s, T> {
-    fn new() -> Self {
-        Names { list: Vec::new(), index: HashMap::default() }
+    fn with_capacity(n: usize) -> Self {
+        Names { list: Vec::with_capacity(n), index: HashMap::default() }
     }
 
     fn position(&self, name: &str) -> Option<usize> {
@@ -139,7 +139,7 @@ fn live_values<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>, sites: &[ExprId
         next_id: locals + 1,
         locals,
         reads: Vec::with_capacity(32),
-        globals: Names::new(),
+        globals: Names::with_capacity(16),
         items: vec![ItemIds::default(); src.parsed.items.len()],
         other: HashMap::default(),
         function: main,
@@ -176,8 +176,10 @@ fn live_values<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>, sites: &[ExprId
             graph.stmt(*body);
         }
     }
-    let mut work = vec![graph.effect()];
-    for name in roots(src, outputs) {
+    let roots = roots(src, outputs);
+    let mut work = Vec::with_capacity(roots.len() + 16);
+    work.push(graph.effect());
+    for name in roots {
         work.push(graph.global_id(name));
     }
     // The edges grouped by target (a counting sort): the sources of value `v` are

@@ -18,6 +18,9 @@ use crate::types::{self, GlType, SampleKind, Scalar};
 #[derive(Clone)]
 struct Leaf<'t> {
     ty: &'t GlType,
+    /// `ty`'s GL name and storage, found once per leaf of an array element's template.
+    gl_type: std::borrow::Cow<'static, str>,
+    storage: &'static str,
     array_size: u32,
     array_stride: u32,
     matrix_stride: u32,
@@ -65,6 +68,8 @@ fn leaves<'t>(
             name.push_str("[0]");
             let leaf = Leaf {
                 ty: e,
+                gl_type: e.name(),
+                storage: storage_of(e),
                 array_size: *n,
                 array_stride: *stride,
                 matrix_stride: ms,
@@ -79,9 +84,10 @@ fn leaves<'t>(
             // Element 0 is walked once; every other element repeats its leaves `stride` bytes
             // (and its components) further on, under its own index.
             let first = *comp;
-            let mut suffixes = String::new();
-            let mut template: Vec<(usize, Leaf<'t>)> = Vec::new();
-            leaves(&mut String::new(), e, elem, base + offset, structs, comp, &mut |sub, leaf| {
+            let count = leaf_count(e, structs);
+            let mut suffixes = String::with_capacity(16 * count);
+            let mut template: Vec<(usize, Leaf<'t>)> = Vec::with_capacity(count);
+            leaves(&mut String::with_capacity(32), e, elem, base + offset, structs, comp, &mut |sub, leaf| {
                 suffixes.push_str(sub);
                 template.push((suffixes.len(), leaf));
             });
@@ -122,6 +128,8 @@ fn leaves<'t>(
                 name,
                 Leaf {
                     ty: t,
+                    gl_type: t.name(),
+                    storage: storage_of(t),
                     array_size: 1,
                     array_stride: 0,
                     matrix_stride: *matrix_stride,
@@ -219,8 +227,8 @@ fn add_uniform(
     leaves(name, ty, lay, 0, structs, &mut comp, &mut |name, leaf| {
         let def = default.and_then(|v| v.data.get(leaf.comps.clone())).map(|d| default_json(leaf.ty, leaf.array_size, d));
         out.push(Uniform {
-            gl_type: leaf.ty.name(),
-            storage: std::borrow::Cow::Borrowed(storage_of(leaf.ty)),
+            gl_type: leaf.gl_type,
+            storage: std::borrow::Cow::Borrowed(leaf.storage),
             name: compact_str::CompactString::new(name),
             array_size: leaf.array_size,
             array_stride: leaf.array_stride,
@@ -267,8 +275,8 @@ pub(crate) fn build_reflection(srcs: &[StageSrc<'_>], plan: &link::Plan, layouts
                 continue;
             }
             let bname = match bm.block {
-                Some(b) => b.name.to_string(),
-                None => format!("{} default block", stage.name()),
+                Some(b) => b.name.as_str().to_owned(),
+                None => [stage.name(), " default block"].concat(),
             };
             match buffers.iter_mut().find(|b| b.name == bname) {
                 Some(b) => b.stages.push(*stage),
@@ -303,7 +311,7 @@ pub(crate) fn build_reflection(srcs: &[StageSrc<'_>], plan: &link::Plan, layouts
             for (mi, (((name, ty, _, _), l), start)) in bm.members.iter().zip(lays).zip(starts.iter_mut()).enumerate() {
                 let _ = mi;
                 let gl = match &b.instance {
-                    Some(_) => format!("{}.{name}", b.name),
+                    Some(_) => [b.name.as_str(), ".", name].concat(),
                     None => name.to_string(),
                 };
                 add_uniform(&mut uniforms, &mut name_buf, start, &gl, ty, l, None, false, Some(&b.name), *stage, bm.binding, structs);
@@ -314,13 +322,13 @@ pub(crate) fn build_reflection(srcs: &[StageSrc<'_>], plan: &link::Plan, layouts
     let attributes = plan
         .attributes
         .iter()
-        .map(|a| Attribute { name: a.name.to_string(), gl_type: a.ty.name().into_owned(), location: a.location, builtin: a.builtin })
+        .map(|a| Attribute { name: a.name.as_str().to_owned(), gl_type: a.ty.name().into_owned(), location: a.location, builtin: a.builtin })
         .collect();
     let mut varyings: Vec<Varying> = plan
         .varyings
         .iter()
         .map(|v| Varying {
-            name: v.name.to_string(),
+            name: v.name.as_str().to_owned(),
             gl_type: v.ty.name().into_owned(),
             location: v.location,
             slots: v.slots,
@@ -335,7 +343,7 @@ pub(crate) fn build_reflection(srcs: &[StageSrc<'_>], plan: &link::Plan, layouts
         .collect();
     varyings.sort_by_key(|v| v.location);
     let fragment_outputs =
-        plan.outputs.iter().map(|o| FragmentOutput { name: o.name.to_string(), gl_type: o.ty.name().into_owned(), location: o.location }).collect();
+        plan.outputs.iter().map(|o| FragmentOutput { name: o.name.as_str().to_owned(), gl_type: o.ty.name().into_owned(), location: o.location }).collect();
     let textures = plan
         .samplers
         .iter()
