@@ -414,6 +414,16 @@ fn live_per_stage<'s>(stages: &'s [StageSrc<'_>]) -> Vec<Option<Liveness<'s>>> {
 }
 
 fn uniforms(stages: &[StageSrc<'_>], live: &[Option<Liveness<'_>>], plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
+    // Room for every declared uniform (fewer when both stages declare one).
+    let declared: usize = stages
+        .iter()
+        .flat_map(|s| &s.parsed.items)
+        .map(|i| match i {
+            Item::Var { quals, decls, .. } if quals.storage() == Some(Storage::Uniform) => decls.len(),
+            _ => 0,
+        })
+        .sum();
+    plan.uniforms.reserve(declared);
     for (si, s) in stages.iter().enumerate() {
         let live_here = live.get(si).and_then(Option::as_ref);
         let structs = &s.parsed.structs;
@@ -989,7 +999,17 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
     // (stage, declared name, type, slots, is_block, side, block members with their
     // interpolation and sampling qualifiers)
     type Decl = (Stage, Name, GlType, u32, bool, Side, Option<(Vec<Member>, Vec<(Option<Interp>, bool)>)>);
-    let mut decls: Vec<Decl> = Vec::new();
+    // Room for every declared input and output (and `gl_ClipDistance`).
+    let declared: usize = stages
+        .iter()
+        .flat_map(|s| &s.parsed.items)
+        .map(|i| match i {
+            Item::Var { quals, decls, .. } if matches!(quals.storage(), Some(Storage::In | Storage::Out | Storage::Varying)) => decls.len(),
+            Item::Block { .. } => 1,
+            _ => 0,
+        })
+        .sum();
+    let mut decls: Vec<Decl> = Vec::with_capacity(declared + 2);
     for s in stages {
         let dir_ok = |st: Option<Storage>| match s.stage {
             Stage::Vertex => matches!(st, Some(Storage::Out | Storage::Varying)),
@@ -1095,6 +1115,7 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
     // (block name, members with their qualifiers, locations taken)
     type BlockDecl = (Name, (Vec<Member>, Vec<(Option<Interp>, bool)>), u32);
     let mut block_members: Vec<BlockDecl> = Vec::new();
+    list.reserve(decls.len());
     for (stage, name, ty, slots, is_block, side, mems) in decls {
         match stage {
             Stage::Vertex => {

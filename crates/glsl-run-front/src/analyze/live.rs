@@ -176,12 +176,14 @@ fn live_values<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>, sites: &[ExprId
             graph.stmt(*body);
         }
     }
-    let roots = roots(src, outputs);
-    let mut work = Vec::with_capacity(roots.len() + 16);
+    // The read buffer is empty after the walk: it becomes the work list.
+    let mut work = std::mem::take(&mut graph.reads);
+    work.clear();
     work.push(graph.effect());
-    for name in roots {
-        work.push(graph.global_id(name));
-    }
+    roots(src, outputs, |name| {
+        let id = graph.global_id(name);
+        work.push(id);
+    });
     // The edges grouped by target (a counting sort): the sources of value `v` are
     // `sources[first[v]..first[v + 1]]`. `first[v]` counts the edges up to and including
     // `v`'s, then each edge placed moves it back by one, to where `v`'s start.
@@ -224,15 +226,14 @@ fn definition(src: &StageSrc<'_>, f: u32) -> u32 {
         .map_or(f, |d| d as u32)
 }
 
-/// The names of the stage's outputs that count.
-fn roots<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>) -> Vec<&'s str> {
-    let mut out: Vec<&'s str> = Vec::new();
+/// Calls `out` with the name of each of the stage's outputs that count.
+fn roots<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>, mut out: impl FnMut(&'s str)) {
     let builtin = |n: &'static str| -> Option<&'s str> { src.builtins_used.get_key_value(n).map(|(k, _)| *k) };
     let fixed: &[&'static str] = match src.stage {
         Stage::Fragment => &["gl_FragColor", "gl_FragData", "gl_FragDepth", "gl_SampleMask"],
         Stage::Vertex => &["gl_Position", "gl_PointSize", "gl_ClipDistance", "gl_ClipVertex"],
     };
-    out.extend(fixed.iter().filter_map(|n| builtin(n)));
+    fixed.iter().filter_map(|n| builtin(n)).for_each(&mut out);
     if src.stage == Stage::Vertex {
         for (vs_name, fs_name, _) in crate::legacy::VARYINGS {
             let wanted = match outputs {
@@ -240,7 +241,7 @@ fn roots<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>) -> Vec<&'s str> {
                 Outputs::ReadByFragment(read) => read.is_live(fs_name),
             };
             if wanted && let Some(n) = builtin(vs_name) {
-                out.push(n);
+                out(n);
             }
         }
     }
@@ -257,18 +258,17 @@ fn roots<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>) -> Vec<&'s str> {
                         Outputs::ReadByFragment(read) => read.is_live(d.name.as_str()) || quals.layout("location").is_some(),
                     };
                     if counts {
-                        out.push(d.name.as_str());
+                        out(d.name.as_str());
                     }
                 }
             }
             Item::Block { quals, members, instance, .. } if is_output(quals.storage()) => match instance {
-                Some(i) => out.push(i.name.as_str()),
-                None => out.extend(members.iter().map(|m| m.name.as_str())),
+                Some(i) => out(i.name.as_str()),
+                None => members.iter().for_each(|m| out(m.name.as_str())),
             },
             _ => {}
         }
     }
-    out
 }
 
 /// The ids of what a function item names, given the first time each is seen ([`NONE`] until
