@@ -213,11 +213,11 @@ impl Ctx<'_> {
                     parts.push((m.name.clone(), mt, lay.offset(), mir));
                 }
                 let (members, map) = self.padded_members(parts, *size)?;
-                let first = Type { name: Some(name.to_string()), inner: TypeInner::Struct { members, span: *size } };
+                let first = Type { name: Some(name.as_str().to_owned()), inner: TypeInner::Struct { members, span: *size } };
                 if self.module.types.get(&first) == Some(orig) {
                     (orig, SAME)
                 } else {
-                    let t = Type { name: Some(format!("{name}Std140")), inner: first.inner };
+                    let t = Type { name: Some([name.as_str(), "Std140"].concat()), inner: first.inner };
                     let h = self.module.types.insert(t, Span::UNDEFINED);
                     (h, self.mirs.add(Mir::Struct { orig, members: map }))
                 }
@@ -393,10 +393,11 @@ fn patch_in_place(f: &mut Function, roots: &Roots, mirs: &Mirs) -> bool {
         return true;
     };
     const NONE: MirId = MirId::MAX;
-    // Per expression from `first` on: what a pointer into a mirrored block points at, and what
-    // a value read from it holds (when not stored as the shader expects); NONE for neither.
-    let mut ptr_val: Vec<[MirId; 2]> = vec![[NONE; 2]; f.expressions.len() - first];
-    let at = |pv: &[[MirId; 2]], x: Handle<Expression>| x.index().checked_sub(first).and_then(|k| pv.get(k)).copied().unwrap_or([NONE; 2]);
+    // Per expression (by handle index: one lookup per operand, those before `first` never
+    // set): what a pointer into a mirrored block points at, and what a value read from it
+    // holds (when not stored as the shader expects); NONE for neither.
+    let mut ptr_val: Vec<[MirId; 2]> = vec![[NONE; 2]; f.expressions.len()];
+    let at = |pv: &[[MirId; 2]], x: Handle<Expression>| pv.get(x.index()).copied().unwrap_or([NONE; 2]);
     let mut new_index: Vec<(Handle<Expression>, u32)> = Vec::new();
     let simple = |m: MirId| matches!(mirs.get(m), Mir::Same | Mir::Bool | Mir::Struct { .. } | Mir::Array { .. });
     for (h, e) in f.expressions.iter_mut().skip(first) {
@@ -466,7 +467,7 @@ fn patch_in_place(f: &mut Function, roots: &Roots, mirs: &Mirs) -> bool {
             },
             _ => continue,
         };
-        ptr_val[h.index() - first] = here;
+        ptr_val[h.index()] = here;
     }
     // Statements may use neither directly.
     if !block_operands(&f.body, &mut |x| at(&ptr_val, x) == [NONE; 2]) {
