@@ -187,15 +187,16 @@ fn live_values<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>, sites: &[ExprId
     // The edges grouped by target (a counting sort): the sources of value `v` are
     // `sources[first[v]..first[v + 1]]`. `first[v]` counts the edges up to and including
     // `v`'s, then each edge placed moves it back by one, to where `v`'s start.
+    // One buffer holds `first` (`count + 1` entries) and then the sources.
     let count = graph.next_id as usize;
-    let mut first = vec![0u32; count + 1];
+    let mut buffer = vec![0u32; count + 1 + graph.edges.len()];
+    let (first, sources) = buffer.split_at_mut(count + 1);
     for &(target, _) in &graph.edges {
         first[target as usize] += 1;
     }
     for i in 1..=count {
         first[i] += first[i - 1];
     }
-    let mut sources = vec![0 as Id; graph.edges.len()];
     for &(target, source) in &graph.edges {
         first[target as usize] -= 1;
         sources[first[target as usize] as usize] = source;
@@ -208,7 +209,8 @@ fn live_values<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>, sites: &[ExprId
         let deps = &sources[first[v as usize] as usize..first[v as usize + 1] as usize];
         work.extend(deps.iter().copied().filter(|&d| !live[d as usize]));
     }
-    graph.first = first;
+    buffer.truncate(count + 1);
+    graph.first = buffer;
     Some((graph, live))
 }
 
