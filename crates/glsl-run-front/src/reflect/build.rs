@@ -183,13 +183,6 @@ fn default_json(t: &GlType, array_size: u32, data: &[Num]) -> serde_json::Value 
     }
 }
 
-/// One uniform block as the std140 pass laid it out in one stage.
-struct BlockMembers<'p> {
-    block: Option<&'p link::PBlock>,
-    binding: u32,
-    members: Vec<(&'p str, &'p GlType, Option<&'p Value>, bool)>,
-}
-
 /// Adds the leaves of one declared uniform (or block member), merging the locations of a
 /// uniform that several stages declare: each stage's leaves come in the same order.
 #[allow(clippy::too_many_arguments)]
@@ -254,41 +247,30 @@ pub(crate) fn build_reflection(srcs: &[StageSrc<'_>], plan: &link::Plan, layouts
             .sum::<usize>();
     let mut uniforms: Vec<Uniform> = Vec::with_capacity(leaf_total);
     let mut name_buf = String::with_capacity(64);
-    // Per stage: the blocks in the order `block_fixes` gave them to the std140 pass.
-    let per_stage: Vec<(Stage, Vec<BlockMembers<'_>>, &Vec<ir::BlockLayout>)> = layouts
-        .iter()
-        .map(|(stage, lay)| {
-            let mut v = vec![BlockMembers {
-                block: None,
-                binding: crate::conventions::DEFAULT_BLOCK_BINDING[*stage as usize],
-                members: plan.stage_uniforms(*stage).map(|u| (u.name.as_str(), &u.ty, u.default.as_ref(), u.builtin)).collect(),
-            }];
-            for b in plan.blocks.iter().filter(|b| b.stages.contains(stage)) {
-                v.push(BlockMembers { block: Some(b), binding: b.binding, members: b.members.iter().map(|m| (m.name.as_str(), &m.ty, None, false)).collect() });
-            }
-            (*stage, v, lay)
-        })
-        .collect();
-    for (stage, blocks, lay) in &per_stage {
-        for (bm, (_, bsize)) in blocks.iter().zip(lay.iter()) {
-            if bm.members.is_empty() {
-                continue;
-            }
-            let bname = match bm.block {
-                Some(b) => b.name.as_str().to_owned(),
-                None => [stage.name(), " default block"].concat(),
-            };
-            match buffers.iter_mut().find(|b| b.name == bname) {
-                Some(b) => b.stages.push(*stage),
-                None => buffers.push(UniformBuffer { name: bname, group: 0, binding: bm.binding, size: *bsize, stages: vec![*stage] }),
+    // Per stage, the blocks come in the order `block_fixes` gave them to the std140 pass (the
+    // layouts' order): the default block, then the declared blocks the stage uses.
+    let stage_blocks = |stage: Stage| plan.blocks.iter().filter(move |b| b.stages.contains(&stage));
+    let mut add_buffer = |name: String, stage: Stage, binding: u32, size: u32| match buffers.iter_mut().find(|b| b.name == name) {
+        Some(b) => b.stages.push(stage),
+        None => buffers.push(UniformBuffer { name, group: 0, binding, size, stages: vec![stage] }),
+    };
+    for (stage, lay) in layouts {
+        if let Some((_, size)) = lay.first()
+            && plan.stage_uniforms(*stage).next().is_some()
+        {
+            add_buffer([stage.name(), " default block"].concat(), *stage, crate::conventions::DEFAULT_BLOCK_BINDING[*stage as usize], *size);
+        }
+        for (b, (_, size)) in stage_blocks(*stage).zip(lay.iter().skip(1)) {
+            if !b.members.is_empty() {
+                add_buffer(b.name.as_str().to_owned(), *stage, b.binding, *size);
             }
         }
     }
     // Default-block uniforms, program order; each stage's position of it in its block.
-    let mut pos = vec![0usize; per_stage.len()];
+    let mut pos: smallvec::SmallVec<[usize; 2]> = smallvec::smallvec![0; layouts.len()];
     for u in &plan.uniforms {
         let mut start = None;
-        for (si, (stage, blocks, lay)) in per_stage.iter().enumerate() {
+        for (si, (stage, lay)) in layouts.iter().enumerate() {
             if !u.referenced_in(*stage) {
                 continue;
             }
@@ -299,22 +281,23 @@ pub(crate) fn build_reflection(srcs: &[StageSrc<'_>], plan: &link::Plan, layouts
             }
             let (Some(structs), Some((lays, _))) = (structs_of(*stage), lay.first()) else { continue };
             let Some(l) = lays.get(k) else { continue };
-            add_uniform(&mut uniforms, &mut name_buf, &mut start, &u.name, &u.ty, l, u.default.as_ref(), u.builtin, None, *stage, blocks[0].binding, structs);
+            let binding = crate::conventions::DEFAULT_BLOCK_BINDING[*stage as usize];
+            add_uniform(&mut uniforms, &mut name_buf, &mut start, &u.name, &u.ty, l, u.default.as_ref(), u.builtin, None, *stage, binding, structs);
         }
     }
     // Declared uniform blocks.
     for b in &plan.blocks {
         let mut starts: Vec<Option<usize>> = vec![None; b.members.len()];
-        for (stage, blocks, lay) in &per_stage {
-            let Some((bi, bm)) = blocks.iter().enumerate().find(|(_, bm)| bm.block.is_some_and(|x| x.name == b.name)) else { continue };
-            let (Some(structs), Some((lays, _))) = (structs_of(*stage), lay.get(bi)) else { continue };
-            for (mi, (((name, ty, _, _), l), start)) in bm.members.iter().zip(lays).zip(starts.iter_mut()).enumerate() {
-                let _ = mi;
-                let gl = match &b.instance {
-                    Some(_) => [b.name.as_str(), ".", name].concat(),
-                    None => name.to_string(),
+        for (stage, lay) in layouts {
+            // Block names are unique in the plan: the stage's block of this name is `b`.
+            let Some(bi) = stage_blocks(*stage).position(|x| x.name == b.name) else { continue };
+            let (Some(structs), Some((lays, _))) = (structs_of(*stage), lay.get(bi + 1)) else { continue };
+            for ((m, l), start) in b.members.iter().zip(lays).zip(starts.iter_mut()) {
+                let gl: std::borrow::Cow<'_, str> = match &b.instance {
+                    Some(_) => [b.name.as_str(), ".", m.name.as_str()].concat().into(),
+                    None => m.name.as_str().into(),
                 };
-                add_uniform(&mut uniforms, &mut name_buf, start, &gl, ty, l, None, false, Some(&b.name), *stage, bm.binding, structs);
+                add_uniform(&mut uniforms, &mut name_buf, start, &gl, &m.ty, l, None, false, Some(&b.name), *stage, b.binding, structs);
             }
         }
     }
@@ -366,9 +349,10 @@ pub(crate) fn build_reflection(srcs: &[StageSrc<'_>], plan: &link::Plan, layouts
             stages: s.stages.clone(),
         })
         .collect();
+    let has_vertex = stages.contains(&Stage::Vertex);
     Reflection {
         glsl_version: version,
-        stages: stages.clone(),
+        stages,
         uniforms,
         inactive_uniforms: plan.inactive.clone(),
         uniform_buffers: buffers,
@@ -376,11 +360,7 @@ pub(crate) fn build_reflection(srcs: &[StageSrc<'_>], plan: &link::Plan, layouts
         varyings,
         fragment_outputs,
         textures,
-        conventions: Conventions {
-            depth_remapped: stages.contains(&Stage::Vertex),
-            y_flipped: stages.contains(&Stage::Vertex),
-            pipeline_front_face: "cw".into(),
-        },
+        conventions: Conventions { depth_remapped: has_vertex, y_flipped: has_vertex, pipeline_front_face: "cw".into() },
         nonfinite_output: plan.nonfinite,
         site_trace: None,
     }
