@@ -210,7 +210,7 @@ impl Ctx<'_> {
                 let mut parts = Vec::with_capacity(data.len());
                 for ((m, om), lay) in data.iter().zip(orig_tys).zip(lays) {
                     let (mt, mir) = self.mirror(&m.ty, om, lay)?;
-                    parts.push((m.name.clone(), mt, lay.offset(), mir));
+                    parts.push((m.name.as_str().to_owned(), mt, lay.offset(), mir));
                 }
                 let (members, map) = self.padded_members(parts, *size)?;
                 let first = Type { name: Some(name.as_str().to_owned()), inner: TypeInner::Struct { members, span: *size } };
@@ -229,12 +229,9 @@ impl Ctx<'_> {
     /// Lays members at their std140 offsets, inserting `u32` padding so that WGSL's natural
     /// layout puts each one exactly there, and checks the result.
     #[allow(clippy::type_complexity)]
-    fn padded_members(
-        &mut self,
-        parts: Vec<(crate::types::Name, Handle<Type>, u32, MirId)>,
-        size: u32,
-    ) -> Result<(Vec<StructMember>, Vec<(u32, MirId)>), String> {
-        let u32_ty = self.ty(TypeInner::Scalar(naga::Scalar::U32));
+    fn padded_members(&mut self, parts: Vec<(String, Handle<Type>, u32, MirId)>, size: u32) -> Result<(Vec<StructMember>, Vec<(u32, MirId)>), String> {
+        // The padding members' type, added to the module only when there is padding.
+        let mut u32_ty = None;
         let mut members = Vec::with_capacity(parts.len() * 2);
         let mut map = Vec::with_capacity(parts.len());
         let mut cursor = 0u32;
@@ -244,7 +241,8 @@ impl Ctx<'_> {
             let (align, sz) = self.natural(ty);
             max_align = max_align.max(align);
             while round_up(cursor, align) < offset {
-                members.push(StructMember { name: Some(pad_name(pads)), ty: u32_ty, binding: None, offset: cursor });
+                let ty = *u32_ty.get_or_insert_with(|| self.ty(TypeInner::Scalar(naga::Scalar::U32)));
+                members.push(StructMember { name: Some(pad_name(pads)), ty, binding: None, offset: cursor });
                 pads += 1;
                 cursor += 4;
             }
@@ -253,11 +251,12 @@ impl Ctx<'_> {
                 return Err(format!("member {name}: natural offset {at}, std140 offset {offset}"));
             }
             map.push((members.len() as u32, mir));
-            members.push(StructMember { name: Some(name.into_string()), ty, binding: None, offset });
+            members.push(StructMember { name: Some(name), ty, binding: None, offset });
             cursor = offset + sz;
         }
         while round_up(cursor, max_align) < size {
-            members.push(StructMember { name: Some(pad_name(pads)), ty: u32_ty, binding: None, offset: cursor });
+            let ty = *u32_ty.get_or_insert_with(|| self.ty(TypeInner::Scalar(naga::Scalar::U32)));
+            members.push(StructMember { name: Some(pad_name(pads)), ty, binding: None, offset: cursor });
             pads += 1;
             cursor += 4;
         }
@@ -339,7 +338,7 @@ pub(crate) fn fix_uniform_blocks(module: &mut Module, fixes: &[BlockFix<'_>], la
         let mut parts = Vec::with_capacity(orig_tys.len());
         for (((name, gl), om), lay) in fix.members.iter().zip(orig_tys).zip(lays) {
             let (mt, mir) = ctx.mirror(gl, om, lay)?;
-            parts.push((crate::types::Name::from(*name), mt, lay.offset(), mir));
+            parts.push(((*name).to_owned(), mt, lay.offset(), mir));
         }
         let (members, map) = ctx.padded_members(parts, size)?;
         let all_same = members.len() == fix.members.len() && map.iter().all(|m| m.1 == SAME);
