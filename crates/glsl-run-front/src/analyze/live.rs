@@ -230,21 +230,20 @@ fn definition(src: &StageSrc<'_>, f: u32) -> u32 {
 
 /// Calls `out` with the name of each of the stage's outputs that count.
 fn roots<'s>(src: &'s StageSrc<'_>, outputs: &Outputs<'_>, mut out: impl FnMut(&'s str)) {
-    let builtin = |n: &'static str| -> Option<&'s str> { src.builtins_used.get_key_value(n).map(|(k, _)| *k) };
-    let fixed: &[&'static str] = match src.stage {
-        Stage::Fragment => &["gl_FragColor", "gl_FragData", "gl_FragDepth", "gl_SampleMask"],
-        Stage::Vertex => &["gl_Position", "gl_PointSize", "gl_ClipDistance", "gl_ClipVertex"],
-    };
-    fixed.iter().filter_map(|n| builtin(n)).for_each(&mut out);
-    if src.stage == Stage::Vertex {
-        for (vs_name, fs_name, _) in crate::legacy::VARYINGS {
-            let wanted = match outputs {
-                Outputs::All => true,
-                Outputs::ReadByFragment(read) => read.is_live(fs_name),
-            };
-            if wanted && let Some(n) = builtin(vs_name) {
-                out(n);
+    // The built-in outputs the stage uses (a few names: each is matched, none looked up).
+    for &name in src.builtins_used.keys() {
+        let counts = match src.stage {
+            Stage::Fragment => matches!(name, "gl_FragColor" | "gl_FragData" | "gl_FragDepth" | "gl_SampleMask"),
+            Stage::Vertex => {
+                matches!(name, "gl_Position" | "gl_PointSize" | "gl_ClipDistance" | "gl_ClipVertex")
+                    || crate::legacy::VARYINGS.iter().find(|v| v.0 == name).is_some_and(|(_, fs_name, _)| match outputs {
+                        Outputs::All => true,
+                        Outputs::ReadByFragment(read) => read.is_live(fs_name),
+                    })
             }
+        };
+        if counts {
+            out(name);
         }
     }
     let is_output = |storage: Option<Storage>| match src.stage {
