@@ -805,7 +805,7 @@ fn attributes(vs: &StageSrc<'_>, plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
     let structs = &vs.parsed.structs;
     // (name, type, explicit location and its span, declaration span)
     type Pending = (Name, GlType, Option<(u32, Span)>, Span);
-    let mut pending: Vec<Pending> = Vec::new();
+    let mut pending: Vec<Pending> = Vec::with_capacity(8);
     for item in &vs.parsed.items {
         let Item::Var { quals, decls, .. } = item else { continue };
         if !matches!(quals.storage(), Some(Storage::In | Storage::Attribute)) {
@@ -861,6 +861,7 @@ fn attributes(vs: &StageSrc<'_>, plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
             diags.push(e);
         }
     }
+    plan.attributes.reserve(pending.len());
     for (name, ty, ex, _) in pending {
         let location = match ex {
             Some((l, _)) => l,
@@ -1396,7 +1397,7 @@ fn interp_name(i: Interp) -> &'static str {
 }
 
 fn outputs(fs: &StageSrc<'_>, plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
-    let mut pending = Vec::new();
+    let mut pending = Vec::with_capacity(4);
     for item in &fs.parsed.items {
         let Item::Var { quals, decls, .. } = item else { continue };
         if quals.storage() != Some(Storage::Out) {
@@ -1468,6 +1469,7 @@ fn outputs(fs: &StageSrc<'_>, plan: &mut Plan, diags: &mut Vec<Diagnostic>) {
     }
     // GL_MAX_DRAW_BUFFERS colour outputs (8, GL 3.3's minimum and gl_MaxDrawBuffers).
     let draw_buffers = crate::consteval::gl_constant("gl_MaxDrawBuffers").map_or(8, |(v, _)| v as u32);
+    plan.outputs.reserve(pending.len() + 1);
     for (name, ty, ex, span) in pending {
         let slots = ty.location_slots(&fs.parsed.structs);
         let location = match ex {
