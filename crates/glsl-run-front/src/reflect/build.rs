@@ -46,7 +46,9 @@ fn is_basic(t: &GlType) -> bool {
 }
 
 /// Walks the GL-named leaves of a uniform in GL's order, calling `sink` with each; `name` is a
-/// buffer holding the path so far (the leaf's full name while `sink` runs).
+/// buffer holding the path so far (the leaf's full name while `sink` runs). The leaf is lent
+/// with a byte offset and a component shift to add to its own (an element of an array of
+/// structs is its template's leaf, so many bytes and components further on).
 fn leaves<'t>(
     name: &mut String,
     ty: &'t GlType,
@@ -54,7 +56,7 @@ fn leaves<'t>(
     base: u32,
     structs: &'t types::Structs,
     comp: &mut usize,
-    sink: &mut dyn FnMut(&str, Leaf<'t>),
+    sink: &mut dyn FnMut(&str, &Leaf<'t>, u32, usize),
 ) {
     use types::Layout;
     let len = name.len();
@@ -77,7 +79,7 @@ fn leaves<'t>(
                 offset: base + offset,
                 comps: *comp..*comp + k,
             };
-            sink(name, leaf);
+            sink(name, &leaf, 0, 0);
             *comp += k;
         }
         (GlType::Array(e, n), Layout::Array { offset, stride, elem, .. }) => {
@@ -87,9 +89,10 @@ fn leaves<'t>(
             let count = leaf_count(e, structs);
             let mut suffixes = String::with_capacity(16 * count);
             let mut template: Vec<(usize, Leaf<'t>)> = Vec::with_capacity(count);
-            leaves(&mut String::with_capacity(32), e, elem, base + offset, structs, comp, &mut |sub, leaf| {
+            leaves(&mut String::with_capacity(32), e, elem, base + offset, structs, comp, &mut |sub, leaf, bytes, shift| {
                 suffixes.push_str(sub);
-                template.push((suffixes.len(), leaf));
+                let comps = leaf.comps.start + shift..leaf.comps.end + shift;
+                template.push((suffixes.len(), Leaf { offset: leaf.offset + bytes, comps, ..leaf.clone() }));
             });
             let per = *comp - first;
             for k in 0..*n {
@@ -103,8 +106,7 @@ fn leaves<'t>(
                     name.truncate(indexed);
                     name.push_str(suffixes.get(from..*to).unwrap_or(""));
                     from = *to;
-                    let comps = leaf.comps.start + shift..leaf.comps.end + shift;
-                    sink(name, Leaf { offset: leaf.offset + k * stride, comps, ..leaf.clone() });
+                    sink(name, leaf, k * stride, shift);
                 }
                 name.truncate(len);
             }
@@ -126,7 +128,7 @@ fn leaves<'t>(
             let k = t.component_count(structs);
             sink(
                 name,
-                Leaf {
+                &Leaf {
                     ty: t,
                     gl_type: t.name(),
                     storage: storage_of(t),
@@ -137,6 +139,8 @@ fn leaves<'t>(
                     offset: base + offset,
                     comps: *comp..*comp + k,
                 },
+                0,
+                0,
             );
             *comp += k;
         }
@@ -207,20 +211,20 @@ fn add_uniform(
     if let Some(start) = *first_stage_start {
         // A later stage: its leaves come in the same order as the first stage's.
         let mut k = start;
-        leaves(name, ty, lay, 0, structs, &mut comp, &mut |_, leaf| {
+        leaves(name, ty, lay, 0, structs, &mut comp, &mut |_, leaf, bytes, _| {
             if let Some(u) = out.get_mut(k) {
                 // At most one location per stage, and a program has at most two stages.
-                let _ = u.locations.try_push(UniformLocation { stage, group: 0, binding, offset: leaf.offset });
+                let _ = u.locations.try_push(UniformLocation { stage, group: 0, binding, offset: leaf.offset + bytes });
             }
             k += 1;
         });
         return;
     }
     *first_stage_start = Some(out.len());
-    leaves(name, ty, lay, 0, structs, &mut comp, &mut |name, leaf| {
-        let def = default.and_then(|v| v.data.get(leaf.comps.clone())).map(|d| default_json(leaf.ty, leaf.array_size, d));
+    leaves(name, ty, lay, 0, structs, &mut comp, &mut |name, leaf, bytes, shift| {
+        let def = default.and_then(|v| v.data.get(leaf.comps.start + shift..leaf.comps.end + shift)).map(|d| default_json(leaf.ty, leaf.array_size, d));
         out.push(Uniform {
-            gl_type: leaf.gl_type,
+            gl_type: leaf.gl_type.clone(),
             storage: std::borrow::Cow::Borrowed(leaf.storage),
             name: compact_str::CompactString::new(name),
             array_size: leaf.array_size,
@@ -229,7 +233,7 @@ fn add_uniform(
             size: leaf.size,
             block: block.map(str::to_string),
             builtin,
-            locations: std::iter::once(UniformLocation { stage, group: 0, binding, offset: leaf.offset }).collect(),
+            locations: std::iter::once(UniformLocation { stage, group: 0, binding, offset: leaf.offset + bytes }).collect(),
             default: def,
         });
     });
