@@ -485,7 +485,7 @@ fn patch_in_place(f: &mut Function, roots: &Roots, mirs: &Mirs) -> bool {
 
 /// Calls `ok` with every expression a block's statements use directly (not through other
 /// expressions); false when one answers false or a statement is of a kind not handled here.
-fn block_operands(b: &Block, ok: &mut dyn FnMut(Handle<Expression>) -> bool) -> bool {
+fn block_operands<F: FnMut(Handle<Expression>) -> bool>(b: &Block, ok: &mut F) -> bool {
     b.iter().all(|s| match s {
         Statement::Emit(_) | Statement::Break | Statement::Continue | Statement::Kill | Statement::ControlBarrier(_) | Statement::MemoryBarrier(_) => true,
         Statement::Block(b) => block_operands(b, ok),
