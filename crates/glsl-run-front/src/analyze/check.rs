@@ -2439,19 +2439,17 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             name,
             "texture1DArray" | "texture1DArrayLod" | "texture2DArray" | "texture2DArrayLod" | "shadow1DArray" | "shadow1DArrayLod" | "shadow2DArray"
         );
-        if array_lookup && !self.extensions.contains(&"GL_EXT_texture_array") {
+        let needs = if array_lookup && !self.extensions.contains(&"GL_EXT_texture_array") {
+            Some("`#extension GL_EXT_texture_array : enable` (GLSL 1.30 names it `texture`)")
+        } else if name.ends_with("GradARB") && !self.extensions.contains(&"GL_ARB_shader_texture_lod") {
+            Some("`#extension GL_ARB_shader_texture_lod : enable`")
+        } else {
+            None
+        };
+        if let Some(extension) = needs {
             let d = Diagnostic::error(format!("no function `{name}` is declared"))
                 .at(self.file, at, "unknown function")
-                .note(format!("`{name}` comes with `#extension GL_EXT_texture_array : enable` (GLSL 1.30 names it `texture`)"));
-            if self.reported.insert(at) {
-                self.diags.push(d);
-            }
-            return;
-        }
-        if name.ends_with("GradARB") && !self.extensions.contains(&"GL_ARB_shader_texture_lod") {
-            let d = Diagnostic::error(format!("no function `{name}` is declared"))
-                .at(self.file, at, "unknown function")
-                .note(format!("`{name}` comes with `#extension GL_ARB_shader_texture_lod : enable`"));
+                .note(format!("`{name}` comes with {extension}"));
             if self.reported.insert(at) {
                 self.diags.push(d);
             }

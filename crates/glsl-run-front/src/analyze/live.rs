@@ -377,26 +377,23 @@ impl<'s, 'a> Graph<'s, 'a> {
 
     /// The id of "the function at item `f` runs".
     fn called_id(&mut self, f: u32) -> Id {
-        match self.item(f).called {
-            NONE => {
-                let id = self.fresh();
-                self.item(f).called = id;
-                id
-            }
-            id => id,
-        }
+        self.item_id(f, |ids| &mut ids.called)
     }
 
     /// The id of what the function at item `f` returns.
     fn returned_id(&mut self, f: u32) -> Id {
-        match self.item(f).returned {
-            NONE => {
-                let id = self.fresh();
-                self.item(f).returned = id;
-                id
-            }
-            id => id,
+        self.item_id(f, |ids| &mut ids.returned)
+    }
+
+    /// One of item `f`'s ids, made on first use.
+    fn item_id(&mut self, f: u32, slot: fn(&mut ItemIds) -> &mut Id) -> Id {
+        let current = *slot(self.item(f));
+        if current != NONE {
+            return current;
         }
+        let id = self.fresh();
+        *slot(self.item(f)) = id;
+        id
     }
 
     /// The id of parameter `k` of the function at item `f`.
