@@ -557,7 +557,7 @@ fn layout_rules(s: &StageSrc<'_>, diags: &mut Vec<Diagnostic>) {
 
 fn scan<'a>(s: &mut StageSrc<'a>, diags: &mut Vec<Diagnostic>) {
     let file = s.file;
-    let mut bodies: Vec<Range<usize>> = Vec::new();
+    let mut bodies: smallvec::SmallVec<[Range<usize>; 8]> = smallvec::SmallVec::new();
     let mut hidden: Vec<Name> = Vec::new();
     for item in &s.parsed.items {
         match item {

@@ -243,7 +243,7 @@ pub(crate) fn parse(toks: &[Tok<'_>], file: FileId, lang: Lang, compat: bool, di
         struct_spans: HashMap::default(),
         consts: Env::default(),
         complexity: Complexity::default(),
-        top_braces: Vec::new(),
+        top_braces: smallvec::SmallVec::new(),
         version,
         lang,
         ast: Ast::with_capacity(toks.len()),
@@ -322,7 +322,7 @@ struct Parser<'t, 'a, 'd> {
     complexity: Complexity,
     /// `{` at brace depth 0 with their matching `}` (`usize::MAX`: unclosed), in order, from
     /// the nesting pass: function bodies are skipped without scanning them again.
-    top_braces: Vec<(usize, usize)>,
+    top_braces: smallvec::SmallVec<[(usize, usize); 8]>,
     /// The stage's GLSL version (type keywords depend on it).
     version: u32,
     /// The version with the extensions that add types (doubles).

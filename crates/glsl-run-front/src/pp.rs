@@ -131,8 +131,9 @@ struct Pp<'a, 'd> {
 struct Lexed<'a> {
     src: &'a SourceFile,
     toks: Vec<Tok<'a>>,
-    dirs: Vec<RawTok>,
-    lines: Vec<(usize, usize)>,
+    // Most files have a few directive lines (`#version`, an `#extension`): held inline.
+    dirs: smallvec::SmallVec<[RawTok; 24]>,
+    lines: smallvec::SmallVec<[(usize, usize); 6]>,
     in_directive: bool,
     late: bool,
     maybe_macro: bool,
@@ -170,8 +171,15 @@ pub(crate) fn preprocess<'a>(src: &'a SourceFile, arena: &'a bumpalo::Bump, file
     // The lexer's tokens go straight to the output when the file needs no preprocessing beyond
     // its first lines (`#version`, `#extension`, `#pragma`) and names no predefined macro: most
     // shaders. The directives' token ranges and that check come out of the same pass.
-    let mut lexed =
-        Lexed { src, toks: Vec::with_capacity(src.text.len() / 4), dirs: Vec::new(), lines: Vec::new(), in_directive: false, late: false, maybe_macro: false };
+    let mut lexed = Lexed {
+        src,
+        toks: Vec::with_capacity(src.text.len() / 4),
+        dirs: smallvec::SmallVec::new(),
+        lines: smallvec::SmallVec::new(),
+        in_directive: false,
+        late: false,
+        maybe_macro: false,
+    };
     lex::lex_into(&src.text, file, diags, &mut lexed);
     let Lexed { toks, dirs, mut lines, in_directive, late, maybe_macro, .. } = lexed;
     if in_directive && let Some(d) = lines.last_mut() {
