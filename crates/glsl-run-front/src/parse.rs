@@ -364,26 +364,30 @@ impl<'a> Parser<'_, 'a, '_> {
     fn check_nesting(&mut self) -> bool {
         let mut depth = 0usize;
         let mut controls = 0usize;
-        // `else if` pairs seen at each brace depth.
-        let mut else_ifs: smallvec::SmallVec<[usize; 16]> = smallvec::smallvec![0];
+        // `else if` pairs seen in the innermost brace block, and those of the blocks around it.
+        let mut else_ifs = 0usize;
+        let mut outer_else_ifs: smallvec::SmallVec<[usize; 16]> = smallvec::SmallVec::new();
         let mut statement_start = 0usize;
         let mut braces = 0usize;
+        // Kept in locals in the loop (written to `self.complexity` at the end).
+        let (mut max_statement, mut max_nesting) = (self.complexity.max_statement, self.complexity.max_nesting);
         for (i, t) in self.toks.iter().enumerate() {
             if i - statement_start > MAX_STATEMENT_TOKENS {
                 let d = Diagnostic::error("statement too long")
                     .at(self.file, self.toks[statement_start].span, format!("this statement has more than {MAX_STATEMENT_TOKENS} tokens"))
                     .note("naga's parser slows down quadratically on longer expressions; split it into several statements");
                 self.diags.push(d);
+                self.complexity.max_statement = max_statement;
+                self.complexity.max_nesting = max_nesting;
                 return false;
             }
             // Punctuators that matter here are one byte.
             let p = if t.kind == Kind::Punct && t.text.len() == 1 { t.text.as_bytes()[0] } else { 0 };
             if matches!(p, b';' | b'{' | b'}') {
-                self.complexity.max_statement = self.complexity.max_statement.max(i - statement_start);
+                max_statement = max_statement.max(i - statement_start);
                 statement_start = i;
             }
-            let nest = depth + controls + else_ifs.last().copied().unwrap_or(0);
-            self.complexity.max_nesting = self.complexity.max_nesting.max(nest);
+            max_nesting = max_nesting.max(depth + controls + else_ifs);
             if t.kind == Kind::Ident {
                 if !matches!(t.text.as_bytes().first(), Some(b'i' | b'f' | b'w' | b'd' | b'e' | b's')) || t.text.len() > 6 {
                     continue;
@@ -392,17 +396,16 @@ impl<'a> Parser<'_, 'a, '_> {
                     "if" | "for" | "while" | "do" | "else" | "switch" => {
                         controls += 1;
                         if t.is("else") && self.toks.get(i + 1).is_some_and(|n| n.is("if")) {
-                            let n = else_ifs.last_mut().map_or(0, |n| {
-                                *n += 1;
-                                *n
-                            });
-                            if n > MAX_ELSE_IF {
+                            else_ifs += 1;
+                            if else_ifs > MAX_ELSE_IF {
                                 let d = Diagnostic::error("`else if` chain too long").at(
                                     self.file,
                                     t.span,
                                     format!("more than {MAX_ELSE_IF} `else if` in one block"),
                                 );
                                 self.diags.push(d);
+                                self.complexity.max_statement = max_statement;
+                                self.complexity.max_nesting = max_nesting;
                                 return false;
                             }
                         }
@@ -413,6 +416,8 @@ impl<'a> Parser<'_, 'a, '_> {
                                 format!("more than {MAX_NESTING} `if`/`for`/`while` without braces"),
                             );
                             self.diags.push(d);
+                            self.complexity.max_statement = max_statement;
+                            self.complexity.max_nesting = max_nesting;
                             return false;
                         }
                     }
@@ -424,7 +429,8 @@ impl<'a> Parser<'_, 'a, '_> {
                 b';' => controls = 0,
                 b'{' => {
                     controls = 0;
-                    else_ifs.push(0);
+                    outer_else_ifs.push(else_ifs);
+                    else_ifs = 0;
                     if braces == 0 {
                         self.top_braces.push((i, usize::MAX));
                     }
@@ -432,8 +438,8 @@ impl<'a> Parser<'_, 'a, '_> {
                 }
                 b'}' => {
                     controls = 0;
-                    if else_ifs.len() > 1 {
-                        else_ifs.pop();
+                    if let Some(outer) = outer_else_ifs.pop() {
+                        else_ifs = outer;
                     }
                     // A stray `}` at depth 0 closes nothing (as for `matching`).
                     if braces > 0 {
@@ -453,6 +459,8 @@ impl<'a> Parser<'_, 'a, '_> {
                     if depth > MAX_NESTING {
                         let d = Diagnostic::error("brackets nested too deeply").at(self.file, t.span, format!("more than {MAX_NESTING} levels of (, [ or {{"));
                         self.diags.push(d);
+                        self.complexity.max_statement = max_statement;
+                        self.complexity.max_nesting = max_nesting;
                         return false;
                     }
                 }
@@ -460,6 +468,8 @@ impl<'a> Parser<'_, 'a, '_> {
                 _ => {}
             }
         }
+        self.complexity.max_statement = max_statement;
+        self.complexity.max_nesting = max_nesting;
         true
     }
 
