@@ -27,6 +27,20 @@ pub(crate) enum Storage {
     Const,
 }
 
+impl Storage {
+    /// The qualifier as GLSL writes it.
+    pub fn keyword(self) -> &'static str {
+        match self {
+            Storage::Uniform => "uniform",
+            Storage::In => "in",
+            Storage::Out => "out",
+            Storage::Attribute => "attribute",
+            Storage::Varying => "varying",
+            Storage::Const => "const",
+        }
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Interp {
@@ -915,14 +929,7 @@ impl<'a> Parser<'_, 'a, '_> {
     /// block's storage or none, no `const`, interpolation only in `in`/`out` blocks, and of
     /// the layout qualifiers only the matrix layouts (uniform blocks) and `location`.
     fn block_member_quals(&mut self, q: &Quals, block: Storage) {
-        let word = |s: Storage| match s {
-            Storage::Uniform => "uniform",
-            Storage::In => "in",
-            Storage::Out => "out",
-            Storage::Attribute => "attribute",
-            Storage::Varying => "varying",
-            Storage::Const => "const",
-        };
+        let word = Storage::keyword;
         let mut errors: Vec<(Span, String, &str)> = Vec::new();
         match q.storage {
             Some((Storage::Const, span)) => errors.push((span, "`const` cannot qualify a member of an interface block".into(), "const")),

@@ -495,10 +495,23 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                     if self.block_storages.iter().any(|(n, st)| n == name && *st == storage) {
                         self.error(*name_span, format!("interface block `{name}` is declared twice"), "declared again here");
                     }
+                    // Each storage has its own block names (`uniform V { ... }` and `out V { ... }`
+                    // in one shader, as Mesa takes them): a block named like an earlier block of
+                    // another storage is typed by its storage and name (`out V`), which no
+                    // identifier spells.
+                    let type_name = match storage {
+                        Some(st) if self.block_storages.iter().any(|(n, other)| n == name && *other != storage) => {
+                            Name::from(format!("{} {name}", st.keyword()))
+                        }
+                        _ => name.clone(),
+                    };
                     self.block_storages.push((name.clone(), storage));
-                    let def =
-                        StructDef::new(name.clone(), members.iter().map(|m| Member { name: m.name.clone(), ty: m.ty.clone() }).collect(), &self.parsed.structs);
-                    self.blocks.insert(name.clone(), def);
+                    let def = StructDef::new(
+                        type_name.clone(),
+                        members.iter().map(|m| Member { name: m.name.clone(), ty: m.ty.clone() }).collect(),
+                        &self.parsed.structs,
+                    );
+                    self.blocks.insert(type_name.clone(), def);
                     match instance {
                         Some(i) => {
                             if let GlType::Array(e, _) = &i.ty
@@ -514,8 +527,8 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                                 self.error(i.span, format!("`{iname}` is already declared at global scope"), "an instance of the same name");
                             }
                             let ty = match &i.ty {
-                                GlType::Array(_, n) => GlType::Array(Box::new(GlType::Struct(name.clone())), *n),
-                                _ => GlType::Struct(name.clone()),
+                                GlType::Array(_, n) => GlType::Array(Box::new(GlType::Struct(type_name.clone())), *n),
+                                _ => GlType::Struct(type_name),
                             };
                             self.insert_global(iname, GlobalVar { ty, storage, item: k, value: None, used: false });
                         }
