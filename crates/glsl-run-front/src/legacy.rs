@@ -249,9 +249,58 @@ pub(crate) fn texture_call(name: &str) -> Option<(&'static str, bool)> {
 /// User identifiers that naga's GLSL 4.50 reserves but older GLSL does not, by the first GLSL
 /// version that reserves them (`sampler` and `samplerShadow` none). A user declaration with such
 /// a name is renamed to `name_`.
+/// The words [`needs_rename`] answers for besides the type keywords, as lengths by first byte
+/// (bit masks): most identifiers are ruled out by two loads.
+const RENAMED_WORD_LENGTHS: [u32; 128] = {
+    const WORDS: [&str; 22] = [
+        "lowp",
+        "mediump",
+        "highp",
+        "precision",
+        "flat",
+        "smooth",
+        "noperspective",
+        "layout",
+        "texture",
+        "sampler",
+        "samplerShadow",
+        "sample",
+        "subroutine",
+        "patch",
+        "precise",
+        "coherent",
+        "volatile",
+        "restrict",
+        "readonly",
+        "writeonly",
+        "buffer",
+        "shared",
+    ];
+    let mut t = [0u32; 128];
+    let mut k = 0;
+    while k < WORDS.len() {
+        let w = WORDS[k].as_bytes();
+        t[w[0] as usize] |= 1 << w.len();
+        k += 1;
+    }
+    t
+};
+
+/// Whether `name` has the first byte and length of a type keyword or of a word
+/// [`needs_rename`] knows.
+fn may_need_rename(name: &str) -> bool {
+    match name.as_bytes().first() {
+        Some(&b) if b < 128 && name.len() < 32 => crate::types::maybe_type_keyword(name) || RENAMED_WORD_LENGTHS[b as usize] >> name.len() & 1 == 1,
+        _ => false,
+    }
+}
+
 pub(crate) fn needs_rename(name: &str, lang: Lang) -> bool {
     let version = lang.version;
     let Some(&first) = name.as_bytes().first() else { return false };
+    if !may_need_rename(name) {
+        return false;
+    }
     // GLSL 1.10's own types, keywords in every version: the identifiers met here most often,
     // answered by bytes (no `GlType` built, twice, as below).
     if matches!(name.as_bytes(), [b'v', b'e', b'c', b'2'..=b'4'] | [b'm', b'a', b't', b'2'..=b'4'] | [b'f', b'l', b'o', b'a', b't'] | [b'i', b'n', b't']) {
@@ -278,4 +327,23 @@ pub(crate) fn needs_rename(name: &str, lang: Lang) -> bool {
         _ => return false,
     };
     version < reserved_from
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The length filter keeps every word `needs_rename` can answer `true` for: the words of
+    /// its table and the type keywords of later versions.
+    #[test]
+    fn rename_filter_keeps_every_renamed_word() {
+        let words = "lowp mediump highp precision flat smooth noperspective layout texture sampler samplerShadow sample subroutine patch precise \
+                     coherent volatile restrict readonly writeonly buffer shared uint uvec2 mat2x3 mat4x2 dvec4 dmat3 double \
+                     isampler1D usampler2DArray samplerCubeArray isampler2DMSArray samplerBuffer";
+        for w in words.split_whitespace() {
+            assert!(may_need_rename(w), "{w}");
+            assert!([110, 120, 130, 140, 150, 330, 400, 410].iter().any(|&v| needs_rename(w, Lang::new(v, &[]))), "{w} is renamed in some version");
+        }
+        assert!(!may_need_rename("lightDirection") && !may_need_rename("") && !may_need_rename("é"));
+    }
 }
