@@ -251,48 +251,35 @@ pub(crate) fn texture_call(name: &str) -> Option<(&'static str, bool)> {
 /// a name is renamed to `name_`.
 /// The words [`needs_rename`] answers for besides the type keywords, as lengths by first byte
 /// (bit masks): most identifiers are ruled out by two loads.
-const RENAMED_WORD_LENGTHS: [u32; 128] = {
-    const WORDS: [&str; 22] = [
-        "lowp",
-        "mediump",
-        "highp",
-        "precision",
-        "flat",
-        "smooth",
-        "noperspective",
-        "layout",
-        "texture",
-        "sampler",
-        "samplerShadow",
-        "sample",
-        "subroutine",
-        "patch",
-        "precise",
-        "coherent",
-        "volatile",
-        "restrict",
-        "readonly",
-        "writeonly",
-        "buffer",
-        "shared",
-    ];
-    let mut t = [0u32; 128];
-    let mut k = 0;
-    while k < WORDS.len() {
-        let w = WORDS[k].as_bytes();
-        t[w[0] as usize] |= 1 << w.len();
-        k += 1;
-    }
-    t
-};
+const RENAMED_WORD_LENGTHS: [u32; 128] = crate::lex::length_masks(&[
+    "lowp",
+    "mediump",
+    "highp",
+    "precision",
+    "flat",
+    "smooth",
+    "noperspective",
+    "layout",
+    "texture",
+    "sampler",
+    "samplerShadow",
+    "sample",
+    "subroutine",
+    "patch",
+    "precise",
+    "coherent",
+    "volatile",
+    "restrict",
+    "readonly",
+    "writeonly",
+    "buffer",
+    "shared",
+]);
 
 /// Whether `name` has the first byte and length of a type keyword or of a word
 /// [`needs_rename`] knows.
 fn may_need_rename(name: &str) -> bool {
-    match name.as_bytes().first() {
-        Some(&b) if b < 128 && name.len() < 32 => crate::types::maybe_type_keyword(name) || RENAMED_WORD_LENGTHS[b as usize] >> name.len() & 1 == 1,
-        _ => false,
-    }
+    crate::types::maybe_type_keyword(name) || crate::lex::length_filter_admits(&RENAMED_WORD_LENGTHS, name)
 }
 
 pub(crate) fn needs_rename(name: &str, lang: Lang) -> bool {

@@ -140,6 +140,28 @@ pub(crate) fn keyword(word: &str, version: u32) -> bool {
     }
 }
 
+/// Word lengths by first byte, as bit masks (bit `n` of entry `b`: some word of length `n`
+/// starts with byte `b`), for [`length_filter_admits`]. Words are ASCII and shorter than 32.
+pub(crate) const fn length_masks(words: &[&str]) -> [u32; 128] {
+    let mut t = [0u32; 128];
+    let mut k = 0;
+    while k < words.len() {
+        let w = words[k].as_bytes();
+        t[w[0] as usize] |= 1 << w.len();
+        k += 1;
+    }
+    t
+}
+
+/// Whether `word` has the first byte and length of a word of `masks`: a filter that rules out
+/// most identifiers by two loads before any comparison of text.
+pub(crate) fn length_filter_admits(masks: &[u32; 128], word: &str) -> bool {
+    match word.as_bytes().first() {
+        Some(&b) if b < 128 && word.len() < 32 => masks[b as usize] >> word.len() & 1 == 1,
+        _ => false,
+    }
+}
+
 /// The words `reserved_word` may name, as lengths by first byte (bit masks): most identifiers
 /// are ruled out by two loads before the word comparisons.
 const RESERVED_LENGTHS: [u32; 128] = {
@@ -198,13 +220,7 @@ const RESERVED_LENGTHS: [u32; 128] = {
         "hvec",
     ];
     const IMAGE_SUFFIXES: [&str; 11] = ["1D", "2D", "3D", "2DRect", "Cube", "Buffer", "1DArray", "2DArray", "CubeArray", "2DMS", "2DMSArray"];
-    let mut t = [0u32; 128];
-    let mut k = 0;
-    while k < WORDS.len() {
-        let w = WORDS[k].as_bytes();
-        t[w[0] as usize] |= 1 << w.len();
-        k += 1;
-    }
+    let mut t = length_masks(&WORDS);
     // `image2D`, `iimage2D`, `uimage2D`, ...
     let mut k = 0;
     while k < IMAGE_SUFFIXES.len() {
@@ -218,10 +234,7 @@ const RESERVED_LENGTHS: [u32; 128] = {
 
 /// Whether `word` has the first byte and length of a word [`reserved_word`] knows.
 fn may_be_reserved(word: &str) -> bool {
-    match word.as_bytes().first() {
-        Some(&b) if b < 128 && word.len() < 32 => RESERVED_LENGTHS[b as usize] >> word.len() & 1 == 1,
-        _ => false,
-    }
+    length_filter_admits(&RESERVED_LENGTHS, word)
 }
 
 /// Whether `word` is reserved for future use in desktop GLSL `version` (with `extensions`

@@ -123,10 +123,7 @@ const TYPE_KEYWORD_LENGTHS: [u32; 128] = {
 
 /// Whether `k` can be a type keyword at all (a filter on its first byte and length).
 pub(crate) fn maybe_type_keyword(k: &str) -> bool {
-    match k.as_bytes().first() {
-        Some(&b) if b < 128 && k.len() < 32 => TYPE_KEYWORD_LENGTHS[b as usize] >> k.len() & 1 == 1,
-        _ => false,
-    }
+    crate::lex::length_filter_admits(&TYPE_KEYWORD_LENGTHS, k)
 }
 
 impl GlType {
