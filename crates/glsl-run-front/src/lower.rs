@@ -755,6 +755,7 @@ impl<'a> Planner<'_, 'a> {
             StmtKind::Return(v) => {
                 if let Some(e) = v {
                     direct(self, e, &mut needs, &mut hoists);
+                    needs |= self.checked.converted_returns.contains_key(&e);
                 }
             }
             StmtKind::While { cond, body } => {

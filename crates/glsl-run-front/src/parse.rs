@@ -651,7 +651,7 @@ impl<'a> Parser<'_, 'a, '_> {
             if let Some(r) = rank {
                 if let Some((before, word)) = last
                     && r < before
-                    && !self.lang.any_qualifier_order
+                    && !self.lang.pack420
                 {
                     return self.fail(
                         format!("`{text}` must come before `{word}`: GLSL {} takes qualifiers in the order invariant, interpolation, centroid/sample, storage, precision", self.version),

@@ -681,7 +681,15 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 }
                 self.out.t("return", span);
                 if let Some(e) = v {
-                    self.expr_top(e);
+                    match self.src.checked.converted_returns.get(&e) {
+                        Some(ty) => {
+                            self.out.t(&ty.to_string(), span);
+                            self.out.t("(", span);
+                            self.expr_top(e);
+                            self.out.t(")", span);
+                        }
+                        None => self.expr_top(e),
+                    }
                 }
                 self.out.t(";", span);
             }

@@ -52,8 +52,9 @@ pub struct SamplerType {
 pub(crate) struct Lang {
     pub version: u32,
     pub doubles: bool,
-    /// Qualifiers in any order (`GL_ARB_shading_language_420pack`; GLSL 4.20).
-    pub any_qualifier_order: bool,
+    /// `GL_ARB_shading_language_420pack`'s rules (GLSL 4.20): qualifiers in any order, and a
+    /// returned value converted to the function's return type.
+    pub pack420: bool,
     /// The cube-map array samplers (GLSL 4.00, or `GL_ARB_texture_cube_map_array`).
     pub cube_arrays: bool,
     /// `GL_EXT_texture_array`: the 1D and 2D array samplers before GLSL 1.30.
@@ -69,7 +70,7 @@ impl Lang {
         Lang {
             version,
             doubles: version >= 400 || extensions.contains(&"GL_ARB_gpu_shader_fp64"),
-            any_qualifier_order: version >= 420 || extensions.contains(&"GL_ARB_shading_language_420pack"),
+            pack420: version >= 420 || extensions.contains(&"GL_ARB_shading_language_420pack"),
             // The extension asks for GLSL 1.30; Mesa provides it in every version.
             cube_arrays: version >= 400 || extensions.contains(&"GL_ARB_texture_cube_map_array"),
             texture_arrays: extensions.contains(&"GL_EXT_texture_array"),

@@ -138,6 +138,10 @@ pub(crate) struct Checked<'a> {
     /// texture on its own, so a lookup through it is made on every element and the one `i`
     /// names kept (`print.rs`, `glsl_run_pick`).
     pub sampler_picks: HashMap<ExprId, u32>,
+    /// Returned values of another type than the function's, with the function's return type:
+    /// GLSL 4.20 (and GL_ARB_shading_language_420pack) converts them, naga converts none, so
+    /// they are written converted (`return float(1);`).
+    pub converted_returns: HashMap<ExprId, GlType>,
 }
 
 /// A struct (at any depth of `ty`) with an array of samplers as a member.
@@ -1211,11 +1215,19 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                         }
                     }
                     (Some(e), t) => {
-                        // GLSL 1.10-4.10 convert no returned value (4.20 does): the type must be
-                        // the function's.
+                        // GLSL 1.10-4.10 convert no returned value: the type must be the
+                        // function's. 4.20 (and GL_ARB_shading_language_420pack) converts it
+                        // as an assignment does (GLSL 4.20 section 6.4).
                         if let Some(got) = self.expr(e)
                             && got != *t
                         {
+                            if self.lang.pack420 {
+                                let t = t.clone();
+                                if self.convert_to(e, &got, &t, || "the returned value".to_string()) {
+                                    self.out.converted_returns.insert(e, t);
+                                }
+                                return;
+                            }
                             let t = t.clone();
                             self.error(
                                 self.span(e),
