@@ -703,9 +703,12 @@ impl Gl {
             for b in &p.blocks {
                 let mut bytes = vec![0u8; b.size.max(0) as usize];
                 for (name, off, astride, mstride, ty) in &b.members {
-                    let base = name.trim_end_matches("[0]");
-                    let Some((_, v)) = values.iter().find(|(n, _)| n == name || n == base) else { continue };
-                    write_block(&mut bytes, *off, *astride, *mstride, *ty, v);
+                    // In the order they were set: a later value of an element wins.
+                    for (n, v) in values {
+                        if let Some(k) = block_element(name, n) {
+                            write_block(&mut bytes, off.saturating_add((k as i32).saturating_mul(*astride)), *astride, *mstride, *ty, v);
+                        }
+                    }
                 }
                 let ubo = gl.create_buffer().map_err(GlError::Call)?;
                 gl.bind_buffer(glow::UNIFORM_BUFFER, Some(ubo));
@@ -965,9 +968,23 @@ impl GlProgram {
 
     /// Whether `name` (GL's way: `w[3]`, `s.member`, a block member) is an active uniform.
     pub fn has_uniform(&self, name: &str) -> bool {
-        lookup(self, name).is_some_and(|(u, i)| i < u.size)
-            || self.blocks.iter().any(|b| b.members.iter().any(|m| m.0 == name || m.0.trim_end_matches("[0]") == name))
+        lookup(self, name).is_some_and(|(u, i)| i < u.size) || self.blocks.iter().any(|b| b.members.iter().any(|m| block_element(&m.0, name).is_some()))
     }
+}
+
+/// Which element of block member `member` (as GL lists it: `w[0]` for an array) the name
+/// `name` sets from: 0 for the member itself, `k` for `w[k]`; `None` for another name. (GL
+/// lists an array member once, as its element 0; shader_runner sets the others at the
+/// member's array stride.)
+fn block_element(member: &str, name: &str) -> Option<usize> {
+    if member == name {
+        return Some(0);
+    }
+    let base = member.strip_suffix("[0]")?;
+    if base == name {
+        return Some(0);
+    }
+    name.strip_prefix(base)?.strip_prefix('[')?.strip_suffix(']')?.parse().ok()
 }
 
 /// The client array (and texture unit) feeding a compatibility built-in attribute.
