@@ -33,6 +33,10 @@ use naga::{
 };
 use std::num::NonZeroU32;
 
+mod natural;
+
+pub(crate) use natural::natural_layouts;
+
 /// How a value read from the mirror type turns into the shader's type.
 #[derive(Clone, Debug)]
 enum Mir {
@@ -136,19 +140,11 @@ impl Ctx<'_> {
 
     /// WGSL natural alignment and size.
     fn natural(&self, h: Handle<Type>) -> (u32, u32) {
-        // Scalars of `width` bytes (8 for doubles).
-        let vector = |size: &VectorSize, width: u32| match size {
-            VectorSize::Bi => (2 * width, 2 * width),
-            VectorSize::Tri => (4 * width, 3 * width),
-            VectorSize::Quad => (4 * width, 4 * width),
-        };
-        match &self.module.types[h].inner {
-            TypeInner::Scalar(s) => (u32::from(s.width), u32::from(s.width)),
-            TypeInner::Vector { size, scalar } => vector(size, u32::from(scalar.width)),
-            TypeInner::Matrix { columns, rows, scalar } => {
-                let (r, _) = vector(rows, u32::from(scalar.width));
-                (r, r * (*columns as u32))
-            }
+        let inner = &self.module.types[h].inner;
+        if let Some(layout) = natural::leaf_layout(inner) {
+            return layout;
+        }
+        match inner {
             TypeInner::Array { base, size, stride } => {
                 let n = match size {
                     naga::ArraySize::Constant(n) => n.get(),

@@ -36,7 +36,7 @@ use crate::ast::{Ast, BinOp, Callee, Cond, ExprId, ExprKind, StmtId, StmtKind, U
 use crate::nonfinite::{FoundSite, MAX_SITES, site_kind};
 use crate::parse::{Item, Storage};
 use crate::source::Stage;
-use crate::types::{Dim, GlType, Name, SampleKind, SamplerType, Scalar};
+use crate::types::{Dim, GlType, Name, SampleKind, SamplerType, Scalar, StructDef, Structs};
 use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
 
 /// Expression flags.
@@ -353,6 +353,22 @@ struct Planner<'s, 'a> {
     /// Some struct of the stage has a member stored differently (`stored_member`): else no
     /// expression needs the struct lookups of `stored_value` and its kin.
     stored: bool,
+    /// What naga types otherwise than any other value of its GL type (`spaced_members`).
+    spaced: Spaced,
+}
+
+/// Values naga's GLSL front end gives another type than any other value of their GL type
+/// (`spaced_members`): empty in nearly every stage.
+#[derive(Default)]
+struct Spaced {
+    /// Struct array members (the struct, the member's index) spaced by std140.
+    members: Vec<(Name, u16)>,
+    /// The structs holding such a member at any depth.
+    structs: Vec<Name>,
+    /// The uniforms (loose, block instances, members of blocks without one) of a type
+    /// holding such a struct: naga lays a uniform block out by std430, which spaces those
+    /// members as WGSL does, so their struct types are not the declared ones either.
+    uniforms: Vec<Name>,
 }
 
 /// Decides what the printer rewrites in the stage.
@@ -378,6 +394,7 @@ pub(crate) fn plan(src: &StageSrc<'_>, trace: Option<u32>) -> Lowering {
         trace,
         tracing: false,
         stored: src.parsed.structs.values().any(|d| d.members.iter().any(|m| stored_member(&m.ty).is_some())),
+        spaced: spaced_members(src),
     };
     // A struct type declared without a name: its `struct` keyword stands for the type in the
     // declarations that use it, written as the name the parser gave it.
@@ -1052,10 +1069,23 @@ impl<'a> Planner<'_, 'a> {
             // naga selects no arrays: an array `?:` is an `if` too.
             ExprKind::Ternary(_, a, b) => hoist = self.has(a, EFFECTS) || self.has(b, EFFECTS) || matches!(self.ty(e), Some(GlType::Void | GlType::Array(..))),
             ExprKind::Call { args, .. } => {
+                let user = matches!(self.checked.reference(e), Ref::UserCall(_));
                 for (k, &a) in ast.list(args).iter().enumerate() {
                     if self.writes_arg(e, k) && !self.whole_variable(a) {
                         hoist = true;
                         self.hoist_indices(a);
+                        has_hoist = true;
+                    } else if user && self.spaced_member(a) {
+                        self.set(a, HOIST | HAS_HOIST | NEEDS);
+                        has_hoist = true;
+                    }
+                }
+            }
+            // The equality helper is a call too.
+            ExprKind::Binary(BinOp::Eq | BinOp::Ne, l, r) => {
+                for x in [l, r] {
+                    if self.spaced_member(x) {
+                        self.set(x, HOIST | HAS_HOIST | NEEDS);
                         has_hoist = true;
                     }
                 }
@@ -1133,6 +1163,34 @@ impl<'a> Planner<'_, 'a> {
     }
 
     /// A whole local, parameter or global: an `out` argument naga passes as it is.
+    /// Whether `e` is a value of `spaced`: a spaced struct member, or a uniform holding a
+    /// struct with one, or a part of such a uniform holding one. naga's GLSL front end matches
+    /// it to no parameter of its GL type, so it is passed as a copy (a hoisted temporary, whose
+    /// type is the parameter's).
+    fn spaced_member(&self, e: ExprId) -> bool {
+        let spaced = &self.spaced;
+        if spaced.members.is_empty() {
+            return false;
+        }
+        let ast = self.ast;
+        if let ExprKind::Field { base, .. } = ast.expr(e).kind
+            && let (Ref::Member(k), Some(GlType::Struct(name))) = (self.checked.reference(e), self.checked.ty(base))
+            && spaced.members.iter().any(|(n, i)| n == name && *i == k)
+        {
+            return true;
+        }
+        let holds = |ty: &GlType| matches!(ty.base(), GlType::Struct(n) if spaced.structs.contains(n));
+        if spaced.uniforms.is_empty() || !self.checked.ty(e).is_some_and(holds) {
+            return false;
+        }
+        let mut root = e;
+        while let ExprKind::Index(b, _) | ExprKind::Field { base: b, .. } = ast.expr(root).kind {
+            root = b;
+        }
+        let ExprKind::Ident(tok) = ast.expr(root).kind else { return false };
+        self.checked.reference(root) == Ref::Global && spaced.uniforms.iter().any(|u| u == self.src.toks[tok as usize].text)
+    }
+
     fn whole_variable(&self, e: ExprId) -> bool {
         matches!(self.ast.expr(e).kind, ExprKind::Ident(_)) && matches!(self.checked.reference(e), Ref::Local(_) | Ref::Param(_) | Ref::Global)
     }
@@ -1292,6 +1350,116 @@ pub(crate) fn stored_member(ty: &GlType) -> Option<StoredMember> {
             t => unit(t).map(|u| (u, Some(*n))),
         },
         t => unit(t).map(|u| (u, None)),
+    }
+}
+
+/// The array members of the stage's structs that naga's GLSL front end spaces otherwise than
+/// WGSL's layout, and so otherwise than every other array of their type: it lays a struct out
+/// by std140 rules of its own (an array member aligned to 16 bytes, its stride rounded up to
+/// that; no struct rounded up), which space `Inner { vec2 c; }`, `bool` and `double` elements
+/// 16 bytes apart where an `Inner[2]` value has them 8 apart. naga's validator refuses to mix
+/// the two types, and `ir::natural_layouts` gives them one layout; its front end's overloads
+/// (naga matches call arguments before that) take no such member as an argument.
+fn spaced_members(src: &StageSrc<'_>) -> Spaced {
+    let (structs, locals) = (&src.parsed.structs, &src.checked.local_structs);
+    let maybe = |d: &StructDef| {
+        d.has_array
+            && d.members.iter().any(|m| {
+                matches!(&m.ty, GlType::Array(e, _) if matches!(**e, GlType::Struct(_) | GlType::Scalar(Scalar::Bool | Scalar::Double) | GlType::Vector(Scalar::Bool, _)))
+            })
+    };
+    let mut spaced = Spaced::default();
+    if !structs.values().chain(locals.values()).any(maybe) {
+        return spaced;
+    }
+    let mut layouts: HashMap<Name, (u32, u32)> = HashMap::default();
+    for d in structs.values().chain(locals.values()).filter(|d| maybe(d)) {
+        for (k, m) in d.members.iter().enumerate() {
+            if let (GlType::Array(e, _), None) = (&m.ty, stored_member(&m.ty)) {
+                let (align, size) = naga_std140_layout(e, structs, locals, &mut layouts);
+                if size.div_ceil(align.max(16)) * align.max(16) != size.div_ceil(align) * align {
+                    spaced.members.push((d.name.clone(), k as u16));
+                    if !spaced.structs.contains(&d.name) {
+                        spaced.structs.push(d.name.clone());
+                    }
+                }
+            }
+        }
+    }
+    // The structs holding those, to a fixed point (a struct holds only structs declared before it).
+    loop {
+        let before = spaced.structs.len();
+        for d in structs.values().chain(locals.values()) {
+            if !spaced.structs.contains(&d.name) && d.members.iter().any(|m| matches!(m.ty.base(), GlType::Struct(n) if spaced.structs.contains(n))) {
+                spaced.structs.push(d.name.clone());
+            }
+        }
+        if spaced.structs.len() == before {
+            break;
+        }
+    }
+    let holds = |ty: &GlType| matches!(ty.base(), GlType::Struct(n) if spaced.structs.contains(n));
+    let mut uniforms = Vec::new();
+    for item in &src.parsed.items {
+        match item {
+            Item::Var { quals, decls, .. } if quals.storage() == Some(Storage::Uniform) => {
+                uniforms.extend(decls.iter().filter(|d| holds(&d.ty)).map(|d| d.name.clone()));
+            }
+            Item::Block { quals, members, instance, .. } if quals.storage() == Some(Storage::Uniform) && members.iter().any(|m| holds(&m.ty)) => match instance
+            {
+                Some(i) => uniforms.push(i.name.clone()),
+                None => uniforms.extend(members.iter().map(|m| m.name.clone())),
+            },
+            _ => {}
+        }
+    }
+    spaced.uniforms = uniforms;
+    spaced
+}
+
+/// Alignment and size of GL type `ty` as naga's GLSL front end lays out a struct member (see
+/// `spaced_members`), members stored differently (`stored_member`) as stored; `layouts` keeps
+/// each struct's, so that nested structs are walked once.
+fn naga_std140_layout(ty: &GlType, structs: &Structs, locals: &Structs, layouts: &mut HashMap<Name, (u32, u32)>) -> (u32, u32) {
+    let vector = |width: u32, n: u8| (width * if n == 3 { 4 } else { u32::from(n) }, width * u32::from(n));
+    let width = |s: Scalar| match s {
+        Scalar::Bool => 1,
+        Scalar::Double => 8,
+        _ => 4,
+    };
+    match stored_member(ty) {
+        Some((Stored::Matrix { cols }, len)) => return (16, (16 * u32::from(cols)).saturating_mul(len.unwrap_or(1))),
+        Some((Stored::Widened { .. }, len)) => return (16, 16u32.saturating_mul(len.unwrap_or(1))),
+        None => {}
+    }
+    match ty {
+        GlType::Scalar(s) => (width(*s), width(*s)),
+        GlType::Vector(s, n) => vector(width(*s), *n),
+        GlType::Matrix { cols, rows, double } => {
+            let align = vector(if *double { 8 } else { 4 }, *rows).0.max(16);
+            (align, align * u32::from(*cols))
+        }
+        GlType::Array(e, n) => {
+            let (align, size) = naga_std140_layout(e, structs, locals, layouts);
+            let align = align.max(16);
+            (align, (size.div_ceil(align) * align).saturating_mul(*n))
+        }
+        GlType::Struct(name) => {
+            if let Some(&l) = layouts.get(name) {
+                return l;
+            }
+            let Some(def) = locals.get(name).or_else(|| structs.get(name)) else { return (4, 0) };
+            let (mut at, mut align) = (0u32, 1u32);
+            for m in &def.members {
+                let (a, s) = naga_std140_layout(&m.ty, structs, locals, layouts);
+                at = (at.div_ceil(a) * a).saturating_add(s);
+                align = align.max(a);
+            }
+            let l = (align, at.div_ceil(align).saturating_mul(align));
+            layouts.insert(name.clone(), l);
+            l
+        }
+        _ => (4, 4),
     }
 }
 

@@ -443,6 +443,7 @@ fn naga_half(
         } else {
             ir::vertex_base_level(&mut module);
         }
+        ir::natural_layouts(&mut module);
         timings.fixup += t.elapsed();
         let t = Instant::now();
         // What the renderer checks the adapter for (`glsl-run-gpu`: doubles, cube-map arrays).
