@@ -1040,6 +1040,8 @@ impl<'a> Planner<'_, 'a> {
             }
             ExprKind::Field { base, .. } => {
                 children.push(base);
+                // `b[i].m` on an array of uniform blocks: through the element's pick function.
+                needs |= !self.checked.block_picks.is_empty() && self.checked.block_picks.contains_key(&e);
                 // A struct member stored differently (`Stored`): converted at each use.
                 needs |= self.stored && (stored_value(self.src, e).is_some() || stored_array(self.src, e).is_some());
                 // One component of a matrix column (`m[1].y`): naga writes through none (it

@@ -152,6 +152,9 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             self.out.ts(&text, span);
             self.out.nl();
         }
+        if !self.src.checked.block_picks.is_empty() {
+            self.block_pick_functions(span);
+        }
         self.site_functions(span);
     }
 
@@ -386,6 +389,53 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
         let Some(GlType::Array(el, _)) = self.ty(b) else { return None };
         let GlType::Struct(block) = &**el else { return None };
         Some(crate::conventions::block_element_names(block, self.text(t), k).1)
+    }
+
+    /// `b[i].m` read from the element of an array of uniform blocks chosen at run time
+    /// (`Checked::block_picks`): the function reading member `m` of element `i`.
+    fn block_pick(&self, e: ExprId) -> Option<BlockPick> {
+        if self.src.checked.block_picks.is_empty() {
+            return None;
+        }
+        let len = *self.src.checked.block_picks.get(&e)?;
+        let ast = self.ast();
+        let ExprKind::Field { base, name } = ast.expr(e).kind else { return None };
+        let ExprKind::Index(array, index) = ast.expr(base).kind else { return None };
+        let ExprKind::Ident(t) = ast.expr(array).kind else { return None };
+        let Some(GlType::Array(el, _)) = self.ty(array) else { return None };
+        let GlType::Struct(block) = &**el else { return None };
+        let (instance, member) = (self.text(t), self.text(name));
+        Some(BlockPick {
+            function: format!("glsl_run_pick_{instance}_{member}"),
+            elements: (0..len).map(|k| crate::conventions::block_element_names(block, instance, k).1).collect(),
+            member: member.to_string(),
+            ty: self.ty(e).cloned().unwrap_or(GlType::FLOAT),
+            index,
+        })
+    }
+
+    /// The functions of `block_pick`, one per array and member read: `T glsl_run_pick_b_m (
+    /// int k ) { if ( k == 1 ) return glsl_run_b_1 . m ; return glsl_run_b_0 . m ; }` (an index
+    /// out of range reads element 0; GL leaves it undefined).
+    fn block_pick_functions(&mut self, span: Span) {
+        let mut picks: Vec<ExprId> = self.src.checked.block_picks.keys().copied().collect();
+        picks.sort_unstable();
+        let mut written: Vec<String> = Vec::new();
+        for e in picks {
+            let Some(pick) = self.block_pick(e) else { continue };
+            if written.contains(&pick.function) {
+                continue;
+            }
+            let (base, dims) = split_array(&pick.ty);
+            let mut text = format!("{} {dims} {} ( int k ) {{", self.type_text(&base), pick.function);
+            for (k, element) in pick.elements.iter().enumerate().skip(1).rev() {
+                text.push_str(&format!(" if ( k == {k} ) return {element} . {} ;", pick.member));
+            }
+            text.push_str(&format!(" return {} . {} ; }}", pick.elements[0], pick.member));
+            self.out.ts(&text, span);
+            self.out.nl();
+            written.push(pick.function);
+        }
     }
 
     /// `a == b` for values of type `ty` inside a helper: structs through their helper, arrays
@@ -1530,6 +1580,12 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 self.out.t("]", span);
             }
             ExprKind::Field { base, name } => {
+                if let Some(pick) = self.block_pick(e) {
+                    self.out.ts(&format!("{} ( int (", pick.function), span);
+                    self.expr_top(pick.index);
+                    self.out.ts(") )", span);
+                    return;
+                }
                 if let ExprKind::Ident(t) = ast.expr(base).kind
                     && self.text(t) == "gl_DepthRange"
                 {
@@ -2725,6 +2781,19 @@ fn value_text(v: &crate::consteval::Value) -> Option<String> {
 
 /// The `==` helper of a struct or array type, one name per type (naga's overloads do not
 /// match array parameters): `glsl_run_equal_P`, `glsl_run_equal_float_3`.
+/// A member read from an element of an array of uniform blocks chosen at run time
+/// (`Printer::block_pick`).
+struct BlockPick {
+    /// `glsl_run_pick_<instance>_<member>`.
+    function: String,
+    /// What naga calls each element's instance.
+    elements: Vec<String>,
+    member: String,
+    ty: GlType,
+    /// The index expression.
+    index: ExprId,
+}
+
 /// `a && b && ...` of comparisons; `true` for none.
 fn all_of(parts: &[String]) -> String {
     if parts.is_empty() { "true".to_string() } else { parts.join(" && ") }

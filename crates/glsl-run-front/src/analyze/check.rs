@@ -142,6 +142,11 @@ pub(crate) struct Checked<'a> {
     /// GLSL 4.20 (and GL_ARB_shading_language_420pack) converts them, naga converts none, so
     /// they are written converted (`return float(1);`).
     pub converted_returns: HashMap<ExprId, GlType>,
+    /// `b[i].m`, a member of an element of an array of uniform blocks chosen at run time
+    /// (GLSL 4.00, GL_ARB_gpu_shader5): the field expression, with the array's length. Each
+    /// element is a buffer of its own (`rewrite.rs`), so the member is read from the one `i`
+    /// names by a function of its own (`print.rs`, `glsl_run_pick_b_m`).
+    pub block_picks: HashMap<ExprId, u32>,
 }
 
 /// A struct (at any depth of `ty`) with an array of samplers as a member.
@@ -293,6 +298,9 @@ pub(crate) struct Checker<'s, 'a, 'd> {
     dead_branch: Option<StmtId>,
     /// Each subroutine uniform, and the function item its calls call.
     subroutine_choice: HashMap<&'a str, usize>,
+    /// `b[i]` on an array of uniform blocks with an index not constant, and the array's length,
+    /// until a member read takes it (`Checked::block_picks`).
+    dynamic_block_elements: Vec<(ExprId, u32)>,
 }
 
 fn dir_of(toks: &[Tok<'_>], quals: &std::ops::Range<usize>) -> Dir {
@@ -378,10 +386,12 @@ pub(crate) fn check<'a>(toks: &[Tok<'a>], parsed: &Parsed, dialect: &Dialect<'_>
         prototype_calls: Vec::new(),
         dead_branch: None,
         subroutine_choice: HashMap::default(),
+        dynamic_block_elements: Vec::new(),
     };
     c.subroutine_choices(subroutines);
     c.qualifier_gates();
     c.items();
+    c.unread_block_elements();
     c.array_of_array_rules();
     c.undefined_functions();
     c.recursion();
@@ -1987,7 +1997,12 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                 None if self.version < 400 && !self.lang.gpu_shader5 => {
                     self.error(self.span(index), "an array of uniform blocks is indexed with a constant integral expression before GLSL 4.00", "not constant")
                 }
-                None => self.error(self.span(index), "glsl-run supports only constant indices into an array of uniform blocks", "not constant"),
+                // Taken where a member is read (`field`).
+                None => {
+                    if !self.dynamic_block_elements.iter().any(|(x, _)| *x == e) {
+                        self.dynamic_block_elements.push((e, len));
+                    }
+                }
             }
         }
         self.set(e, Some(elem), Ref::None)
@@ -2002,8 +2017,25 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             && self.globals.get(self.text(t)).is_some_and(|g| g.storage == Some(Storage::Uniform))
     }
 
+    /// The elements of arrays of uniform blocks chosen at run time that are not read through a
+    /// member (`b[i]` as a whole value): glsl-run reads those members one by one.
+    fn unread_block_elements(&mut self) {
+        for (e, _) in std::mem::take(&mut self.dynamic_block_elements) {
+            let ExprKind::Index(_, index) = self.ast.expr(e).kind else { continue };
+            self.error(
+                self.span(index),
+                "glsl-run reads an element of an array of uniform blocks chosen at run time only through its members (`b[i].member`)",
+                "not constant",
+            );
+        }
+    }
+
     fn field(&mut self, e: ExprId, base: ExprId, name: u32) -> Option<()> {
         self.visit(base)?;
+        if let Some(k) = self.dynamic_block_elements.iter().position(|(x, _)| *x == base) {
+            let (_, len) = self.dynamic_block_elements.swap_remove(k);
+            self.out.block_picks.insert(e, len);
+        }
         let field = self.text(name);
         let span = self.tok_span(name);
         let tb = self.out.ty(base)?;
