@@ -49,6 +49,22 @@ pub(crate) fn block_element_names(block: &str, instance: &str, k: u32) -> (Strin
     (format!("glsl_run_{block}_{k}"), format!("glsl_run_{instance}_{k}"))
 }
 
+/// Where the samples of a 4-sample pixel lie: the standard pattern WebGPU mandates, as Mesa
+/// reports it (measured against llvmpipe: sample 1 is at (0.875, 0.375)).
+pub(crate) const SAMPLE_POSITIONS_4: [(f32, f32); 4] = [(0.375, 0.125), (0.875, 0.375), (0.125, 0.625), (0.625, 0.875)];
+
+/// The GLSL (for naga) of where sample `sample` (an `int` expression, evaluated more than
+/// once) lies in its pixel: the 4-sample pattern when `gl_NumSamples` is 4, else the centre.
+pub(crate) fn sample_position_text(sample: &str) -> String {
+    let mut chain = String::new();
+    for (k, (x, y)) in SAMPLE_POSITIONS_4.iter().enumerate().take(3) {
+        chain.push_str(&format!("{sample} == {k} ? vec2 ( {x} , {y} ) : "));
+    }
+    let (x, y) = SAMPLE_POSITIONS_4[3];
+    chain.push_str(&format!("vec2 ( {x} , {y} )"));
+    format!("{NUM_SAMPLES} == 4 ? ( {chain} ) : vec2 ( 0.5 , 0.5 )")
+}
+
 /// First line of every fragment stage's WGSL (see where it is added).
 pub const FRAGMENT_PRELUDE: &str = "diagnostic(off, derivative_uniformity);\n\n";
 

@@ -683,9 +683,10 @@ fn uniforms(stages: &[StageSrc<'_>], live: &[Option<Liveness<'_>>], plan: &mut P
         }
         // `gl_NumSamples` (GLSL 4.00 section 7.4): the framebuffer's sample count, a built-in
         // uniform the renderer sets for each target (1, a single-sampled one's, until it does).
-        // `gl_SamplePosition` and `gl_SampleMask` depend on it too (`rewrite::sample_decls`).
-        let sample_use = [conventions::NUM_SAMPLES, "gl_SamplePosition", "gl_SampleMask"].iter().find_map(|n| s.builtins_used.get(n));
-        if let Some(&span) = sample_use {
+        // `gl_SamplePosition`, `gl_SampleMask` (`rewrite::sample_decls`) and `interpolateAtSample`
+        // (`print.rs`) depend on it too.
+        let sample_use = [conventions::NUM_SAMPLES, "gl_SamplePosition", "gl_SampleMask"].iter().find_map(|n| s.builtins_used.get(n)).copied();
+        if let Some(span) = sample_use.or(s.checked.sample_interpolation) {
             let decl = UDecl { stage: s.stage, file: s.file, span, ty_range: 0..0, arr: 0..0, referenced: true, active: true };
             match plan.uniforms.iter_mut().find(|u| u.name == conventions::NUM_SAMPLES) {
                 Some(u) => u.decls.push(decl),

@@ -110,6 +110,9 @@ pub(crate) fn rewritten_builtin(name: &str, arg_types: &[Option<&GlType>]) -> bo
     match name {
         "modf" | "frexp" | "isnan" | "isinf" | "matrixCompMult" | "outerProduct" | "noise1" | "noise2" | "noise3" | "noise4" | "uaddCarry" | "usubBorrow"
         | "umulExtended" | "imulExtended" => true,
+        // WGSL interpolates an input only where its declaration says: the value at another point
+        // of the pixel is extrapolated from the centre's by the fine derivatives.
+        "interpolateAtCentroid" | "interpolateAtSample" | "interpolateAtOffset" => true,
         "dot" | "normalize" | "reflect" | "faceforward" => first_scalar,
         "refract" => first_scalar || matches!(arg_types.first(), Some(Some(GlType::Vector(Scalar::Double, _)))),
         // naga drops `texelFetchOffset`'s offset (WGSL's `textureLoad` has none): the offset is
@@ -336,6 +339,8 @@ fn helper_builtin(name: &str) -> bool {
             | "usubBorrow"
             | "umulExtended"
             | "imulExtended"
+            | "interpolateAtSample"
+            | "interpolateAtOffset"
     )
 }
 
@@ -979,6 +984,10 @@ impl<'a> Planner<'_, 'a> {
                             if helper_builtin(name) || double_test {
                                 let ty = tys.first().copied().flatten().cloned().unwrap_or(GlType::Void);
                                 let ty2 = if name == "outerProduct" { tys.get(1).copied().flatten().cloned() } else { None };
+                                // `interpolateAtSample` moves to the sample by `interpolateAtOffset`.
+                                if name == "interpolateAtSample" {
+                                    self.helper(Helper { builtin: "interpolateAtOffset", ty: ty.clone(), ty2: None });
+                                }
                                 // The vector forms call the scalar one per component.
                                 if let (true, GlType::Vector(sc, _)) = (matches!(name, "frexp" | "umulExtended" | "imulExtended") || double_test, &ty) {
                                     self.helper(Helper { builtin: static_name(name), ty: GlType::Scalar(*sc), ty2: None });
@@ -1535,7 +1544,7 @@ fn continues(ast: &Ast, s: StmtId) -> bool {
 
 /// The built-in names the planner stores, with a static lifetime.
 fn static_name(name: &str) -> &'static str {
-    const NAMES: [&str; 14] = [
+    const NAMES: [&str; 16] = [
         "modf",
         "isnan",
         "isinf",
@@ -1550,6 +1559,8 @@ fn static_name(name: &str) -> &'static str {
         "usubBorrow",
         "umulExtended",
         "imulExtended",
+        "interpolateAtSample",
+        "interpolateAtOffset",
     ];
     NAMES.iter().find(|n| **n == name).copied().unwrap_or("")
 }

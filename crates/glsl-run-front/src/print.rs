@@ -295,6 +295,15 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
             // and `refract` on double vectors (naga has none).
             "normalize" => format!("{t} glsl_run_normalize ( {t} x ) {{ return x / abs ( x ) ; }}"),
             "reflect" => format!("{t} glsl_run_reflect ( {t} i , {t} n ) {{ return i - {t} ( 2.0 ) * n * i * n ; }}"),
+            // The value `o` pixels from the centre: exact where the input is affine in window
+            // coordinates (a flat input's derivatives are 0).
+            "interpolateAtOffset" => {
+                format!("{t} glsl_run_interpolateAtOffset ( {t} v , vec2 o ) {{ return v + dFdxFine ( v ) * o . x + dFdyFine ( v ) * o . y ; }}")
+            }
+            "interpolateAtSample" => format!(
+                "{t} glsl_run_interpolateAtSample ( {t} v , int s ) {{ return glsl_run_interpolateAtOffset ( v , ( {} ) - vec2 ( 0.5 ) ) ; }}",
+                crate::conventions::sample_position_text("s")
+            ),
             "refract" => {
                 let s = if h.ty.scalar() == Some(Scalar::Double) { "double" } else { "float" };
                 let d = if n == 1 { "n * i" } else { "dot ( n , i )" };
@@ -2227,6 +2236,14 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 self.expr(args[0]);
                 self.out.t("*", span);
                 self.expr(args[1]);
+                self.out.t(")", span);
+            }
+            // A single-sampled pixel is drawn where its centre is covered, the centroid of the
+            // covered part; a multisampled one is read at its centre (the centroid where all its
+            // samples are covered).
+            "interpolateAtCentroid" => {
+                self.out.t("(", span);
+                self.expr_top(args[0]);
                 self.out.t(")", span);
             }
             "noise1" | "noise2" | "noise3" | "noise4" => {

@@ -932,8 +932,7 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
     /// WGSL's `sample_mask` (`ir::sample_mask_builtins`). A single-sampled framebuffer has no
     /// multisample operations in GL (GL 4.6 section 14.9.3), so the written mask is ignored
     /// there, where WebGPU would apply it to the one sample. `gl_SamplePosition` is where the
-    /// sample lies in the pixel: the standard 4-sample pattern WebGPU mandates, as Mesa reports
-    /// it (measured against llvmpipe: sample 1 is at (0.875, 0.375)); its use makes the shader
+    /// sample lies in the pixel (`conventions::SAMPLE_POSITIONS_4`); its use makes the shader
     /// run per sample, as GL's does, through `gl_SampleID`.
     fn sample_decls(&mut self) {
         let src = self.p.src;
@@ -964,14 +963,7 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
             self.lowered.push(Lowered { widen: None, private: "glsl_run_FragCoord".into(), io, span });
         }
         if let Some(&span) = src.builtins_used.get("gl_SamplePosition") {
-            let pattern = [(0.375, 0.125), (0.875, 0.375), (0.125, 0.625), (0.625, 0.875)];
-            let mut chain = String::new();
-            for (k, (x, y)) in pattern.iter().enumerate().take(3) {
-                chain.push_str(&format!("s == {k} ? vec2 ( {x} , {y} ) : "));
-            }
-            chain.push_str(&format!("vec2 ( {} , {} )", pattern[3].0, pattern[3].1));
-            let f =
-                format!("vec2 glsl_run_SamplePosition ( ) {{ int s = int ( gl_SampleID ) ; return {NUM_SAMPLES} == 4 ? ( {chain} ) : vec2 ( 0.5 , 0.5 ) ; }}");
+            let f = format!("vec2 glsl_run_SamplePosition ( ) {{ int s = int ( gl_SampleID ) ; return {} ; }}", crate::conventions::sample_position_text("s"));
             self.p.out.ts(&f, span);
             self.p.out.nl();
         }

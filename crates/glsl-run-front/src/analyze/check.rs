@@ -147,6 +147,8 @@ pub(crate) struct Checked<'a> {
     /// element is a buffer of its own (`rewrite.rs`), so the member is read from the one `i`
     /// names by a function of its own (`print.rs`, `glsl_run_pick_b_m`).
     pub block_picks: HashMap<ExprId, u32>,
+    /// The first `interpolateAtSample` call: it reads `gl_NumSamples` (`link.rs`).
+    pub sample_interpolation: Option<Span>,
 }
 
 /// A struct (at any depth of `ty`) with an array of samplers as a member.
@@ -185,7 +187,7 @@ fn state_struct(name: &str) -> Option<&'static StructDef> {
 }
 
 /// The GLSL 4.00 built-in functions `GL_ARB_gpu_shader5` brings to earlier versions.
-const GPU_SHADER5_FUNCTIONS: [&str; 22] = [
+const GPU_SHADER5_FUNCTIONS: [&str; 25] = [
     "packUnorm2x16",
     "unpackUnorm2x16",
     "textureGather",
@@ -208,6 +210,9 @@ const GPU_SHADER5_FUNCTIONS: [&str; 22] = [
     "packSnorm4x8",
     "unpackUnorm4x8",
     "unpackSnorm4x8",
+    "interpolateAtCentroid",
+    "interpolateAtSample",
+    "interpolateAtOffset",
 ];
 
 /// Lookups that sample (filter) rather than fetch a texel.
@@ -2512,10 +2517,14 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
             }
             return;
         }
-        let why = match (name, sig.params.first()) {
-            ("interpolateAtCentroid" | "interpolateAtSample" | "interpolateAtOffset", _) => {
-                "WGSL interpolates a fragment input only where its declaration says (`centroid`, `sample` or the pixel centre), not at a point chosen in code"
+        if let ("interpolateAtCentroid" | "interpolateAtSample" | "interpolateAtOffset", Some(&interpolant)) = (name, args.first()) {
+            self.interpolant(name, interpolant);
+            if name == "interpolateAtSample" {
+                self.out.sample_interpolation.get_or_insert(at);
             }
+            return;
+        }
+        let why = match (name, sig.params.first()) {
             ("textureQueryLod" | "textureQueryLOD", _) => "WGSL has no query of the level of detail a lookup would use",
             ("packDouble2x32" | "unpackDouble2x32", _) => "naga, which glsl-run translates through, has no 64-bit bit casts",
             (_, Some(GlType::Sampler(st)))
@@ -2530,6 +2539,29 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         let d = Diagnostic::error(format!("`{name}` is not supported by glsl-run")).at(self.file, at, "not supported").note(why);
         if self.reported.insert(at) {
             self.diags.push(d);
+        }
+    }
+
+    /// The first argument of `interpolateAt*` must be a fragment input, or an element or member
+    /// of one (GLSL 4.00 section 8.13, as Mesa reads it: through indices and members to the
+    /// variable; a swizzle is refused).
+    fn interpolant(&mut self, name: &str, interpolant: ExprId) {
+        let mut root = interpolant;
+        while let ExprKind::Index(b, _) | ExprKind::Field { base: b, .. } = self.ast.expr(root).kind {
+            if let Ref::Swizzle(..) = self.out.reference(root) {
+                self.error(self.span(interpolant), format!("the first argument of `{name}` must not be swizzled"), "a swizzle");
+                return;
+            }
+            root = b;
+        }
+        let input = match self.ast.expr(root).kind {
+            ExprKind::Ident(t) if self.out.reference(root) == Ref::Global => {
+                self.globals.get(self.text(t)).is_some_and(|g| matches!(g.storage, Some(Storage::In | Storage::Varying)))
+            }
+            _ => false,
+        };
+        if !input {
+            self.error(self.span(interpolant), format!("the first argument of `{name}` must be a fragment shader input"), "not an input");
         }
     }
 
