@@ -116,6 +116,8 @@ pub struct FileResult {
     pub diagnostics: Option<String>,
     /// The framebuffer after the last command.
     pub image: Option<Image>,
+    /// With `glsl-run test --compare-gl`: OpenGL's framebuffer after the last command.
+    pub gl_image: Option<Image>,
     /// With `Shaders::check_nonfinite`: what the checked program recorded.
     pub nonfinite: Option<NonFiniteRecords>,
 }
@@ -1176,6 +1178,7 @@ impl FileResult {
             inactive: Vec::new(),
             diagnostics: None,
             image: None,
+            gl_image: None,
             nonfinite: None,
         }
     }

@@ -14,7 +14,8 @@ pub struct Args {
     /// `.shader_test` files, or folders to search for them.
     #[arg(required = true, value_name = "FILE")]
     files: Vec<PathBuf>,
-    /// Write each file's final framebuffer to DIR/<file stem>.png (upright).
+    /// Write each file's final framebuffer to DIR/<file stem>.png (upright); with --compare-gl,
+    /// OpenGL's to DIR/<file stem>.gl.png.
     #[arg(long, value_name = "DIR")]
     save_image: Option<PathBuf>,
     #[arg(long, value_enum, default_value = "text")]
@@ -79,6 +80,7 @@ fn compare_with_gl(gl: &mut Option<Result<glsl_run_gl::Gl, String>>, f: &Path, r
         Err(_) => return,
     };
     let g = glsl_run_shadertest::run_text_gl(gl, &r.path, &text);
+    r.gl_image.clone_from(&g.image);
     let note = match (&r.image, &g.image) {
         (Some(a), Some(b)) => match glsl_run_image::compare(a, b) {
             Some(d) => {
@@ -232,6 +234,9 @@ fn run_inner(args: Args) -> Result<u8> {
                 if let (Some(d), Some(img)) = (&args.save_image, &r.image) {
                     let stem = files[printed].file_stem().map_or("test".into(), |s| s.to_string_lossy().into_owned());
                     img.write_png(&d.join(format!("{stem}.png")))?;
+                    if let Some(gl_img) = &r.gl_image {
+                        gl_img.write_png(&d.join(format!("{stem}.gl.png")))?;
+                    }
                 }
                 match args.format {
                     Format::Text => {
