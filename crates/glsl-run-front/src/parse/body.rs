@@ -356,6 +356,9 @@ impl<'t, 'a, 'd> BodyParser<'t, 'a, 'd> {
                 Ok(self.stmt_node(StmtKind::Empty, start))
             }
             _ if self.starts_declaration() => {
+                if self.local_prototype()? {
+                    return Ok(self.stmt_node(StmtKind::Empty, start));
+                }
                 let d = self.declaration()?;
                 Ok(self.stmt_node(StmtKind::Decl(d), start))
             }
@@ -433,6 +436,47 @@ impl<'t, 'a, 'd> BodyParser<'t, 'a, 'd> {
     }
 
     /// A local declaration, up to and including its `;`.
+    /// A function prototype as a statement (`float f(float y);`), a declaration of a function
+    /// inside a function body: GLSL 1.20 on refuse it (section 6.1: prototypes are at global
+    /// scope), and Mesa takes it in GLSL 1.10, where it declares again a function of the
+    /// global scope: skipped there (true), an error after, not one (false, nothing read).
+    fn local_prototype(&mut self) -> PResult<bool> {
+        let mut i = self.pos;
+        while self.tok(i).is_some_and(|t| matches!(t.text, "const" | "invariant" | "precise") || (is_precision(t.text) && self.version >= 130)) {
+            i += 1;
+        }
+        let is_prototype = self.is_type_at(i)
+            && self.tok(i + 1).is_some_and(|t| t.kind == Kind::Ident && !self.is_type_at(i + 1))
+            && self.tok(i + 2).is_some_and(|t| t.text == "(");
+        if !is_prototype {
+            return Ok(false);
+        }
+        if self.version > 110 {
+            self.pos = i + 1;
+            return self.fail(
+                format!(
+                    "a function cannot be declared inside a function body: GLSL {}.{:02} declares functions at global scope only (GLSL 1.10 took it)",
+                    self.version / 100,
+                    self.version % 100
+                ),
+                "a prototype inside a function",
+            );
+        }
+        let mut depth = 0usize;
+        self.pos = i + 2;
+        while let Some(t) = self.peek() {
+            self.pos += 1;
+            match t {
+                "(" => depth += 1,
+                ")" if depth <= 1 => break,
+                ")" => depth -= 1,
+                _ => {}
+            }
+        }
+        self.expect(";", "after a function prototype")?;
+        Ok(true)
+    }
+
     fn declaration(&mut self) -> PResult<u32> {
         let start = self.pos;
         let mut is_const = false;
