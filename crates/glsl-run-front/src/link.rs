@@ -1032,14 +1032,9 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
                             diags.push(e);
                             continue;
                         }
-                        if let GlType::Struct(_) = d.ty.base()
-                            && d.ty.contains_bool(&s.parsed.structs)
-                        {
-                            let e =
-                                Diagnostic::error(format!("varying `{}` is a struct holding a bool", d.name)).at(s.file, d.span, "GLSL forbids bool varyings");
-                            diags.push(e);
-                            continue;
-                        }
+                        // A struct holding a bool passes (GLSL 1.50 section 4.3.4 forbids it;
+                        // Mesa takes it, flat, and so does glsl-run: `rewrite.rs` sends each
+                        // bool as a `uint`). A bool itself does not, in Mesa either.
                         if d.ty.base() == &GlType::Scalar(Scalar::Bool) || matches!(d.ty.base(), GlType::Vector(Scalar::Bool, _)) {
                             diags.push(Diagnostic::error(format!("varying `{}` cannot be bool", d.name)).at(s.file, d.span, "GLSL forbids bool varyings"));
                             continue;
@@ -1056,17 +1051,11 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
                     };
                     let slots = members.iter().map(|m| m.ty.location_slots(&s.parsed.structs)).sum::<u32>() * elements;
                     let mems: Vec<Member> = members.iter().map(|m| Member { name: m.name.clone(), ty: m.ty.clone() }).collect();
-                    // GLSL 1.50 section 4.3.4: no `bool` passes between stages, and an integer
-                    // fragment input is `flat`.
+                    // GLSL 1.50 section 4.3.4: an integer fragment input is `flat`. A bool
+                    // member passes, flat, as Mesa takes it (the section forbids bools between
+                    // stages; `rewrite.rs` sends each as a `uint`).
                     for m in members {
-                        if matches!(m.ty.base(), GlType::Scalar(Scalar::Bool) | GlType::Vector(Scalar::Bool, _)) || m.ty.contains_bool(&s.parsed.structs) {
-                            let e = Diagnostic::error(format!("member `{}` of interface block `{name}` cannot be a bool", m.name)).at(
-                                s.file,
-                                m.span,
-                                "GLSL forbids bool varyings",
-                            );
-                            diags.push(e);
-                        } else if s.stage == Stage::Fragment && m.ty.needs_flat() && m.interp != Some(Interp::Flat) {
+                        if s.stage == Stage::Fragment && m.ty.needs_flat() && m.interp != Some(Interp::Flat) {
                             let e = Diagnostic::error(format!("integer member `{}` of fragment input block `{name}` must be declared `flat`", m.name)).at(
                                 s.file,
                                 m.span,

@@ -612,7 +612,16 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
             }
             t => {
                 self.layout_location(*loc, span);
+                // A bool (a member: Mesa passes them, flat) travels as a `uint`.
+                let bools = match t {
+                    GlType::Scalar(Scalar::Bool) => Some(("uint", "bool")),
+                    GlType::Vector(Scalar::Bool, n) => {
+                        Some((["uvec2", "uvec3", "uvec4"][usize::from(*n).clamp(2, 4) - 2], ["bvec2", "bvec3", "bvec4"][usize::from(*n).clamp(2, 4) - 2]))
+                    }
+                    _ => None,
+                };
                 match interp {
+                    _ if bools.is_some() => self.p.out.t("flat", span),
                     // The member's own qualifier (the other stage's must be the same).
                     Some(i) if i != Interp::Smooth => self.p.out.t(interp_word(i), span),
                     Some(_) => {}
@@ -620,11 +629,24 @@ impl<'s, 'a, 'p, 'd> Emitter<'s, 'a, 'p, 'd> {
                     None => self.varying_quals(v, span),
                 }
                 self.p.out.t(dir, span);
-                self.p.out.t(&t.to_string(), span);
+                let lowered = match bools {
+                    Some((io_type, gl_type)) => {
+                        self.p.out.t(io_type, span);
+                        if dir == "out" {
+                            Lowered { widen: None, private: format!("{io_type} ( {private} )"), io: stem.to_string(), span }
+                        } else {
+                            Lowered { widen: None, private: private.to_string(), io: format!("{gl_type} ( {stem} )"), span }
+                        }
+                    }
+                    None => {
+                        self.p.out.t(&t.to_string(), span);
+                        Lowered { widen: None, private: private.to_string(), io: stem.to_string(), span }
+                    }
+                };
                 self.p.out.t(stem, span);
                 self.p.out.t(";", span);
                 self.p.out.nl();
-                self.lowered.push(Lowered { widen: None, private: private.to_string(), io: stem.to_string(), span });
+                self.lowered.push(lowered);
                 *loc += 1;
             }
         }
