@@ -390,18 +390,9 @@ impl Eval<'_, '_, '_> {
 }
 
 fn parse_int(text: &str) -> Option<Value> {
-    let unsigned = text.ends_with(['u', 'U']);
-    let s = text.trim_end_matches(['u', 'U']);
-    let v = if let Some(h) = s.strip_prefix("0x").or_else(|| s.strip_prefix("0X")) {
-        u64::from_str_radix(h, 16).ok()?
-    } else if s.len() > 1 && s.starts_with('0') {
-        u64::from_str_radix(&s[1..], 8).ok()?
-    } else {
-        s.parse::<u64>().ok()?
-    };
-    if v > u64::from(u32::MAX) {
-        return None;
-    }
+    let (v, unsigned) = crate::lex::int_literal(text).ok()?;
+    // Wider than 32 bits: its low 32 bits (an error from GLSL 1.30 on, which the parser reports).
+    let v = v & u64::from(u32::MAX);
     Some(if unsigned {
         Value { ty: GlType::Scalar(Scalar::Uint), data: vec![Num::U(v)] }
     } else {

@@ -461,6 +461,14 @@ fn check_number(t: &str, kind: Kind) -> Result<(), &'static str> {
         let body = t.strip_suffix("lf").or_else(|| t.strip_suffix("LF")).or_else(|| t.strip_suffix(['f', 'F'])).unwrap_or(t);
         return body.parse::<f64>().map(|_| ()).map_err(|_| "not a floating-point literal");
     }
+    int_literal(t).map(|_| ())
+}
+
+/// An integer literal's value and whether it is unsigned (`u`): decimal, octal (`017`) or
+/// hexadecimal, up to 2⁶⁴−1. GLSL's integers are 32 bits: what a larger value is depends on
+/// the version, which the parser knows (`parse::body`: an error from GLSL 1.30 on, its low 32
+/// bits before, as Mesa takes it).
+pub(crate) fn int_literal(t: &str) -> Result<(u64, bool), &'static str> {
     let digits = t.strip_suffix(['u', 'U']).unwrap_or(t);
     let value = if let Some(h) = digits.strip_prefix("0x").or_else(|| digits.strip_prefix("0X")) {
         if h.is_empty() || !h.bytes().all(|c| c.is_ascii_hexdigit()) {
@@ -478,10 +486,7 @@ fn check_number(t: &str, kind: Kind) -> Result<(), &'static str> {
         }
         digits.parse::<u64>().map_err(|_| "integer literal too large")?
     };
-    if value > u64::from(u32::MAX) {
-        return Err("integer literal does not fit in 32 bits");
-    }
-    Ok(())
+    Ok((value, digits.len() < t.len()))
 }
 
 /// What a token of GLSL text is (see [`tokens`]).

@@ -2372,13 +2372,14 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
                 Kind::Int => {
                     let s = t.text;
                     let digits = s.trim_end_matches(['u', 'U']);
-                    if is_octal(digits) {
-                        // Octal: naga's lexer reads it as decimal.
-                        let v = u64::from_str_radix(&digits[1..], 8).unwrap_or(0);
-                        let suffix = &s[digits.len()..];
-                        self.out.t(&format!("{v}{suffix}"), t.span);
-                    } else {
-                        self.out.t(s, t.span);
+                    match crate::lex::int_literal(s) {
+                        // Octal (naga's lexer reads it as decimal), or wider than 32 bits
+                        // (before GLSL 1.30: its low 32 bits, `parse::body`): in decimal.
+                        Ok((v, _)) if is_octal(digits) || v > u64::from(u32::MAX) => {
+                            let suffix = &s[digits.len()..];
+                            self.out.t(&format!("{}{suffix}", v as u32), t.span);
+                        }
+                        _ => self.out.t(s, t.span),
                     }
                     i += 1;
                 }
@@ -2446,7 +2447,9 @@ impl<'s, 'a, 'p, 'd> Printer<'s, 'a, 'p, 'd> {
         match t.kind {
             Kind::Punct => text.as_bytes() != [b')'] || frames.last().is_none_or(|f| f.suffix.is_empty()),
             Kind::Float => !text.ends_with(['f', 'F']),
-            Kind::Int => !is_octal(text.trim_end_matches(['u', 'U'])),
+            Kind::Int => {
+                !is_octal(text.trim_end_matches(['u', 'U'])) && (text.len() < 10 || crate::lex::int_literal(text).is_ok_and(|(v, _)| v <= u64::from(u32::MAX)))
+            }
             Kind::Ident => {
                 let call = || i + 1 < end && src.toks.get(i + 1).is_some_and(|n| n.text.as_bytes() == [b'(']);
                 !src.maybe_bool_root(text)

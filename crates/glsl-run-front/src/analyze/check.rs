@@ -1768,7 +1768,10 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         match self.lookup(name) {
             Some(Sym::Local(id)) => {
                 let t = self.out.locals[id as usize].ty.clone();
-                return self.set(e, Some(t), Ref::Local(id));
+                // A local whose declaration was an error (its type unknown, kept as `void`):
+                // its uses are not reported again.
+                let t = (t != GlType::Void).then_some(t);
+                return self.set(e, t, Ref::Local(id));
             }
             Some(Sym::Param(i)) => {
                 let t = self.params[i as usize].1.clone();

@@ -702,6 +702,24 @@ impl<'t, 'a, 'd> BodyParser<'t, 'a, 'd> {
         Ok(e)
     }
 
+    /// An integer literal above 2³²−1: an error from GLSL 1.30 on (section 4.1.3: "a literal
+    /// integer whose bit pattern cannot fit in 32 bits"); before, where the spec has no rule,
+    /// Mesa warns and takes its low 32 bits, and so does glsl-run (`print.rs` writes them).
+    fn wide_int(&mut self, text: &str, value: u64, span: Span) -> PResult<u64> {
+        if self.version >= 130 {
+            return Err((span, format!("integer literal `{text}` does not fit in 32 bits"), "GLSL's integers are 32 bits".to_string()));
+        }
+        let low = value & u64::from(u32::MAX);
+        let shown = low as u32 as i32;
+        self.diags.push(
+            Diagnostic::warning(format!(
+                "integer literal `{text}` does not fit in 32 bits: its low 32 bits are taken ({shown}), as Mesa does before GLSL 1.30"
+            ))
+            .at(self.file, span, "more than 32 bits"),
+        );
+        Ok(low)
+    }
+
     fn primary(&mut self) -> PResult<ExprId> {
         let start = self.pos;
         let Some(t) = self.tok(self.pos) else { return self.fail("expected an expression, found the end of the body", "expected an expression") };
@@ -709,7 +727,8 @@ impl<'t, 'a, 'd> BodyParser<'t, 'a, 'd> {
         match t.kind {
             Kind::Int => {
                 self.pos += 1;
-                let (value, unsigned) = int_value(t.text).map_err(|m| (t.span, m.to_string(), "this literal".to_string()))?;
+                let (value, unsigned) = crate::lex::int_literal(t.text).map_err(|m| (t.span, m.to_string(), "this literal".to_string()))?;
+                let value = if value > u64::from(u32::MAX) { self.wide_int(t.text, value, t.span)? } else { value };
                 Ok(self.expr_node(ExprKind::Int { value, unsigned }, start))
             }
             Kind::Float => {
@@ -786,24 +805,6 @@ impl<'t, 'a, 'd> BodyParser<'t, 'a, 'd> {
         self.scratch.truncate(mark);
         Ok(list)
     }
-}
-
-/// An integer literal's value and whether it is unsigned: decimal, octal (`017`) or hex, with an
-/// optional `u`. Values above 2³²−1 are an error (GLSL's integers are 32 bits).
-pub(crate) fn int_value(text: &str) -> Result<(u64, bool), &'static str> {
-    let unsigned = text.ends_with(['u', 'U']);
-    let digits = text.trim_end_matches(['u', 'U']);
-    let v = if let Some(h) = digits.strip_prefix("0x").or_else(|| digits.strip_prefix("0X")) {
-        u64::from_str_radix(h, 16).map_err(|_| "integer literal too large")?
-    } else if digits.len() > 1 && digits.starts_with('0') {
-        u64::from_str_radix(&digits[1..], 8).map_err(|_| "not an octal number")?
-    } else {
-        digits.parse::<u64>().map_err(|_| "integer literal too large")?
-    };
-    if v > u64::from(u32::MAX) {
-        return Err("integer literal too large for 32 bits");
-    }
-    Ok((v, unsigned))
 }
 
 /// A floating-point literal's value, and whether it is a double (`lf`).
