@@ -352,7 +352,9 @@ fn unwritten(stages: &[StageSrc<'_>], live: &[Option<Liveness<'_>>], plan: &Plan
                 }
                 for v in plan.varyings.iter().filter(|v| !v.builtin && !v.is_block && v.fs.is_some()) {
                     let Some(side) = &v.vs else { continue };
-                    if !l.is_written(side.name.as_str()) {
+                    // Before GLSL 1.30 one no code writes is an error (`varyings`).
+                    let refused = s.version.number < 130 && !s.checked.globals_written.iter().any(|w| *w == side.name.as_str());
+                    if !refused && !l.is_written(side.name.as_str()) {
                         let w = Diagnostic::warning(format!("vertex shader output `{}` is read by the fragment shader but never written", side.name))
                             .at(side.file, side.span, "no code writes it")
                             .note("its value is undefined in OpenGL (glsl-run gives 0)");
@@ -1153,6 +1155,20 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
                         let e = Diagnostic::error(format!("varying `{name}` has different types in the two shaders"))
                             .at(side.file, side.span, format!("{ty} in the fragment shader"))
                             .also(vsd.0, vsd.1, format!("{} in the vertex shader", v.ty));
+                        diags.push(e);
+                    }
+                    // GLSL 1.10 and 1.20 (Mesa's linker): a varying the fragment stage reads
+                    // is one the vertex stage writes somewhere (1.30 on leave it undefined).
+                    if let (Some(vst), Some(fst)) = (vs, fs)
+                        && vst.version.number < 130
+                        && !is_block
+                        && fst.is_used(&name)
+                        && !vst.checked.globals_written.iter().any(|w| *w == v.name.as_str())
+                    {
+                        let e = Diagnostic::error(format!("fragment shader varying `{name}` is not written by the vertex shader"))
+                            .at(side.file, side.span, "read here, never written")
+                            .also(vsd.0, vsd.1, "declared by the vertex shader, which never writes it")
+                            .note(format!("GLSL {}.{:02} (as Mesa links it) refuses a varying the fragment shader reads and the vertex shader never writes; from GLSL 1.30 its value is undefined", vst.version.number / 100, vst.version.number % 100));
                         diags.push(e);
                     }
                     v.fs = Some(side);
