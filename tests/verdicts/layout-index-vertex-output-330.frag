@@ -1,0 +1,6 @@
+// `layout(index = N)` on a vertex shader output: GLSL 330 gives index to fragment outputs (section 4.3.8.2); Mesa's checks decide.
+// mesa: reject: 0:4(1): error: explicit index requires explicit location
+#version 330
+in vec4 v;
+out vec4 c;
+void main() { c = v; }
