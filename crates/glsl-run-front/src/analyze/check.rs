@@ -786,8 +786,9 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                     "binding" => pack420,
                     "origin_upper_left" | "pixel_center_integer" => coord_conventions,
                     // Dual-source blending (GLSL 3.30 section 4.3.8.2): fragment outputs; Mesa
-                    // takes it on any stage's outputs (with a location) and ignores it there.
-                    "index" => storage == Some(Storage::Out) && (v >= 330 || has("GL_ARB_blend_func_extended")),
+                    // takes it on any stage's outputs (with a location) and ignores it there,
+                    // and wherever explicit locations are (GL_ARB_explicit_attrib_location).
+                    "index" => storage == Some(Storage::Out) && (explicit_location || has("GL_ARB_blend_func_extended")),
                     _ => v >= 140 || ubo || explicit_location,
                 };
                 if !allowed {
@@ -799,7 +800,7 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
                         "location" => "GLSL 4.10 (or GL_ARB_separate_shader_objects)",
                         "binding" => "GLSL 4.20 (or GL_ARB_shading_language_420pack)",
                         "origin_upper_left" | "pixel_center_integer" => "GLSL 1.50 (or GL_ARB_fragment_coord_conventions)",
-                        "index" if storage == Some(Storage::Out) => "GLSL 3.30 (or GL_ARB_blend_func_extended)",
+                        "index" if storage == Some(Storage::Out) => "GLSL 3.30 (or GL_ARB_blend_func_extended, or GL_ARB_explicit_attrib_location)",
                         "index" => "a shader output (it chooses a fragment output's blend source)",
                         _ => "GLSL 1.40",
                     };
