@@ -353,7 +353,7 @@ fn unwritten(stages: &[StageSrc<'_>], live: &[Option<Liveness<'_>>], plan: &Plan
                 for v in plan.varyings.iter().filter(|v| !v.builtin && !v.is_block && v.fs.is_some()) {
                     let Some(side) = &v.vs else { continue };
                     // Before GLSL 1.30 one no code writes is an error (`varyings`).
-                    let refused = s.version.number < 130 && !s.checked.globals_written.iter().any(|w| *w == side.name.as_str());
+                    let refused = s.version.number < 130 && !s.checked.globals_written.contains(side.name.as_str());
                     if !refused && !l.is_written(side.name.as_str()) {
                         let w = Diagnostic::warning(format!("vertex shader output `{}` is read by the fragment shader but never written", side.name))
                             .at(side.file, side.span, "no code writes it")
@@ -1163,7 +1163,7 @@ fn varyings(stages: &[StageSrc<'_>], plan: &mut Plan, diags: &mut Vec<Diagnostic
                         && vst.version.number < 130
                         && !is_block
                         && fst.is_used(&name)
-                        && !vst.checked.globals_written.iter().any(|w| *w == v.name.as_str())
+                        && !vst.checked.globals_written.contains(v.name.as_str())
                     {
                         let e = Diagnostic::error(format!("fragment shader varying `{name}` is not written by the vertex shader"))
                             .at(side.file, side.span, "read here, never written")

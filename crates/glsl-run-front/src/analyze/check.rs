@@ -152,7 +152,7 @@ pub(crate) struct Checked<'a> {
     /// Globals written somewhere in the stage (assigned, incremented, passed as `out`), dead
     /// code included, as Mesa's `assigned` flag counts them (`link.rs`: GLSL 1.10 and 1.20
     /// refuse a varying the fragment stage reads and the vertex stage never writes).
-    pub globals_written: Vec<&'a str>,
+    pub globals_written: HashSet<&'a str>,
 }
 
 /// A struct (at any depth of `ty`) with an array of samplers as a member.
@@ -1866,8 +1866,8 @@ impl<'s, 'a, 'd> Checker<'s, 'a, 'd> {
         match ex.kind {
             ExprKind::Ident(tok) => {
                 let name = self.text(tok);
-                if self.out.reference(e) == Ref::Global && !self.out.globals_written.contains(&name) {
-                    self.out.globals_written.push(name);
+                if self.out.reference(e) == Ref::Global {
+                    self.out.globals_written.insert(name);
                 }
                 let why = match self.out.reference(e) {
                     Ref::Local(id) if self.out.locals[id as usize].is_const => Some("it is `const`"),
